@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.22)
+project(olp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(OLP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(OLP_BUILD_TESTS "Build the tests" ON)
+option(OLP_BUILD_BENCHMARKS "Build the benchmark target" ON)
+
+# Every olp target gets the same warnings; CI turns them into errors.
+add_library(olp_warnings INTERFACE)
+target_compile_options(olp_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${OLP_WARNINGS_AS_ERRORS}>:-Werror>)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# olp_library(NAME ALIAS SOURCES... DEPS ...): one library per engine part.
+function(olp_library name alias)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  add_library(${alias} ALIAS ${name})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE olp_warnings)
+endfunction()
+
+add_subdirectory(engine)
+add_subdirectory(robots)
+add_subdirectory(tools)
+
+if(OLP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

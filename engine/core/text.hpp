@@ -1,0 +1,83 @@
+#pragma once
+// The grammar shared by the keyword-section files (.olp, .pts, .robot; formats.md): comments,
+// section headers of upper-case words, records of white-space separated fields, numbers in
+// the C locale. Readers of the formats build on this and report errors with file and line.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace olp {
+
+/// Parses a whole field as a number in the C locale ("-12.5", ".5", "1e3", "+2").
+std::optional<double> parseDouble(std::string_view s);
+/// Parses a whole field as a decimal integer.
+std::optional<long> parseInt(std::string_view s);
+
+/// Splits a line on white space.
+std::vector<std::string> splitFields(std::string_view line);
+
+/// Formats a number with the fewest digits that read back to the same double (at least %.6g
+/// precision, never exponent-free garbage): 0.1 -> "0.1", 589 -> "589".
+std::string formatNumber(double v);
+
+/// A number with a fixed count of decimals, never "-0.0": formatFixed(-0.04, 1) = "0.0".
+std::string formatFixed(double v, int decimals);
+
+/// Parses a comma-separated list of numbers ("-90,24.4,-64.5"); nullopt if any is not one.
+std::optional<std::vector<double>> parseNumberList(std::string_view s);
+
+/// One record of a section: its fields, where it stands.
+struct Record {
+  std::string path;     ///< the file's name as messages give it
+  std::string section;  ///< header of the section it belongs to, e.g. "OBJECT POSITIONS"
+  int line = 0;
+  std::vector<std::string> fields;
+
+  size_t size() const { return fields.size(); }
+  const std::string& operator[](size_t i) const { return fields[i]; }
+
+  /// Throws InputError "FILE:LINE: SECTION: message".
+  [[noreturn]] void fail(std::string_view message) const;
+  /// Requires exactly n fields; `layout` names them: "n x y z rz ry rx".
+  void expectFields(size_t n, std::string_view layout) const;
+  /// Requires between lo and hi fields.
+  void expectFields(size_t lo, size_t hi, std::string_view layout) const;
+  /// Field i as a number; `what` names it in the error.
+  double number(size_t i, std::string_view what) const;
+  /// Field i as an integer in [lo, hi].
+  long integer(size_t i, std::string_view what, long lo, long hi) const;
+};
+
+/// A section: its header words (the name, "CAMERA"; an index where the header has one,
+/// "CAMERA 3") and its records.
+struct Section {
+  std::string header;  ///< the whole header line, normalised to single spaces
+  std::string name;    ///< the upper-case words
+  std::optional<long> index;
+  int line = 0;
+  std::vector<Record> records;
+};
+
+/// A parsed keyword-section file. `path` is the name used in messages.
+struct SectionFile {
+  std::string path;
+  std::vector<Section> sections;
+
+  /// Throws InputError "FILE:LINE: message".
+  [[noreturn]] void fail(int line, std::string_view message) const;
+};
+
+/// Parses text in the section grammar; `display_name` is the file name messages use.
+/// Records before the first header are an error.
+SectionFile parseSectionText(std::string_view text, std::string display_name);
+
+/// Reads a whole text file; throws InputError naming it if it cannot be read.
+std::string readTextFile(const std::filesystem::path& path);
+
+/// Writes a file whole or not at all: to a temporary file beside it, then renamed into place.
+void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
+
+}  // namespace olp

@@ -1,0 +1,3 @@
+olp_library(olp_geometry olp::geometry
+  SOURCES shape.cpp
+  DEPS olp::core)

@@ -1,0 +1,3 @@
+olp_library(olp_robot olp::robot
+  SOURCES robot_model.cpp robot_file.cpp kinematics.cpp
+  DEPS olp::core olp::geometry)

@@ -1,0 +1,209 @@
+// The `.robot` format of formats.md.
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <set>
+
+#include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
+#include "engine/robot/robot_model.hpp"
+
+namespace olp {
+namespace {
+
+constexpr std::string_view kPoseLayout = "x y z rz ry rx";
+
+Pose readPose(const Record& r, size_t first) {
+  return poseFromXyzRzyx(r.number(first, "x"), r.number(first + 1, "y"), r.number(first + 2, "z"),
+                         Rzyx{r.number(first + 3, "rz"), r.number(first + 4, "ry"),
+                              r.number(first + 5, "rx")});
+}
+
+const Record& single(const Section& s, const SectionFile& f) {
+  if (s.records.size() != 1)
+    f.fail(s.line, fmt::format("{}: expected one record, got {}", s.header, s.records.size()));
+  return s.records.front();
+}
+
+double positive(const Record& r, size_t i, std::string_view what) {
+  const double v = r.number(i, what);
+  if (v <= 0) r.fail(fmt::format("{} must be positive, got {}", what, r[i]));
+  return v;
+}
+
+// A shape from fields [i, end): "box LX LY LZ", "cylinder R H", "sphere R" or "PATH [PART]".
+// Returns the index after the shape's fields.
+size_t readShape(const Record& r, size_t i, size_t end, const std::string& base_dir, Shape& out) {
+  if (i >= end) r.fail("expected a shape (box LX LY LZ, cylinder R H, sphere R or a mesh file)");
+  const std::string& kind = r[i];
+  auto need = [&](size_t n, std::string_view layout) {
+    if (i + 1 + n > end)
+      r.fail(fmt::format("{}: expected {} numbers ({})", kind, n, layout));
+  };
+  if (kind == "box") {
+    need(3, "LX LY LZ");
+    out = Shape::makeBox(positive(r, i + 1, "LX"), positive(r, i + 2, "LY"),
+                         positive(r, i + 3, "LZ"));
+    return i + 4;
+  }
+  if (kind == "cylinder") {
+    need(2, "R H");
+    out = Shape::makeCylinder(positive(r, i + 1, "R"), positive(r, i + 2, "H"));
+    return i + 3;
+  }
+  if (kind == "sphere") {
+    need(1, "R");
+    out = Shape::makeSphere(positive(r, i + 1, "R"));
+    return i + 2;
+  }
+  std::filesystem::path p(kind);
+  if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
+  out = Shape::makeMesh(p.lexically_normal().string(), i + 1 < end ? r[i + 1] : std::string());
+  return i + 1 < end ? i + 2 : i + 1;
+}
+
+void readJoints(const Section& s, const SectionFile& f, RobotModel& m) {
+  if (s.records.empty()) f.fail(s.line, "JOINTS: expected at least one joint");
+  for (const Record& r : s.records) {
+    r.expectFields(10, "n alpha a d theta_offset R|P min max vmax name");
+    const long n = r.integer(0, "joint number", 1, 6);
+    if (n != static_cast<long>(m.joints.size()) + 1)
+      r.fail(fmt::format("expected joint {} next, got {}", m.joints.size() + 1, n));
+    Joint j;
+    j.alpha = r.number(1, "alpha");
+    j.a = r.number(2, "a");
+    j.d = r.number(3, "d");
+    j.theta_offset = r.number(4, "theta_offset");
+    if (r[5] == "R")
+      j.type = JointType::Revolute;
+    else if (r[5] == "P")
+      j.type = JointType::Prismatic;
+    else
+      r.fail(fmt::format("joint type: expected R or P, got '{}'", r[5]));
+    j.min = r.number(6, "min");
+    j.max = r.number(7, "max");
+    if (!(j.min < j.max)) r.fail(fmt::format("joint {}: min {} is not below max {}", n, r[6], r[7]));
+    j.vmax = positive(r, 8, "vmax");
+    j.name = r[9];
+    m.joints.push_back(j);
+  }
+}
+
+void readGripper(const Section& s, RobotModel& m) {
+  std::set<std::string> seen;
+  for (const Record& r : s.records) {
+    r.expectFields(2, "stroke MM, time S or open_at MM");
+    if (!seen.insert(r[0]).second) r.fail(fmt::format("duplicate '{}'", r[0]));
+    if (r[0] == "stroke")
+      m.gripper.stroke = r.number(1, "stroke");
+    else if (r[0] == "time")
+      m.gripper.time = positive(r, 1, "time");
+    else if (r[0] == "open_at")
+      m.gripper.open_at = r.number(1, "open_at");
+    else
+      r.fail(fmt::format("expected stroke, time or open_at, got '{}'", r[0]));
+    if (m.gripper.stroke < 0) r.fail("stroke must not be negative");
+  }
+  if (!s.records.empty() && (m.gripper.open_at < 0 || m.gripper.open_at > m.gripper.stroke))
+    s.records.back().fail(fmt::format("open_at {} must lie within the stroke 0..{}",
+                                      formatNumber(m.gripper.open_at),
+                                      formatNumber(m.gripper.stroke)));
+}
+
+void readAcceleration(const Section& s, const SectionFile& f, RobotModel& m) {
+  for (const Record& r : s.records) {
+    r.expectFields(2, "high S or low S");
+    if (r[0] == "high")
+      m.accel_time_high = positive(r, 1, "high");
+    else if (r[0] == "low")
+      m.accel_time_low = positive(r, 1, "low");
+    else
+      r.fail(fmt::format("expected high or low, got '{}'", r[0]));
+  }
+  if (m.accel_time_high <= 0 || m.accel_time_low <= 0)
+    f.fail(s.line, "ACCELERATION: expected both 'high S' and 'low S'");
+}
+
+void readLinks(const Section& s, const std::string& base_dir, RobotModel& m) {
+  std::set<std::string> names;
+  for (const Record& r : s.records) {
+    constexpr std::string_view layout = "name frame x y z rz ry rx shape... [slide S]";
+    if (r.size() < 9) r.fail(fmt::format("expected at least 9 fields ({}), got {}", layout, r.size()));
+    LinkGeometry g;
+    g.name = r[0];
+    if (!names.insert(g.name).second) r.fail(fmt::format("duplicate link '{}'", g.name));
+    if (r[1] == "T")
+      g.frame = LinkGeometry::kToolFrame;
+    else
+      g.frame = static_cast<int>(r.integer(1, "frame (0..n or T)", 0, m.dof()));
+    g.X_FG = readPose(r, 2);
+    size_t end = r.size();
+    if (end >= 2 && r[end - 2] == "slide") {
+      g.slide = r.number(end - 1, "slide");
+      if (g.frame != LinkGeometry::kToolFrame) r.fail("slide needs the tool frame T");
+      end -= 2;
+    }
+    const size_t after = readShape(r, 8, end, base_dir, g.shape);
+    if (after != end) r.fail(fmt::format("unexpected field '{}' after the shape", r[after]));
+    m.links.push_back(std::move(g));
+  }
+}
+
+}  // namespace
+
+RobotModel parseRobotModel(std::string_view text, const std::string& display_name,
+                           const std::string& base_dir) {
+  const SectionFile f = parseSectionText(text, display_name);
+  RobotModel m;
+  m.source = display_name;
+  std::set<std::string> seen;
+  const Section* links = nullptr;
+  for (const Section& s : f.sections) {
+    if (s.index) f.fail(s.line, fmt::format("unknown section '{}'", s.header));
+    if (!seen.insert(s.name).second) f.fail(s.line, fmt::format("duplicate section {}", s.name));
+    if (s.name == "ROBOT NAME") {
+      const Record& r = single(s, f);
+      r.expectFields(1, "the model's name");
+      m.name = r[0];
+    } else if (s.name == "JOINTS") {
+      readJoints(s, f, m);
+    } else if (s.name == "TOOL") {
+      const Record& r = single(s, f);
+      r.expectFields(6, kPoseLayout);
+      m.X_WT = readPose(r, 0);
+    } else if (s.name == "GRIPPER") {
+      readGripper(s, m);
+    } else if (s.name == "ACCELERATION") {
+      readAcceleration(s, f, m);
+    } else if (s.name == "CONTROLLER FRAME") {
+      const Record& r = single(s, f);
+      r.expectFields(6, kPoseLayout);
+      m.X_C0 = readPose(r, 0);
+    } else if (s.name == "IK") {
+      const Record& r = single(s, f);
+      r.expectFields(1, "the inverse kinematics' name");
+      m.ik = r[0];
+    } else if (s.name == "DIALECTS") {
+      for (const Record& r : s.records)
+        m.dialects.insert(m.dialects.end(), r.fields.begin(), r.fields.end());
+    } else if (s.name == "LINKS") {
+      links = &s;  // read after JOINTS, whatever the order, so frames can be checked
+    } else {
+      f.fail(s.line, fmt::format("unknown section '{}'", s.header));
+    }
+  }
+  const int last = f.sections.empty() ? 1 : f.sections.back().line;
+  if (m.name.empty()) f.fail(last, "missing section ROBOT NAME");
+  if (m.joints.empty()) f.fail(last, "missing section JOINTS");
+  if (!seen.count("ACCELERATION")) f.fail(last, "missing section ACCELERATION");
+  if (links) readLinks(*links, base_dir, m);
+  return m;
+}
+
+RobotModel loadRobotModel(const std::string& path) {
+  const std::string text = readTextFile(path);
+  return parseRobotModel(text, path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace olp

@@ -1,0 +1,79 @@
+#pragma once
+// A robot model as its `.robot` file describes it (formats.md): the kinematic chain in Craig's
+// modified Denavit-Hartenberg form, ranges and speeds, tool, gripper, controller frame, and
+// link geometry. Immutable while a program runs; everything that varies lives in a state.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "engine/core/pose.hpp"
+#include "engine/geometry/shape.hpp"
+
+namespace olp {
+
+/// Joint values: degrees for revolute joints, mm for prismatic ones. At most 6 joints.
+using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
+enum class JointType { Revolute, Prismatic };
+
+/// One row of the modified D-H table: alpha(i-1), a(i-1), d(i), theta offset.
+struct Joint {
+  double alpha = 0;         ///< deg
+  double a = 0;             ///< mm
+  double d = 0;             ///< mm (the offset added to q for a prismatic joint)
+  double theta_offset = 0;  ///< deg (added to q for a revolute joint)
+  JointType type = JointType::Revolute;
+  double min = 0, max = 0;  ///< deg or mm
+  double vmax = 0;          ///< top speed, deg/s or mm/s
+  std::string name;
+};
+
+struct GripperSpec {
+  double stroke = 0;   ///< mm, the largest opening
+  double time = 0;     ///< s, to open or close fully
+  double open_at = 0;  ///< mm, at or above it the controller's hand state is open
+};
+
+/// One piece of link geometry. `frame` is the link frame it is fixed to (0 = the base frame,
+/// 1..n the joints' frames) or kToolFrame; a finger slides along the tool's x axis by
+/// `slide` * opening / 2.
+struct LinkGeometry {
+  static constexpr int kToolFrame = -1;
+  std::string name;
+  int frame = 0;
+  Pose X_FG = Pose::Identity();  ///< the geometry's frame in its link frame
+  Shape shape;
+  double slide = 0;  ///< +1 / -1 for the two fingers, 0 for rigid links
+};
+
+struct RobotModel {
+  std::string name;  ///< as cells reference it, e.g. "RVM1"
+  std::string source;  ///< the file it was read from (for messages)
+  std::vector<Joint> joints;
+  Pose X_WT = Pose::Identity();  ///< default tool frame in the last link frame
+  GripperSpec gripper;
+  double accel_time_high = 0;  ///< s to reach top speed with acceleration flag H
+  double accel_time_low = 0;   ///< s with flag L
+  Pose X_C0 = Pose::Identity();  ///< base frame {0} in the controller's coordinate system
+  std::string ik;                 ///< name of the model's closed-form inverse kinematics
+  std::vector<std::string> dialects;
+  std::vector<LinkGeometry> links;
+
+  int dof() const { return static_cast<int>(joints.size()); }
+  /// True when every joint is within its range (with `tol` slack, deg or mm).
+  bool inRange(const JointVector& q, double tol = 1e-9) const;
+  /// Index of the first joint out of range, or -1.
+  int firstOutOfRange(const JointVector& q, double tol = 1e-9) const;
+  /// The link geometry's name as reports use it: "<model>.<link>" in lower case.
+  std::string bodyName(const LinkGeometry& link) const;
+};
+
+/// Parses a `.robot` file's text; `display_name` is the file name messages use and
+/// `base_dir` the folder that mesh paths are relative to. Throws InputError with file and line.
+RobotModel parseRobotModel(std::string_view text, const std::string& display_name,
+                           const std::string& base_dir);
+/// Reads and parses a `.robot` file.
+RobotModel loadRobotModel(const std::string& path);
+
+}  // namespace olp

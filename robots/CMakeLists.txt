@@ -1,0 +1,16 @@
+# Robot models: each folder holds a .robot file and the model's own code. The .robot files are
+# compiled into the library too, so `olp` finds its models wherever it is installed.
+set(OLP_BUILTIN_ROBOTS rvm1)
+set(_entries "")
+foreach(model ${OLP_BUILTIN_ROBOTS})
+  set(_file ${CMAKE_CURRENT_SOURCE_DIR}/${model}/${model}.robot)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_file})
+  file(READ ${_file} _text)
+  string(APPEND _entries "  {\"${model}\", R\"olp_robot(${_text})olp_robot\"},\n")
+endforeach()
+configure_file(builtin_models.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp @ONLY)
+
+olp_library(olp_robots olp::robots
+  SOURCES robots.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp
+          rvm1/ik.cpp jog.cpp
+  DEPS olp::robot)

@@ -1,0 +1,95 @@
+#include "robots/robots.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <limits>
+
+#include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
+#include "robots/rvm1/rvm1.hpp"
+
+namespace olp::robots {
+namespace detail {
+extern const std::pair<std::string_view, std::string_view> kBuiltinModels[];
+extern const int kBuiltinModelCount;
+}  // namespace detail
+
+namespace {
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+[[noreturn]] void noCode(const RobotModel& m, std::string_view what) {
+  throw InputError(m.source, 0,
+                   fmt::format("model {} has no {} (IK '{}' is not one olp knows)", m.name, what,
+                               m.ik));
+}
+}  // namespace
+
+std::vector<std::string> builtinModelNames() {
+  std::vector<std::string> names;
+  for (int i = 0; i < detail::kBuiltinModelCount; ++i)
+    names.emplace_back(detail::kBuiltinModels[i].first);
+  return names;
+}
+
+RobotModel loadModel(std::string_view name_or_path,
+                     const std::vector<std::filesystem::path>& search_dirs) {
+  namespace fs = std::filesystem;
+  const std::string arg(name_or_path);
+  if (arg.size() > 6 && arg.ends_with(".robot")) return loadRobotModel(arg);
+  const std::string name = lower(arg);
+  for (const fs::path& dir : search_dirs) {
+    const fs::path p = dir / (name + ".robot");
+    std::error_code ec;
+    if (fs::is_regular_file(p, ec)) return loadRobotModel(p.string());
+  }
+  for (int i = 0; i < detail::kBuiltinModelCount; ++i) {
+    if (detail::kBuiltinModels[i].first == name) {
+      const std::string display = fmt::format("robots/{0}/{0}.robot", name);
+      return parseRobotModel(detail::kBuiltinModels[i].second, display,
+                             fmt::format("robots/{}", name));
+    }
+  }
+  std::string known;
+  for (const auto& n : builtinModelNames()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError(fmt::format("unknown robot model '{}' (known: {}; or give a .robot file)", arg,
+                               known));
+}
+
+bool IkResult::anyInRange() const {
+  return std::any_of(solutions.begin(), solutions.end(),
+                     [](const IkSolution& s) { return s.in_range; });
+}
+
+const IkSolution* IkResult::nearestInRange(const JointVector& q) const {
+  const IkSolution* best = nullptr;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const IkSolution& s : solutions) {
+    if (!s.in_range || s.q.size() != q.size()) continue;
+    const double d = (s.q - q).squaredNorm();
+    if (d < best_d) best_d = d, best = &s;
+  }
+  return best;
+}
+
+IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT, const JointVector* q_hint) {
+  if (m.ik == "rvm1") return rvm1::solveIk(m, X_0T, X_WT, q_hint ? (*q_hint)[0] : 0.0);
+  noCode(m, "inverse kinematics");
+}
+
+ControllerPosition controllerPosition(const RobotModel& m, const JointVector& q, const Pose& X_WT) {
+  if (m.ik == "rvm1") return rvm1::controllerPosition(m, q, X_WT);
+  noCode(m, "controller coordinates");
+}
+
+Pose toolPoseFromController(const RobotModel& m, const ControllerPosition& p, const Pose& X_WT) {
+  if (m.ik == "rvm1") return rvm1::toolPoseFromController(m, p, X_WT);
+  noCode(m, "controller coordinates");
+}
+
+}  // namespace olp::robots

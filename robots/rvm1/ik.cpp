@@ -1,0 +1,126 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/core/error.hpp"
+#include "engine/robot/kinematics.hpp"
+#include "robots/rvm1/rvm1.hpp"
+
+namespace olp::rvm1 {
+namespace {
+
+void checkStructure(const RobotModel& m) {
+  bool ok = m.dof() == 5;
+  for (const Joint& j : m.joints) ok = ok && j.type == JointType::Revolute;
+  if (!ok)
+    throw InputError(m.source, 0,
+                     fmt::format("IK rvm1 needs 5 revolute joints, model {} has {}", m.name,
+                                 m.dof()));
+}
+
+// Rotation of the wrist frame {5} for waist t1, summed pitch t234 and roll t5 (deg; the
+// rotation depends on the three pitch joints only through their sum).
+Mat3 wristRotation(const RobotModel& m, double t1, double t234, double t5) {
+  const double th[5] = {t1, t234, 0, 0, t5};
+  Pose X = Pose::Identity();
+  for (int i = 0; i < 5; ++i) X = X * modifiedDh(m.joints[i].alpha, m.joints[i].a, th[i], m.joints[i].d);
+  return X.linear();
+}
+
+}  // namespace
+
+robots::IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT,
+                         double theta1_hint) {
+  checkStructure(m);
+  const double L1 = m.joints[0].d, L2 = m.joints[2].a, L3 = m.joints[3].a;
+  const Pose X_05 = X_0T * X_WT.inverse();
+  const Vec3 p = X_05.translation();
+  const Vec3 z5 = X_05.linear().col(2);
+
+  // Eq. 3.15: the waist points at the wrist; on the waist axis the approach axis decides, and
+  // where that is vertical too, the hint does.
+  double t1;
+  if (std::hypot(p.x(), p.y()) > 1e-9)
+    t1 = std::atan2(p.y(), p.x());
+  else if (std::hypot(z5.x(), z5.y()) > 1e-9)
+    t1 = std::atan2(z5.y(), z5.x());
+  else
+    t1 = deg2rad(theta1_hint + m.joints[0].theta_offset);
+
+  robots::IkResult out;
+  bool reached = false;
+  for (int back = 0; back < 2; ++back) {
+    const double w1 = t1 + back * kPi;
+    const double c1 = std::cos(w1), s1 = std::sin(w1);
+    const double r = c1 * p.x() + s1 * p.y(), h = p.z() - L1;
+    // Eq. 3.17, law of cosines in the arm plane.
+    double D = (r * r + h * h - L2 * L2 - L3 * L3) / (2 * L2 * L3);
+    if (std::abs(D) > 1 + 1e-12) continue;
+    reached = true;
+    D = std::clamp(D, -1.0, 1.0);
+    // Eq. 3.18: the summed pitch from the approach axis.
+    const double t234 = std::atan2(c1 * z5.x() + s1 * z5.y(), -z5.z());
+    for (double sign : {-1.0, 1.0}) {
+      const double t3 = sign * std::acos(D);
+      // Eq. 3.16 (phi -+ psi), written with atan2 for every quadrant.
+      const double t2 = std::atan2(h, r) - std::atan2(L3 * std::sin(t3), L2 + L3 * std::cos(t3));
+      const double t4 = t234 - t2 - t3;
+      // Eq. 3.19 in matrix form: R_45 = R_04^T R_05.
+      const Mat3 R04 = wristRotation(m, rad2deg(w1), rad2deg(t234), 0.0);
+      const Mat3 R45 = R04.transpose() * X_05.linear();
+      const double t5 = std::atan2(R45(2, 0), R45(0, 0));
+      const double th[5] = {w1, t2, t3, t4, t5};
+      JointVector q(5);
+      for (int i = 0; i < 5; ++i) q[i] = wrapDeg(rad2deg(th[i]) - m.joints[i].theta_offset);
+
+      // Keep only what forward kinematics confirms.
+      const Pose X = toolPose(m, q) * (m.X_WT.inverse() * X_WT);
+      if ((X.translation() - X_0T.translation()).norm() > 1e-6 ||
+          (X.linear() - X_0T.linear()).norm() > 1e-9)
+        continue;
+      const bool dup = std::any_of(out.solutions.begin(), out.solutions.end(),
+                                   [&](const robots::IkSolution& s) {
+                                     return (s.q - q).cwiseAbs().maxCoeff() < 1e-9;
+                                   });
+      if (dup) continue;
+      // The elbow is "up" when it lies above the line from the shoulder to the wrist.
+      const double ex = L2 * std::cos(t2), ey = L2 * std::sin(t2);
+      const double side = (ey * r - ex * h) * (r < 0 ? -1.0 : 1.0);
+      const char* elbow = std::abs(side) < 1e-9 * L2 * L3 ? "straight" : side > 0 ? "up" : "down";
+      robots::IkSolution s;
+      s.q = q;
+      s.in_range = m.inRange(q);
+      s.branch = fmt::format("{}, elbow {}", back ? "back" : "front", elbow);
+      out.solutions.push_back(std::move(s));
+    }
+  }
+  if (out.solutions.empty())
+    out.unreachable = reached ? "the tool's approach axis is not in the vertical plane through "
+                                "the waist axis (a 5-axis arm cannot take that orientation)"
+                              : "the wrist is out of reach of the arm";
+  return out;
+}
+
+robots::ControllerPosition controllerPosition(const RobotModel& m, const JointVector& q,
+                                              const Pose& X_WT) {
+  checkStructure(m);
+  const Pose X_0T = toolPose(m, q) * (m.X_WT.inverse() * X_WT);
+  const Vec3 p = m.X_C0 * X_0T.translation();
+  double th[5];
+  for (int i = 0; i < 5; ++i) th[i] = q[i] + m.joints[i].theta_offset;
+  return {p.x(), p.y(), p.z(), wrapDeg(th[1] + th[2] + th[3] - 90.0), wrapDeg(-th[4])};
+}
+
+Pose toolPoseFromController(const RobotModel& m, const robots::ControllerPosition& c,
+                            const Pose& X_WT) {
+  checkStructure(m);
+  const Vec3 p = m.X_C0.inverse() * Vec3(c.x, c.y, c.z);
+  const double t1 = std::hypot(p.x(), p.y()) > 1e-9 ? rad2deg(std::atan2(p.y(), p.x())) : 0.0;
+  Pose X = Pose::Identity();
+  X.linear() = wristRotation(m, t1, c.pitch + 90.0, -c.roll) * X_WT.linear();
+  X.translation() = p;
+  return X;
+}
+
+}  // namespace olp::rvm1

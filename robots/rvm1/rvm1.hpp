@@ -1,0 +1,25 @@
+#pragma once
+// The RV-M1's own code: closed-form inverse kinematics (thesis Eqs. 3.15 - 3.19) and the
+// controller's X Y Z P R coordinates (rvm1.md).
+
+#include "robots/robots.hpp"
+
+namespace olp::rvm1 {
+
+/// Every solution for tool pose X_0T: waist toward the wrist or turned 180 degrees (shoulder
+/// over the top), elbow up or down. Each is checked by forward kinematics; a pose outside the
+/// workspace, or whose approach axis leaves the vertical plane through the waist axis, has
+/// none. `theta1_hint` (deg) is the waist on a pose that leaves it free.
+robots::IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT,
+                         double theta1_hint);
+
+/// PD values: tool point in the controller frame, pitch = theta2 + theta3 + theta4 - 90,
+/// roll = -theta5 (deg, wrapped into (-180, 180]).
+robots::ControllerPosition controllerPosition(const RobotModel& m, const JointVector& q,
+                                              const Pose& X_WT);
+
+/// The tool pose of PD values; the waist points at the tool point.
+Pose toolPoseFromController(const RobotModel& m, const robots::ControllerPosition& p,
+                            const Pose& X_WT);
+
+}  // namespace olp::rvm1

@@ -1,0 +1,3 @@
+add_executable(olp main.cpp common.cpp fk.cpp ik.cpp)
+target_compile_definitions(olp PRIVATE OLP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(olp PRIVATE olp::robots CLI11::CLI11 nlohmann_json::nlohmann_json olp_warnings)

@@ -1,0 +1,45 @@
+#include "tools/common.hpp"
+
+#include <fmt/format.h>
+
+#include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
+
+namespace olp::cli {
+
+std::vector<double> parseList(const std::string& s, const std::string& what, size_t n) {
+  auto v = parseNumberList(s);
+  if (!v) throw InputError(fmt::format("{}: expected comma-separated numbers, got '{}'", what, s));
+  if (n && v->size() != n)
+    throw InputError(fmt::format("{}: expected {} values, got {}", what, n, v->size()));
+  return *v;
+}
+
+JointVector parseJoints(const std::string& s, const RobotModel& m) {
+  auto v = parseList(s, "--joints", static_cast<size_t>(m.dof()));
+  JointVector q(m.dof());
+  for (int i = 0; i < m.dof(); ++i) q[i] = v[static_cast<size_t>(i)];
+  return q;
+}
+
+std::string joinFixed(const std::vector<double>& v, int decimals) {
+  std::string out;
+  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + formatFixed(v[i], decimals);
+  return out;
+}
+
+std::string joinFixed(const JointVector& v, int decimals) {
+  return joinFixed(std::vector<double>(v.data(), v.data() + v.size()), decimals);
+}
+
+nlohmann::json poseJson(const Pose& X) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < 4; ++c) row.push_back(X.matrix()(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace olp::cli
