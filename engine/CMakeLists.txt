@@ -1,3 +1,5 @@
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(robot)
+add_subdirectory(cell)
+add_subdirectory(path)

@@ -92,4 +92,17 @@ Pose toolPoseFromController(const RobotModel& m, const ControllerPosition& p, co
   noCode(m, "controller coordinates");
 }
 
+std::string exportProgram(const RobotInstance& robot, const Program& p, const std::string& dialect,
+                          const ExportOptions& o) {
+  const RobotModel& m = robot.model;
+  if (std::find(m.dialects.begin(), m.dialects.end(), dialect) == m.dialects.end()) {
+    std::string known;
+    for (const auto& d : m.dialects) known += (known.empty() ? "" : ", ") + d;
+    throw InputError(fmt::format("model {} has no dialect '{}' (it has: {})", m.name, dialect,
+                                 known.empty() ? "none" : known));
+  }
+  if (m.ik == "rvm1") return rvm1::writeDialect(robot, p, dialect, o);
+  noCode(m, "device-code writer");
+}
+
 }  // namespace olp::robots

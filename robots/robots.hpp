@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/cell/cell.hpp"
+#include "engine/path/program.hpp"
 #include "engine/robot/robot_model.hpp"
 
 namespace olp::robots {
@@ -53,5 +55,14 @@ ControllerPosition controllerPosition(const RobotModel& m, const JointVector& q,
 /// The tool pose X_0T that a controller position names (inverse of controllerPosition up to
 /// the choice among IK solutions).
 Pose toolPoseFromController(const RobotModel& m, const ControllerPosition& p, const Pose& X_WT);
+
+struct ExportOptions {
+  bool vias_as_stops = false;  ///< export via points as ordinary stops instead of refusing
+};
+
+/// The program as device code in `dialect`, which must be one of the model's DIALECTS.
+/// Throws InputError for a program the dialect cannot express.
+std::string exportProgram(const RobotInstance& robot, const Program& p, const std::string& dialect,
+                          const ExportOptions& o = {});
 
 }  // namespace olp::robots

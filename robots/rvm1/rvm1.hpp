@@ -22,4 +22,10 @@ robots::ControllerPosition controllerPosition(const RobotModel& m, const JointVe
 Pose toolPoseFromController(const RobotModel& m, const robots::ControllerPosition& p,
                             const Pose& X_WT);
 
+/// Device code in `dialect` ("rvm1-basic" or "movemaster"): one PD per point, then SP where
+/// speed or acceleration changes and one MO per point. Refuses (InputError) more than 629
+/// points, and via points unless `o.vias_as_stops`.
+std::string writeDialect(const RobotInstance& robot, const Program& p, const std::string& dialect,
+                         const robots::ExportOptions& o);
+
 }  // namespace olp::rvm1

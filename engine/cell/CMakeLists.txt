@@ -1,0 +1,3 @@
+olp_library(olp_cell olp::cell
+  SOURCES cell.cpp
+  DEPS olp::robot olp::geometry)

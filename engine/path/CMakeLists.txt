@@ -1,0 +1,3 @@
+olp_library(olp_path olp::path
+  SOURCES path.cpp motion.cpp
+  DEPS olp::robot olp::cell)

@@ -1,0 +1,109 @@
+#include "engine/path/motion.hpp"
+
+#include <algorithm>
+
+namespace olp {
+
+Motion::Motion(const Cell& cell, const Program& program, Path path)
+    : cell_(&cell), program_(&program), path_(std::move(path)) {
+  // Holds from the OBJECT STATUS flags: the flags at point k hold from the arrival at k until
+  // the arrival at k + 1; 0 -> 1 is a grasp at k, 1 -> 0 a release at k.
+  const size_t n_obj = cell.objects.size();
+  holds_of_.assign(n_obj, {});
+  std::vector<int> open(n_obj, -1);
+  for (size_t k = 0; k < program.held.size(); ++k) {
+    for (size_t i = 0; i < n_obj && i < program.held[k].size(); ++i) {
+      const bool now = program.held[k][i];
+      if (now && open[i] < 0) {
+        Hold h;
+        h.object = static_cast<int>(i);
+        h.grasp_point = static_cast<int>(k);
+        h.t_grasp = path_.arrivalTime(static_cast<int>(k));
+        open[i] = static_cast<int>(holds_.size());
+        holds_of_[i].push_back(open[i]);
+        holds_.push_back(h);
+      } else if (!now && open[i] >= 0) {
+        Hold& h = holds_[static_cast<size_t>(open[i])];
+        h.release_point = static_cast<int>(k);
+        h.t_release = path_.arrivalTime(static_cast<int>(k));
+        open[i] = -1;
+      }
+    }
+  }
+  rest_.assign(holds_.size(), std::nullopt);
+  rebuild();
+}
+
+void Motion::setRestPose(int hold, const Pose& X_SO) {
+  rest_[static_cast<size_t>(hold)] = X_SO;
+  rebuild();
+}
+
+void Motion::rebuild() {
+  // Each grasp fixes X_TO = inverse(X_ST) * X_SO at that moment (Eq. 4.1), with X_SO where the
+  // object lies then: its initial pose, or where its previous hold left it.
+  for (size_t i = 0; i < holds_of_.size(); ++i) {
+    Pose X_SO = cell_->objects[i].X_SO;
+    for (int hi : holds_of_[i]) {
+      Hold& h = holds_[static_cast<size_t>(hi)];
+      h.X_TO = toolPose(h.t_grasp).inverse() * X_SO;
+      if (h.release_point < 0) break;
+      const auto& rest = rest_[static_cast<size_t>(hi)];
+      X_SO = rest ? *rest : toolPose(h.t_release) * h.X_TO;
+    }
+  }
+}
+
+Pose Motion::toolPose(double t) const {
+  const RobotInstance& r = cell_->robots.front();
+  return forwardKinematics(r.model, path_.q(t), r.X_SB, r.X_WT).X_ST;
+}
+
+Pose Motion::objectPose(int object, double t) const {
+  const auto& list = holds_of_[static_cast<size_t>(object)];
+  Pose X = cell_->objects[static_cast<size_t>(object)].X_SO;
+  for (int hi : list) {
+    const Hold& h = holds_[static_cast<size_t>(hi)];
+    if (t < h.t_grasp) break;
+    if (t < h.t_release) return toolPose(t) * h.X_TO;  // Eq. 4.2
+    // Released: it stays where the hand let it go, or where it came to rest.
+    const auto& rest = rest_[static_cast<size_t>(hi)];
+    X = rest ? *rest : toolPose(h.t_release) * h.X_TO;
+  }
+  return X;
+}
+
+JointVector Motion::otherRobotJoints(const RobotInstance& r) const {
+  JointVector q = JointVector::Zero(r.model.dof());
+  for (int j = 0; j < r.model.dof(); ++j)
+    q[j] = std::clamp(0.0, r.model.joints[static_cast<size_t>(j)].min,
+                      r.model.joints[static_cast<size_t>(j)].max);
+  return q;
+}
+
+State Motion::stateAt(double t) const {
+  t = std::clamp(t, 0.0, path_.cycleTime());
+  State s;
+  s.t = t;
+  for (size_t r = 0; r < cell_->robots.size(); ++r) {
+    const RobotInstance& inst = cell_->robots[r];
+    RobotState rs;
+    rs.q = r == 0 ? path_.q(t) : otherRobotJoints(inst);
+    rs.grip = r == 0 ? path_.grip(t) : 0.0;
+    rs.frames = forwardKinematics(inst.model, rs.q, inst.X_SB, inst.X_WT);
+    s.robots.push_back(std::move(rs));
+  }
+  const size_t n_obj = cell_->objects.size();
+  s.X_SO.resize(n_obj);
+  s.held.assign(n_obj, false);
+  for (size_t i = 0; i < n_obj; ++i) {
+    s.X_SO[i] = objectPose(static_cast<int>(i), t);
+    for (int hi : holds_of_[i]) {
+      const Hold& h = holds_[static_cast<size_t>(hi)];
+      if (t >= h.t_grasp && t < h.t_release) s.held[i] = true;
+    }
+  }
+  return s;
+}
+
+}  // namespace olp

@@ -1,0 +1,59 @@
+#pragma once
+// The cell in motion: the path of the cell's first robot plus the objects the hand carries
+// (paths.md, thesis Eqs. 4.1 - 4.2). Gives the State at any moment.
+
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "engine/cell/cell.hpp"
+#include "engine/cell/state.hpp"
+#include "engine/path/path.hpp"
+
+namespace olp {
+
+/// One stretch of time during which an object is carried by the hand.
+struct Hold {
+  int object = 0;         ///< 0-based object index
+  int grasp_point = 0;    ///< 0-based point where the flag goes 0 -> 1
+  int release_point = -1; ///< 0-based point where it goes 1 -> 0; -1: held to the end
+  double t_grasp = 0;
+  double t_release = std::numeric_limits<double>::infinity();
+  Pose X_TO = Pose::Identity();  ///< the object in the tool frame, fixed at the grasp (Eq. 4.1)
+};
+
+class Motion {
+ public:
+  /// The program runs on robot 0 of the cell; other robots stand at their zero configuration
+  /// clamped into their ranges.
+  Motion(const Cell& cell, const Program& program, Path path);
+
+  const Cell& cell() const { return *cell_; }
+  const Program& program() const { return *program_; }
+  const Path& path() const { return path_; }
+  const std::vector<Hold>& holds() const { return holds_; }
+
+  /// The state at time t (clamped to [0, cycle time]).
+  State stateAt(double t) const;
+  /// The tool frame of robot 0 in {S} at time t.
+  Pose toolPose(double t) const;
+  /// Object i's pose in {S} at time t.
+  Pose objectPose(int object, double t) const;
+
+  /// Replaces where the object of hold `h` lies from its release on (physics: where it came to
+  /// rest); later grasps of that object are taken again from there.
+  void setRestPose(int hold, const Pose& X_SO);
+
+ private:
+  void rebuild();
+  JointVector otherRobotJoints(const RobotInstance& r) const;
+
+  const Cell* cell_;
+  const Program* program_;
+  Path path_;
+  std::vector<Hold> holds_;
+  std::vector<std::vector<int>> holds_of_;   ///< per object: its holds in time order
+  std::vector<std::optional<Pose>> rest_;    ///< per hold: the pose after release, if set
+};
+
+}  // namespace olp

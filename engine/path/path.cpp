@@ -1,0 +1,197 @@
+#include "engine/path/path.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "engine/core/error.hpp"
+
+namespace olp {
+
+double Cubic::maxSlope() const {
+  double v = std::max(std::abs(slope(0)), std::abs(slope(1)));
+  if (c3 != 0) {
+    const double tau = -c2 / (3 * c3);  // the slope's extremum
+    if (tau > 0 && tau < 1) v = std::max(v, std::abs(slope(tau)));
+  }
+  return v;
+}
+
+double Cubic::maxCurvature() const {
+  return std::max(std::abs(curvature(0)), std::abs(curvature(1)));  // linear in tau
+}
+
+namespace {
+
+// The piece from theta0 to thetaf with end velocities v0, vf on the unit interval (Eqs. 3.27 -
+// 3.30 with tf = 1; velocities in units per piece).
+Cubic unitCubic(double theta0, double thetaf, double v0, double vf) {
+  Cubic c;
+  c.c0 = theta0;
+  c.c1 = v0;
+  c.c2 = 3 * (thetaf - theta0) - (2 * v0 + vf);
+  c.c3 = -2 * (thetaf - theta0) + (vf - v0);
+  return c;
+}
+
+[[noreturn]] void fail(const Program& p, size_t point, const std::string& message) {
+  const int line = point < p.lines.size() ? p.lines[point] : 0;
+  throw InputError(p.path, line, message);
+}
+
+}  // namespace
+
+Path Path::build(const RobotModel& m, const Program& p) {
+  Path path;
+  path.dof_ = m.dof();
+  const size_t n = p.points.size();
+  for (size_t i = 0; i < n; ++i) {
+    const ProgramPoint& pt = p.points[i];
+    JointVector q(m.dof());
+    for (int j = 0; j < 6; ++j) {
+      if (j < m.dof())
+        q[j] = pt.joints[static_cast<size_t>(j)];
+      else if (pt.joints[static_cast<size_t>(j)] != 0)
+        fail(p, i, fmt::format("point {}: j{} is {} but robot {} has {} joints (write 0)",
+                               pt.number, j + 1, pt.joints[static_cast<size_t>(j)], m.name,
+                               m.dof()));
+    }
+    path.point_q_.push_back(q);
+    path.point_grip_.push_back(pt.grip);
+  }
+  path.arrival_.assign(n, 0.0);
+  if (n == 0) return path;
+
+  double t = 0;
+  size_t start = 0;  // index of the segment's S/E start point
+  int seg_index = 1;
+  while (start + 1 < n) {
+    size_t end = start + 1;
+    while (end < n && !p.points[end].isStop()) ++end;
+    assert(end < n);  // the reader guarantees the last point is an S/E point
+    PathSegment s;
+    s.index = seg_index++;
+    s.from_point = p.points[start].number;
+    s.to_point = p.points[end].number;
+    s.t_start = t;
+    s.grip_from = path.point_grip_[start];
+    s.grip_to = path.point_grip_[end];
+    for (size_t v = start + 1; v < end; ++v) {
+      s.via_points.push_back(p.points[v].number);
+      if (path.point_grip_[v] != s.grip_from)
+        fail(p, v, fmt::format("via point {} changes the gripper opening ({} mm; the segment "
+                               "starts with {} mm): the opening can change only at S/E points",
+                               p.points[v].number, path.point_grip_[v], s.grip_from));
+    }
+
+    // Pieces on the unit interval: zero velocity at the S/E ends, the average of the two
+    // adjacent pieces' mean velocities at via points.
+    const size_t pieces = end - start;
+    bool moves = false;
+    for (size_t k = start; k < end; ++k) moves = moves || path.point_q_[k + 1] != path.point_q_[k];
+    for (size_t k = 0; k < pieces; ++k) {
+      PathPiece piece;
+      piece.to_point = static_cast<int>(start + k + 1);
+      const size_t a = start + k, b = a + 1;
+      for (int j = 0; j < m.dof(); ++j) {
+        auto vel = [&](size_t i) -> double {
+          if (i == start || i == end) return 0.0;
+          return (path.point_q_[i + 1][j] - path.point_q_[i - 1][j]) / 2.0;
+        };
+        piece.joints.push_back(unitCubic(path.point_q_[a][j], path.point_q_[b][j], vel(a), vel(b)));
+      }
+      s.pieces.push_back(std::move(piece));
+    }
+
+    // The smallest h that keeps every joint within its speed and acceleration limits; the
+    // limits of the move to point k come from point k's speed level and acceleration flag.
+    double h = 0;
+    if (moves) {
+      for (const PathPiece& piece : s.pieces) {
+        const ProgramPoint& target = p.points[static_cast<size_t>(piece.to_point)];
+        const double t_acc = target.accel_high ? m.accel_time_high : m.accel_time_low;
+        for (int j = 0; j < m.dof(); ++j) {
+          const double vmax = m.joints[static_cast<size_t>(j)].vmax * (target.speed + 1) / 10.0;
+          const double amax = m.joints[static_cast<size_t>(j)].vmax / t_acc;
+          const Cubic& c = piece.joints[static_cast<size_t>(j)];
+          const double hv = c.maxSlope() / vmax;
+          const double ha = std::sqrt(c.maxCurvature() / amax);
+          if (hv > h) h = hv, s.limiting_joint = j, s.limited_by = "speed";
+          if (ha > h) h = ha, s.limiting_joint = j, s.limited_by = "acceleration";
+        }
+      }
+    }
+    s.piece_time = h;
+    s.motion_time = h * static_cast<double>(pieces);
+    s.grip_time = s.grip_from != s.grip_to ? m.gripper.time : 0.0;
+    s.duration = std::max(s.motion_time, s.grip_time);
+    if (s.grip_time > s.motion_time) s.limited_by = "gripper", s.limiting_joint = -1;
+
+    for (size_t k = 0; k < pieces; ++k)
+      path.arrival_[start + k + 1] = t + (k + 1 == pieces ? s.duration : h * static_cast<double>(k + 1));
+    t += s.duration;
+    path.segments_.push_back(std::move(s));
+    start = end;
+  }
+  path.cycle_time_ = t;
+  return path;
+}
+
+const PathSegment* Path::segmentAt(double t) const {
+  if (segments_.empty()) return nullptr;
+  auto it = std::upper_bound(segments_.begin(), segments_.end(), t,
+                             [](double v, const PathSegment& s) { return v < s.t_end(); });
+  if (it == segments_.end()) return &segments_.back();
+  return &*it;
+}
+
+int Path::pointAt(double t) const {
+  int k = 0;
+  for (int i = 0; i < pointCount(); ++i)
+    if (arrival_[static_cast<size_t>(i)] <= t) k = i;
+  return k;
+}
+
+JointVector Path::eval(double t, Derivative d) const {
+  JointVector out = JointVector::Zero(dof_);
+  if (point_q_.empty()) return out;
+  const PathSegment* s = segmentAt(t);
+  if (!s) return d == Derivative::Value ? point_q_.front() : out;
+  const double local = std::clamp(t - s->t_start, 0.0, s->duration);
+  if (s->motion_time <= 0 || local >= s->motion_time) {
+    // At rest at the segment's end point: its motion is over, or it has none.
+    if (d == Derivative::Value) out = point_q_[static_cast<size_t>(s->pieces.back().to_point)];
+    return out;
+  }
+  const double h = s->piece_time;
+  const size_t k = std::min(static_cast<size_t>(local / h), s->pieces.size() - 1);
+  const double tau = std::clamp((local - static_cast<double>(k) * h) / h, 0.0, 1.0);
+  const PathPiece& piece = s->pieces[k];
+  for (int j = 0; j < dof_; ++j) {
+    const Cubic& c = piece.joints[static_cast<size_t>(j)];
+    switch (d) {
+      case Derivative::Value: out[j] = c.value(tau); break;
+      case Derivative::First: out[j] = c.slope(tau) / h; break;
+      case Derivative::Second: out[j] = c.curvature(tau) / (h * h); break;
+    }
+  }
+  return out;
+}
+
+JointVector Path::q(double t) const { return eval(t, Derivative::Value); }
+JointVector Path::qd(double t) const { return eval(t, Derivative::First); }
+JointVector Path::qdd(double t) const { return eval(t, Derivative::Second); }
+
+double Path::grip(double t) const {
+  if (point_grip_.empty()) return 0;
+  const PathSegment* s = segmentAt(t);
+  if (!s) return point_grip_.front();
+  const double local = std::clamp(t - s->t_start, 0.0, s->duration);
+  if (s->grip_time <= 0) return s->grip_to;
+  const double f = std::min(local / s->grip_time, 1.0);
+  return s->grip_from + f * (s->grip_to - s->grip_from);
+}
+
+}  // namespace olp

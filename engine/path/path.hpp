@@ -1,0 +1,93 @@
+#pragma once
+// Joint-space cubic-spline paths and their timing (paths.md; thesis Eqs. 3.20 - 3.33).
+//
+// A segment k runs from S/E point k to S/E point k+1 through its m via points as m + 1 cubic
+// pieces of equal duration h. Each piece is stored on the unit interval (tau in [0, 1]) so that
+// velocities scale as 1/h and accelerations as 1/h^2, which gives h in closed form.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "engine/path/program.hpp"
+#include "engine/robot/robot_model.hpp"
+
+namespace olp {
+
+/// theta(tau) = c0 + c1 tau + c2 tau^2 + c3 tau^3 on tau in [0, 1] (Eqs. 3.27 - 3.30, h = 1).
+struct Cubic {
+  double c0 = 0, c1 = 0, c2 = 0, c3 = 0;
+  double value(double tau) const { return c0 + tau * (c1 + tau * (c2 + tau * c3)); }
+  double slope(double tau) const { return c1 + tau * (2 * c2 + tau * 3 * c3); }
+  double curvature(double tau) const { return 2 * c2 + 6 * c3 * tau; }
+  /// Largest |slope| and |curvature| on [0, 1].
+  double maxSlope() const;
+  double maxCurvature() const;
+};
+
+struct PathPiece {
+  int to_point = 0;  ///< index (0-based) of the point this piece ends at
+  std::vector<Cubic> joints;  ///< one per joint
+};
+
+struct PathSegment {
+  int index = 0;       ///< k: from S/E point k to S/E point k + 1 (the k-th S/E point)
+  int from_point = 0;  ///< point numbers (1-based) of its S/E ends
+  int to_point = 0;
+  std::vector<int> via_points;  ///< point numbers of its via points
+  double t_start = 0;
+  double duration = 0;     ///< s: the longer of the motion and the gripper
+  double motion_time = 0;  ///< s: (m + 1) h, 0 when no joint moves
+  double piece_time = 0;   ///< h
+  double grip_time = 0;    ///< s: the gripper time when the opening changes, else 0
+  double grip_from = 0, grip_to = 0;
+  int limiting_joint = -1;  ///< the joint that sets h (-1: none moves)
+  std::string limited_by;   ///< "speed", "acceleration", "gripper" or "" (nothing moves)
+  std::vector<PathPiece> pieces;
+
+  double t_end() const { return t_start + duration; }
+};
+
+/// The timed path of one robot through a program.
+class Path {
+ public:
+  /// Builds and times the path. Throws InputError (naming the program file and line) for
+  /// values the robot cannot take: a non-zero value for a joint it lacks, a via point that
+  /// changes the gripper opening.
+  static Path build(const RobotModel& m, const Program& p);
+
+  int dof() const { return dof_; }
+  double cycleTime() const { return cycle_time_; }
+  const std::vector<PathSegment>& segments() const { return segments_; }
+  int pointCount() const { return static_cast<int>(arrival_.size()); }
+
+  /// Joint values (deg or mm), velocities (per s), accelerations (per s^2) at time t, clamped
+  /// to [0, cycle time].
+  JointVector q(double t) const;
+  JointVector qd(double t) const;
+  JointVector qdd(double t) const;
+  /// Gripper opening (mm) at time t.
+  double grip(double t) const;
+
+  /// When the robot arrives at point `index` (0-based).
+  double arrivalTime(int index) const { return arrival_[static_cast<size_t>(index)]; }
+  /// The last point (0-based) the robot has arrived at by time t.
+  int pointAt(double t) const;
+  /// The segment running at time t (the last one at the cycle time); nullptr if there is none.
+  const PathSegment* segmentAt(double t) const;
+  /// Joint values of point `index` (0-based).
+  const JointVector& pointJoints(int index) const { return point_q_[static_cast<size_t>(index)]; }
+
+ private:
+  enum class Derivative { Value, First, Second };
+  JointVector eval(double t, Derivative d) const;
+
+  int dof_ = 0;
+  double cycle_time_ = 0;
+  std::vector<PathSegment> segments_;
+  std::vector<double> arrival_;
+  std::vector<JointVector> point_q_;
+  std::vector<double> point_grip_;
+};
+
+}  // namespace olp

@@ -1,0 +1,72 @@
+// The RV-M1's device-code dialects (rvm1.md): rvm1-basic (the thesis' GW-BASIC program that
+// drives the controller over RS-232) and movemaster (the bare command stream).
+
+#include <fmt/format.h>
+
+#include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
+#include "robots/rvm1/rvm1.hpp"
+
+namespace olp::rvm1 {
+
+namespace {
+constexpr int kMaxPositions = 629;
+constexpr double kFlangeLength = 72.0;  // mm from the pitch axis to the flange
+
+std::vector<std::string> commands(const RobotInstance& robot, const Program& p,
+                                  const robots::ExportOptions& o) {
+  const RobotModel& m = robot.model;
+  if (p.points.size() > kMaxPositions)
+    throw InputError(p.path, 0,
+                     fmt::format("the program has {} points; the RV-M1 holds positions 1..{}",
+                                 p.points.size(), kMaxPositions));
+  if (!o.vias_as_stops) {
+    std::string vias;
+    for (const ProgramPoint& pt : p.points)
+      if (!pt.isStop()) vias += (vias.empty() ? "" : ", ") + std::to_string(pt.number);
+    if (!vias.empty())
+      throw InputError(p.path, 0,
+                       fmt::format("via points {}: the RV-M1 controller cannot pass through via "
+                                   "points (export them as ordinary stops with --vias-as-stops)",
+                                   vias));
+  }
+  std::vector<std::string> out;
+  for (const ProgramPoint& pt : p.points) {
+    JointVector q(m.dof());
+    for (int j = 0; j < m.dof(); ++j) q[j] = pt.joints[static_cast<size_t>(j)];
+    const auto c = controllerPosition(m, q, robot.X_WT);
+    out.push_back(fmt::format("PD {}, {}, {}, {}, {}, {}", pt.number, formatFixed(c.x, 1),
+                              formatFixed(c.y, 1), formatFixed(c.z, 1), formatFixed(c.pitch, 1),
+                              formatFixed(c.roll, 1)));
+  }
+  int speed = -1;
+  bool high = false;
+  for (const ProgramPoint& pt : p.points) {
+    if (pt.speed != speed || pt.accel_high != high) {
+      speed = pt.speed, high = pt.accel_high;
+      out.push_back(fmt::format("SP {}, {}", speed, high ? "H" : "L"));
+    }
+    out.push_back(fmt::format("MO {}, {}", pt.number, pt.grip >= m.gripper.open_at ? "O" : "C"));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string writeDialect(const RobotInstance& robot, const Program& p, const std::string& dialect,
+                         const robots::ExportOptions& o) {
+  const std::vector<std::string> cmds = commands(robot, p, o);
+  std::string text;
+  if (dialect == "rvm1-basic") {
+    text += "OPEN \"COM1:9600,E,7,2,CS5000,DS5000\" FOR RANDOM AS #1\n";
+    for (const std::string& c : cmds) text += fmt::format("PRINT #1, \"{}\"\n", c);
+    text += "END\n";
+  } else {
+    // movemaster: the hand length the positions assume, then the commands, CR LF.
+    text += fmt::format("TL {}\r\n", formatFixed(robot.X_WT.translation().z() - kFlangeLength, 1));
+    for (const std::string& c : cmds) text += c + "\r\n";
+  }
+  return text;
+}
+
+}  // namespace olp::rvm1
