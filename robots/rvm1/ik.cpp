@@ -66,10 +66,9 @@ robots::IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT
       // Eq. 3.16 (phi -+ psi), written with atan2 for every quadrant.
       const double t2 = std::atan2(h, r) - std::atan2(L3 * std::sin(t3), L2 + L3 * std::cos(t3));
       const double t4 = t234 - t2 - t3;
-      // Eq. 3.19 in matrix form: R_45 = R_04^T R_05.
-      const Mat3 R04 = wristRotation(m, rad2deg(w1), rad2deg(t234), 0.0);
-      const Mat3 R45 = R04.transpose() * X_05.linear();
-      const double t5 = std::atan2(R45(2, 0), R45(0, 0));
+      // Eq. 3.19 in matrix form: R_05(theta5 = 0)^T R_05 = Rz(theta5).
+      const Mat3 Rz5 = wristRotation(m, rad2deg(w1), rad2deg(t234), 0.0).transpose() * X_05.linear();
+      const double t5 = std::atan2(Rz5(1, 0), Rz5(0, 0));
       const double th[5] = {w1, t2, t3, t4, t5};
       JointVector q(5);
       for (int i = 0; i < 5; ++i) q[i] = wrapDeg(rad2deg(th[i]) - m.joints[i].theta_offset);
