@@ -1,0 +1,295 @@
+#include "engine/collision/distance.hpp"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "engine/core/error.hpp"
+
+namespace olp::collision {
+
+struct Geometry::Impl {
+  Geometry::Kind kind = Geometry::Kind::Box;
+  Shape shape;                                   ///< primitives
+  TriangleMesh mesh;                             ///< meshes
+  Eigen::AlignedBox3d local_bounds;              ///< in the geometry frame
+  std::shared_ptr<fcl::CollisionGeometryd> fcl;  ///< empty for the half-space
+  Pose X_GF = Pose::Identity();                  ///< FCL's centred frame in the geometry frame
+};
+
+namespace {
+
+using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
+
+// The half-extent slab that stands in for the floor's unbounded box (mm).
+constexpr double kFloorReach = 1e7;
+constexpr double kFloorDepth = 1e4;
+
+std::shared_ptr<const Geometry::Impl> makeMesh(const TriangleMesh& mesh) {
+  if (mesh.empty()) throw InputError("collision: an empty mesh has no surface to measure");
+  auto impl = std::make_shared<Geometry::Impl>();
+  impl->kind = Geometry::Kind::Mesh;
+  impl->mesh = mesh;
+  impl->local_bounds = meshBounds(mesh);
+  auto bvh = std::make_shared<Bvh>();
+  std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
+  std::vector<fcl::Triangle> tris;
+  tris.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    tris.emplace_back(static_cast<size_t>(t[0]), static_cast<size_t>(t[1]),
+                      static_cast<size_t>(t[2]));
+  bvh->beginModel(static_cast<int>(tris.size()), static_cast<int>(points.size()));
+  bvh->addSubModel(points, tris);
+  bvh->endModel();
+  bvh->computeLocalAABB();
+  impl->fcl = bvh;
+  return impl;
+}
+
+// The lowest point in {S} of the geometry placed at X_SG (the support point along -z).
+Vec3 lowestPoint(const Geometry::Impl& g, const Pose& X_SG) {
+  const Vec3 down(0, 0, -1);
+  switch (g.kind) {
+    case Geometry::Kind::Box: {
+      const Vec3 h = g.shape.box / 2;
+      const Vec3 d = X_SG.linear().transpose() * down;  // -z in the geometry frame
+      const Vec3 c(d.x() >= 0 ? h.x() : -h.x(), d.y() >= 0 ? h.y() : -h.y(),
+                   d.z() >= 0 ? g.shape.box.z() : 0.0);
+      return X_SG * c;
+    }
+    case Geometry::Kind::Cylinder: {
+      const Vec3 axis = X_SG.linear().col(2);
+      Vec3 radial = down - down.dot(axis) * axis;
+      const double n = radial.norm();
+      radial = n > 1e-12 ? Vec3(radial / n * g.shape.radius) : Vec3::Zero();
+      const Vec3 c0 = X_SG.translation();
+      const Vec3 c1 = c0 + axis * g.shape.height;
+      const Vec3 p0 = c0 + radial, p1 = c1 + radial;
+      return p0.z() <= p1.z() ? p0 : p1;
+    }
+    case Geometry::Kind::Sphere:
+      return X_SG * Vec3(0, 0, g.shape.radius) + down * g.shape.radius;
+    case Geometry::Kind::Mesh: {
+      Vec3 best = X_SG * g.mesh.vertices.front();
+      for (const Vec3& v : g.mesh.vertices) {
+        const Vec3 p = X_SG * v;
+        if (p.z() < best.z()) best = p;
+      }
+      return best;
+    }
+    case Geometry::Kind::HalfSpace:
+      break;
+  }
+  throw std::logic_error("collision: a half-space has no lowest point");
+}
+
+// Anything against a half-space: the lowest point decides, exactly, for convex pieces and
+// meshes alike (a linear function over a polytope is least at a vertex).
+DistanceResult halfSpaceDistance(const Geometry::Impl& g, const Pose& X_SG, const Pose& X_SH,
+                                 bool signed_distance) {
+  const Pose X_HS = X_SH.inverse();
+  const Pose X_HG = X_HS * X_SG;
+  const Vec3 p_H = lowestPoint(g, X_HG);
+  DistanceResult r;
+  r.distance = p_H.z();
+  if (!signed_distance) r.distance = std::max(r.distance, 0.0);
+  r.p_A = X_SH * p_H;
+  r.p_B = X_SH * Vec3(p_H.x(), p_H.y(), 0);
+  return r;
+}
+
+[[noreturn]] void unsupported(const Geometry& a, const Geometry& b) {
+  throw std::logic_error("collision: no distance between " + a.describe() + " and " + b.describe());
+}
+
+}  // namespace
+
+Geometry Geometry::fromShape(const Shape& shape) {
+  if (shape.kind == Shape::Kind::Mesh) return Geometry(makeMesh(shapeMesh(shape)));
+  auto impl = std::make_shared<Impl>();
+  impl->shape = shape;
+  impl->local_bounds = shapeBounds(shape);
+  switch (shape.kind) {
+    case Shape::Kind::Box:
+      if (!(shape.box.minCoeff() > 0))
+        throw InputError("collision: a box needs positive sizes, not " + shape.describe());
+      impl->kind = Kind::Box;
+      impl->fcl = std::make_shared<fcl::Boxd>(shape.box.x(), shape.box.y(), shape.box.z());
+      impl->X_GF.translation() = Vec3(0, 0, shape.box.z() / 2);
+      break;
+    case Shape::Kind::Cylinder:
+      if (!(shape.radius > 0 && shape.height > 0))
+        throw InputError("collision: a cylinder needs a positive radius and height, not " +
+                         shape.describe());
+      impl->kind = Kind::Cylinder;
+      impl->fcl = std::make_shared<fcl::Cylinderd>(shape.radius, shape.height);
+      impl->X_GF.translation() = Vec3(0, 0, shape.height / 2);
+      break;
+    case Shape::Kind::Sphere:
+      if (!(shape.radius > 0))
+        throw InputError("collision: a sphere needs a positive radius, not " + shape.describe());
+      impl->kind = Kind::Sphere;
+      impl->fcl = std::make_shared<fcl::Sphered>(shape.radius);
+      impl->X_GF.translation() = Vec3(0, 0, shape.radius);
+      break;
+    case Shape::Kind::Mesh:
+      break;
+  }
+  return Geometry(impl);
+}
+
+Geometry Geometry::fromMesh(const TriangleMesh& mesh) {
+  return Geometry(makeMesh(mesh));
+}
+
+Geometry Geometry::halfSpace() {
+  auto impl = std::make_shared<Impl>();
+  impl->kind = Kind::HalfSpace;
+  impl->local_bounds = Eigen::AlignedBox3d(Vec3(-kFloorReach, -kFloorReach, -kFloorDepth),
+                                           Vec3(kFloorReach, kFloorReach, 0));
+  return Geometry(impl);
+}
+
+Geometry::Kind Geometry::kind() const {
+  return impl_->kind;
+}
+
+bool Geometry::convex() const {
+  return impl_->kind == Kind::Box || impl_->kind == Kind::Cylinder || impl_->kind == Kind::Sphere;
+}
+
+Eigen::AlignedBox3d Geometry::bounds(const Pose& X_SG) const {
+  const Impl& g = *impl_;
+  const Mat3 R = X_SG.linear();
+  switch (g.kind) {
+    case Kind::Box: {
+      const Vec3 h = g.shape.box / 2;
+      const Vec3 c = X_SG * Vec3(0, 0, h.z());
+      const Vec3 e = R.cwiseAbs() * h;
+      return Eigen::AlignedBox3d(c - e, c + e);
+    }
+    case Kind::Cylinder: {
+      const Vec3 axis = R.col(2);
+      const Vec3 c0 = X_SG.translation(), c1 = c0 + axis * g.shape.height;
+      Vec3 e;
+      for (int i = 0; i < 3; ++i)
+        e[i] = g.shape.radius * std::sqrt(std::max(0.0, 1.0 - axis[i] * axis[i]));
+      return Eigen::AlignedBox3d(c0.cwiseMin(c1) - e, c0.cwiseMax(c1) + e);
+    }
+    case Kind::Sphere: {
+      const Vec3 c = X_SG * Vec3(0, 0, g.shape.radius);
+      const Vec3 e = Vec3::Constant(g.shape.radius);
+      return Eigen::AlignedBox3d(c - e, c + e);
+    }
+    case Kind::Mesh: {
+      const Vec3 c = X_SG * g.local_bounds.center();
+      const Vec3 e = R.cwiseAbs() * (g.local_bounds.sizes() / 2);
+      return Eigen::AlignedBox3d(c - e, c + e);
+    }
+    case Kind::HalfSpace: {
+      // Only a level floor is bounded this way; a tilted one would need the whole space.
+      const Vec3 o = X_SG.translation();
+      return Eigen::AlignedBox3d(Vec3(-kFloorReach, -kFloorReach, o.z() - kFloorDepth),
+                                 Vec3(kFloorReach, kFloorReach, o.z()));
+    }
+  }
+  return {};
+}
+
+std::string Geometry::describe() const {
+  switch (impl_->kind) {
+    case Kind::Box:
+    case Kind::Cylinder:
+    case Kind::Sphere:
+      return impl_->shape.describe();
+    case Kind::Mesh:
+      return "mesh (" + std::to_string(impl_->mesh.triangles.size()) + " triangles)";
+    case Kind::HalfSpace:
+      return "half-space";
+  }
+  return {};
+}
+
+DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, const Pose& X_SB,
+                        bool signed_distance) {
+  const Geometry::Impl& ga = a.impl();
+  const Geometry::Impl& gb = b.impl();
+  if (ga.kind == Geometry::Kind::HalfSpace && gb.kind == Geometry::Kind::HalfSpace)
+    unsupported(a, b);
+  if (gb.kind == Geometry::Kind::HalfSpace)
+    return halfSpaceDistance(ga, X_SA, X_SB, signed_distance);
+  if (ga.kind == Geometry::Kind::HalfSpace) {
+    DistanceResult r = halfSpaceDistance(gb, X_SB, X_SA, signed_distance);
+    std::swap(r.p_A, r.p_B);
+    return r;
+  }
+
+  const bool both_convex = a.convex() && b.convex();
+  const fcl::Transform3d tf_a = X_SA * ga.X_GF, tf_b = X_SB * gb.X_GF;
+  DistanceResult r;
+  if (!both_convex) {
+    // A pair with a mesh: FCL's distance is not defined once the surfaces cross (FCL 0.7
+    // returns whatever it last held), so a collision test comes first, and the depth is the
+    // deepest of the triangle contacts.
+    r.penetration_exact = false;
+    fcl::CollisionRequestd creq(signed_distance ? 100000 : 1, signed_distance);
+    creq.gjk_solver_type = fcl::GST_LIBCCD;
+    fcl::CollisionResultd cres;
+    fcl::collide(ga.fcl.get(), tf_a, gb.fcl.get(), tf_b, creq, cres);
+    if (cres.isCollision()) {
+      r.distance = 0;
+      double depth = 0;
+      // FCL 0.7's triangle contacts carry a depth of either sign (negative against a sphere)
+      // or none at all (0 against a box): an estimate at best.
+      for (size_t i = 0; i < cres.numContacts(); ++i) {
+        const auto& c = cres.getContact(i);
+        if (i == 0 || std::abs(c.penetration_depth) > depth) {
+          depth = std::abs(c.penetration_depth);
+          r.p_A = r.p_B = c.pos;
+        }
+      }
+      if (signed_distance) r.distance = -depth;
+      return r;
+    }
+  }
+
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = true;
+  // FCL's signed distance (GJK, then EPA in penetration) is exact only for primitive pairs.
+  request.enable_signed_distance = signed_distance && both_convex;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  request.distance_tolerance = 1e-9;  // mm; FCL's default (1e-6) leaves micrometre errors
+  fcl::DistanceResultd result;
+  fcl::distance(ga.fcl.get(), tf_a, gb.fcl.get(), tf_b, request, result);
+  if (!(result.min_distance < std::numeric_limits<double>::max() / 2)) unsupported(a, b);
+
+  r.distance = result.min_distance;
+  r.p_A = result.nearest_points[0];
+  r.p_B = result.nearest_points[1];
+  // FCL 0.7 puts the mesh first in a mesh-primitive pair whatever the order asked, and gives
+  // the points in {S}, except against a sphere (its own closed form), where each point is in
+  // its own object's frame. Mesh-mesh and primitive pairs are in {S}.
+  const bool a_mesh = ga.kind == Geometry::Kind::Mesh, b_mesh = gb.kind == Geometry::Kind::Mesh;
+  if (a_mesh != b_mesh) {
+    const int ia = a_mesh ? 0 : 1;
+    r.p_A = result.nearest_points[ia];
+    r.p_B = result.nearest_points[1 - ia];
+    if (ga.kind == Geometry::Kind::Sphere || gb.kind == Geometry::Kind::Sphere) {
+      r.p_A = tf_a * r.p_A;
+      r.p_B = tf_b * r.p_B;
+    }
+  }
+  if (!signed_distance) r.distance = std::max(r.distance, 0.0);
+  return r;
+}
+
+}  // namespace olp::collision

@@ -1,0 +1,69 @@
+#pragma once
+// Exact distances between pieces of geometry: convex primitives (box, cylinder, sphere),
+// triangle meshes and the floor half-space. FCL computes them; no FCL type shows here.
+// Lengths in mm; a primitive's frame is at the centre of its bottom face, z up (shape.hpp).
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+
+#include "engine/core/pose.hpp"
+#include "engine/geometry/mesh.hpp"
+#include "engine/geometry/shape.hpp"
+
+namespace olp::collision {
+
+/// A piece of geometry prepared for distance queries. Immutable and cheap to copy (the
+/// prepared data is shared).
+class Geometry {
+ public:
+  enum class Kind { Box, Cylinder, Sphere, Mesh, HalfSpace };
+
+  /// A primitive, or for a mesh shape the surface of its file's part (shapeMesh; throws
+  /// InputError naming the file when it cannot be read). Throws InputError for a primitive
+  /// with a non-positive size and for an empty mesh.
+  static Geometry fromShape(const Shape& shape);
+  /// A triangle mesh in its own frame, as a bounding-volume hierarchy (concave allowed).
+  static Geometry fromMesh(const TriangleMesh& mesh);
+  /// The half-space z <= 0 of its frame (the floor).
+  static Geometry halfSpace();
+
+  Kind kind() const;
+  /// Box, cylinder, sphere: exact signed distances and penetration depths.
+  bool convex() const;
+  /// The axis-aligned box in {S} that holds the geometry placed at X_SG (exact for
+  /// primitives, the placed local box for meshes, a very large slab for the half-space).
+  Eigen::AlignedBox3d bounds(const Pose& X_SG) const;
+  /// "box 30 60 30", "mesh (120 triangles)", "half-space".
+  std::string describe() const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  explicit Geometry(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+  std::shared_ptr<const Impl> impl_;
+};
+
+struct DistanceResult {
+  /// mm. Positive: the gap between the two. Negative: they interpenetrate, by -distance
+  /// (the penetration depth, exact for two convex pieces and for anything against the
+  /// floor; for a mesh pair the deepest local contact, see penetration_exact). Zero: touching.
+  double distance = 0;
+  /// The nearest points on A and on B in {S}; when interpenetrating, the deepest points
+  /// (for a mesh pair, both are the contact point).
+  Vec3 p_A = Vec3::Zero(), p_B = Vec3::Zero();
+  /// False for a pair with a mesh: there `distance` <= 0 means the surfaces cross, and its
+  /// depth is only FCL's contact estimate (it may be 0). A primitive wholly inside a closed
+  /// mesh, crossing no triangle, reads as a positive distance to the surface.
+  bool penetration_exact = true;
+};
+
+/// The distance between geometry A placed at X_SA and B placed at X_SB, both in {S}.
+/// With `signed_distance` false a penetrating pair reports distance 0 and skips the
+/// depth computation. Throws std::logic_error for a pair it cannot measure (two half-spaces),
+/// never a silently huge distance.
+DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, const Pose& X_SB,
+                        bool signed_distance = true);
+
+}  // namespace olp::collision
