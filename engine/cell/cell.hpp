@@ -87,6 +87,7 @@ struct CheckSettings {
 
 struct Cell {
   std::string path;  ///< the file it was read from ("" when built in code)
+  std::string base_dir;  ///< the folder its relative paths were resolved against ("" = none)
   std::vector<Camera> cameras;
   std::vector<Light> lights;
   std::vector<Material> materials;

@@ -28,6 +28,8 @@ struct Program {
   std::vector<std::vector<bool>> held;
   /// The line each point's JOINT ANGLES record stood on (for messages), 0 when built in code.
   std::vector<int> lines;
+  /// The line each OBJECT STATUS record stood on, parallel to `held` (0 when built in code).
+  std::vector<int> held_lines;
 };
 
 }  // namespace olp

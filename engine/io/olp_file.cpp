@@ -1,0 +1,854 @@
+// The `.olp` format of formats.md.
+
+#include "engine/io/olp_file.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <climits>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
+#include "engine/geometry/mesh.hpp"
+
+namespace olp {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kMaxCameras = 6;
+constexpr int kMaxLights = 8;
+constexpr std::string_view kDrawModes[] = {"flat", "smooth", "wire", "box"};
+
+std::string plural(size_t n, std::string_view word) {
+  return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
+}
+
+// "1..3", or "none" for an empty range.
+std::string range(size_t n) { return n == 0 ? std::string("none") : fmt::format("1..{}", n); }
+
+double positive(const Record& r, size_t i, std::string_view what) {
+  const double v = r.number(i, what);
+  if (v <= 0) r.fail(fmt::format("{} must be positive, got {}", what, r[i]));
+  return v;
+}
+
+double nonNegative(const Record& r, size_t i, std::string_view what) {
+  const double v = r.number(i, what);
+  if (v < 0) r.fail(fmt::format("{} must not be negative, got {}", what, r[i]));
+  return v;
+}
+
+// A colour component, 0..1.
+double unit(const Record& r, size_t i, std::string_view what) {
+  const double v = r.number(i, what);
+  if (v < 0 || v > 1) r.fail(fmt::format("{}: expected a value in 0..1, got {}", what, r[i]));
+  return v;
+}
+
+Vec3 colour(const Record& r, size_t first, std::string_view a, std::string_view b,
+            std::string_view c) {
+  return Vec3(unit(r, first, a), unit(r, first + 1, b), unit(r, first + 2, c));
+}
+
+// An index field: an integer of at least 1.
+long indexField(const Record& r, size_t i, std::string_view what) {
+  const long v = r.integer(i, what, LONG_MIN, LONG_MAX);
+  if (v < 1) r.fail(fmt::format("{} must be at least 1, got {}", what, v));
+  return v;
+}
+
+Pose readPose(const Record& r, size_t first) {
+  return poseFromXyzRzyx(r.number(first, "x"), r.number(first + 1, "y"), r.number(first + 2, "z"),
+                         Rzyx{r.number(first + 3, "rz"), r.number(first + 4, "ry"),
+                              r.number(first + 5, "rx")});
+}
+
+bool validName(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+           return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+         });
+}
+
+// Remembers which keys a section has seen, and where, to report duplicates.
+template <class Key>
+class Seen {
+ public:
+  void add(const Record& r, const Key& key, std::string_view what) {
+    auto [it, fresh] = lines_.emplace(key, r.line);
+    if (!fresh) r.fail(fmt::format("duplicate {} (first on line {})", what, it->second));
+  }
+
+ private:
+  std::map<Key, int> lines_;
+};
+
+class CellReader {
+ public:
+  CellReader(std::string_view text, const std::string& name, const std::string& base_dir,
+             const ModelLoader& load_model)
+      : f_(parseSectionText(text, name)), base_dir_(base_dir), load_model_(load_model) {
+    cell_.path = name;
+    cell_.base_dir = base_dir;
+  }
+
+  Cell read() {
+    // Sections that define things first, those that refer to robots, objects or materials
+    // after, so that sections may come in any order; each pass goes in file order.
+    std::vector<const Section*> later;
+    std::map<std::string, int> seen;
+    for (const Section& s : f_.sections) {
+      if (auto [it, fresh] = seen.emplace(s.header, s.line); !fresh)
+        f_.fail(s.line, fmt::format("duplicate section {} (first on line {})", s.header,
+                                    it->second));
+      if (s.name == "CAMERA" || s.name == "LIGHT") {
+        indexedSection(s);
+        continue;
+      }
+      if (s.index) unknown(s);
+      if (s.name == "MATERIALS")
+        readMaterials(s);
+      else if (s.name == "BGCOLOR")
+        readBgcolor(s);
+      else if (s.name == "ROBOT MODELS")
+        readRobotModels(s);
+      else if (s.name == "OBJECT GEOMETRY")
+        readObjectGeometry(s);
+      else if (s.name == "FLOOR")
+        readFloor(s);
+      else if (s.name == "CHECKS")
+        readChecks(s);
+      else if (s.name == "ROBOT GEOMETRY" || s.name == "ROBOT POSITIONS" ||
+               s.name == "OBJECT POSITIONS" || s.name == "ROBOT ATTRIBUTES" ||
+               s.name == "OBJECT ATTRIBUTES" || s.name == "OBJECT NAMES" ||
+               s.name == "OBJECT PHYSICS")
+        later.push_back(&s);
+      else
+        unknown(s);
+    }
+    finishRobots();
+    finishObjects();
+    for (const Section* s : later) {
+      if (s->name == "ROBOT GEOMETRY")
+        readRobotGeometry(*s);
+      else if (s->name == "ROBOT POSITIONS")
+        readRobotPositions(*s);
+      else if (s->name == "OBJECT POSITIONS")
+        readObjectPositions(*s);
+      else if (s->name == "ROBOT ATTRIBUTES")
+        readRobotAttributes(*s);
+      else if (s->name == "OBJECT ATTRIBUTES")
+        readObjectAttributes(*s);
+      else if (s->name == "OBJECT NAMES")
+        readObjectNames(*s);
+      else
+        readObjectPhysics(*s);
+    }
+    defaultNames();
+    std::sort(cell_.cameras.begin(), cell_.cameras.end(),
+              [](const Camera& a, const Camera& b) { return a.index < b.index; });
+    std::sort(cell_.lights.begin(), cell_.lights.end(),
+              [](const Light& a, const Light& b) { return a.index < b.index; });
+    std::sort(cell_.materials.begin(), cell_.materials.end(),
+              [](const Material& a, const Material& b) { return a.index < b.index; });
+    return std::move(cell_);
+  }
+
+ private:
+  [[noreturn]] void unknown(const Section& s) const {
+    f_.fail(s.line, fmt::format("unknown section '{}'", s.header));
+  }
+
+  std::string resolve(const std::string& p) const {
+    fs::path path(p);
+    if (path.is_relative() && !base_dir_.empty()) path = fs::path(base_dir_) / path;
+    return path.lexically_normal().string();
+  }
+
+  // The parts of the mesh file a record names (read once per file).
+  const MeshParts& mesh(const Record& r, const std::string& field, const std::string& resolved) {
+    auto it = meshes_.find(resolved);
+    if (it != meshes_.end()) return it->second;
+    try {
+      return meshes_.emplace(resolved, loadMeshFile(resolved)).first->second;
+    } catch (const InputError& e) {
+      r.fail(fmt::format("mesh file '{}': {}", field, e.what()));
+    }
+  }
+
+  // ---- CAMERA n, LIGHT n ----
+
+  void indexedSection(const Section& s) {
+    const bool camera = s.name == "CAMERA";
+    const int max = camera ? kMaxCameras : kMaxLights;
+    const char* what = camera ? "camera" : "light";
+    if (!s.index)
+      f_.fail(s.line, fmt::format("{0}: expected a {1} number ({0} 1..{2})", s.name, what, max));
+    if (*s.index < 1 || *s.index > max)
+      f_.fail(s.line, fmt::format("{}: {} number {} out of range 1..{}", s.header, what, *s.index,
+                                  max));
+    if (camera)
+      readCamera(s);
+    else
+      readLight(s);
+  }
+
+  void readCamera(const Section& s) {
+    Camera c;
+    c.index = static_cast<int>(*s.index);
+    Seen<std::string> seen;
+    for (const Record& r : s.records) {
+      const std::string& key = r[0];
+      if (key == "fovy") {
+        r.expectFields(2, "fovy F, in tenths of a degree");
+        const double tenths = r.number(1, "fovy");
+        if (tenths <= 0 || tenths >= 1800)
+          r.fail(fmt::format("fovy: expected 0 < F < 1800 (tenths of a degree), got {}", r[1]));
+        c.fovy = tenths / 10;
+      } else if (key == "aspect") {
+        r.expectFields(2, "aspect A");
+        c.aspect = positive(r, 1, "aspect");
+      } else if (key == "clip") {
+        r.expectFields(3, "clip NEAR FAR");
+        c.clip_near = positive(r, 1, "NEAR");
+        c.clip_far = r.number(2, "FAR");
+        if (c.clip_far <= c.clip_near)
+          r.fail(fmt::format("clip: FAR {} must lie beyond NEAR {}", r[2], r[1]));
+      } else if (key == "polar") {
+        r.expectFields(5, "polar DIST AZIM INC TWIST, angles in tenths of a degree");
+        c.distance = positive(r, 1, "DIST");
+        c.azimuth = r.number(2, "AZIM") / 10;
+        c.incidence = r.number(3, "INC") / 10;
+        c.twist = r.number(4, "TWIST") / 10;
+      } else if (key == "lookat") {
+        r.expectFields(4, "lookat X Y Z");
+        c.lookat = Vec3(r.number(1, "X"), r.number(2, "Y"), r.number(3, "Z"));
+      } else {
+        r.fail(fmt::format("expected fovy, aspect, clip, polar or lookat, got '{}'", key));
+      }
+      seen.add(r, key, fmt::format("'{}'", key));
+    }
+    cell_.cameras.push_back(c);
+  }
+
+  void readLight(const Section& s) {
+    Light l;
+    l.index = static_cast<int>(*s.index);
+    if (s.records.size() < 2)
+      f_.fail(s.records.empty() ? s.line : s.records[0].line,
+              fmt::format("{}: expected 'on' or 'off', then a line of 10 numbers "
+                          "(r g b ar ag ab x y z w)",
+                          s.header));
+    const Record& state = s.records[0];
+    state.expectFields(1, "on or off");
+    if (state[0] != "on" && state[0] != "off")
+      state.fail(fmt::format("expected 'on' or 'off', got '{}'", state[0]));
+    l.on = state[0] == "on";
+    const Record& r = s.records[1];
+    r.expectFields(10, "r g b ar ag ab x y z w");
+    l.color = colour(r, 0, "r", "g", "b");
+    l.ambient = colour(r, 3, "ar", "ag", "ab");
+    l.position = Eigen::Vector4d(r.number(6, "x"), r.number(7, "y"), r.number(8, "z"),
+                                 r.number(9, "w"));
+    if (s.records.size() > 2)
+      s.records[2].fail("unexpected record after the light's 10 numbers");
+    cell_.lights.push_back(l);
+  }
+
+  // ---- MATERIALS, BGCOLOR ----
+
+  void readMaterials(const Section& s) {
+    Seen<long> seen;
+    for (const Record& r : s.records) {
+      r.expectFields(11, "n ar ag ab dr dg db sr sg sb shininess");
+      Material m;
+      const long n = indexField(r, 0, "material number");
+      seen.add(r, n, fmt::format("material {}", n));
+      m.index = static_cast<int>(std::min<long>(n, INT_MAX));
+      m.ambient = colour(r, 1, "ar", "ag", "ab");
+      m.diffuse = colour(r, 4, "dr", "dg", "db");
+      m.specular = colour(r, 7, "sr", "sg", "sb");
+      m.shininess = nonNegative(r, 10, "shininess");
+      cell_.materials.push_back(m);
+    }
+  }
+
+  void readBgcolor(const Section& s) {
+    cell_.has_bgcolor = true;
+    if (s.records.empty()) return;
+    const Record& r = s.records[0];
+    r.expectFields(3, "r g b");
+    cell_.bgcolor = colour(r, 0, "r", "g", "b");
+    if (s.records.size() > 1) s.records[1].fail("expected at most one record (r g b)");
+  }
+
+  int material(const Record& r, size_t i) const {
+    const long n = indexField(r, i, "material");
+    for (const Material& m : cell_.materials)
+      if (m.index == n) return m.index;
+    r.fail(fmt::format("material {} is not in MATERIALS", n));
+  }
+
+  DrawAttributes drawAttributes(const Record& r) const {
+    DrawAttributes d;
+    if (std::find(std::begin(kDrawModes), std::end(kDrawModes), r[1]) == std::end(kDrawModes))
+      r.fail(fmt::format("expected flat, smooth, wire or box, got '{}'", r[1]));
+    d.mode = r[1];
+    if (r.size() == 3) d.material = material(r, 2);
+    return d;
+  }
+
+  // ---- robots ----
+
+  void readRobotModels(const Section& s) {
+    for (const Record& r : s.records) {
+      r.expectFields(2, "n MODEL");
+      const long n = indexField(r, 0, "robot number");
+      if (robots_.count(n))
+        r.fail(fmt::format("duplicate robot {} (first on line {})", n, robot_lines_[n]));
+      RobotInstance inst;
+      inst.index = static_cast<int>(std::min<long>(n, INT_MAX));
+      inst.model_name = r[1];
+      try {
+        inst.model = load_model_(r[1], base_dir_);
+      } catch (const InputError& e) {
+        r.fail(fmt::format("robot model '{}': {}", r[1], e.what()));
+      }
+      inst.X_WT = inst.model.X_WT;
+      robots_.emplace(n, std::move(inst));
+      robot_lines_[n] = r.line;
+      robot_section_line_ = s.line;
+    }
+  }
+
+  void finishRobots() {
+    long expected = 1;
+    for (auto& [n, inst] : robots_) {
+      if (n != expected)
+        f_.fail(robot_section_line_,
+                fmt::format("ROBOT MODELS: robot {} is missing (robots are numbered 1..{} "
+                            "without gaps)",
+                            expected, robots_.rbegin()->first));
+      cell_.robots.push_back(std::move(inst));
+      ++expected;
+    }
+  }
+
+  RobotInstance& robotAt(const Record& r, size_t i) {
+    const long n = indexField(r, i, "robot number");
+    if (n > static_cast<long>(cell_.robots.size()))
+      r.fail(fmt::format("robot {} is not in ROBOT MODELS (robots: {})", n,
+                         range(cell_.robots.size())));
+    return cell_.robots[static_cast<size_t>(n - 1)];
+  }
+
+  void readRobotGeometry(const Section& s) {
+    Seen<long> seen;
+    for (const Record& r : s.records) {
+      r.expectFields(2, "n PATH");
+      RobotInstance& inst = robotAt(r, 0);
+      seen.add(r, inst.index, fmt::format("robot {}", inst.index));
+      const std::string path = resolve(r[1]);
+      const MeshParts& parts = mesh(r, r[1], path);
+      if (parts.parts.size() != inst.model.links.size())
+        r.fail(fmt::format("'{}' has {}, model {} has {} (one part per link, in the model's "
+                           "link order)",
+                           r[1], plural(parts.parts.size(), "part"), inst.model.name,
+                           plural(inst.model.links.size(), "link")));
+      inst.geometry = path;
+      // The parts are in the link frames.
+      for (size_t k = 0; k < inst.model.links.size(); ++k) {
+        inst.model.links[k].shape = Shape::makeMesh(path, std::to_string(k + 1));
+        inst.model.links[k].X_FG = Pose::Identity();
+      }
+    }
+  }
+
+  void readRobotPositions(const Section& s) {
+    Seen<std::pair<int, std::string>> seen;
+    for (const Record& r : s.records) {
+      r.expectFields(8, "n BS|TW x y z rz ry rx");
+      RobotInstance& inst = robotAt(r, 0);
+      if (r[1] != "BS" && r[1] != "TW") r.fail(fmt::format("expected BS or TW, got '{}'", r[1]));
+      seen.add(r, {inst.index, r[1]}, fmt::format("{} of robot {}", r[1], inst.index));
+      const Pose X = readPose(r, 2);
+      if (r[1] == "BS") {
+        inst.X_SB = X;
+      } else {
+        inst.X_WT = X;
+        inst.tool_given = true;
+      }
+    }
+  }
+
+  void readRobotAttributes(const Section& s) {
+    size_t parts = 0;
+    for (const RobotInstance& inst : cell_.robots) parts += inst.model.links.size();
+    Seen<long> seen;
+    for (const Record& r : s.records) {
+      r.expectFields(2, 3, "part flat|smooth|wire|box [material]");
+      const long part = indexField(r, 0, "part");
+      if (part > static_cast<long>(parts))
+        r.fail(fmt::format("part {} out of range (the robots have parts {})", part, range(parts)));
+      seen.add(r, part, fmt::format("part {}", part));
+      const auto k = static_cast<size_t>(part - 1);
+      if (cell_.robot_draw.size() <= k) cell_.robot_draw.resize(k + 1);
+      cell_.robot_draw[k] = drawAttributes(r);
+    }
+  }
+
+  // ---- objects ----
+
+  void addObject(const Record& r, long n, Shape shape) {
+    if (auto it = objects_.find(n); it != objects_.end())
+      r.fail(fmt::format("duplicate object {} (first on line {})", n, object_lines_[n]));
+    Object o;
+    o.index = static_cast<int>(std::min<long>(n, INT_MAX));
+    o.shape = std::move(shape);
+    objects_.emplace(n, std::move(o));
+    object_lines_[n] = r.line;
+  }
+
+  void readObjectGeometry(const Section& s) {
+    object_section_line_ = s.line;
+    constexpr std::string_view kShapes =
+        "box LX LY LZ, cylinder R H, sphere R or PATH [PART]";
+    for (const Record& r : s.records) {
+      if (r.size() == 1) {
+        if (auto n = parseInt(r[0]))
+          r.fail(fmt::format("object {}: expected a shape after the number ({})", *n, kShapes));
+        // The RS form: every part of the file, numbered on from the objects defined so far.
+        const std::string path = resolve(r[0]);
+        const MeshParts& parts = mesh(r, r[0], path);
+        for (size_t k = 0; k < parts.parts.size(); ++k) {
+          const long next = objects_.empty() ? 1 : objects_.rbegin()->first + 1;
+          addObject(r, next, Shape::makeMesh(path, std::to_string(k + 1)));
+        }
+        continue;
+      }
+      const long n = indexField(r, 0, "object number");
+      const std::string& kind = r[1];
+      Shape shape;
+      if (kind == "box") {
+        r.expectFields(5, "n box LX LY LZ");
+        shape = Shape::makeBox(positive(r, 2, "LX"), positive(r, 3, "LY"), positive(r, 4, "LZ"));
+      } else if (kind == "cylinder") {
+        r.expectFields(4, "n cylinder R H");
+        shape = Shape::makeCylinder(positive(r, 2, "R"), positive(r, 3, "H"));
+      } else if (kind == "sphere") {
+        r.expectFields(3, "n sphere R");
+        shape = Shape::makeSphere(positive(r, 2, "R"));
+      } else {
+        r.expectFields(2, 3, "n PATH [PART]");
+        const std::string path = resolve(kind);
+        const std::string part = r.size() == 3 ? r[2] : std::string();
+        const MeshParts& parts = mesh(r, kind, path);
+        try {
+          (void)selectPart(parts, part, kind);
+        } catch (const InputError& e) {
+          r.fail(e.what());
+        }
+        shape = Shape::makeMesh(path, part);
+      }
+      addObject(r, n, std::move(shape));
+    }
+  }
+
+  void finishObjects() {
+    long expected = 1;
+    for (auto& [n, o] : objects_) {
+      if (n != expected)
+        f_.fail(object_section_line_,
+                fmt::format("OBJECT GEOMETRY: object {} has no geometry (objects are numbered "
+                            "1..{} without gaps)",
+                            expected, objects_.rbegin()->first));
+      cell_.objects.push_back(std::move(o));
+      ++expected;
+    }
+  }
+
+  Object& objectAt(const Record& r, size_t i) {
+    const long n = indexField(r, i, "object number");
+    if (n > static_cast<long>(cell_.objects.size()))
+      r.fail(fmt::format("object {} has no geometry (OBJECT GEOMETRY defines objects: {})", n,
+                         range(cell_.objects.size())));
+    return cell_.objects[static_cast<size_t>(n - 1)];
+  }
+
+  void readObjectPositions(const Section& s) {
+    Seen<int> seen;
+    for (const Record& r : s.records) {
+      r.expectFields(7, "n x y z rz ry rx");
+      Object& o = objectAt(r, 0);
+      seen.add(r, o.index, fmt::format("object {}", o.index));
+      o.X_SO = readPose(r, 1);
+    }
+  }
+
+  void readObjectAttributes(const Section& s) {
+    Seen<int> seen;
+    for (const Record& r : s.records) {
+      r.expectFields(2, 3, "n flat|smooth|wire|box [material]");
+      Object& o = objectAt(r, 0);
+      seen.add(r, o.index, fmt::format("object {}", o.index));
+      o.draw = drawAttributes(r);
+    }
+  }
+
+  void readObjectNames(const Section& s) {
+    Seen<int> seen;
+    for (const Record& r : s.records) {
+      r.expectFields(2, "n NAME");
+      Object& o = objectAt(r, 0);
+      seen.add(r, o.index, fmt::format("object {}", o.index));
+      const std::string& name = r[1];
+      if (!validName(name))
+        r.fail(fmt::format("name '{}' may hold only letters, digits, '_' and '-'", name));
+      if (name == "floor") r.fail("the name 'floor' is the floor plane's");
+      if (auto it = names_.find(name); it != names_.end())
+        r.fail(fmt::format("duplicate name '{}' (object {} on line {})", name, it->second.first,
+                           it->second.second));
+      names_[name] = {o.index, r.line};
+      o.name = name;
+    }
+  }
+
+  void defaultNames() {
+    for (Object& o : cell_.objects) {
+      if (!o.name.empty()) continue;
+      o.name = fmt::format("object{}", o.index);
+      if (auto it = names_.find(o.name); it != names_.end())
+        f_.fail(it->second.second,
+                fmt::format("OBJECT NAMES: name '{}' is the default name of object {}, which "
+                            "has no name of its own",
+                            o.name, o.index));
+    }
+  }
+
+  void readObjectPhysics(const Section& s) {
+    Seen<int> seen;
+    for (const Record& r : s.records) {
+      r.expectFields(2, 6, "n fixed|free [mass KG] [friction MU]");
+      Object& o = objectAt(r, 0);
+      seen.add(r, o.index, fmt::format("object {}", o.index));
+      if (r[1] != "fixed" && r[1] != "free")
+        r.fail(fmt::format("expected fixed or free, got '{}'", r[1]));
+      o.physics.fixed = r[1] == "fixed";
+      std::set<std::string> given;
+      for (size_t i = 2; i < r.size(); i += 2) {
+        const std::string& key = r[i];
+        if (key != "mass" && key != "friction")
+          r.fail(fmt::format("expected mass KG or friction MU, got '{}'", key));
+        if (!given.insert(key).second) r.fail(fmt::format("duplicate '{}'", key));
+        if (i + 1 >= r.size()) r.fail(fmt::format("{}: expected a value after it", key));
+        if (key == "mass")
+          o.physics.mass = positive(r, i + 1, "mass");
+        else
+          o.physics.friction = nonNegative(r, i + 1, "friction");
+      }
+    }
+  }
+
+  // ---- FLOOR, CHECKS ----
+
+  void readFloor(const Section& s) {
+    if (s.records.empty()) f_.fail(s.line, "FLOOR: expected a height Z or 'off'");
+    const Record& r = s.records[0];
+    r.expectFields(1, "Z or off");
+    if (r[0] == "off")
+      cell_.floor_z.reset();
+    else
+      cell_.floor_z = r.number(0, "Z");
+    if (s.records.size() > 1) s.records[1].fail("expected one record (Z or off)");
+  }
+
+  void readChecks(const Section& s) {
+    CheckSettings& c = cell_.checks;
+    Seen<std::string> seen;
+    for (const Record& r : s.records) {
+      const std::string& key = r[0];
+      if (key == "clearance") {
+        r.expectFields(2, "clearance MM");
+        c.clearance = nonNegative(r, 1, "clearance");
+      } else if (key == "tolerance") {
+        r.expectFields(2, "tolerance MM");
+        c.tolerance = positive(r, 1, "tolerance");
+      } else if (key == "grasp_tolerance") {
+        r.expectFields(2, "grasp_tolerance MM");
+        c.grasp_tolerance = nonNegative(r, 1, "grasp_tolerance");
+      } else if (key == "settle") {
+        r.expectFields(3, "settle MM DEG");
+        c.settle_mm = nonNegative(r, 1, "settle MM");
+        c.settle_deg = nonNegative(r, 2, "settle DEG");
+      } else if (key == "physics") {
+        r.expectFields(2, "physics on|off");
+        if (r[1] != "on" && r[1] != "off")
+          r.fail(fmt::format("physics: expected on or off, got '{}'", r[1]));
+        c.physics = r[1] == "on";
+      } else if (key == "allow") {
+        r.expectFields(3, "allow A B");
+        c.allow.emplace_back(r[1], r[2]);
+        continue;  // any number of pairs
+      } else {
+        r.fail(fmt::format("expected clearance, tolerance, grasp_tolerance, settle, physics or "
+                           "allow, got '{}'",
+                           key));
+      }
+      seen.add(r, key, fmt::format("'{}'", key));
+    }
+  }
+
+  SectionFile f_;
+  std::string base_dir_;
+  const ModelLoader& load_model_;
+  Cell cell_;
+  std::map<std::string, MeshParts> meshes_;
+  std::map<long, RobotInstance> robots_;
+  std::map<long, int> robot_lines_;
+  int robot_section_line_ = 0;
+  std::map<long, Object> objects_;
+  std::map<long, int> object_lines_;
+  int object_section_line_ = 0;
+  std::map<std::string, std::pair<int, int>> names_;  ///< name -> object, line
+};
+
+// ---- writing ----
+
+// An angle computed from a rotation matrix, snapped to 1e-9 degree so that reading the file
+// and writing it again gives the same text (90, not 89.99999999999999).
+std::string angle(double deg) { return formatNumber(std::round(deg * 1e9) / 1e9); }
+
+// A value in degrees written in tenths of a degree, with digits enough that reading it back
+// (and dividing by ten) gives the same value.
+std::string tenths(double deg) {
+  double t = deg * 10;
+  for (int step = 0; step < 4; ++step) {
+    const std::string s = formatNumber(t);
+    if (*parseDouble(s) / 10 == deg) return s;
+    t = std::nextafter(t, *parseDouble(s) / 10 < deg ? HUGE_VAL : -HUGE_VAL);
+  }
+  return formatNumber(deg * 10);
+}
+
+std::string poseText(const Pose& X) {
+  const XyzRzyx p = xyzRzyxFromPose(X);
+  return fmt::format("{} {} {} {} {} {}", formatNumber(p.x), formatNumber(p.y), formatNumber(p.z),
+                     angle(p.r.rz), angle(p.r.ry), angle(p.r.rx));
+}
+
+std::string num(double v) { return formatNumber(v); }
+
+std::string vec(const Vec3& v) {
+  return fmt::format("{} {} {}", num(v.x()), num(v.y()), num(v.z()));
+}
+
+// A word a record can carry: no white space, no comment sign.
+const std::string& word(const std::string& s, std::string_view what) {
+  if (s.empty() || std::any_of(s.begin(), s.end(), [](char c) {
+        return std::isspace(static_cast<unsigned char>(c)) || c == '#';
+      }))
+    throw std::invalid_argument(
+        fmt::format("writeCell: {} '{}' cannot be written as one field", what, s));
+  return s;
+}
+
+class CellWriter {
+ public:
+  explicit CellWriter(const Cell& cell) : cell_(cell) {}
+
+  std::string write() {
+    writeView();
+    writeRobotModels();
+    writeRobotGeometry();
+    writeObjectGeometry();
+    writeRobotPositions();
+    writeObjectPositions();
+    writeRobotAttributes();
+    writeObjectAttributes();
+    writeObjectNames();
+    writeObjectPhysics();
+    section("FLOOR");
+    line(cell_.floor_z ? num(*cell_.floor_z) : "off");
+    writeChecks();
+    return out_;
+  }
+
+ private:
+  void section(const std::string& header) {
+    if (!out_.empty()) out_ += "\n";
+    out_ += header + "\n";
+  }
+  void line(const std::string& text) { out_ += text + "\n"; }
+
+  // A path as the file writes it: relative to the cell's folder where it can be.
+  std::string relative(const std::string& path) const {
+    std::string out = path;
+    if (!cell_.base_dir.empty()) {
+      const fs::path p(path), base(cell_.base_dir);
+      if (p.is_absolute() == base.is_absolute()) {
+        const fs::path rel = p.lexically_relative(base);
+        if (!rel.empty()) out = rel.string();
+      }
+    }
+    return word(out, "path");
+  }
+
+  static std::string draw(const DrawAttributes& d) {
+    return d.material > 0 ? fmt::format("{} {}", d.mode, d.material) : d.mode;
+  }
+
+  void writeView() {
+    for (const Camera& c : cell_.cameras) {
+      section(fmt::format("CAMERA {}", c.index));
+      line(fmt::format("fovy {}", tenths(c.fovy)));
+      line(fmt::format("aspect {}", num(c.aspect)));
+      line(fmt::format("clip {} {}", num(c.clip_near), num(c.clip_far)));
+      line(fmt::format("polar {} {} {} {}", num(c.distance), tenths(c.azimuth),
+                       tenths(c.incidence), tenths(c.twist)));
+      line(fmt::format("lookat {}", vec(c.lookat)));
+    }
+    for (const Light& l : cell_.lights) {
+      section(fmt::format("LIGHT {}", l.index));
+      line(l.on ? "on" : "off");
+      line(fmt::format("{}  {}  {} {} {} {}", vec(l.color), vec(l.ambient), num(l.position.x()),
+                       num(l.position.y()), num(l.position.z()), num(l.position.w())));
+    }
+    if (!cell_.materials.empty()) {
+      section("MATERIALS");
+      for (const Material& m : cell_.materials)
+        line(fmt::format("{} {}  {}  {}  {}", m.index, vec(m.ambient), vec(m.diffuse),
+                         vec(m.specular), num(m.shininess)));
+    }
+    if (cell_.has_bgcolor) {
+      section("BGCOLOR");
+      if (cell_.bgcolor) line(vec(*cell_.bgcolor));
+    }
+  }
+
+  void writeRobotModels() {
+    if (cell_.robots.empty()) return;
+    section("ROBOT MODELS");
+    for (size_t i = 0; i < cell_.robots.size(); ++i)
+      line(fmt::format("{} {}", i + 1, word(cell_.robots[i].model_name, "model name")));
+  }
+
+  void writeRobotGeometry() {
+    const auto& robots = cell_.robots;
+    if (std::none_of(robots.begin(), robots.end(),
+                     [](const RobotInstance& r) { return !r.geometry.empty(); }))
+      return;
+    section("ROBOT GEOMETRY");
+    for (size_t i = 0; i < robots.size(); ++i)
+      if (!robots[i].geometry.empty())
+        line(fmt::format("{} {}", i + 1, relative(robots[i].geometry)));
+  }
+
+  void writeObjectGeometry() {
+    if (cell_.objects.empty()) return;
+    section("OBJECT GEOMETRY");
+    for (size_t i = 0; i < cell_.objects.size(); ++i) {
+      const Shape& s = cell_.objects[i].shape;
+      if (s.kind != Shape::Kind::Mesh)
+        line(fmt::format("{} {}", i + 1, s.describe()));
+      else if (s.mesh_part.empty())
+        line(fmt::format("{} {}", i + 1, relative(s.mesh_path)));
+      else
+        line(fmt::format("{} {} {}", i + 1, relative(s.mesh_path), word(s.mesh_part, "part")));
+    }
+  }
+
+  void writeRobotPositions() {
+    if (cell_.robots.empty()) return;
+    section("ROBOT POSITIONS");
+    for (size_t i = 0; i < cell_.robots.size(); ++i) {
+      const RobotInstance& r = cell_.robots[i];
+      line(fmt::format("{} BS {}", i + 1, poseText(r.X_SB)));
+      if (r.tool_given) line(fmt::format("{} TW {}", i + 1, poseText(r.X_WT)));
+    }
+  }
+
+  void writeObjectPositions() {
+    if (cell_.objects.empty()) return;
+    section("OBJECT POSITIONS");
+    for (size_t i = 0; i < cell_.objects.size(); ++i)
+      line(fmt::format("{} {}", i + 1, poseText(cell_.objects[i].X_SO)));
+  }
+
+  void writeRobotAttributes() {
+    if (cell_.robot_draw.empty()) return;
+    section("ROBOT ATTRIBUTES");
+    for (size_t k = 0; k < cell_.robot_draw.size(); ++k)
+      line(fmt::format("{} {}", k + 1, draw(cell_.robot_draw[k])));
+  }
+
+  void writeObjectAttributes() {
+    const auto& objects = cell_.objects;
+    if (std::none_of(objects.begin(), objects.end(), [](const Object& o) { return o.draw; }))
+      return;
+    section("OBJECT ATTRIBUTES");
+    for (size_t i = 0; i < objects.size(); ++i)
+      if (objects[i].draw) line(fmt::format("{} {}", i + 1, draw(*objects[i].draw)));
+  }
+
+  void writeObjectNames() {
+    std::vector<std::string> names;  // only those that differ from the default
+    for (size_t i = 0; i < cell_.objects.size(); ++i)
+      if (cell_.objects[i].name != fmt::format("object{}", i + 1))
+        names.push_back(fmt::format("{} {}", i + 1, word(cell_.objects[i].name, "object name")));
+    if (names.empty()) return;
+    section("OBJECT NAMES");
+    for (const std::string& n : names) line(n);
+  }
+
+  void writeObjectPhysics() {
+    std::vector<std::string> records;  // only those that differ from the default
+    for (size_t i = 0; i < cell_.objects.size(); ++i) {
+      const ObjectPhysics& p = cell_.objects[i].physics;
+      if (!p.fixed && !p.mass && !p.friction) continue;
+      std::string rec = fmt::format("{} {}", i + 1, p.fixed ? "fixed" : "free");
+      if (p.mass) rec += " mass " + num(*p.mass);
+      if (p.friction) rec += " friction " + num(*p.friction);
+      records.push_back(rec);
+    }
+    if (records.empty()) return;
+    section("OBJECT PHYSICS");
+    for (const std::string& r : records) line(r);
+  }
+
+  void writeChecks() {
+    const CheckSettings& c = cell_.checks;
+    section("CHECKS");
+    line(fmt::format("clearance {}", num(c.clearance)));
+    line(fmt::format("tolerance {}", num(c.tolerance)));
+    line(fmt::format("grasp_tolerance {}", num(c.grasp_tolerance)));
+    line(fmt::format("settle {} {}", num(c.settle_mm), num(c.settle_deg)));
+    line(fmt::format("physics {}", c.physics ? "on" : "off"));
+    for (const auto& [a, b] : c.allow)
+      line(fmt::format("allow {} {}", word(a, "allow pattern"), word(b, "allow pattern")));
+  }
+
+  const Cell& cell_;
+  std::string out_;
+};
+
+}  // namespace
+
+Cell parseCell(std::string_view text, const std::string& display_name,
+               const std::string& base_dir, const ModelLoader& load_model) {
+  return CellReader(text, display_name, base_dir, load_model).read();
+}
+
+Cell loadCell(const std::string& path, const ModelLoader& load_model) {
+  const std::string text = readTextFile(path);
+  return parseCell(text, path, fs::path(path).parent_path().string(), load_model);
+}
+
+std::string writeCell(const Cell& cell) { return CellWriter(cell).write(); }
+
+}  // namespace olp
