@@ -92,6 +92,7 @@ void readJoints(const Section& s, const SectionFile& f, RobotModel& m) {
 
 void readGripper(const Section& s, RobotModel& m) {
   std::set<std::string> seen;
+  const Record* open_at = nullptr;
   for (const Record& r : s.records) {
     r.expectFields(2, "stroke MM, time S or open_at MM");
     if (!seen.insert(r[0]).second) r.fail(fmt::format("duplicate '{}'", r[0]));
@@ -99,16 +100,16 @@ void readGripper(const Section& s, RobotModel& m) {
       m.gripper.stroke = r.number(1, "stroke");
     else if (r[0] == "time")
       m.gripper.time = positive(r, 1, "time");
-    else if (r[0] == "open_at")
+    else if (r[0] == "open_at") {
       m.gripper.open_at = r.number(1, "open_at");
-    else
+      open_at = &r;  // a bad open_at is reported on its own line
+    } else
       r.fail(fmt::format("expected stroke, time or open_at, got '{}'", r[0]));
     if (m.gripper.stroke < 0) r.fail("stroke must not be negative");
   }
-  if (!s.records.empty() && (m.gripper.open_at < 0 || m.gripper.open_at > m.gripper.stroke))
-    s.records.back().fail(fmt::format("open_at {} must lie within the stroke 0..{}",
-                                      formatNumber(m.gripper.open_at),
-                                      formatNumber(m.gripper.stroke)));
+  if (open_at && (m.gripper.open_at < 0 || m.gripper.open_at > m.gripper.stroke))
+    open_at->fail(fmt::format("open_at {} must lie within the stroke 0..{}",
+                              formatNumber(m.gripper.open_at), formatNumber(m.gripper.stroke)));
 }
 
 void readAcceleration(const Section& s, const SectionFile& f, RobotModel& m) {
@@ -193,10 +194,10 @@ RobotModel parseRobotModel(std::string_view text, const std::string& display_nam
       f.fail(s.line, fmt::format("unknown section '{}'", s.header));
     }
   }
-  const int last = f.sections.empty() ? 1 : f.sections.back().line;
-  if (m.name.empty()) f.fail(last, "missing section ROBOT NAME");
-  if (m.joints.empty()) f.fail(last, "missing section JOINTS");
-  if (!seen.count("ACCELERATION")) f.fail(last, "missing section ACCELERATION");
+  // A missing section has no line of its own: the message names the file alone.
+  if (m.name.empty()) f.fail(0, "missing section ROBOT NAME");
+  if (m.joints.empty()) f.fail(0, "missing section JOINTS");
+  if (!seen.count("ACCELERATION")) f.fail(0, "missing section ACCELERATION");
   if (links) readLinks(*links, base_dir, m);
   return m;
 }
