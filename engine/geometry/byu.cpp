@@ -67,9 +67,7 @@ class ByuReader {
   [[noreturn]] void fail(int line, std::string_view message) const {
     throw InputError(name_, line, std::string(message));
   }
-  int lastLine() const {
-    return lines_.lines.empty() ? 1 : lines_.lines.back().back().line;
-  }
+  int lastLine() const { return lines_.lines.empty() ? 1 : lines_.lines.back().back().line; }
 
   long count(const Token& t, std::string_view what, long lo) const {
     auto v = parseInt(t.text);
@@ -111,18 +109,18 @@ class ByuReader {
       for (int k = 0; k < 2; ++k) {
         auto v = parseInt(l[k].text);
         if (!v)
-          fail(l[k].line, fmt::format("part {}: expected a polygon number, got '{}'", p,
-                                      l[k].text));
+          fail(l[k].line,
+               fmt::format("part {}: expected a polygon number, got '{}'", p, l[k].text));
         range[k] = *v;
       }
       const int line = l[0].line;
       if (range[0] != next_first)
-        fail(line, fmt::format("part {}: expected its polygons to start at {}{}, got {}", p,
-                               next_first, p == 1 ? "" : fmt::format(" (after part {})", p - 1),
-                               range[0]));
+        fail(line,
+             fmt::format("part {}: expected its polygons to start at {}{}, got {}", p, next_first,
+                         p == 1 ? "" : fmt::format(" (after part {})", p - 1), range[0]));
       if (range[1] < range[0])
-        fail(line, fmt::format("part {}: polygon range {}..{} is out of order", p, range[0],
-                               range[1]));
+        fail(line,
+             fmt::format("part {}: polygon range {}..{} is out of order", p, range[0], range[1]));
       if (range[1] > npolygons_)
         fail(line, fmt::format("part {}: polygon {} is beyond the header's {} polygons", p,
                                range[1], npolygons_));
@@ -148,8 +146,7 @@ class ByuReader {
       for (size_t k = 0; k < 3; ++k) {
         const Token& t = rest_[3 * v + k];
         auto x = parseDouble(t.text);
-        if (!x)
-          fail(t.line, fmt::format("vertex {}: expected a number, got '{}'", v + 1, t.text));
+        if (!x) fail(t.line, fmt::format("vertex {}: expected a number, got '{}'", v + 1, t.text));
         c[k] = *x;
       }
       vertices_.emplace_back(c[0], c[1], c[2]);
@@ -165,12 +162,13 @@ class ByuReader {
       const Token& t = rest_[next_];
       const long number = static_cast<long>(polygons_.size()) + 1;
       if (number > npolygons_)
-        fail(t.line, fmt::format("polygon {} is beyond the header's {} polygons", number,
-                                 npolygons_));
+        fail(t.line,
+             fmt::format("polygon {} is beyond the header's {} polygons", number, npolygons_));
       auto v = parseInt(t.text);
       if (!v)
         fail(t.line, fmt::format("polygon {}: expected a vertex index, got '{}'", number, t.text));
-      if (*v == 0) fail(t.line, fmt::format("polygon {}: vertex index 0 (indices are 1-based)", number));
+      if (*v == 0)
+        fail(t.line, fmt::format("polygon {}: vertex index 0 (indices are 1-based)", number));
       const long index = *v < 0 ? -*v : *v;
       if (index > nvertices_)
         fail(t.line, fmt::format("polygon {}: vertex index {} out of range 1..{}", number, index,
@@ -187,11 +185,11 @@ class ByuReader {
       }
     }
     if (!polygon.empty())
-      fail(polygon_line, fmt::format("polygon {} is never closed by a negative index",
-                                     polygons_.size() + 1));
+      fail(polygon_line,
+           fmt::format("polygon {} is never closed by a negative index", polygons_.size() + 1));
     if (static_cast<long>(polygons_.size()) != npolygons_)
-      fail(lastLine(), fmt::format("expected {} polygons (header), got {}", npolygons_,
-                                   polygons_.size()));
+      fail(lastLine(),
+           fmt::format("expected {} polygons (header), got {}", npolygons_, polygons_.size()));
     if (entries != nedges_)
       fail(lastLine(), fmt::format("the connectivity list has {} entries, the header says {} "
                                    "edges",
@@ -259,8 +257,8 @@ std::string writeByu(const MeshParts& mesh) {
     nvertices += mesh.parts[p].vertices.size();
     ntriangles += mesh.parts[p].triangles.size();
   }
-  std::string out = fmt::format("{} {} {} {}\n", mesh.parts.size(), nvertices, ntriangles,
-                                3 * ntriangles);
+  std::string out =
+      fmt::format("{} {} {} {}\n", mesh.parts.size(), nvertices, ntriangles, 3 * ntriangles);
   size_t first = 1;
   for (const TriangleMesh& m : mesh.parts) {
     out += fmt::format("{} {}\n", first, first + m.triangles.size() - 1);
@@ -268,8 +266,8 @@ std::string writeByu(const MeshParts& mesh) {
   }
   for (const TriangleMesh& m : mesh.parts)
     for (const Vec3& v : m.vertices)
-      out += fmt::format("{} {} {}\n", formatNumber(v.x()), formatNumber(v.y()),
-                         formatNumber(v.z()));
+      out +=
+          fmt::format("{} {} {}\n", formatNumber(v.x()), formatNumber(v.y()), formatNumber(v.z()));
   int offset = 1;
   for (const TriangleMesh& m : mesh.parts) {
     for (const Eigen::Vector3i& t : m.triangles)

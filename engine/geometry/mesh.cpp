@@ -1,9 +1,9 @@
 #include "engine/geometry/mesh.hpp"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <fmt/format.h>
+#include <assimp/Importer.hpp>
 
 #include <algorithm>
 #include <array>
@@ -42,8 +42,7 @@ TriangleMesh convert(const aiMesh& mesh, const aiMatrix4x4& X) {
   for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
     const aiFace& face = mesh.mFaces[f];
     if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-    out.triangles.emplace_back(map[face.mIndices[0]], map[face.mIndices[1]],
-                               map[face.mIndices[2]]);
+    out.triangles.emplace_back(map[face.mIndices[0]], map[face.mIndices[1]], map[face.mIndices[2]]);
   }
   // Drop vertices that only points or lines used.
   std::vector<int> keep(out.vertices.size(), -1);
@@ -62,8 +61,7 @@ TriangleMesh convert(const aiMesh& mesh, const aiMatrix4x4& X) {
   return compact;
 }
 
-void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
-             MeshParts& out) {
+void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, MeshParts& out) {
   const aiMatrix4x4 X = parent * node.mTransformation;
   for (unsigned i = 0; i < node.mNumMeshes; ++i) {
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
@@ -99,8 +97,8 @@ void orientOutward(TriangleMesh& m, const Vec3& c) {
 
 void requireMesh(const Shape& shape, const TriangleMesh* mesh, const char* what) {
   if (shape.kind == Shape::Kind::Mesh && mesh == nullptr)
-    throw std::invalid_argument(fmt::format("{}: a mesh shape ({}) needs its mesh", what,
-                                            shape.describe()));
+    throw std::invalid_argument(
+        fmt::format("{}: a mesh shape ({}) needs its mesh", what, shape.describe()));
 }
 
 }  // namespace
@@ -117,8 +115,7 @@ MeshParts loadMeshFile(const std::string& path) {
   if (scene == nullptr || scene->mRootNode == nullptr ||
       (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
     std::string why = importer.GetErrorString();
-    throw InputError(path, 0,
-                     fmt::format("cannot read the mesh{}", why.empty() ? "" : ": " + why));
+    throw InputError(path, 0, fmt::format("cannot read the mesh{}", why.empty() ? "" : ": " + why));
   }
   MeshParts out;
   collect(*scene, *scene->mRootNode, aiMatrix4x4(), out);
@@ -132,8 +129,9 @@ TriangleMesh selectPart(const MeshParts& mesh, const std::string& part,
   const size_t n = mesh.parts.size();
   if (auto k = parseInt(part)) {
     if (*k < 1 || static_cast<size_t>(*k) > n)
-      throw InputError(display_name, 0,
-                       fmt::format("no part {} (the file has {} part{})", *k, n, n == 1 ? "" : "s"));
+      throw InputError(
+          display_name, 0,
+          fmt::format("no part {} (the file has {} part{})", *k, n, n == 1 ? "" : "s"));
     return mesh.parts[static_cast<size_t>(*k - 1)];
   }
   std::vector<size_t> hits;

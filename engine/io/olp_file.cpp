@@ -31,7 +31,9 @@ std::string plural(size_t n, std::string_view word) {
 }
 
 // "1..3", or "none" for an empty range.
-std::string range(size_t n) { return n == 0 ? std::string("none") : fmt::format("1..{}", n); }
+std::string range(size_t n) {
+  return n == 0 ? std::string("none") : fmt::format("1..{}", n);
+}
 
 double positive(const Record& r, size_t i, std::string_view what) {
   const double v = r.number(i, what);
@@ -65,15 +67,15 @@ long indexField(const Record& r, size_t i, std::string_view what) {
 }
 
 Pose readPose(const Record& r, size_t first) {
-  return poseFromXyzRzyx(r.number(first, "x"), r.number(first + 1, "y"), r.number(first + 2, "z"),
-                         Rzyx{r.number(first + 3, "rz"), r.number(first + 4, "ry"),
-                              r.number(first + 5, "rx")});
+  return poseFromXyzRzyx(
+      r.number(first, "x"), r.number(first + 1, "y"), r.number(first + 2, "z"),
+      Rzyx{r.number(first + 3, "rz"), r.number(first + 4, "ry"), r.number(first + 5, "rx")});
 }
 
 bool validName(const std::string& name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-           return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-         });
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
 }
 
 // Remembers which keys a section has seen, and where, to report duplicates.
@@ -105,8 +107,8 @@ class CellReader {
     std::map<std::string, int> seen;
     for (const Section& s : f_.sections) {
       if (auto [it, fresh] = seen.emplace(s.header, s.line); !fresh)
-        f_.fail(s.line, fmt::format("duplicate section {} (first on line {})", s.header,
-                                    it->second));
+        f_.fail(s.line,
+                fmt::format("duplicate section {} (first on line {})", s.header, it->second));
       if (s.name == "CAMERA" || s.name == "LIGHT") {
         indexedSection(s);
         continue;
@@ -191,8 +193,8 @@ class CellReader {
     if (!s.index)
       f_.fail(s.line, fmt::format("{0}: expected a {1} number ({0} 1..{2})", s.name, what, max));
     if (*s.index < 1 || *s.index > max)
-      f_.fail(s.line, fmt::format("{}: {} number {} out of range 1..{}", s.header, what, *s.index,
-                                  max));
+      f_.fail(s.line,
+              fmt::format("{}: {} number {} out of range 1..{}", s.header, what, *s.index, max));
     if (camera)
       readCamera(s);
     else
@@ -254,10 +256,9 @@ class CellReader {
     r.expectFields(10, "r g b ar ag ab x y z w");
     l.color = colour(r, 0, "r", "g", "b");
     l.ambient = colour(r, 3, "ar", "ag", "ab");
-    l.position = Eigen::Vector4d(r.number(6, "x"), r.number(7, "y"), r.number(8, "z"),
-                                 r.number(9, "w"));
-    if (s.records.size() > 2)
-      s.records[2].fail("unexpected record after the light's 10 numbers");
+    l.position =
+        Eigen::Vector4d(r.number(6, "x"), r.number(7, "y"), r.number(8, "z"), r.number(9, "w"));
+    if (s.records.size() > 2) s.records[2].fail("unexpected record after the light's 10 numbers");
     cell_.lights.push_back(l);
   }
 
@@ -357,10 +358,11 @@ class CellReader {
       const std::string path = resolve(r[1]);
       const MeshParts& parts = mesh(r, r[1], path);
       if (parts.parts.size() != inst.model.links.size())
-        r.fail(fmt::format("'{}' has {}, model {} has {} (one part per link, in the model's "
-                           "link order)",
-                           r[1], plural(parts.parts.size(), "part"), inst.model.name,
-                           plural(inst.model.links.size(), "link")));
+        r.fail(
+            fmt::format("'{}' has {}, model {} has {} (one part per link, in the model's "
+                        "link order)",
+                        r[1], plural(parts.parts.size(), "part"), inst.model.name,
+                        plural(inst.model.links.size(), "link")));
       inst.geometry = path;
       // The parts are in the link frames.
       for (size_t k = 0; k < inst.model.links.size(); ++k) {
@@ -417,8 +419,7 @@ class CellReader {
 
   void readObjectGeometry(const Section& s) {
     object_section_line_ = s.line;
-    constexpr std::string_view kShapes =
-        "box LX LY LZ, cylinder R H, sphere R or PATH [PART]";
+    constexpr std::string_view kShapes = "box LX LY LZ, cylinder R H, sphere R or PATH [PART]";
     for (const Record& r : s.records) {
       if (r.size() == 1) {
         if (auto n = parseInt(r[0]))
@@ -596,9 +597,10 @@ class CellReader {
         c.allow.emplace_back(r[1], r[2]);
         continue;  // any number of pairs
       } else {
-        r.fail(fmt::format("expected clearance, tolerance, grasp_tolerance, settle, physics or "
-                           "allow, got '{}'",
-                           key));
+        r.fail(
+            fmt::format("expected clearance, tolerance, grasp_tolerance, settle, physics or "
+                        "allow, got '{}'",
+                        key));
       }
       seen.add(r, key, fmt::format("'{}'", key));
     }
@@ -622,7 +624,9 @@ class CellReader {
 
 // An angle computed from a rotation matrix, snapped to 1e-9 degree so that reading the file
 // and writing it again gives the same text (90, not 89.99999999999999).
-std::string angle(double deg) { return formatNumber(std::round(deg * 1e9) / 1e9); }
+std::string angle(double deg) {
+  return formatNumber(std::round(deg * 1e9) / 1e9);
+}
 
 // A value in degrees written in tenths of a degree, with digits enough that reading it back
 // (and dividing by ten) gives the same value.
@@ -642,7 +646,9 @@ std::string poseText(const Pose& X) {
                      angle(p.r.rz), angle(p.r.ry), angle(p.r.rx));
 }
 
-std::string num(double v) { return formatNumber(v); }
+std::string num(double v) {
+  return formatNumber(v);
+}
 
 std::string vec(const Vec3& v) {
   return fmt::format("{} {} {}", num(v.x()), num(v.y()), num(v.z()));
@@ -709,8 +715,8 @@ class CellWriter {
       line(fmt::format("fovy {}", tenths(c.fovy)));
       line(fmt::format("aspect {}", num(c.aspect)));
       line(fmt::format("clip {} {}", num(c.clip_near), num(c.clip_far)));
-      line(fmt::format("polar {} {} {} {}", num(c.distance), tenths(c.azimuth),
-                       tenths(c.incidence), tenths(c.twist)));
+      line(fmt::format("polar {} {} {} {}", num(c.distance), tenths(c.azimuth), tenths(c.incidence),
+                       tenths(c.twist)));
       line(fmt::format("lookat {}", vec(c.lookat)));
     }
     for (const Light& l : cell_.lights) {
@@ -839,8 +845,8 @@ class CellWriter {
 
 }  // namespace
 
-Cell parseCell(std::string_view text, const std::string& display_name,
-               const std::string& base_dir, const ModelLoader& load_model) {
+Cell parseCell(std::string_view text, const std::string& display_name, const std::string& base_dir,
+               const ModelLoader& load_model) {
   return CellReader(text, display_name, base_dir, load_model).read();
 }
 
@@ -849,6 +855,8 @@ Cell loadCell(const std::string& path, const ModelLoader& load_model) {
   return parseCell(text, path, fs::path(path).parent_path().string(), load_model);
 }
 
-std::string writeCell(const Cell& cell) { return CellWriter(cell).write(); }
+std::string writeCell(const Cell& cell) {
+  return CellWriter(cell).write();
+}
 
 }  // namespace olp

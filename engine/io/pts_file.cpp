@@ -40,25 +40,29 @@ ProgramPoint readPoint(const Record& r, int expected_number, const ProgramPoint*
   p.number = expected_number;
   const long seg = anyInteger(r, 1, "segment");
   const long via = anyInteger(r, 2, "via");
-  if (via < 0) r.fail(fmt::format("point {}: via number must not be negative, got {}", number, via));
+  if (via < 0)
+    r.fail(fmt::format("point {}: via number must not be negative, got {}", number, via));
   if (previous == nullptr) {
     if (seg != 1 || via != 0)
-      r.fail(fmt::format("point 1 must be the start point (segment 1, via 0), got segment {}, "
-                         "via {}",
-                         seg, via));
+      r.fail(
+          fmt::format("point 1 must be the start point (segment 1, via 0), got segment {}, "
+                      "via {}",
+                      seg, via));
   } else if (via == 0) {
     if (seg != last_stop_segment + 1)
-      r.fail(fmt::format("start/end point {}: expected segment {} (start/end points count the "
-                         "segments), got {}",
-                         number, last_stop_segment + 1, seg));
+      r.fail(
+          fmt::format("start/end point {}: expected segment {} (start/end points count the "
+                      "segments), got {}",
+                      number, last_stop_segment + 1, seg));
   } else {
     if (seg != last_stop_segment)
-      r.fail(fmt::format("via point {}: expected segment {} (that of the start/end point before "
-                         "it), got {}",
-                         number, last_stop_segment, seg));
+      r.fail(
+          fmt::format("via point {}: expected segment {} (that of the start/end point before "
+                      "it), got {}",
+                      number, last_stop_segment, seg));
     if (via != previous->via + 1)
-      r.fail(fmt::format("via point {}: expected via number {}, got {}", number,
-                         previous->via + 1, via));
+      r.fail(fmt::format("via point {}: expected via number {}, got {}", number, previous->via + 1,
+                         via));
   }
   p.segment = static_cast<int>(seg);
   p.via = static_cast<int>(via);
@@ -88,9 +92,10 @@ void readPoints(const Section& s, const SectionFile& f, Program& prog) {
     prog.lines.push_back(r.line);
   }
   if (!prog.points.back().isStop())
-    s.records.back().fail(fmt::format("the last point {} is a via point; a program ends at a "
-                                      "start/end point",
-                                      prog.points.back().number));
+    s.records.back().fail(
+        fmt::format("the last point {} is a via point; a program ends at a "
+                    "start/end point",
+                    prog.points.back().number));
 }
 
 void readStatus(const Section& s, const SectionFile& f, Program& prog) {
@@ -111,9 +116,10 @@ void readStatus(const Section& s, const SectionFile& f, Program& prog) {
     const long seg = anyInteger(r, 1, "segment");
     const long via = anyInteger(r, 2, "via");
     if (seg != p.segment || via != p.via)
-      r.fail(fmt::format("point {}: segment {}, via {} disagree with JOINT ANGLES (line {}: "
-                         "segment {}, via {})",
-                         number, seg, via, prog.lines[k], p.segment, p.via));
+      r.fail(
+          fmt::format("point {}: segment {}, via {} disagree with JOINT ANGLES (line {}: "
+                      "segment {}, via {})",
+                      number, seg, via, prog.lines[k], p.segment, p.via));
     if (k == 0) {
       flags = r.size() - 3;
       flags_line = r.line;
@@ -198,8 +204,8 @@ Program loadProgram(const std::string& path) {
 
 std::string writeProgram(const Program& program) {
   std::vector<std::vector<std::string>> rows;
-  rows.push_back({"# pt", "seg", "via", "speed", "accel", "j1", "j2", "j3", "j4", "j5", "j6",
-                  "grip"});
+  rows.push_back(
+      {"# pt", "seg", "via", "speed", "accel", "j1", "j2", "j3", "j4", "j5", "j6", "grip"});
   for (const ProgramPoint& p : program.points) {
     std::vector<std::string> row = {std::to_string(p.number), std::to_string(p.segment),
                                     std::to_string(p.via), value(p.speed),
@@ -219,9 +225,10 @@ std::string writeProgram(const Program& program) {
     for (size_t k = 0; k < program.held.size(); ++k) {
       const ProgramPoint& p = program.points[k];
       std::string flags;
-      for (bool h : program.held[k]) flags += (flags.empty() ? "" : " ") + std::string(h ? "1" : "0");
-      rows.push_back({std::to_string(p.number), std::to_string(p.segment), std::to_string(p.via),
-                      flags});
+      for (bool h : program.held[k])
+        flags += (flags.empty() ? "" : " ") + std::string(h ? "1" : "0");
+      rows.push_back(
+          {std::to_string(p.number), std::to_string(p.segment), std::to_string(p.via), flags});
     }
     out += "OBJECT STATUS\n" + table(rows, /*left_last=*/true);
   }
@@ -233,12 +240,12 @@ void checkProgramForCell(const Program& program, const Cell& cell) {
   for (size_t k = 0; k < program.held.size(); ++k) {
     if (program.held[k].size() == n) continue;
     const int line = k < program.held_lines.size() ? program.held_lines[k] : 0;
-    throw InputError(program.path, line,
-                     fmt::format("OBJECT STATUS: expected {} flag{} (one per object of {}), "
-                                 "got {}",
-                                 n, n == 1 ? "" : "s",
-                                 cell.path.empty() ? std::string("the cell") : cell.path,
-                                 program.held[k].size()));
+    throw InputError(
+        program.path, line,
+        fmt::format("OBJECT STATUS: expected {} flag{} (one per object of {}), "
+                    "got {}",
+                    n, n == 1 ? "" : "s", cell.path.empty() ? std::string("the cell") : cell.path,
+                    program.held[k].size()));
   }
 }
 

@@ -23,7 +23,9 @@ namespace fs = std::filesystem;
 
 using test::TempDir;
 
-std::string message(const std::function<void()>& f) { return test::inputErrorOf(f); }
+std::string message(const std::function<void()>& f) {
+  return test::inputErrorOf(f);
+}
 
 // Every edge of a closed, consistently oriented surface is used once in each direction.
 ::testing::AssertionResult closedAndOriented(const TriangleMesh& m) {
@@ -34,8 +36,8 @@ std::string message(const std::function<void()>& f) { return test::inputErrorOf(
     if (n != 1) return ::testing::AssertionFailure() << "edge used " << n << " times";
     auto back = edges.find({e.second, e.first});
     if (back == edges.end() || back->second != 1)
-      return ::testing::AssertionFailure() << "edge " << e.first << "-" << e.second
-                                           << " has no opposite";
+      return ::testing::AssertionFailure()
+             << "edge " << e.first << "-" << e.second << " has no opposite";
   }
   return ::testing::AssertionSuccess();
 }
@@ -174,8 +176,9 @@ const std::string kPolys = "1 3 -2\n1 2 -4\n2 3 -4\n3 1 -4\n";
 INSTANTIATE_TEST_SUITE_P(
     Table, BrokenByu,
     ::testing::Values(
-        BrokenFile{"empty", "\n\n", "bad.byu:1: expected the header (nparts nvertices npolygons "
-                                    "nedges), the file is empty"},
+        BrokenFile{"empty", "\n\n",
+                   "bad.byu:1: expected the header (nparts nvertices npolygons "
+                   "nedges), the file is empty"},
         BrokenFile{"header_count", "1 4 4\n1 4\n" + kVerts + kPolys,
                    "bad.byu:1: header: expected 4 numbers (nparts nvertices npolygons nedges), "
                    "got 3"},
@@ -197,7 +200,8 @@ INSTANTIATE_TEST_SUITE_P(
                    "bad.byu:3: expected 4 vertices (12 numbers), the file ends after 8"},
         BrokenFile{"vertex_not_number", "1 4 4 12\n1 4\n0 0 zero  1 0 0  0 1 0  0 0 1\n" + kPolys,
                    "bad.byu:3: vertex 1: expected a number, got 'zero'"},
-        BrokenFile{"index_out_of_range", "1 4 4 12\n1 4\n" + kVerts + "1 3 -5\n1 2 -4\n2 3 -4\n3 1 -4\n",
+        BrokenFile{"index_out_of_range",
+                   "1 4 4 12\n1 4\n" + kVerts + "1 3 -5\n1 2 -4\n2 3 -4\n3 1 -4\n",
                    "bad.byu:4: polygon 1: vertex index 5 out of range 1..4"},
         BrokenFile{"index_zero", "1 4 4 12\n1 4\n" + kVerts + "0 3 -2\n1 2 -4\n2 3 -4\n3 1 -4\n",
                    "bad.byu:4: polygon 1: vertex index 0 (indices are 1-based)"},
@@ -220,10 +224,14 @@ TEST(Assimp, ReadsAnAsciiStlWeldingItsCorners) {
   // The tetrahedron of kTetra scaled by 10: each facet repeats its corners.
   const std::string stl =
       "solid tetra\n"
-      "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 10 0\nvertex 10 0 0\nendloop\nendfacet\n"
-      "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 10 0 0\nvertex 0 0 10\nendloop\nendfacet\n"
-      "facet normal 1 1 1\nouter loop\nvertex 10 0 0\nvertex 0 10 0\nvertex 0 0 10\nendloop\nendfacet\n"
-      "facet normal -1 0 0\nouter loop\nvertex 0 10 0\nvertex 0 0 0\nvertex 0 0 10\nendloop\nendfacet\n"
+      "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 10 0\nvertex 10 0 "
+      "0\nendloop\nendfacet\n"
+      "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 10 0 0\nvertex 0 0 "
+      "10\nendloop\nendfacet\n"
+      "facet normal 1 1 1\nouter loop\nvertex 10 0 0\nvertex 0 10 0\nvertex 0 0 "
+      "10\nendloop\nendfacet\n"
+      "facet normal -1 0 0\nouter loop\nvertex 0 10 0\nvertex 0 0 0\nvertex 0 0 "
+      "10\nendloop\nendfacet\n"
       "endsolid tetra\n";
   const MeshParts m = loadMeshFile(dir.write("tetra.stl", stl));
   ASSERT_EQ(m.parts.size(), 1u);

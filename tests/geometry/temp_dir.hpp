@@ -20,8 +20,8 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = fmt::format("olp_{}_{}_{}", info->test_suite_name(), info->name(),
-                                   ::getpid());
+    std::string name =
+        fmt::format("olp_{}_{}_{}", info->test_suite_name(), info->name(), ::getpid());
     for (char& c : name)
       if (c == '/') c = '_';  // parameterised tests
     path_ = std::filesystem::temp_directory_path() / name;

@@ -392,12 +392,23 @@ TEST_F(CellFile, WriteReadsBackToTheSameCellAndIsIdempotent) {
   EXPECT_NE(t1.find("fovy 333\n"), std::string::npos) << t1;
   EXPECT_NE(t1.find("polar 2000 -900 1 12.5\n"), std::string::npos) << t1;
   EXPECT_NE(t1.find("1 BS 0 0 0 90 0 0\n"), std::string::npos) << t1;
-  const std::vector<std::string> order = {
-      "CAMERA 1",        "CAMERA 3",         "LIGHT 1",           "LIGHT 2",
-      "MATERIALS",       "BGCOLOR",          "ROBOT MODELS",      "ROBOT GEOMETRY",
-      "OBJECT GEOMETRY", "ROBOT POSITIONS",  "OBJECT POSITIONS",  "ROBOT ATTRIBUTES",
-      "OBJECT ATTRIBUTES", "OBJECT NAMES",   "OBJECT PHYSICS",    "FLOOR",
-      "CHECKS"};
+  const std::vector<std::string> order = {"CAMERA 1",
+                                          "CAMERA 3",
+                                          "LIGHT 1",
+                                          "LIGHT 2",
+                                          "MATERIALS",
+                                          "BGCOLOR",
+                                          "ROBOT MODELS",
+                                          "ROBOT GEOMETRY",
+                                          "OBJECT GEOMETRY",
+                                          "ROBOT POSITIONS",
+                                          "OBJECT POSITIONS",
+                                          "ROBOT ATTRIBUTES",
+                                          "OBJECT ATTRIBUTES",
+                                          "OBJECT NAMES",
+                                          "OBJECT PHYSICS",
+                                          "FLOOR",
+                                          "CHECKS"};
   size_t previous = 0;
   for (const std::string& header : order) {
     const size_t at = ("\n" + t1).find("\n" + header + "\n");
@@ -410,8 +421,8 @@ TEST_F(CellFile, WriteReadsBackToTheSameCellAndIsIdempotent) {
 TEST_F(CellFile, RoundTripOfPosesInEveryOrientation) {
   // Poses read back within round-off from their written text, gimbal lock included.
   std::string text = "OBJECT GEOMETRY\n";
-  const double angles[][3] = {{0, 0, 0},     {90, 0, 0},     {-179.5, 33, 12}, {45, 90, 0},
-                              {10, -90, 0},  {0.1, 0.2, 0.3}, {180, 0, 180},   {-30, 60, -150}};
+  const double angles[][3] = {{0, 0, 0},    {90, 0, 0},      {-179.5, 33, 12}, {45, 90, 0},
+                              {10, -90, 0}, {0.1, 0.2, 0.3}, {180, 0, 180},    {-30, 60, -150}};
   const size_t n = std::size(angles);
   for (size_t i = 0; i < n; ++i) text += fmt::format("{} box 1 1 1\n", i + 1);
   text += "OBJECT POSITIONS\n";
@@ -425,8 +436,8 @@ TEST_F(CellFile, RoundTripOfPosesInEveryOrientation) {
 }
 
 TEST_F(CellFile, LoadsAFileWithPathsRelativeToItsFolder) {
-  const std::string path = dir_.write("cell.olp",
-                                      "OBJECT GEOMETRY\n1 meshes/two.byu 1\n2 box 10 10 10\n");
+  const std::string path =
+      dir_.write("cell.olp", "OBJECT GEOMETRY\n1 meshes/two.byu 1\n2 box 10 10 10\n");
   const Cell c = loadCell(path, loadTiny);
   EXPECT_EQ(c.path, path);
   EXPECT_EQ(c.base_dir, dir_.str());
@@ -436,8 +447,7 @@ TEST_F(CellFile, LoadsAFileWithPathsRelativeToItsFolder) {
   const TriangleMesh m = shapeMesh(c.objects[0].shape);
   EXPECT_NEAR(shapeVolume(c.objects[0].shape, &m), 1000.0 / 6.0, 1e-9);
   const std::string missing = in("none.olp");
-  EXPECT_EQ(inputErrorOf([&] { loadCell(missing, loadTiny); }),
-            missing + ": cannot read the file");
+  EXPECT_EQ(inputErrorOf([&] { loadCell(missing, loadTiny); }), missing + ": cannot read the file");
 }
 
 TEST_F(CellFile, WriterRefusesWhatNoFileCanHold) {
@@ -462,15 +472,14 @@ TEST_P(BrokenCellFile, IsAnInputErrorWithFileAndLine) {
   dir.write("three.byu", kThreeParts);
   dir.write("broken.byu", "1 4 4\n");
   std::string expected = GetParam().error;
-  if (auto at = expected.find("{dir}"); at != std::string::npos)
-    expected.replace(at, 5, dir.str());
+  if (auto at = expected.find("{dir}"); at != std::string::npos) expected.replace(at, 5, dir.str());
   EXPECT_EQ(inputErrorOf([&] { parseCell(GetParam().text, "bad.olp", dir.str(), loadTiny); }),
             expected);
 }
 
-const std::string kBox = "OBJECT GEOMETRY\n1 box 1 1 1\n";    // lines 1-2
-const std::string kTwoBoxes = kBox + "2 box 1 1 1\n";        // lines 1-3
-const std::string kRobot = "ROBOT MODELS\n1 TINY\n";          // lines 1-2
+const std::string kBox = "OBJECT GEOMETRY\n1 box 1 1 1\n";  // lines 1-2
+const std::string kTwoBoxes = kBox + "2 box 1 1 1\n";       // lines 1-3
+const std::string kRobot = "ROBOT MODELS\n1 TINY\n";        // lines 1-2
 
 INSTANTIATE_TEST_SUITE_P(
     Table, BrokenCellFile,
@@ -523,7 +532,8 @@ INSTANTIATE_TEST_SUITE_P(
                    "shininess), got 10"},
         BrokenCell{"material_colour", "MATERIALS\n1 .1 .1 .1 .6 .4 1.2 .5 .5 .5 10\n",
                    "bad.olp:2: MATERIALS: db: expected a value in 0..1, got 1.2"},
-        BrokenCell{"material_duplicate", "MATERIALS\n1 0 0 0 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 0 0 0 1\n",
+        BrokenCell{"material_duplicate",
+                   "MATERIALS\n1 0 0 0 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 0 0 0 1\n",
                    "bad.olp:3: MATERIALS: duplicate material 1 (first on line 2)"},
         BrokenCell{"bgcolor_fields", "BGCOLOR\n.1 .2\n",
                    "bad.olp:2: BGCOLOR: expected 3 fields (r g b), got 2"},
@@ -606,8 +616,7 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCell{"positions_no_geometry_section", "OBJECT POSITIONS\n1 0 0 0 0 0 0\n",
                    "bad.olp:2: OBJECT POSITIONS: object 1 has no geometry (OBJECT GEOMETRY "
                    "defines objects: none)"},
-        BrokenCell{"positions_duplicate",
-                   kBox + "OBJECT POSITIONS\n1 0 0 0 0 0 0\n1 1 0 0 0 0 0\n",
+        BrokenCell{"positions_duplicate", kBox + "OBJECT POSITIONS\n1 0 0 0 0 0 0\n1 1 0 0 0 0 0\n",
                    "bad.olp:5: OBJECT POSITIONS: duplicate object 1 (first on line 4)"},
         BrokenCell{"attributes_mode", kBox + "OBJECT ATTRIBUTES\n1 shiny\n",
                    "bad.olp:4: OBJECT ATTRIBUTES: expected flat, smooth, wire or box, got "
