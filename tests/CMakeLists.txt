@@ -1,0 +1,36 @@
+# One test executable for the whole tree. The test files mirror engine/ and robots/ file for
+# file; a part of the engine adds its tests by appending to OLP_TEST_SOURCES.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(OLP_TEST_SOURCES
+  core/error_test.cpp
+  core/pose_test.cpp
+  core/text_test.cpp
+  robot/kinematics_test.cpp
+  robot/robot_file_test.cpp
+  robot/robot_model_test.cpp
+  robots/jog_test.cpp
+  robots/robots_test.cpp
+  robots/rvm1_ik_test.cpp
+)
+
+add_executable(olp_tests ${OLP_TEST_SOURCES})
+target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(olp_tests PRIVATE olp::robots GTest::gtest_main olp_warnings)
+gtest_discover_tests(olp_tests DISCOVERY_TIMEOUT 60)
+
+# The `olp` command, run as a user runs it: one ctest test per case of cli/cli_test.sh.
+set(OLP_CLI_CASES
+  fk_straight_out
+  ik_round_trip
+  ik_unreachable_exits_1
+  bad_joint_count_exits_2
+  unknown_model_exits_2
+  version
+  help
+)
+foreach(case ${OLP_CLI_CASES})
+  add_test(NAME cli.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:olp> ${case})
+endforeach()

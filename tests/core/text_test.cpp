@@ -1,0 +1,260 @@
+// engine/core/text: numbers in the C locale, fixed-decimal output, the section grammar of
+// formats.md and its error messages.
+
+#include "engine/core/text.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "engine/core/error.hpp"
+
+namespace olp {
+namespace {
+
+std::string errorOf(std::string_view text, const std::string& name = "test.olp") {
+  try {
+    parseSectionText(text, name);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ParseDouble, Accepts) {
+  EXPECT_EQ(parseDouble("-12.5"), -12.5);
+  EXPECT_EQ(parseDouble(".5"), 0.5);
+  EXPECT_EQ(parseDouble("1e3"), 1000.0);
+  EXPECT_EQ(parseDouble("+2"), 2.0);
+  EXPECT_EQ(parseDouble("0"), 0.0);
+  EXPECT_EQ(parseDouble("-0.25e-2"), -0.0025);
+  EXPECT_EQ(parseDouble("589"), 589.0);
+  EXPECT_EQ(parseDouble("1E3"), 1000.0);
+}
+
+TEST(ParseDouble, Rejects) {
+  for (const char* s :
+       {"1,5", "abc", "",    "1.2.3", "nan",  "inf", "-inf", "NaN",   "infinity", "+",
+        "-",   "++2", "+-2", "1e",    "0x10", " 1",  "1 ",   "1e999", "12mm",     "."})
+    EXPECT_FALSE(parseDouble(s).has_value()) << "'" << s << "'";
+}
+
+TEST(ParseInt, AcceptsAndRejects) {
+  EXPECT_EQ(parseInt("42"), 42);
+  EXPECT_EQ(parseInt("+7"), 7);
+  EXPECT_EQ(parseInt("-3"), -3);
+  for (const char* s : {"", "4.0", "1e2", "x", "+", "+-1", "--1", " 1"})
+    EXPECT_FALSE(parseInt(s).has_value()) << "'" << s << "'";
+}
+
+TEST(SplitFields, OnAnyWhiteSpace) {
+  EXPECT_EQ(splitFields("  a \tb  c\r"), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_TRUE(splitFields(" \t ").empty());
+}
+
+TEST(FormatFixed, NeverNegativeZero) {
+  EXPECT_EQ(formatFixed(-0.04, 1), "0.0");
+  EXPECT_EQ(formatFixed(-0.0, 1), "0.0");
+  EXPECT_EQ(formatFixed(-1e-20, 1), "0.0");
+  EXPECT_EQ(formatFixed(-0.004, 2), "0.00");
+  EXPECT_EQ(formatFixed(-0.4, 0), "0");
+  EXPECT_EQ(formatFixed(-1e-12, 4), "0.0000");
+  EXPECT_EQ(formatFixed(0.0, 1), "0.0");
+}
+
+TEST(FormatFixed, Values) {
+  EXPECT_EQ(formatFixed(589, 1), "589.0");
+  EXPECT_EQ(formatFixed(-90, 1), "-90.0");
+  EXPECT_EQ(formatFixed(-0.06, 1), "-0.1");
+  EXPECT_EQ(formatFixed(349.94, 1), "349.9");
+  EXPECT_EQ(formatFixed(-64.46, 1), "-64.5");
+  EXPECT_EQ(formatFixed(2.5, 3), "2.500");
+  EXPECT_EQ(formatFixed(-10.04, 1), "-10.0");
+}
+
+TEST(FormatNumber, ShortestRoundTrip) {
+  EXPECT_EQ(formatNumber(0.1), "0.1");
+  EXPECT_EQ(formatNumber(589), "589");
+  EXPECT_EQ(formatNumber(-0.0), "0");
+  EXPECT_EQ(formatNumber(-12.5), "-12.5");
+  for (double v : {1.0 / 3.0, 2.0 / 7.0 * 1e5, 123456.789, -1e-7, 6.02214076e23})
+    EXPECT_EQ(std::stod(formatNumber(v)), v) << formatNumber(v);
+}
+
+TEST(ParseNumberList, CommaSeparated) {
+  EXPECT_EQ(parseNumberList("-90,24.4,-64.5,40.2,0"),
+            (std::vector<double>{-90, 24.4, -64.5, 40.2, 0}));
+  EXPECT_EQ(parseNumberList(" 1 , 2 "), (std::vector<double>{1, 2}));
+  EXPECT_EQ(parseNumberList("7"), (std::vector<double>{7}));
+  for (const char* s : {"", "1,,2", "1,2,", ",1", "1;2", "1 2", "a,b"})
+    EXPECT_FALSE(parseNumberList(s).has_value()) << "'" << s << "'";
+}
+
+TEST(SectionGrammar, HeadersRecordsAndComments) {
+  const std::string text =
+      "# a comment before anything\n"
+      "\n"
+      "OBJECT POSITIONS\n"
+      "1 0 0 0 0 0 0   # a comment after a record\n"
+      "   # an indented comment\n"
+      "2 10 -5 .5 90 0 0\n"
+      "CAMERA 3\n"
+      "from 1 2 3\n"
+      "ROBOT\n";
+  const SectionFile f = parseSectionText(text, "cells/x.olp");
+  EXPECT_EQ(f.path, "cells/x.olp");
+  ASSERT_EQ(f.sections.size(), 3u);
+
+  const Section& s0 = f.sections[0];
+  EXPECT_EQ(s0.name, "OBJECT POSITIONS");
+  EXPECT_EQ(s0.header, "OBJECT POSITIONS");
+  EXPECT_FALSE(s0.index.has_value());
+  EXPECT_EQ(s0.line, 3);
+  ASSERT_EQ(s0.records.size(), 2u);
+  EXPECT_EQ(s0.records[0].line, 4);
+  EXPECT_EQ(s0.records[0].fields, (std::vector<std::string>{"1", "0", "0", "0", "0", "0", "0"}));
+  EXPECT_EQ(s0.records[1].line, 6);
+  EXPECT_EQ(s0.records[1][3], ".5");
+  EXPECT_EQ(s0.records[1].section, "OBJECT POSITIONS");
+  EXPECT_EQ(s0.records[1].path, "cells/x.olp");
+
+  const Section& s1 = f.sections[1];
+  EXPECT_EQ(s1.name, "CAMERA");
+  EXPECT_EQ(s1.header, "CAMERA 3");
+  EXPECT_EQ(s1.index, 3);
+  EXPECT_EQ(s1.line, 7);
+  ASSERT_EQ(s1.records.size(), 1u);
+  EXPECT_EQ(s1.records[0].section, "CAMERA 3");
+
+  EXPECT_EQ(f.sections[2].name, "ROBOT");
+  EXPECT_TRUE(f.sections[2].records.empty());
+  EXPECT_EQ(f.sections[2].line, 9);
+}
+
+TEST(SectionGrammar, HeaderSpacingIsNormalised) {
+  const SectionFile f = parseSectionText("  OBJECT\t  POSITIONS  \nCAMERA   12\n", "x");
+  ASSERT_EQ(f.sections.size(), 2u);
+  EXPECT_EQ(f.sections[0].header, "OBJECT POSITIONS");
+  EXPECT_EQ(f.sections[1].header, "CAMERA 12");
+  EXPECT_EQ(f.sections[1].index, 12);
+}
+
+TEST(SectionGrammar, WhatIsNotAHeader) {
+  // Lower case, a mixed word, two indices or a word after the index make a record.
+  const SectionFile f =
+      parseSectionText("JOINTS\nwaist 1\nCAMERA 3 4\nCAMERA 3 x\nRvm1\nR 2.5\n", "x");
+  ASSERT_EQ(f.sections.size(), 1u);
+  EXPECT_EQ(f.sections[0].records.size(), 5u);
+}
+
+TEST(SectionGrammar, CrLfLineEndsAndNoFinalNewline) {
+  const SectionFile f = parseSectionText("JOINTS\r\n1 2\r\n\r\nTOOL\r\n0 0 179", "x");
+  ASSERT_EQ(f.sections.size(), 2u);
+  EXPECT_EQ(f.sections[0].name, "JOINTS");
+  EXPECT_EQ(f.sections[0].records[0].fields, (std::vector<std::string>{"1", "2"}));
+  ASSERT_EQ(f.sections[1].records.size(), 1u);
+  EXPECT_EQ(f.sections[1].records[0].line, 5);
+  EXPECT_EQ(f.sections[1].records[0][2], "179");
+}
+
+TEST(SectionGrammar, EmptyText) {
+  EXPECT_TRUE(parseSectionText("", "x").sections.empty());
+  EXPECT_TRUE(parseSectionText("# only a comment\n\n", "x").sections.empty());
+}
+
+TEST(SectionGrammar, RecordBeforeAnyHeaderIsAnError) {
+  EXPECT_EQ(errorOf("1 2 3\nJOINTS\n"), "test.olp:1: expected a section header before '1'");
+  EXPECT_EQ(errorOf("# comment\n\n  waist 1 2\n"),
+            "test.olp:3: expected a section header before 'waist'");
+  EXPECT_EQ(errorOf("CAMERA 3 4\n"), "test.olp:1: expected a section header before 'CAMERA'");
+}
+
+Record recordOf(std::string_view text) {
+  return parseSectionText(text, "cells/pallet.olp").sections.at(0).records.at(0);
+}
+
+std::string failureOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Record, ExpectFieldsMessage) {
+  // The example of formats.md, word for word.
+  const Record r = recordOf("OBJECT POSITIONS\n\n1 0 0 0 0 0\n");
+  EXPECT_EQ(failureOf([&] { r.expectFields(7, "n x y z rz ry rx"); }),
+            "cells/pallet.olp:3: OBJECT POSITIONS: expected 7 fields (n x y z rz ry rx), got 6");
+  EXPECT_EQ(failureOf([&] { r.expectFields(1, "name"); }),
+            "cells/pallet.olp:3: OBJECT POSITIONS: expected 1 field (name), got 6");
+  EXPECT_EQ(failureOf([&] { r.expectFields(2, 4, "a b [c d]"); }),
+            "cells/pallet.olp:3: OBJECT POSITIONS: expected 2 to 4 fields (a b [c d]), got 6");
+  EXPECT_EQ(failureOf([&] { r.expectFields(6, "x y z rz ry rx"); }), "(no error)");
+  EXPECT_EQ(failureOf([&] { r.expectFields(5, 7, "x"); }), "(no error)");
+}
+
+TEST(Record, NumberAndInteger) {
+  const Record r = recordOf("CAMERA 2\n7 1,5 -3 x\n");
+  EXPECT_EQ(r.number(0, "n"), 7.0);
+  EXPECT_EQ(r.number(2, "z"), -3.0);
+  EXPECT_EQ(failureOf([&] { r.number(1, "y"); }),
+            "cells/pallet.olp:2: CAMERA 2: y: expected a number, got '1,5'");
+  EXPECT_EQ(failureOf([&] { r.number(9, "w"); }),
+            "cells/pallet.olp:2: CAMERA 2: w: expected a number, got ''");
+  EXPECT_EQ(r.integer(0, "n", 1, 10), 7);
+  EXPECT_EQ(failureOf([&] { r.integer(0, "n", 1, 5); }),
+            "cells/pallet.olp:2: CAMERA 2: n 7 out of range 1..5");
+  EXPECT_EQ(failureOf([&] { r.integer(3, "n", 1, 5); }),
+            "cells/pallet.olp:2: CAMERA 2: n: expected an integer, got 'x'");
+  EXPECT_EQ(failureOf([&] { r.fail("something else"); }),
+            "cells/pallet.olp:2: CAMERA 2: something else");
+}
+
+TEST(SectionFile, Fail) {
+  const SectionFile f = parseSectionText("JOINTS\n", "a.robot");
+  EXPECT_EQ(failureOf([&] { f.fail(1, "JOINTS: expected at least one joint"); }),
+            "a.robot:1: JOINTS: expected at least one joint");
+}
+
+class TextFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::path(::testing::TempDir()) /
+           ("olp_text_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(TextFiles, WriteAtomicallyThenRead) {
+  const auto p = dir_ / "out.txt";
+  writeFileAtomically(p, "first\n");
+  writeFileAtomically(p, "PD 1, 0.0\r\nEND\r\n");
+  EXPECT_EQ(readTextFile(p), "PD 1, 0.0\r\nEND\r\n");
+  // Nothing but the file is left beside it.
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir_)) ++entries;
+  EXPECT_EQ(entries, 1);
+}
+
+TEST_F(TextFiles, ReadMissingFileNamesIt) {
+  const auto p = dir_ / "missing.olp";
+  EXPECT_EQ(failureOf([&] { readTextFile(p); }), p.string() + ": cannot read the file");
+}
+
+TEST_F(TextFiles, WriteIntoMissingFolderFails) {
+  const auto p = dir_ / "no" / "such" / "out.txt";
+  EXPECT_EQ(failureOf([&] { writeFileAtomically(p, "x"); }),
+            p.string() + ": cannot write the file");
+  EXPECT_FALSE(std::filesystem::exists(p));
+}
+
+}  // namespace
+}  // namespace olp

@@ -1,0 +1,57 @@
+#pragma once
+// What several test files share: the bundled RV-M1 model, seeded joint samples, pose
+// comparisons. Random tests use fixed seeds so that a failure reproduces.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "engine/core/pose.hpp"
+#include "engine/robot/robot_model.hpp"
+#include "robots/robots.hpp"
+
+namespace olp::test {
+
+/// The bundled RV-M1 model, loaded once.
+inline const RobotModel& rvm1() {
+  static const RobotModel m = robots::loadModel("rvm1");
+  return m;
+}
+
+/// Joint values drawn uniformly in each joint's range.
+inline JointVector randomInRange(const RobotModel& m, std::mt19937& rng) {
+  JointVector q(m.dof());
+  for (int i = 0; i < m.dof(); ++i)
+    q[i] = std::uniform_real_distribution<double>(m.joints[static_cast<size_t>(i)].min,
+                                                  m.joints[static_cast<size_t>(i)].max)(rng);
+  return q;
+}
+
+/// The largest joint difference, angles compared modulo 360 degrees.
+inline double jointDistanceDeg(const JointVector& a, const JointVector& b) {
+  double d = 0;
+  for (int i = 0; i < a.size(); ++i) d = std::max(d, std::abs(wrapDeg(a[i] - b[i])));
+  return d;
+}
+
+inline std::string str(const JointVector& q) {
+  std::string s;
+  for (int i = 0; i < q.size(); ++i) s += (i ? ", " : "") + std::to_string(q[i]);
+  return "(" + s + ")";
+}
+
+/// Position within `pos_tol` mm and every rotation entry within `rot_tol`.
+inline ::testing::AssertionResult posesNear(const Pose& a, const Pose& b, double pos_tol,
+                                            double rot_tol) {
+  const double dp = (a.translation() - b.translation()).norm();
+  const double dr = (a.linear() - b.linear()).cwiseAbs().maxCoeff();
+  if (dp <= pos_tol && dr <= rot_tol) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << "position differs by " << dp << " mm, rotation by " << dr << "\n"
+         << a.matrix() << "\nvs\n"
+         << b.matrix();
+}
+
+}  // namespace olp::test
