@@ -34,3 +34,7 @@ foreach(case ${OLP_CLI_CASES})
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:olp> ${case})
 endforeach()
+
+if(OLP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
