@@ -15,9 +15,19 @@ set(OLP_TEST_SOURCES
   robots/rvm1_ik_test.cpp
 )
 
+# engine/geometry and engine/io: meshes, the .olp and .pts files.
+list(APPEND OLP_TEST_SOURCES geometry/mesh_test.cpp io/olp_file_test.cpp io/pts_file_test.cpp)
+
+# engine/collision: FCL distances (checked against Bullet), the collision world.
+list(APPEND OLP_TEST_SOURCES collision/distance_test.cpp collision/world_test.cpp)
+
+# engine/path and the RV-M1's device code: splines, timing, held objects, dialects.
+list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/motion_test.cpp robots/rvm1_dialects_test.cpp)
+
 add_executable(olp_tests ${OLP_TEST_SOURCES})
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(olp_tests PRIVATE olp::robots GTest::gtest_main olp_warnings)
+target_link_libraries(olp_tests PRIVATE olp::robots olp::io olp::collision
+                      olp::collision_bullet_reference olp::vet GTest::gtest_main olp_warnings)
 gtest_discover_tests(olp_tests DISCOVERY_TIMEOUT 60)
 
 # The `olp` command, run as a user runs it: one ctest test per case of cli/cli_test.sh.

@@ -19,6 +19,31 @@ double Cubic::maxSlope() const {
   return v;
 }
 
+double Cubic::variation(double a, double b) const {
+  // Split [a, b] at the zeros of the slope c1 + 2 c2 tau + 3 c3 tau^2.
+  double cuts[4] = {a, a, a, b};
+  int n = 1;
+  const double A = 3 * c3, B = 2 * c2, C = c1;
+  auto add = [&](double r) {
+    if (r > a && r < b) cuts[n++] = r;
+  };
+  if (A != 0) {
+    const double disc = B * B - 4 * A * C;
+    if (disc > 0) {
+      const double s = std::sqrt(disc);
+      const double r1 = (-B - s) / (2 * A), r2 = (-B + s) / (2 * A);
+      add(std::min(r1, r2));
+      add(std::max(r1, r2));
+    }
+  } else if (B != 0) {
+    add(-C / B);
+  }
+  cuts[n++] = b;
+  double v = 0;
+  for (int i = 1; i < n; ++i) v += std::abs(value(cuts[i]) - value(cuts[i - 1]));
+  return v;
+}
+
 double Cubic::maxCurvature() const {
   return std::max(std::abs(curvature(0)), std::abs(curvature(1)));  // linear in tau
 }
@@ -26,13 +51,15 @@ double Cubic::maxCurvature() const {
 namespace {
 
 // The piece from theta0 to thetaf with end velocities v0, vf on the unit interval (Eqs. 3.27 -
-// 3.30 with tf = 1; velocities in units per piece).
+// 3.30 with tf = 1; velocities in units per piece). Eq. 3.30 as printed (and paths.md after
+// it) has (vf - v0) in a3; the cubic that meets its four conditions has (vf + v0), as in
+// Craig: with (vf - v0) a piece that starts moving misses its end point by 2 v0.
 Cubic unitCubic(double theta0, double thetaf, double v0, double vf) {
   Cubic c;
   c.c0 = theta0;
   c.c1 = v0;
   c.c2 = 3 * (thetaf - theta0) - (2 * v0 + vf);
-  c.c3 = -2 * (thetaf - theta0) + (vf - v0);
+  c.c3 = -2 * (thetaf - theta0) + (vf + v0);
   return c;
 }
 
@@ -178,6 +205,50 @@ JointVector Path::eval(double t, Derivative d) const {
     }
   }
   return out;
+}
+
+double Path::totalVariation(int joint, double t0, double t1) const {
+  if (t1 <= t0) return 0;
+  double v = 0;
+  for (const PathSegment& s : segments_) {
+    if (s.motion_time <= 0 || s.t_start >= t1) continue;
+    const double m_end = s.t_start + s.motion_time;
+    if (m_end <= t0) continue;
+    const double a = std::max(t0, s.t_start) - s.t_start, b = std::min(t1, m_end) - s.t_start;
+    const double h = s.piece_time;
+    for (size_t k = 0; k < s.pieces.size(); ++k) {
+      const double p0 = h * static_cast<double>(k), p1 = p0 + h;
+      if (p1 <= a || p0 >= b) continue;
+      const double ta = std::clamp((std::max(a, p0) - p0) / h, 0.0, 1.0);
+      const double tb = std::clamp((std::min(b, p1) - p0) / h, 0.0, 1.0);
+      v += s.pieces[k].joints[static_cast<size_t>(joint)].variation(ta, tb);
+    }
+  }
+  return v;
+}
+
+double Path::gripVariation(double t0, double t1) const {
+  if (t1 <= t0) return 0;
+  double v = 0;
+  for (const PathSegment& s : segments_) {
+    if (s.grip_time <= 0) continue;
+    const double a = std::max(t0, s.t_start), b = std::min(t1, s.t_start + s.grip_time);
+    if (b > a) v += std::abs(s.grip_to - s.grip_from) * (b - a) / s.grip_time;
+  }
+  return v;
+}
+
+std::vector<double> Path::breakpoints() const {
+  std::vector<double> t = {0.0, cycle_time_};
+  for (double a : arrival_) t.push_back(a);
+  for (const PathSegment& s : segments_) {
+    t.push_back(s.t_start);
+    t.push_back(s.t_start + s.motion_time);
+    if (s.grip_time > 0) t.push_back(s.t_start + s.grip_time);
+  }
+  std::sort(t.begin(), t.end());
+  t.erase(std::unique(t.begin(), t.end()), t.end());
+  return t;
 }
 
 JointVector Path::q(double t) const { return eval(t, Derivative::Value); }

@@ -20,6 +20,8 @@ struct Cubic {
   double value(double tau) const { return c0 + tau * (c1 + tau * (c2 + tau * c3)); }
   double slope(double tau) const { return c1 + tau * (2 * c2 + tau * 3 * c3); }
   double curvature(double tau) const { return 2 * c2 + 6 * c3 * tau; }
+  /// Total variation of the value over [a, b] within [0, 1].
+  double variation(double a, double b) const;
   /// Largest |slope| and |curvature| on [0, 1].
   double maxSlope() const;
   double maxCurvature() const;
@@ -68,6 +70,15 @@ class Path {
   JointVector qdd(double t) const;
   /// Gripper opening (mm) at time t.
   double grip(double t) const;
+
+  /// Total variation of joint j over [t0, t1] (deg or mm): the sum of |change| between the
+  /// moments its velocity changes sign. Bounds how far the joint turns within the interval.
+  double totalVariation(int joint, double t0, double t1) const;
+  /// Total variation of the gripper opening over [t0, t1] (mm).
+  double gripVariation(double t0, double t1) const;
+  /// The moments where a piece of the path begins or ends (every point's arrival, every
+  /// segment's start and the end of its motion), sorted, from 0 to the cycle time.
+  std::vector<double> breakpoints() const;
 
   /// When the robot arrives at point `index` (0-based).
   double arrivalTime(int index) const { return arrival_[static_cast<size_t>(index)]; }
