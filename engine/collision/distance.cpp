@@ -1,3 +1,10 @@
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 #include "engine/collision/distance.hpp"
 
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -219,6 +226,97 @@ std::string Geometry::describe() const {
   return {};
 }
 
+namespace {
+
+std::unique_ptr<btConvexShape> bulletShape(const Shape& s) {
+  std::unique_ptr<btConvexShape> shape;
+  switch (s.kind) {
+    case Shape::Kind::Box:
+      shape = std::make_unique<btBoxShape>(btVector3(s.box.x() / 2, s.box.y() / 2, s.box.z() / 2));
+      break;
+    case Shape::Kind::Cylinder:
+      shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, s.height / 2));
+      break;
+    case Shape::Kind::Sphere:
+      return std::make_unique<btSphereShape>(s.radius);  // its margin is its radius
+    case Shape::Kind::Mesh:
+      throw std::logic_error("penetration: a mesh is not a convex primitive");
+  }
+  shape->setMargin(0);
+  return shape;
+}
+
+btTransform bulletTransform(const Pose& X) {
+  const Mat3& R = X.linear();
+  const Vec3& p = X.translation();
+  return btTransform(btMatrix3x3(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
+                                 R(2, 1), R(2, 2)),
+                     btVector3(p.x(), p.y(), p.z()));
+}
+
+double unsignedDistance(const Geometry::Impl& ga, const fcl::Transform3d& tf_a,
+                        const Geometry::Impl& gb, const fcl::Transform3d& tf_b) {
+  fcl::DistanceRequestd request;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  request.distance_tolerance = 1e-9;
+  fcl::DistanceResultd result;
+  fcl::distance(ga.fcl.get(), tf_a, gb.fcl.get(), tf_b, request, result);
+  return result.min_distance;
+}
+
+// The depth and deepest points of two convex primitives that touch or interpenetrate.
+DistanceResult penetration(const Geometry& a, const fcl::Transform3d& tf_a, const Geometry& b,
+                           const fcl::Transform3d& tf_b, const Pose& X_SA, const Pose& X_SB) {
+  const Geometry::Impl& ga = a.impl();
+  const Geometry::Impl& gb = b.impl();
+  (void)X_SA;
+  (void)X_SB;
+  auto sa = bulletShape(ga.shape), sb = bulletShape(gb.shape);
+  btVoronoiSimplexSolver simplex;
+  btGjkEpaPenetrationDepthSolver epa;
+  btGjkPairDetector gjk(sa.get(), sb.get(), &simplex, &epa);
+  btDiscreteCollisionDetectorInterface::ClosestPointInput in;
+  in.m_transformA = bulletTransform(tf_a);
+  in.m_transformB = bulletTransform(tf_b);
+  btPointCollector out;
+  gjk.getClosestPoints(in, out, nullptr);
+
+  DistanceResult r;
+  if (out.m_hasResult) {
+    const Vec3 n(out.m_normalOnBInWorld.x(), out.m_normalOnBInWorld.y(), out.m_normalOnBInWorld.z());
+    const Vec3 p_B(out.m_pointInWorld.x(), out.m_pointInWorld.y(), out.m_pointInWorld.z());
+    const double depth = std::max(0.0, -static_cast<double>(out.m_distance));
+    // The certificate: A moved out along n by the depth (and a hair) no longer meets B.
+    fcl::Transform3d moved = tf_a;
+    moved.translation() += (depth + 1e-6) * n;
+    if (n.allFinite() && std::abs(n.norm() - 1) < 1e-6 && unsignedDistance(ga, moved, gb, tf_b) > 0) {
+      r.distance = -depth;
+      r.p_B = p_B;
+      r.p_A = p_B - depth * n;
+      return r;
+    }
+  }
+  // EPA did not converge to a depth that separates: FCL's collision test (MPR) gives an
+  // upper bound.
+  fcl::CollisionRequestd creq(8, true);
+  creq.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::CollisionResultd cres;
+  fcl::collide(ga.fcl.get(), tf_a, gb.fcl.get(), tf_b, creq, cres);
+  double depth = 0;
+  for (size_t i = 0; i < cres.numContacts(); ++i) {
+    const auto& ct = cres.getContact(i);
+    if (i == 0 || ct.penetration_depth > depth) {
+      depth = std::max(0.0, ct.penetration_depth);
+      r.p_A = ct.pos + 0.5 * depth * ct.normal;
+      r.p_B = ct.pos - 0.5 * depth * ct.normal;
+    }
+  }
+  r.distance = -depth;
+  return r;
+}
+
+}  // namespace
+
 DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, const Pose& X_SB,
                         bool signed_distance) {
   const Geometry::Impl& ga = a.impl();
@@ -264,13 +362,17 @@ DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, 
 
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
-  // FCL's signed distance (GJK, then EPA in penetration) is exact only for primitive pairs.
-  request.enable_signed_distance = signed_distance && both_convex;
   request.gjk_solver_type = fcl::GST_LIBCCD;
   request.distance_tolerance = 1e-9;  // mm; FCL's default (1e-6) leaves micrometre errors
   fcl::DistanceResultd result;
   fcl::distance(ga.fcl.get(), tf_a, gb.fcl.get(), tf_b, request, result);
   if (!(result.min_distance < std::numeric_limits<double>::max() / 2)) unsupported(a, b);
+  // In contact, FCL 0.7's signed distance (libccd's EPA) aborts on touching faces (a block
+  // standing on a table), and its collision test's depth (MPR) overestimates for cylinders.
+  // The depth comes from Bullet's GJK/EPA, checked: pushing A out along EPA's normal by its
+  // depth must separate the pair; where it does not, FCL's MPR depth (an upper bound) stands.
+  if (signed_distance && both_convex && result.min_distance <= 1e-9)
+    return penetration(a, tf_a, b, tf_b, X_SA, X_SB);
 
   r.distance = result.min_distance;
   r.p_A = result.nearest_points[0];

@@ -182,18 +182,20 @@ TEST(CollisionDistance, AgreesWithBulletEpaOnPenetratingConvexPairs) {
     SCOPED_TRACE(a.describe() + " / " + b.describe() + " pair " + std::to_string(i));
     EXPECT_LT(r.distance, 0);
     const double truth = supportDepth(a, X_SA, b, X_SB);
-    EXPECT_NEAR(-r.distance, truth, 1e-3 * (1 + truth));
-    if (std::abs(r.distance - ref.distance) > 0.02 * -ref.distance + 0.05) {
-      // Bullet's EPA now and then settles on a wrong face; the referee must side with FCL.
+    // Never shallower than the truth; exact but where EPA settles on a wrong face, which the
+    // separation check catches, and then a bounded overestimate (MPR).
+    EXPECT_GE(-r.distance, truth - 1e-3 * (1 + truth));
+    EXPECT_LE(-r.distance, truth + 0.02 * truth + 0.05);
+    if (std::abs(-r.distance - truth) > 1e-3 * (1 + truth)) {
       ++disagreements;
-      EXPECT_GT(std::abs(-ref.distance - truth), 0.02 * truth + 0.05);
+      EXPECT_GT(std::abs(-ref.distance - truth), 1e-3 * (1 + truth)) << "exact EPA was not used";
     }
     // Without the depth, a penetrating pair reads as touching.
     EXPECT_EQ(distance(Geometry::fromShape(a), X_SA, Geometry::fromShape(b), X_SB, false).distance,
               0.0);
   }
   EXPECT_EQ(penetrating, 200);
-  EXPECT_LE(disagreements, 4);  // Bullet agrees on at least 98% of them
+  EXPECT_LE(disagreements, 4);  // exact on at least 98% of them
 }
 
 TEST(CollisionDistance, PrimitivesStandOnTheirBottomFace) {
