@@ -4,6 +4,11 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
+#include "engine/io/olp_file.hpp"
+#include "engine/io/pts_file.hpp"
+#include "robots/robots.hpp"
+
+#include <iostream>
 
 namespace olp::cli {
 
@@ -40,6 +45,26 @@ nlohmann::json poseJson(const Pose& X) {
     rows.push_back(row);
   }
   return rows;
+}
+
+Cell loadCellFile(const std::string& path) {
+  return loadCell(path, [](const std::string& name, const std::string& cell_dir) {
+    return robots::loadModel(name, {std::filesystem::path(cell_dir)});
+  });
+}
+
+Program loadProgramFor(const std::string& path, const Cell& cell) {
+  Program p = loadProgram(path);
+  checkProgramForCell(p, cell);
+  return p;
+}
+
+void writeOutput(const std::string& out, const std::string& text) {
+  if (out.empty() || out == "-") {
+    std::cout << text << std::flush;
+    return;
+  }
+  writeFileAtomically(out, text);
 }
 
 }  // namespace olp::cli

@@ -3,10 +3,14 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "engine/cell/cell.hpp"
+#include "engine/path/program.hpp"
+#include "engine/report/report.hpp"
 #include "engine/robot/robot_model.hpp"
 
 namespace olp::cli {
@@ -24,6 +28,30 @@ struct Command {
 
 Command addFk(CLI::App& app);
 Command addIk(CLI::App& app);
+Command addInfo(CLI::App& app);
+Command addPath(CLI::App& app);
+Command addExport(CLI::App& app);
+Command addVet(CLI::App& app);
+
+/// The vetting options `vet` and `export` share.
+struct VetOptions {
+  std::optional<double> clearance;
+  bool strict = false;
+};
+void addVetOptions(CLI::App& app, VetOptions& o);
+/// Reads the cell and program and vets them.
+Report runVet(const std::string& cell_path, const std::string& program_path, const VetOptions& o);
+/// 0 for a pass (or warnings without strict), 1 otherwise.
+int vetExit(const Report& r, bool strict);
+
+/// Reads a cell, its robots' models looked up in the cell's folder and then among the built-in
+/// models.
+Cell loadCellFile(const std::string& path);
+/// Reads a program and checks it against the cell (one OBJECT STATUS flag per object).
+Program loadProgramFor(const std::string& path, const Cell& cell);
+
+/// Writes `text` to `out` ("-" or "" = standard output), whole or not at all.
+void writeOutput(const std::string& out, const std::string& text);
 
 /// Parses "a,b,c" into n numbers (n = 0: any count); `what` names the option in errors.
 std::vector<double> parseList(const std::string& s, const std::string& what, size_t n = 0);

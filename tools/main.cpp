@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   CLI::App app{"olp: off-line programming and path vetting for robot workcells (RV-M1)"};
   app.set_version_flag("--version", std::string("olp ") + OLP_VERSION);
   app.require_subcommand(1);
-  std::vector<Command> commands = {addFk(app), addIk(app)};
+  std::vector<Command> commands = {addFk(app),   addIk(app),    addInfo(app),
+                                   addPath(app), addExport(app), addVet(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

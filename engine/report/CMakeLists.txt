@@ -1,0 +1,3 @@
+olp_library(olp_report olp::report
+  SOURCES report.cpp
+  DEPS olp::core nlohmann_json::nlohmann_json)

@@ -1,0 +1,125 @@
+#include "engine/report/report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "engine/core/text.hpp"
+
+namespace olp {
+
+bool Report::hasFailures() const {
+  return std::any_of(findings.begin(), findings.end(),
+                     [](const Finding& f) { return f.severity == Severity::Fail; });
+}
+
+bool Report::hasWarnings() const {
+  return std::any_of(findings.begin(), findings.end(),
+                     [](const Finding& f) { return f.severity == Severity::Warn; });
+}
+
+std::string Report::verdict() const {
+  if (hasFailures()) return "fail";
+  if (hasWarnings()) return "warn";
+  return "pass";
+}
+
+namespace {
+// Rounded for people and diffs: 1e-6 s, 1e-4 mm.
+double r6(double v) { return std::round(v * 1e6) / 1e6; }
+double r4(double v) { return std::round(v * 1e4) / 1e4; }
+}  // namespace
+
+std::string reportJson(const Report& r) {
+  using nlohmann::json;
+  json j;
+  j["format"] = "olp-vet-report";
+  j["version"] = 1;
+  j["cell"] = r.cell;
+  j["program"] = r.program;
+  j["robot"] = r.robot;
+  j["settings"] = {{"clearance", r.clearance},
+                   {"tolerance", r.tolerance},
+                   {"grasp_tolerance", r.grasp_tolerance},
+                   {"physics", r.physics}};
+  j["verdict"] = r.verdict();
+  j["cycle_time"] = r6(r.cycle_time);
+  j["segments"] = json::array();
+  for (const auto& s : r.segments) {
+    json js = {{"index", s.index},         {"from_point", s.from_point}, {"to_point", s.to_point},
+               {"t_start", r6(s.t_start)}, {"t_end", r6(s.t_end)}};
+    js["min_clearance"] = s.min_clearance ? json(r4(*s.min_clearance)) : json();
+    js["closest"] = s.min_clearance ? json(s.closest) : json::array();
+    js["limiting_joint"] = s.limiting_joint.empty() ? json() : json(s.limiting_joint);
+    j["segments"].push_back(js);
+  }
+  j["findings"] = json::array();
+  for (const auto& f : r.findings) {
+    json jf = {{"kind", f.kind},
+               {"severity", f.severity == Severity::Fail ? "fail" : "warn"},
+               {"segment", f.segment},
+               {"bodies", f.bodies},
+               {"t_start", r6(f.t_start)},
+               {"t_end", r6(f.t_end)},
+               {"t_worst", r6(f.t_worst)}};
+    if (f.point) jf["point"] = f.point;
+    jf["distance"] = f.distance ? json(r4(*f.distance)) : json();
+    jf["points"] = json::array();
+    for (const Vec3& p : f.points) jf["points"].push_back({r4(p.x()), r4(p.y()), r4(p.z())});
+    jf["message"] = f.message;
+    j["findings"].push_back(jf);
+  }
+  j["grasps"] = json::array();
+  for (const auto& g : r.grasps)
+    j["grasps"].push_back({{"point", g.point},
+                           {"object", g.object},
+                           {"ok", g.ok},
+                           {"finger_gaps", {r4(g.finger_gaps[0]), r4(g.finger_gaps[1])}}});
+  j["placements"] = json::array();
+  for (const auto& p : r.placements)
+    j["placements"].push_back({{"point", p.point},
+                               {"object", p.object},
+                               {"ok", p.ok},
+                               {"drift", r4(p.drift)},
+                               {"tilt", r4(p.tilt)}});
+  j["stats"] = {{"distance_queries", r.distance_queries},
+                {"elapsed_ms", std::round(r.elapsed_ms * 10) / 10}};
+  return j.dump(2) + "\n";
+}
+
+std::string reportText(const Report& r) {
+  std::string out;
+  out += fmt::format("cell: {}\nprogram: {}\nrobot: {}\n", r.cell, r.program, r.robot);
+  out += fmt::format("checks: clearance {} mm, tolerance {} mm, grasp_tolerance {} mm, physics {}\n",
+                     formatNumber(r.clearance), formatNumber(r.tolerance),
+                     formatNumber(r.grasp_tolerance), r.physics ? "on" : "off");
+  out += fmt::format("cycle time: {} s, {} segments\n", formatFixed(r.cycle_time, 3),
+                     r.segments.size());
+  out += fmt::format("{:>7}  {:<10} {:>9} {:>9}  {:>13}  {}\n", "segment", "points", "start s",
+                     "end s", "clearance mm", "closest");
+  for (const auto& s : r.segments) {
+    out += fmt::format("{:>7}  {:<10} {:>9} {:>9}  {:>13}  {}\n", s.index,
+                       fmt::format("{} -> {}", s.from_point, s.to_point), formatFixed(s.t_start, 3),
+                       formatFixed(s.t_end, 3),
+                       s.min_clearance ? formatFixed(*s.min_clearance, 2) : std::string("-"),
+                       s.min_clearance ? s.closest[0] + " / " + s.closest[1] : std::string());
+  }
+  for (const auto& g : r.grasps)
+    out += fmt::format("grasp at point {}: {} {} (finger gaps {} / {} mm)\n", g.point, g.object,
+                       g.ok ? "ok" : "FAILED", formatFixed(g.finger_gaps[0], 2),
+                       formatFixed(g.finger_gaps[1], 2));
+  for (const auto& p : r.placements)
+    out += fmt::format("placement at point {}: {} {} (drift {} mm, tilt {} deg)\n", p.point,
+                       p.object, p.ok ? "ok" : "FAILED", formatFixed(p.drift, 2),
+                       formatFixed(p.tilt, 2));
+  if (r.findings.empty()) out += "findings: none\n";
+  for (const auto& f : r.findings)
+    out += fmt::format("{} {}: {}\n", f.severity == Severity::Fail ? "FAIL" : "warn", f.kind,
+                       f.message);
+  out += fmt::format("verdict: {} ({} distance queries, {} ms)\n", r.verdict(), r.distance_queries,
+                     formatFixed(r.elapsed_ms, 1));
+  return out;
+}
+
+}  // namespace olp

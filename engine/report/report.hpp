@@ -1,0 +1,75 @@
+#pragma once
+// The vet report of vetting.md: findings, per-segment clearance, grasps, placements; as
+// JSON (format "olp-vet-report", version 1) and as text for people.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/core/pose.hpp"
+
+namespace olp {
+
+enum class Severity { Warn, Fail };
+
+struct Finding {
+  std::string kind;  ///< collision, near_miss, self_collision, joint_limit, unreachable,
+                     ///< missed_grasp, grasp_crush, open_grasp, release_closed,
+                     ///< placement_drift, dropped, disturbed
+  Severity severity = Severity::Fail;
+  int segment = 0;   ///< the segment of t_worst (0: before any motion)
+  int point = 0;     ///< the program point a finding at a point concerns (0: none)
+  std::vector<std::string> bodies;
+  double t_start = 0, t_end = 0, t_worst = 0;
+  std::optional<double> distance;  ///< mm at t_worst (negative: penetration depth)
+  std::vector<Vec3> points;        ///< nearest or deepest points in {S}
+  std::string message;
+};
+
+struct SegmentSummary {
+  int index = 0, from_point = 0, to_point = 0;
+  double t_start = 0, t_end = 0;
+  std::optional<double> min_clearance;  ///< the closest unexpected pair within reach, mm
+  std::array<std::string, 2> closest;
+  std::string limiting_joint;  ///< a joint's name, "gripper" or ""
+};
+
+struct GraspOutcome {
+  int point = 0;
+  std::string object;
+  bool ok = false;
+  std::array<double, 2> finger_gaps{};  ///< left, right: mm from each finger to the object
+};
+
+struct PlacementOutcome {
+  int point = 0;
+  std::string object;
+  bool ok = true;
+  double drift = 0, tilt = 0;  ///< mm, deg from the pose at release
+};
+
+struct Report {
+  std::string cell, program, robot;
+  double clearance = 0, tolerance = 0, grasp_tolerance = 0;
+  bool physics = false;
+  double cycle_time = 0;
+  std::vector<SegmentSummary> segments;
+  std::vector<Finding> findings;  ///< sorted by time
+  std::vector<GraspOutcome> grasps;
+  std::vector<PlacementOutcome> placements;
+  long distance_queries = 0;
+  double elapsed_ms = 0;
+
+  /// "pass" (no findings), "warn" (warnings only) or "fail".
+  std::string verdict() const;
+  bool hasFailures() const;
+  bool hasWarnings() const;
+};
+
+/// The JSON report of vetting.md, as text (two-space indentation).
+std::string reportJson(const Report& r);
+/// The report for people.
+std::string reportText(const Report& r);
+
+}  // namespace olp

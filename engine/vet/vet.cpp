@@ -1,0 +1,644 @@
+#include "engine/vet/vet.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "engine/collision/world.hpp"
+#include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
+#include "engine/geometry/mesh.hpp"
+#include "engine/path/motion.hpp"
+#include "engine/vet/bounds.hpp"
+#include "engine/vet/sweep.hpp"
+
+namespace olp::vet {
+
+bool wildcardMatch(const std::string& pattern, const std::string& name) {
+  // Greedy match with backtracking to the last '*'.
+  size_t p = 0, n = 0, star = std::string::npos, mark = 0;
+  while (n < name.size()) {
+    if (p < pattern.size() && pattern[p] == name[n]) {
+      ++p, ++n;
+    } else if (p < pattern.size() && pattern[p] == '*') {
+      star = p++, mark = n;
+    } else if (star != std::string::npos) {
+      p = star + 1, n = ++mark;
+    } else {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
+
+void VetSettings::validate() const {
+  if (!(checks.clearance >= 0)) throw InputError("clearance must not be negative");
+  if (!(checks.tolerance > 0)) throw InputError("tolerance must be positive");
+  if (!(checks.grasp_tolerance >= 0)) throw InputError("grasp_tolerance must not be negative");
+  if (!(horizon >= 0)) throw InputError("horizon must not be negative");
+  if (!(accuracy_fraction > 0 && accuracy_fraction < 1))
+    throw InputError("accuracy fraction must lie in (0, 1)");
+}
+
+namespace {
+
+using collision::Body;
+using collision::BodyKind;
+using collision::BodyPair;
+using collision::CollisionWorld;
+
+struct Span {
+  double t0 = 0, t1 = -1;
+  bool contains(double t) const { return t >= t0 && t <= t1; }
+};
+
+enum class PairClass { Skip, Expected, Normal };
+
+struct HoldSpans {
+  Span approach_grasp, held, retreat_grasp, approach_release, retreat_release;
+  std::vector<int> touching_at_grasp, touching_at_release;  // body indexes
+};
+
+// One pair's samples over the whole path, with the threshold each sample was taken under.
+struct Track {
+  std::vector<PairSample> samples;
+  std::vector<double> thresholds;
+  std::vector<bool> expected;
+};
+
+class Vetter {
+ public:
+  Vetter(const Cell& cell, const Program& program, const VetSettings& s)
+      : cell_(cell),
+        program_(program),
+        s_(s),
+        robot_(cell.robots.front()),
+        m_(robot_.model),
+        motion_(cell, program, Path::build(robot_.model, program)),
+        path_(motion_.path()),
+        world_(cell),
+        bounds_(robot_.model) {
+    accuracy_ = s.checks.tolerance * s.accuracy_fraction;
+    collision_depth_ = s.checks.tolerance - accuracy_;
+  }
+
+  Report run(const std::string& cell_name, const std::string& program_name) {
+    const auto start = std::chrono::steady_clock::now();
+    Report r;
+    r.cell = cell_name;
+    r.program = program_name;
+    r.robot = m_.name;
+    r.clearance = s_.checks.clearance;
+    r.tolerance = s_.checks.tolerance;
+    r.grasp_tolerance = s_.checks.grasp_tolerance;
+    r.physics = false;  // settling after release is not simulated yet
+    r.cycle_time = path_.cycleTime();
+
+    classifyBodies();
+    checkPoints(r);
+    checkJointLimits(r);
+    holdSpans();
+    sweep();
+    collectEvents(r);
+    checkGrasps(r);
+    segmentSummaries(r);
+
+    std::stable_sort(r.findings.begin(), r.findings.end(), [](const Finding& a, const Finding& b) {
+      return a.t_start != b.t_start ? a.t_start < b.t_start : a.t_worst < b.t_worst;
+    });
+    r.distance_queries = queries_;
+    r.elapsed_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  }
+
+ private:
+  // --- bodies -------------------------------------------------------------------------------
+
+  bool isRobotLink(int i) const { return world_.body(i).kind == BodyKind::RobotLink; }
+  bool isMovingLink(int i) const {
+    const Body& b = world_.body(i);
+    return b.kind == BodyKind::RobotLink && b.robot == 0 && !b.is_static;
+  }
+  const LinkGeometry& link(int i) const {
+    const Body& b = world_.body(i);
+    return cell_.robots[static_cast<size_t>(b.robot)].model.links[static_cast<size_t>(b.link)];
+  }
+  int linkFrame(int i) const {
+    const LinkGeometry& g = link(i);
+    const int n = cell_.robots[static_cast<size_t>(world_.body(i).robot)].model.dof();
+    return g.frame == LinkGeometry::kToolFrame ? n + 1 : g.frame;
+  }
+
+  void classifyBodies() {
+    for (int i = 0; i < world_.size(); ++i) {
+      if (!isMovingLink(i)) continue;
+      const LinkGeometry& g = link(i);
+      if (g.frame == LinkGeometry::kToolFrame) hand_.push_back(i);
+      if (g.slide != 0) fingers_.push_back(i);
+      if (g.slide > 0) finger_left_ = i;
+      if (g.slide < 0) finger_right_ = i;
+      link_attach_[i] = bounds_.attach(g.frame, bounds_.linkRadius(g), g.slide);
+    }
+    // What each robot's base stands on: bodies touching its frame-0 links at the start.
+    world_.update(motion_.stateAt(0));
+    for (int i = 0; i < world_.size(); ++i) {
+      const Body& b = world_.body(i);
+      if (b.kind != BodyKind::RobotLink || linkFrame(i) != 0) continue;
+      for (int j = 0; j < world_.size(); ++j) {
+        if (isRobotLink(j)) continue;
+        if (world_.distance({BodyPair{std::min(i, j), std::max(i, j)}, true}).distance <=
+            s_.checks.tolerance)
+          stands_on_.insert({std::min(i, j), std::max(i, j)});
+      }
+    }
+  }
+
+  bool adjacentLinks(int a, int b) const {
+    const Body& A = world_.body(a);
+    const Body& B = world_.body(b);
+    return A.robot == B.robot && std::abs(linkFrame(a) - linkFrame(b)) <= 1;
+  }
+
+  bool allowed(int a, int b) const {
+    const std::string& na = world_.body(a).name;
+    const std::string& nb = world_.body(b).name;
+    for (const auto& [p, q] : s_.checks.allow)
+      if ((wildcardMatch(p, na) && wildcardMatch(q, nb)) ||
+          (wildcardMatch(p, nb) && wildcardMatch(q, na)))
+        return true;
+    return false;
+  }
+
+  // --- points and joint ranges --------------------------------------------------------------
+
+  int segmentAt(double t) const {
+    const PathSegment* s = path_.segmentAt(t);
+    return s ? s->index : 0;
+  }
+  std::string segmentText(int seg) const {
+    for (const PathSegment& s : path_.segments())
+      if (s.index == seg)
+        return fmt::format("segment {} (points {} -> {})", s.index, s.from_point, s.to_point);
+    return "at the start";
+  }
+
+  void checkPoints(Report& r) const {
+    for (int k = 0; k < path_.pointCount(); ++k) {
+      const JointVector& q = path_.pointJoints(k);
+      const int j = m_.firstOutOfRange(q);
+      if (j < 0) continue;
+      const Joint& jt = m_.joints[static_cast<size_t>(j)];
+      Finding f;
+      f.kind = "unreachable";
+      f.point = program_.points[static_cast<size_t>(k)].number;
+      f.t_start = f.t_end = f.t_worst = path_.arrivalTime(k);
+      f.segment = segmentAt(f.t_worst);
+      f.message = fmt::format("point {}: joint {} ({}) = {} is outside its range {}..{}", f.point,
+                              j + 1, jt.name, formatNumber(q[j]), formatNumber(jt.min),
+                              formatNumber(jt.max));
+      r.findings.push_back(std::move(f));
+    }
+  }
+
+  void checkJointLimits(Report& r) const {
+    // Splines through via points can overshoot: find where each piece leaves the range while
+    // both its ends lie inside it.
+    for (const PathSegment& s : path_.segments()) {
+      if (s.motion_time <= 0) continue;
+      for (int j = 0; j < m_.dof(); ++j) {
+        const Joint& jt = m_.joints[static_cast<size_t>(j)];
+        bool in = false;
+        double t_in = 0, worst = 0, t_worst = 0;
+        const int steps = 400;
+        auto flush = [&](double t_out) {
+          Finding f;
+          f.kind = "joint_limit";
+          f.t_start = t_in;
+          f.t_end = t_out;
+          f.t_worst = t_worst;
+          f.segment = s.index;
+          f.message = fmt::format("joint {} ({}) reaches {} beyond its range {}..{}, {}", j + 1,
+                                  jt.name, formatFixed(worst, 2), formatNumber(jt.min),
+                                  formatNumber(jt.max), segmentText(s.index));
+          r.findings.push_back(std::move(f));
+        };
+        for (size_t k = 0; k < s.pieces.size(); ++k) {
+          const Cubic& c = s.pieces[k].joints[static_cast<size_t>(j)];
+          const bool ends_in = c.value(0) >= jt.min - 1e-9 && c.value(0) <= jt.max + 1e-9 &&
+                               c.value(1) >= jt.min - 1e-9 && c.value(1) <= jt.max + 1e-9;
+          for (int i = 0; i <= steps; ++i) {
+            const double tau = static_cast<double>(i) / steps;
+            const double v = c.value(tau);
+            const double t = s.t_start + s.piece_time * (static_cast<double>(k) + tau);
+            const bool out = ends_in && (v < jt.min - 1e-9 || v > jt.max + 1e-9);
+            if (out && !in) in = true, t_in = t, worst = v, t_worst = t;
+            if (out && std::abs(v - std::clamp(v, jt.min, jt.max)) >
+                           std::abs(worst - std::clamp(worst, jt.min, jt.max)))
+              worst = v, t_worst = t;
+            if (!out && in) in = false, flush(t);
+          }
+        }
+        if (in) flush(s.t_start + s.motion_time);
+      }
+    }
+  }
+
+  // --- expected proximity -------------------------------------------------------------------
+
+  // The start of the last segment before point k in which the joints move, and the end of the
+  // first one after it.
+  double approachStart(int k) const {
+    const double t = path_.arrivalTime(k);
+    double start = t;
+    for (const PathSegment& s : path_.segments())
+      if (s.t_end() <= t + 1e-12 && s.motion_time > 0) start = s.t_start;
+    return start;
+  }
+  double retreatEnd(int k) const {
+    const double t = path_.arrivalTime(k);
+    for (const PathSegment& s : path_.segments())
+      if (s.t_start >= t - 1e-12 && s.motion_time > 0) return s.t_end();
+    return path_.cycleTime();
+  }
+
+  std::vector<int> touching(int object, double t) {
+    world_.update(motion_.stateAt(t));
+    const int ob = objectBody(object);
+    std::vector<int> out;
+    for (int j = 0; j < world_.size(); ++j) {
+      if (j == ob || isRobotLink(j)) continue;
+      if (world_.distance({BodyPair{std::min(ob, j), std::max(ob, j)}, true}).distance <=
+          s_.checks.grasp_tolerance)
+        out.push_back(j);
+    }
+    return out;
+  }
+
+  int objectBody(int object) const {
+    for (int i = 0; i < world_.size(); ++i)
+      if (world_.body(i).kind == BodyKind::Object && world_.body(i).object == object) return i;
+    return -1;
+  }
+
+  void holdSpans() {
+    for (const Hold& h : motion_.holds()) {
+      HoldSpans sp;
+      const double tg = h.t_grasp;
+      sp.approach_grasp = {approachStart(h.grasp_point), tg};
+      sp.retreat_grasp = {tg, retreatEnd(h.grasp_point)};
+      sp.touching_at_grasp = touching(h.object, tg);
+      if (h.release_point >= 0) {
+        sp.held = {tg, h.t_release};
+        sp.approach_release = {approachStart(h.release_point), h.t_release};
+        sp.retreat_release = {h.t_release, retreatEnd(h.release_point)};
+        sp.touching_at_release = touching(h.object, h.t_release);
+      } else {
+        sp.held = {tg, path_.cycleTime()};
+      }
+      spans_.push_back(std::move(sp));
+    }
+  }
+
+  PairClass classify(int a, int b, double tm) const {
+    if (isRobotLink(a) && isRobotLink(b) && adjacentLinks(a, b)) return PairClass::Skip;
+    if (stands_on_.count({a, b})) return PairClass::Skip;
+    if (allowed(a, b)) return PairClass::Skip;
+    bool expected = false;
+    for (size_t hi = 0; hi < spans_.size(); ++hi) {
+      const Hold& h = motion_.holds()[hi];
+      const HoldSpans& sp = spans_[hi];
+      const int ob = objectBody(h.object);
+      if (a != ob && b != ob) continue;
+      const int other = a == ob ? b : a;
+      const bool is_finger = std::find(fingers_.begin(), fingers_.end(), other) != fingers_.end();
+      const bool is_hand = std::find(hand_.begin(), hand_.end(), other) != hand_.end();
+      // The fingers on the part they grasp are the grasp check's business.
+      if (is_finger && (sp.approach_grasp.contains(tm) || sp.held.contains(tm)))
+        return PairClass::Skip;
+      if (is_hand && (sp.approach_grasp.contains(tm) || sp.held.contains(tm) ||
+                      sp.retreat_release.contains(tm)))
+        expected = true;
+      auto in = [&](const std::vector<int>& v) {
+        return std::find(v.begin(), v.end(), other) != v.end();
+      };
+      if (sp.retreat_grasp.contains(tm) && in(sp.touching_at_grasp)) expected = true;
+      if (sp.approach_release.contains(tm) && in(sp.touching_at_release)) expected = true;
+    }
+    return expected ? PairClass::Expected : PairClass::Normal;
+  }
+
+  // --- the sweep ----------------------------------------------------------------------------
+
+  const FkFrames& framesAt(double t) const {
+    if (t != fk_t_) {
+      fk_t_ = t;
+      fk_ = forwardKinematics(m_, path_.q(t), robot_.X_SB, robot_.X_WT);
+    }
+    return fk_;
+  }
+
+  // Body i's geometry frame at time t within the current window.
+  Pose poseAt(int i, double t) const {
+    const Body& b = world_.body(i);
+    if (isMovingLink(i)) return geometryPose(link(i), framesAt(t), path_.grip(t));
+    if (b.kind == BodyKind::Object) {
+      const int h = held_in_window_[static_cast<size_t>(b.object)];
+      if (h >= 0) return framesAt(t).X_ST * motion_.holds()[static_cast<size_t>(h)].X_TO;
+    }
+    return b.X_SG;
+  }
+
+  Attachment attachmentOf(int i) const {
+    if (isMovingLink(i)) return link_attach_.at(i);
+    const Body& b = world_.body(i);
+    if (b.kind == BodyKind::Object) {
+      const int h = held_in_window_[static_cast<size_t>(b.object)];
+      if (h >= 0)
+        return bounds_.attach(LinkGeometry::kToolFrame,
+                              MotionBounds::heldRadius(cell_.objects[static_cast<size_t>(b.object)].shape,
+                                                       motion_.holds()[static_cast<size_t>(h)].X_TO));
+    }
+    return Attachment{};
+  }
+
+  void sweep() {
+    const std::vector<double> bps = path_.breakpoints();
+    const Attachment still;
+    const double reach = s_.checks.clearance + s_.horizon;
+    for (size_t w = 1; w < bps.size(); ++w) {
+      const double wa = bps[w - 1], wb = bps[w];
+      if (wb - wa <= 1e-12) continue;
+      const double tm = 0.5 * (wa + wb);
+      held_in_window_.assign(cell_.objects.size(), -1);
+      for (size_t hi = 0; hi < motion_.holds().size(); ++hi) {
+        const Hold& h = motion_.holds()[hi];
+        if (tm >= h.t_grasp && tm < h.t_release) held_in_window_[static_cast<size_t>(h.object)] = static_cast<int>(hi);
+      }
+      world_.update(motion_.stateAt(wa));
+      std::vector<Attachment> att(static_cast<size_t>(world_.size()));
+      std::vector<double> moved(static_cast<size_t>(world_.size()), 0.0);
+      double max_moved = 0;
+      for (int i = 0; i < world_.size(); ++i) {
+        att[static_cast<size_t>(i)] = attachmentOf(i);
+        moved[static_cast<size_t>(i)] = bounds_.pairBound(path_, att[static_cast<size_t>(i)], still, wa, wb);
+        max_moved = std::max(max_moved, moved[static_cast<size_t>(i)]);
+      }
+      for (const BodyPair& p : world_.candidatePairs(reach + 2 * max_moved)) {
+        const Attachment& A = att[static_cast<size_t>(p.a)];
+        const Attachment& B = att[static_cast<size_t>(p.b)];
+        if (moved[static_cast<size_t>(p.a)] <= 0 && moved[static_cast<size_t>(p.b)] <= 0) continue;
+        // Boxes grown by each body's own motion bound.
+        Eigen::AlignedBox3d ba = world_.bounds(p.a), bb = world_.bounds(p.b);
+        ba.min().array() -= moved[static_cast<size_t>(p.a)];
+        ba.max().array() += moved[static_cast<size_t>(p.a)];
+        bb.min().array() -= moved[static_cast<size_t>(p.b)];
+        bb.max().array() += moved[static_cast<size_t>(p.b)];
+        if (ba.exteriorDistance(bb) > reach) continue;
+        const PairClass cls = classify(p.a, p.b, tm);
+        if (cls == PairClass::Skip) continue;
+
+        SweepRequest req;
+        req.t0 = wa;
+        req.t1 = wb;
+        req.threshold = cls == PairClass::Expected ? 0.0 : s_.checks.clearance;
+        req.accuracy = accuracy_;
+        const auto& ga = world_.body(p.a).geometry;
+        const auto& gb = world_.body(p.b).geometry;
+        const SweepResult res = sweepPair(
+            req,
+            [&](double t) {
+              const Pose Xa = poseAt(p.a, t), Xb = poseAt(p.b, t);
+              const collision::DistanceResult d = collision::distance(ga, Xa, gb, Xb, true);
+              return PairSample{t, d.distance, d.p_A, d.p_B};
+            },
+            [&](double t0, double t1) { return bounds_.pairBound(path_, A, B, t0, t1); });
+        queries_ += res.queries;
+        Track& tr = tracks_[p];
+        for (const PairSample& smp : res.samples) {
+          if (!tr.samples.empty() && smp.t <= tr.samples.back().t) continue;
+          tr.samples.push_back(smp);
+          tr.thresholds.push_back(req.threshold);
+          tr.expected.push_back(cls == PairClass::Expected);
+        }
+      }
+    }
+  }
+
+  // --- findings from the tracks -------------------------------------------------------------
+
+  std::string label(int i, double t) const {
+    const Body& b = world_.body(i);
+    if (b.kind == BodyKind::Object) {
+      for (const Hold& h : motion_.holds())
+        if (h.object == b.object && t >= h.t_grasp && t < h.t_release) return b.name + " (held)";
+    }
+    return b.name;
+  }
+
+  void collectEvents(Report& r) const {
+    for (const auto& [pair, tr] : tracks_) {
+      size_t i = 0;
+      const size_t n = tr.samples.size();
+      while (i < n) {
+        if (!(tr.samples[i].d < tr.thresholds[i])) {
+          ++i;
+          continue;
+        }
+        size_t j = i, worst = i;
+        while (j + 1 < n && tr.samples[j + 1].d < tr.thresholds[j + 1]) {
+          ++j;
+          if (tr.samples[j].d < tr.samples[worst].d) worst = j;
+        }
+        const PairSample& w = tr.samples[worst];
+        const bool penetrates = w.d < -collision_depth_;
+        if (penetrates || !tr.expected[worst]) {
+          Finding f;
+          const bool self = isRobotLink(pair.a) && isRobotLink(pair.b);
+          f.kind = penetrates ? (self ? "self_collision" : "collision") : "near_miss";
+          f.severity = penetrates ? Severity::Fail : Severity::Warn;
+          f.t_start = tr.samples[i].t;
+          f.t_end = tr.samples[j].t;
+          f.t_worst = w.t;
+          f.segment = segmentAt(w.t);
+          f.bodies = {world_.body(pair.a).name, world_.body(pair.b).name};
+          f.distance = w.d;
+          f.points = {w.p_A, w.p_B};
+          const std::string la = label(pair.a, w.t), lb = label(pair.b, w.t);
+          // Name the moving body first.
+          const bool a_first = isMovingLink(pair.a) || la.ends_with("(held)") || !isMovingLink(pair.b);
+          const std::string& first = a_first ? la : lb;
+          const std::string& second = a_first ? lb : la;
+          f.message = penetrates ? fmt::format("{} collides with {}, {} mm deep, {}", first, second,
+                                               formatFixed(-w.d, 1), segmentText(f.segment))
+                                 : fmt::format("{} comes within {} mm of {} (clearance {} mm), {}",
+                                               first, formatFixed(w.d, 1), second,
+                                               formatNumber(s_.checks.clearance),
+                                               segmentText(f.segment));
+          r.findings.push_back(std::move(f));
+        }
+        i = j + 1;
+      }
+    }
+  }
+
+  void checkGrasps(Report& r) {
+    for (size_t hi = 0; hi < motion_.holds().size(); ++hi) {
+      const Hold& h = motion_.holds()[hi];
+      const Object& ob = cell_.objects[static_cast<size_t>(h.object)];
+      const int point = program_.points[static_cast<size_t>(h.grasp_point)].number;
+      const double grip = path_.grip(h.t_grasp);
+      GraspOutcome g;
+      g.point = point;
+      g.object = ob.name;
+      Finding f;
+      f.point = point;
+      f.t_start = f.t_end = f.t_worst = h.t_grasp;
+      f.segment = segmentAt(h.t_grasp);
+      f.bodies = {ob.name};
+      if (finger_left_ < 0 || finger_right_ < 0) {
+        f.kind = "missed_grasp";
+        f.message = fmt::format("{} is grasped at point {} but robot {} has no fingers", ob.name,
+                                point, m_.name);
+        r.findings.push_back(f);
+        r.grasps.push_back(g);
+        continue;
+      }
+      world_.update(motion_.stateAt(h.t_grasp));
+      const int obody = objectBody(h.object);
+      auto gap = [&](int finger) {
+        return world_.distance({BodyPair{std::min(finger, obody), std::max(finger, obody)}, true})
+            .distance;
+      };
+      g.finger_gaps = {gap(finger_left_), gap(finger_right_)};
+      // Opposite sides: the part's centre lies between the fingers' inner faces.
+      const Vec3 c_T = h.X_TO * shapeBoundsCentre(ob.shape);
+      const bool between = std::abs(c_T.x()) < grip / 2;
+      const double gt = s_.checks.grasp_tolerance;
+      const bool missed = !between || g.finger_gaps[0] > gt || g.finger_gaps[1] > gt;
+      const bool crush = g.finger_gaps[0] < -gt || g.finger_gaps[1] < -gt;
+      g.ok = !missed && !crush;
+      r.grasps.push_back(g);
+      const std::string gaps = fmt::format("finger gaps {} / {} mm", formatFixed(g.finger_gaps[0], 1),
+                                           formatFixed(g.finger_gaps[1], 1));
+      if (missed) {
+        f.kind = "missed_grasp";
+        f.bodies = {ob.name, world_.body(finger_left_).name, world_.body(finger_right_).name};
+        f.message = between ? fmt::format("missed grasp of {} at point {}: {} (grasp tolerance {} mm)",
+                                          ob.name, point, gaps, formatNumber(gt))
+                            : fmt::format("missed grasp of {} at point {}: it is not between the "
+                                          "fingers ({})",
+                                          ob.name, point, gaps);
+        r.findings.push_back(f);
+      }
+      if (crush) {
+        f.kind = "grasp_crush";
+        f.bodies = {ob.name, world_.body(finger_left_).name, world_.body(finger_right_).name};
+        f.message = fmt::format("the fingers crush {} at point {}: {} (grasp tolerance {} mm; the "
+                                "opening {} mm is narrower than the part)",
+                                ob.name, point, gaps, formatNumber(gt), formatFixed(grip, 1));
+        r.findings.push_back(f);
+      }
+      // Held with the hand fully open, at any point of the hold.
+      const int last = h.release_point >= 0 ? h.release_point : path_.pointCount();
+      for (int k = h.grasp_point; k < last; ++k) {
+        const double o = program_.points[static_cast<size_t>(k)].grip;
+        if (o >= m_.gripper.open_at) {
+          Finding fo;
+          fo.kind = "open_grasp";
+          fo.point = program_.points[static_cast<size_t>(k)].number;
+          fo.t_start = fo.t_end = fo.t_worst = path_.arrivalTime(k);
+          fo.segment = segmentAt(fo.t_worst);
+          fo.bodies = {ob.name};
+          fo.message = fmt::format("{} is held at point {} with the gripper fully open ({} mm)",
+                                   ob.name, fo.point, formatFixed(o, 1));
+          r.findings.push_back(fo);
+          break;
+        }
+      }
+      if (h.release_point > 0) {
+        const double before = program_.points[static_cast<size_t>(h.release_point - 1)].grip;
+        const double at = program_.points[static_cast<size_t>(h.release_point)].grip;
+        if (at <= before) {
+          Finding fr;
+          fr.kind = "release_closed";
+          fr.severity = Severity::Warn;
+          fr.point = program_.points[static_cast<size_t>(h.release_point)].number;
+          fr.t_start = fr.t_end = fr.t_worst = h.t_release;
+          fr.segment = segmentAt(h.t_release);
+          fr.bodies = {ob.name};
+          fr.message = fmt::format("{} is released at point {} but the gripper does not open",
+                                   ob.name, fr.point);
+          r.findings.push_back(fr);
+        }
+      }
+    }
+  }
+
+  static Vec3 shapeBoundsCentre(const Shape& s) { return shapeBounds(s).center(); }
+
+  void segmentSummaries(Report& r) const {
+    for (const PathSegment& s : path_.segments()) {
+      SegmentSummary ss;
+      ss.index = s.index;
+      ss.from_point = s.from_point;
+      ss.to_point = s.to_point;
+      ss.t_start = s.t_start;
+      ss.t_end = s.t_end();
+      ss.limiting_joint = s.limiting_joint >= 0 ? m_.joints[static_cast<size_t>(s.limiting_joint)].name
+                          : s.limited_by == "gripper" ? "gripper"
+                                                      : "";
+      for (const auto& [pair, tr] : tracks_) {
+        for (size_t i = 0; i < tr.samples.size(); ++i) {
+          const PairSample& smp = tr.samples[i];
+          if (tr.expected[i] || smp.t < s.t_start || smp.t > s.t_end()) continue;
+          if (!ss.min_clearance || smp.d < *ss.min_clearance) {
+            ss.min_clearance = smp.d;
+            ss.closest = {world_.body(pair.a).name, world_.body(pair.b).name};
+          }
+        }
+      }
+      r.segments.push_back(std::move(ss));
+    }
+  }
+
+  const Cell& cell_;
+  const Program& program_;
+  VetSettings s_;
+  const RobotInstance& robot_;
+  const RobotModel& m_;
+  Motion motion_;
+  const Path& path_;
+  CollisionWorld world_;
+  MotionBounds bounds_;
+  double accuracy_ = 0, collision_depth_ = 0;
+
+  std::vector<int> hand_, fingers_;
+  int finger_left_ = -1, finger_right_ = -1;
+  std::map<int, Attachment> link_attach_;
+  std::set<std::pair<int, int>> stands_on_;
+  std::vector<HoldSpans> spans_;
+  std::vector<int> held_in_window_;
+  std::map<BodyPair, Track> tracks_;
+  long queries_ = 0;
+  mutable double fk_t_ = std::numeric_limits<double>::quiet_NaN();
+  mutable FkFrames fk_;
+};
+
+}  // namespace
+
+Report vetProgram(const Cell& cell, const Program& program, const VetSettings& settings,
+                  const std::string& cell_name, const std::string& program_name) {
+  settings.validate();
+  if (cell.robots.empty()) throw InputError(cell_name, 0, "the cell has no robot to run the program");
+  Vetter v(cell, program, settings);
+  return v.run(cell_name, program_name);
+}
+
+}  // namespace olp::vet

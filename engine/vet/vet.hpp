@@ -1,0 +1,34 @@
+#pragma once
+// Vetting a program before download (vetting.md): the continuous collision and clearance
+// check along the whole path, joint ranges along the spline, reachability of the points,
+// grasps, and the report.
+
+#include <string>
+
+#include "engine/cell/cell.hpp"
+#include "engine/path/program.hpp"
+#include "engine/report/report.hpp"
+
+namespace olp::vet {
+
+struct VetSettings {
+  CheckSettings checks;  ///< the cell's CHECKS, with any command-line overrides applied
+  /// Pairs farther apart than clearance + horizon are not measured; a segment whose pairs are
+  /// all that far reports no min_clearance (mm).
+  double horizon = 50.0;
+  /// Fraction of `tolerance` used as the sweep's accuracy (see sweep.hpp).
+  double accuracy_fraction = 0.25;
+
+  /// Throws InputError for a setting out of its range.
+  void validate() const;
+};
+
+/// Vets `program` in `cell` (robot 1 runs it). `cell_name` and `program_name` are what the
+/// report calls the files.
+Report vetProgram(const Cell& cell, const Program& program, const VetSettings& settings,
+                  const std::string& cell_name, const std::string& program_name);
+
+/// Whether `name` matches `pattern`, where `*` stands for any run of characters.
+bool wildcardMatch(const std::string& pattern, const std::string& name);
+
+}  // namespace olp::vet

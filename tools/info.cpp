@@ -1,0 +1,88 @@
+// olp info: what a cell holds.
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "engine/core/text.hpp"
+#include "tools/common.hpp"
+
+namespace olp::cli {
+
+namespace {
+std::string poseText(const Pose& X) {
+  const XyzRzyx p = xyzRzyxFromPose(X);
+  return fmt::format("x {} y {} z {}  rz {} ry {} rx {}", formatFixed(p.x, 1), formatFixed(p.y, 1),
+                     formatFixed(p.z, 1), formatFixed(p.r.rz, 1), formatFixed(p.r.ry, 1),
+                     formatFixed(p.r.rx, 1));
+}
+nlohmann::json poseObj(const Pose& X) {
+  const XyzRzyx p = xyzRzyxFromPose(X);
+  return {{"x", p.x}, {"y", p.y}, {"z", p.z}, {"rz", p.r.rz}, {"ry", p.r.ry}, {"rx", p.r.rx}};
+}
+}  // namespace
+
+Command addInfo(CLI::App& parent) {
+  struct Opts {
+    std::string cell;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* app = parent.add_subcommand(
+      "info", "What a cell holds: robots, objects with their sizes and poses, cameras, lights, checks");
+  app->add_option("CELL", o->cell, "the workcell (.olp)")->required();
+  app->add_flag("--json", o->json, "machine-readable output on standard output");
+  return {app, [o]() {
+            const Cell c = loadCellFile(o->cell);
+            if (o->json) {
+              nlohmann::json j;
+              j["cell"] = o->cell;
+              j["robots"] = nlohmann::json::array();
+              for (const auto& r : c.robots)
+                j["robots"].push_back({{"index", r.index}, {"model", r.model.name},
+                                       {"joints", r.model.dof()}, {"base", poseObj(r.X_SB)},
+                                       {"tool", poseObj(r.X_WT)}});
+              j["objects"] = nlohmann::json::array();
+              for (const auto& ob : c.objects) {
+                nlohmann::json oj = {{"index", ob.index},       {"name", ob.name},
+                                     {"shape", ob.shape.describe()}, {"pose", poseObj(ob.X_SO)},
+                                     {"fixed", ob.physics.fixed}};
+                if (ob.physics.mass) oj["mass"] = *ob.physics.mass;
+                if (ob.physics.friction) oj["friction"] = *ob.physics.friction;
+                j["objects"].push_back(oj);
+              }
+              j["floor"] = c.floor_z ? nlohmann::json(*c.floor_z) : nlohmann::json("off");
+              j["cameras"] = static_cast<int>(c.cameras.size());
+              j["lights"] = static_cast<int>(c.lights.size());
+              j["checks"] = {{"clearance", c.checks.clearance},
+                             {"tolerance", c.checks.tolerance},
+                             {"grasp_tolerance", c.checks.grasp_tolerance},
+                             {"settle", {c.checks.settle_mm, c.checks.settle_deg}},
+                             {"physics", c.checks.physics}};
+              std::cout << j.dump(2) << "\n";
+              return kOk;
+            }
+            fmt::print("cell: {}\n", o->cell);
+            fmt::print("robots: {}\n", c.robots.size());
+            for (const auto& r : c.robots)
+              fmt::print("  {} {} ({} joints)  base {}\n", r.index, r.model.name, r.model.dof(),
+                         poseText(r.X_SB));
+            fmt::print("objects: {}\n", c.objects.size());
+            for (const auto& ob : c.objects)
+              fmt::print("  {} {:<12} {:<5} {:<22} {}\n", ob.index, ob.name,
+                         ob.physics.fixed ? "fixed" : "free", ob.shape.describe(), poseText(ob.X_SO));
+            fmt::print("floor: {}\n", c.floor_z ? formatNumber(*c.floor_z) : std::string("off"));
+            fmt::print("cameras: {}  lights: {}  materials: {}\n", c.cameras.size(), c.lights.size(),
+                       c.materials.size());
+            fmt::print("checks: clearance {} mm, tolerance {} mm, grasp_tolerance {} mm, settle {} mm "
+                       "{} deg, physics {}\n",
+                       formatNumber(c.checks.clearance), formatNumber(c.checks.tolerance),
+                       formatNumber(c.checks.grasp_tolerance), formatNumber(c.checks.settle_mm),
+                       formatNumber(c.checks.settle_deg), c.checks.physics ? "on" : "off");
+            for (const auto& a : c.checks.allow) fmt::print("  allow {} {}\n", a.first, a.second);
+            return kOk;
+          }};
+}
+
+}  // namespace olp::cli

@@ -1,0 +1,104 @@
+// olp path: the timed path of a program.
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
+#include "engine/path/path.hpp"
+#include "tools/common.hpp"
+
+namespace olp::cli {
+
+Command addPath(CLI::App& parent) {
+  struct Opts {
+    std::string cell, program, csv;
+    double fps = 30;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* app = parent.add_subcommand(
+      "path", "The timed path: per segment its points, duration and limiting joint, and the cycle "
+              "time; --csv writes one row per frame: t,j1..j6,grip");
+  app->add_option("CELL", o->cell, "the workcell (.olp)")->required();
+  app->add_option("PROGRAM", o->program, "the program (.pts)")->required();
+  app->add_option("--fps", o->fps, "frames per second of the --csv output (default 30)");
+  app->add_option("--csv", o->csv, "write the sampled path to FILE ('-': standard output)");
+  app->add_flag("--json", o->json, "machine-readable output on standard output");
+  return {app, [o]() {
+            if (!(o->fps > 0 && o->fps <= 10000))
+              throw InputError(fmt::format("--fps: expected a rate in (0, 10000], got {}", o->fps));
+            const Cell cell = loadCellFile(o->cell);
+            if (cell.robots.empty()) throw InputError(o->cell, 0, "the cell has no robot");
+            const Program prog = loadProgramFor(o->program, cell);
+            const RobotModel& m = cell.robots.front().model;
+            const Path path = Path::build(m, prog);
+            auto limit = [&](const PathSegment& s) -> std::string {
+              if (s.limiting_joint >= 0) return m.joints[static_cast<size_t>(s.limiting_joint)].name;
+              return s.limited_by == "gripper" ? "gripper" : "";
+            };
+
+            if (!o->csv.empty()) {
+              std::string text = "t,j1,j2,j3,j4,j5,j6,grip\n";
+              const auto frames = static_cast<long>(std::floor(path.cycleTime() * o->fps + 1e-9));
+              auto row = [&](double t) {
+                const JointVector q = path.q(t);
+                text += formatFixed(t, 4);
+                for (int j = 0; j < 6; ++j) text += "," + formatFixed(j < q.size() ? q[j] : 0.0, 4);
+                text += "," + formatFixed(path.grip(t), 4) + "\n";
+              };
+              for (long k = 0; k <= frames; ++k) row(static_cast<double>(k) / o->fps);
+              if (static_cast<double>(frames) / o->fps < path.cycleTime() - 1e-9) row(path.cycleTime());
+              writeOutput(o->csv, text);
+              if (o->csv == "-") return kOk;
+            }
+
+            if (o->json) {
+              nlohmann::json j;
+              j["cell"] = o->cell;
+              j["program"] = o->program;
+              j["robot"] = m.name;
+              j["cycle_time"] = path.cycleTime();
+              j["segments"] = nlohmann::json::array();
+              for (const auto& s : path.segments()) {
+                const std::string lim = limit(s);
+                j["segments"].push_back({{"index", s.index},
+                                         {"from_point", s.from_point},
+                                         {"to_point", s.to_point},
+                                         {"via_points", s.via_points},
+                                         {"t_start", s.t_start},
+                                         {"t_end", s.t_end()},
+                                         {"duration", s.duration},
+                                         {"limiting_joint", lim.empty() ? nlohmann::json() : nlohmann::json(lim)},
+                                         {"limited_by", s.limited_by.empty() ? nlohmann::json() : nlohmann::json(s.limited_by)}});
+              }
+              j["points"] = nlohmann::json::array();
+              for (int k = 0; k < path.pointCount(); ++k)
+                j["points"].push_back({{"point", prog.points[static_cast<size_t>(k)].number},
+                                       {"t_arrive", path.arrivalTime(k)}});
+              std::cout << j.dump(2) << "\n";
+              return kOk;
+            }
+            fmt::print("cell: {}\nprogram: {} ({} points, {} segments)\nrobot: {}\n", o->cell,
+                       o->program, prog.points.size(), path.segments().size(), m.name);
+            fmt::print("{:>7}  {:<12} {:>9} {:>9}  {}\n", "segment", "points", "start s",
+                       "length s", "limited by");
+            for (const auto& s : path.segments()) {
+              std::string pts = fmt::format("{} -> {}", s.from_point, s.to_point);
+              if (!s.via_points.empty()) pts += fmt::format(" ({} via)", s.via_points.size());
+              const std::string lim = limit(s);
+              fmt::print("{:>7}  {:<12} {:>9} {:>9}  {}\n", s.index, pts, formatFixed(s.t_start, 3),
+                         formatFixed(s.duration, 3),
+                         lim.empty() ? std::string("(no motion)")
+                         : s.limited_by == "gripper" ? lim
+                                                     : fmt::format("{} ({})", lim, s.limited_by));
+            }
+            fmt::print("cycle time: {} s\n", formatFixed(path.cycleTime(), 3));
+            return kOk;
+          }};
+}
+
+}  // namespace olp::cli

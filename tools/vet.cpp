@@ -1,0 +1,62 @@
+// olp vet: will this path hit anything, come too close, miss a grasp? (vetting.md)
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
+#include "engine/vet/vet.hpp"
+#include "tools/common.hpp"
+
+namespace olp::cli {
+
+void addVetOptions(CLI::App& app, VetOptions& o) {
+  app.add_option("--clearance", o.clearance,
+                 "near-miss distance in mm (default: the cell's CHECKS clearance, else 5)");
+  app.add_flag("--strict", o.strict, "exit 1 on warnings too");
+}
+
+Report runVet(const std::string& cell_path, const std::string& program_path, const VetOptions& o) {
+  const Cell cell = loadCellFile(cell_path);
+  if (cell.robots.empty()) throw InputError(cell_path, 0, "the cell has no robot");
+  const Program prog = loadProgramFor(program_path, cell);
+  vet::VetSettings s;
+  s.checks = cell.checks;
+  if (o.clearance) {
+    if (!(*o.clearance >= 0))
+      throw InputError(fmt::format("--clearance: expected a distance >= 0, got {}", *o.clearance));
+    s.checks.clearance = *o.clearance;
+  }
+  return vet::vetProgram(cell, prog, s, cell_path, program_path);
+}
+
+int vetExit(const Report& r, bool strict) {
+  if (r.hasFailures() || (strict && r.hasWarnings())) return kNegative;
+  return kOk;
+}
+
+Command addVet(CLI::App& parent) {
+  struct Opts {
+    std::string cell, program, json;
+    VetOptions vet;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* app = parent.add_subcommand(
+      "vet", "Vet a program before download: collisions, near misses, self-collisions, joint "
+             "ranges along the spline, unreachable points and grasps, along the continuous path. "
+             "Exit 0 pass, 1 findings (fail, or warn with --strict)");
+  app->add_option("CELL", o->cell, "the workcell (.olp)")->required();
+  app->add_option("PROGRAM", o->program, "the program (.pts)")->required();
+  addVetOptions(*app, o->vet);
+  app->add_option("--json", o->json, "write the JSON report to FILE ('-': standard output)");
+  return {app, [o]() {
+            const Report r = runVet(o->cell, o->program, o->vet);
+            if (!o->json.empty()) writeOutput(o->json, reportJson(r));
+            if (o->json != "-") std::cout << reportText(r);
+            return vetExit(r, o->vet.strict);
+          }};
+}
+
+}  // namespace olp::cli
