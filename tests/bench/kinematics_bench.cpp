@@ -168,7 +168,7 @@ BENCHMARK(BM_ClosedFormIk);
 enum class Seed { Home, Near };
 
 // eps: KDL's default 1e-5 on the weighted error (about 5e-4 mm and 1e-3 in the rotation on
-// these targets), or 1e-10 (about 1e-8 mm and 1e-7).
+// these targets), or 1e-10, "tight" (about 1e-8 mm and 1e-7).
 void BM_NumericalIkKdlLma(benchmark::State& state, Seed seed, double eps) {
   const RobotModel& m = model();
   const KDL::Chain chain = kdlChain(m);
@@ -221,8 +221,8 @@ void BM_NumericalIkKdlLma(benchmark::State& state, Seed seed, double eps) {
 }
 BENCHMARK_CAPTURE(BM_NumericalIkKdlLma, seed_home, Seed::Home, 1e-5);
 BENCHMARK_CAPTURE(BM_NumericalIkKdlLma, seed_near, Seed::Near, 1e-5);
-BENCHMARK_CAPTURE(BM_NumericalIkKdlLma, seed_home_eps1e - 10, Seed::Home, 1e-10);
-BENCHMARK_CAPTURE(BM_NumericalIkKdlLma, seed_near_eps1e - 10, Seed::Near, 1e-10);
+BENCHMARK_CAPTURE(BM_NumericalIkKdlLma, seed_home_tight, Seed::Home, 1e-10);
+BENCHMARK_CAPTURE(BM_NumericalIkKdlLma, seed_near_tight, Seed::Near, 1e-10);
 
 }  // namespace
 
