@@ -32,6 +32,7 @@ Command addInfo(CLI::App& app);
 Command addPath(CLI::App& app);
 Command addExport(CLI::App& app);
 Command addVet(CLI::App& app);
+Command addRegress(CLI::App& app);
 
 /// The vetting options `vet` and `export` share.
 struct VetOptions {

@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("olp ") + OLP_VERSION);
   app.require_subcommand(1);
   std::vector<Command> commands = {addFk(app),   addIk(app),    addInfo(app),
-                                   addPath(app), addExport(app), addVet(app)};
+                                   addPath(app), addExport(app), addVet(app),
+                                   addRegress(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
