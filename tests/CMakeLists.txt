@@ -24,6 +24,9 @@ list(APPEND OLP_TEST_SOURCES collision/distance_test.cpp collision/world_test.cp
 # engine/path and the RV-M1's device code: splines, timing, held objects, dialects.
 list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/motion_test.cpp robots/rvm1_dialects_test.cpp)
 
+# Scene expectations (engine/report/expect).
+list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
+
 add_executable(olp_tests ${OLP_TEST_SOURCES})
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(olp_tests PRIVATE olp::robots olp::io olp::collision
@@ -44,6 +47,13 @@ foreach(case ${OLP_CLI_CASES})
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:olp> ${case})
 endforeach()
+
+# The bundled scenes against their expect.json, and `olp regress` itself on copies of two.
+add_test(NAME scenes COMMAND $<TARGET_FILE:olp> regress ${PROJECT_SOURCE_DIR}/scenes
+         --junit ${CMAKE_BINARY_DIR}/scenes-junit.xml)
+add_test(NAME scenes.regress
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/regress_test.sh $<TARGET_FILE:olp>
+                 ${PROJECT_SOURCE_DIR}/scenes)
 
 if(OLP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
