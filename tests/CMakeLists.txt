@@ -24,6 +24,9 @@ list(APPEND OLP_TEST_SOURCES collision/distance_test.cpp collision/world_test.cp
 # engine/path and the RV-M1's device code: splines, timing, held objects, dialects.
 list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/motion_test.cpp robots/rvm1_dialects_test.cpp)
 
+# engine/vet: the continuous check against dense sampling.
+list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp)
+
 # Scene expectations (engine/report/expect).
 list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
 
@@ -42,6 +45,10 @@ set(OLP_CLI_CASES
   unknown_model_exits_2
   version
   help
+  info_pick_place
+  path_csv
+  export_dialects
+  vet_exit_codes
 )
 foreach(case ${OLP_CLI_CASES})
   add_test(NAME cli.${case}

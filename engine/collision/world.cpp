@@ -7,6 +7,10 @@
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/CollisionShapes/btEmptyShape.h>
 
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/collision_object.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -48,7 +52,25 @@ struct CollisionWorld::Broadphase {
   }
 };
 
-CollisionWorld::CollisionWorld(const Cell& cell) : broadphase_(std::make_unique<Broadphase>()) {
+// FCL's dynamic AABB tree over proxies whose boxes we set ourselves, as for Bullet.
+struct CollisionWorld::FclBroadphase {
+  // A collision object whose bounding box is set from outside (FCL computes it from the
+  // geometry otherwise).
+  struct Proxy : fcl::CollisionObjectd {
+    explicit Proxy(const std::shared_ptr<fcl::CollisionGeometryd>& g) : fcl::CollisionObjectd(g) {}
+    void setBox(const Eigen::AlignedBox3d& b) {
+      aabb = fcl::AABBd(b.min(), b.max());
+    }
+  };
+  std::shared_ptr<fcl::CollisionGeometryd> unit = std::make_shared<fcl::Boxd>(1, 1, 1);
+  std::vector<std::unique_ptr<Proxy>> proxies;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  bool registered = false;
+};
+
+CollisionWorld::CollisionWorld(const Cell& cell, BroadphaseKind kind)
+    : broadphase_(std::make_unique<Broadphase>()) {
+  if (kind == BroadphaseKind::Fcl) fcl_broadphase_ = std::make_unique<FclBroadphase>();
   for (size_t r = 0; r < cell.robots.size(); ++r) {
     const RobotInstance& robot = cell.robots[r];
     const FkFrames frames =
@@ -149,12 +171,56 @@ std::vector<BodyPair> CollisionWorld::candidatePairs(double margin) {
   // kept): two boxes then overlap when their gap is below the margin.
   const double grow = margin / 2 + 1e-9 * (1 + margin);
   std::vector<Eigen::AlignedBox3d> grown(bodies_.size());
-  btBroadphaseInterface* tree = &broadphase_->tree;
   for (size_t i = 0; i < bodies_.size(); ++i) {
     Eigen::AlignedBox3d box = bounds(static_cast<int>(i));
     box.min().array() -= grow;
     box.max().array() += grow;
     grown[i] = box;
+  }
+  std::vector<BodyPair> pairs = overlapping(grown);
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+std::vector<BodyPair> CollisionWorld::overlapping(const std::vector<Eigen::AlignedBox3d>& grown) {
+  std::vector<BodyPair> pairs;
+  auto keep = [&](int a, int b) {
+    if (a > b) std::swap(a, b);
+    if (bodies_[static_cast<size_t>(a)].is_static && bodies_[static_cast<size_t>(b)].is_static)
+      return;
+    if (!grown[static_cast<size_t>(a)].intersects(grown[static_cast<size_t>(b)])) return;
+    pairs.push_back({a, b});
+  };
+  if (fcl_broadphase_) {
+    FclBroadphase& f = *fcl_broadphase_;
+    if (!f.registered) {
+      std::vector<fcl::CollisionObjectd*> all;
+      for (size_t i = 0; i < bodies_.size(); ++i) {
+        f.proxies.push_back(std::make_unique<FclBroadphase::Proxy>(f.unit));
+        f.proxies.back()->setUserData(reinterpret_cast<void*>(i));
+        f.proxies.back()->setBox(grown[i]);
+        all.push_back(f.proxies.back().get());
+      }
+      f.manager.registerObjects(all);
+      f.manager.setup();
+      f.registered = true;
+    } else {
+      for (size_t i = 0; i < bodies_.size(); ++i) f.proxies[i]->setBox(grown[i]);
+      f.manager.update();
+    }
+    using Keep = decltype(keep);
+    f.manager.collide(&keep, [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* d) {
+      auto* k = static_cast<Keep*>(d);
+      (*k)(static_cast<int>(reinterpret_cast<size_t>(o1->getUserData())),
+           static_cast<int>(reinterpret_cast<size_t>(o2->getUserData())));
+      return false;  // keep going
+    });
+    return pairs;
+  }
+  btBroadphaseInterface* tree = &broadphase_->tree;
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    const Eigen::AlignedBox3d& box = grown[i];
     tree->setAabb(broadphase_->objects[i]->getBroadphaseHandle(), bt(box.min()), bt(box.max()),
                   &broadphase_->dispatcher);
   }
@@ -162,20 +228,12 @@ std::vector<BodyPair> CollisionWorld::candidatePairs(double margin) {
 
   // The tree keeps pairs of fattened boxes and drops stale ones gradually; keep only the
   // pairs whose grown boxes overlap now.
-  std::vector<BodyPair> pairs;
   const btBroadphasePairArray& found = tree->getOverlappingPairCache()->getOverlappingPairArray();
   for (int k = 0; k < found.size(); ++k) {
     const auto* o0 = static_cast<const btCollisionObject*>(found[k].m_pProxy0->m_clientObject);
     const auto* o1 = static_cast<const btCollisionObject*>(found[k].m_pProxy1->m_clientObject);
-    int a = o0->getUserIndex(), b = o1->getUserIndex();
-    if (a > b) std::swap(a, b);
-    if (bodies_[static_cast<size_t>(a)].is_static && bodies_[static_cast<size_t>(b)].is_static)
-      continue;
-    if (!grown[static_cast<size_t>(a)].intersects(grown[static_cast<size_t>(b)])) continue;
-    pairs.push_back({a, b});
+    keep(o0->getUserIndex(), o1->getUserIndex());
   }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   return pairs;
 }
 

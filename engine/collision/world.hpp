@@ -41,6 +41,10 @@ struct DistanceRequest {
   bool signed_distance = true;  ///< false: a penetrating pair gives 0 without its depth
 };
 
+/// Which broadphase proposes the pairs: Bullet's dynamic tree (the default), or FCL's own
+/// (DynamicAABBTreeCollisionManager), kept to compare the two.
+enum class BroadphaseKind { Bullet, Fcl };
+
 class CollisionWorld {
  public:
   /// Bodies in this order: each robot's link pieces (robot by robot, in RobotModel::links
@@ -48,7 +52,7 @@ class CollisionWorld {
   /// joints clamped into range with the gripper closed, objects at their initial poses, until
   /// the first update(). Throws InputError for geometry it cannot use (a mesh file that does
   /// not read, a primitive of size zero).
-  explicit CollisionWorld(const Cell& cell);
+  explicit CollisionWorld(const Cell& cell, BroadphaseKind broadphase = BroadphaseKind::Bullet);
   ~CollisionWorld();
   CollisionWorld(CollisionWorld&&) noexcept;
   CollisionWorld& operator=(CollisionWorld&&) noexcept;
@@ -77,9 +81,12 @@ class CollisionWorld {
 
  private:
   struct Broadphase;
+  struct FclBroadphase;
+  std::vector<BodyPair> overlapping(const std::vector<Eigen::AlignedBox3d>& grown);
   std::vector<Body> bodies_;
   std::vector<LinkGeometry> links_;  ///< per body: its link piece (robot links only)
   std::unique_ptr<Broadphase> broadphase_;
+  std::unique_ptr<FclBroadphase> fcl_broadphase_;
 };
 
 }  // namespace olp::collision

@@ -49,6 +49,14 @@ struct PlacementOutcome {
   double drift = 0, tilt = 0;  ///< mm, deg from the pose at release
 };
 
+/// The smallest distance the check measured for a pair of bodies over the whole path.
+struct PairMinimum {
+  std::array<std::string, 2> bodies;
+  double distance = 0;  ///< mm
+  double t = 0;         ///< s
+  bool expected = false;  ///< proximity of this pair was expected at that moment
+};
+
 struct Report {
   std::string cell, program, robot;
   double clearance = 0, tolerance = 0, grasp_tolerance = 0;
@@ -58,6 +66,9 @@ struct Report {
   std::vector<Finding> findings;  ///< sorted by time
   std::vector<GraspOutcome> grasps;
   std::vector<PlacementOutcome> placements;
+  /// Every pair the check measured (within clearance + horizon at some time), for pictures
+  /// and cross-checks; not part of the JSON report.
+  std::vector<PairMinimum> pair_minima;
   long distance_queries = 0;
   double elapsed_ms = 0;
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace olp::vet {
 namespace {
@@ -11,115 +10,118 @@ double lowerBound(const PairSample& a, const PairSample& b, double B) {
   return std::min({a.d, b.d, (a.d + b.d - B) / 2});
 }
 
-// Whether [a, b] needs no more samples for a target minimum `target` (the smallest distance
-// that an interval must not hide by more than the accuracy).
-bool settled(const PairSample& a, const PairSample& b, double B, double target,
-             const SweepRequest& req) {
-  const double lb = lowerBound(a, b, B);
-  // 1. No hidden dip below the threshold: both ends already below it, or none possible.
-  const bool below = a.d < req.threshold && b.d < req.threshold;
-  if (!below && lb < req.threshold - req.accuracy) return false;
-  // 2. Nothing inside lower than the minimum found so far (of the stretch) by more than the
-  //    accuracy, which grows with the minimum's excess over the threshold.
-  const double slack = req.accuracy + req.excess_fraction * std::max(0.0, target - req.threshold);
-  return lb >= target - slack;
-}
+// An acceptance rule for an interval: given its ends, their lower bound and the smallest
+// distance sampled so far in this refinement, does it need a sample?
+using Settled =
+    std::function<bool(const PairSample& a, const PairSample& b, double lb, double best)>;
+
+class Refiner {
+ public:
+  Refiner(SweepResult& res, const SweepRequest& req, const DistanceAt& distance,
+          const BoundOver& bound)
+      : res_(res), req_(req), distance_(distance), bound_(bound) {}
+
+  PairSample sample(double t) {
+    ++res_.queries;
+    PairSample s = distance_(t);
+    s.t = t;
+    return s;
+  }
+
+  // Splits [samples[i-1], samples[i]] for every i in [first, last] until `ok` holds for every
+  // interval (or it is min_step short); returns whether anything was added. `best` starts at
+  // `best0` and follows every new sample, so that a minimum found deeper than expected is
+  // traced to its bottom, not split endlessly against a stale value.
+  bool refine(size_t first, size_t last, double best0, const Settled& ok) {
+    double best = best0;
+    std::vector<PairSample>& out = res_.samples;
+    std::vector<PairSample> next(out.begin(), out.begin() + static_cast<long>(first));
+    bool added = false;
+    for (size_t i = first; i <= last && i < out.size(); ++i) {
+      if (i == 0) {
+        next.push_back(out[0]);
+        continue;
+      }
+      // Depth first, earlier half first, so `next` stays sorted.
+      std::vector<std::pair<PairSample, PairSample>> stack = {{out[i - 1], out[i]}};
+      while (!stack.empty()) {
+        auto [a, b] = stack.back();
+        stack.pop_back();
+        if (b.t - a.t <= req_.min_step || ok(a, b, lowerBound(a, b, bound_(a.t, b.t)), best)) {
+          next.push_back(b);
+          continue;
+        }
+        added = true;
+        const PairSample m = sample(0.5 * (a.t + b.t));
+        best = std::min(best, m.d);
+        stack.push_back({m, b});
+        stack.push_back({a, m});
+      }
+    }
+    next.insert(next.end(), out.begin() + static_cast<long>(std::min(last + 1, out.size())), out.end());
+    out.swap(next);
+    return added;
+  }
+
+ private:
+  SweepResult& res_;
+  const SweepRequest& req_;
+  const DistanceAt& distance_;
+  const BoundOver& bound_;
+};
 
 }  // namespace
 
 SweepResult sweepPair(const SweepRequest& req, const DistanceAt& distance, const BoundOver& bound) {
   SweepResult res;
-  auto sample = [&](double t) {
-    ++res.queries;
-    PairSample s = distance(t);
-    s.t = t;
-    return s;
-  };
-  std::vector<PairSample>& out = res.samples;
-  out.push_back(sample(req.t0));
+  Refiner r(res, req, distance, bound);
+  res.samples.push_back(req.start && req.start->t == req.t0 ? *req.start : r.sample(req.t0));
   if (req.t1 <= req.t0) return res;
+  res.samples.push_back(r.sample(req.t1));
 
-  // Depth-first refinement; `target` is the smallest distance seen so far, so a later, lower
-  // sample can invalidate an interval settled earlier: those are revisited below.
-  struct Interval {
-    PairSample a, b;
-  };
-  double best = out.front().d;
-  auto refine = [&](const PairSample& a0, const PairSample& b0, std::vector<PairSample>& into) {
-    std::vector<Interval> stack = {{a0, b0}};
-    while (!stack.empty()) {
-      Interval iv = stack.back();
-      stack.pop_back();
-      const double B = bound(iv.a.t, iv.b.t);
-      if (settled(iv.a, iv.b, B, best, req) || iv.b.t - iv.a.t <= req.min_step) {
-        into.push_back(iv.b);
-        continue;
-      }
-      const PairSample m = sample(0.5 * (iv.a.t + iv.b.t));
-      best = std::min(best, m.d);
-      stack.push_back({m, iv.b});  // the later half after the earlier one
-      stack.push_back({iv.a, m});
-    }
-  };
-  const PairSample end = sample(req.t1);
-  best = std::min(best, end.d);
-  {
-    std::vector<PairSample> more;
-    refine(out.front(), end, more);
-    out.insert(out.end(), more.begin(), more.end());
-  }
-  // Revisit with the final minimum until every interval is settled against it.
-  for (bool changed = true; changed;) {
-    changed = false;
-    std::vector<PairSample> next = {out.front()};
-    for (size_t i = 1; i < out.size(); ++i) {
-      const double B = bound(out[i - 1].t, out[i].t);
-      if (settled(out[i - 1], out[i], B, best, req) || out[i].t - out[i - 1].t <= req.min_step) {
-        next.push_back(out[i]);
-        continue;
-      }
-      changed = true;
-      std::vector<PairSample> more;
-      refine(out[i - 1], out[i], more);
-      next.insert(next.end(), more.begin(), more.end());
-    }
-    out.swap(next);
-  }
-  // Each stretch below the threshold: its own minimum within the accuracy, not only the
-  // overall one.
-  for (bool changed = true; changed;) {
-    changed = false;
-    std::vector<PairSample> next = {out.front()};
-    size_t i = 1;
-    while (i < out.size()) {
-      // A stretch: a maximal run of samples below the threshold, with its neighbours.
-      if (!(out[i].d < req.threshold || out[i - 1].d < req.threshold)) {
-        next.push_back(out[i++]);
-        continue;
-      }
+  // 1. No hidden dip below the threshold: each interval has both ends below it already, or
+  //    cannot reach below threshold - accuracy.
+  const double c = req.threshold, e = req.accuracy;
+  r.refine(1, 1, 0.0, [&](const PairSample& a, const PairSample& b, double lb, double) {
+    return (a.d < c && b.d < c) || lb >= c - e;
+  });
+
+  // 2. Each stretch below the threshold (with the intervals entering and leaving it): its
+  //    smallest sample within the accuracy of the true minimum inside it. Refining lowers a
+  //    stretch's minimum, so repeat until nothing is added.
+  for (bool again = true; again;) {
+    again = false;
+    std::vector<PairSample>& s = res.samples;
+    for (size_t i = 0; i < s.size(); ++i) {
+      if (!(s[i].d < c)) continue;
       size_t j = i;
-      double local = std::min(out[i - 1].d, out[i].d);
-      while (j + 1 < out.size() && out[j].d < req.threshold) local = std::min(local, out[++j].d);
-      for (size_t k = i; k <= j; ++k) {
-        const double B = bound(out[k - 1].t, out[k].t);
-        const double lb = lowerBound(out[k - 1], out[k], B);
-        if (lb >= local - req.accuracy || out[k].t - out[k - 1].t <= req.min_step) {
-          next.push_back(out[k]);
-          continue;
-        }
-        changed = true;
-        const double saved = best;
-        best = local;
-        std::vector<PairSample> more;
-        refine(out[k - 1], out[k], more);
-        best = std::min(saved, best);
-        next.insert(next.end(), more.begin(), more.end());
+      while (j + 1 < s.size() && s[j + 1].d < c) ++j;
+      const size_t first = i > 0 ? i : 1, last = std::min(j + 1, s.size() - 1);
+      double local = s[i].d;
+      for (size_t k = i; k <= j; ++k) local = std::min(local, s[k].d);
+      const size_t before = s.size();
+      if (r.refine(first, last, local, [&](const PairSample& a, const PairSample& b, double lb,
+                                           double best) {
+            return lb >= best - e && ((a.d < c && b.d < c) || lb >= c - e);
+          })) {
+        again = true;
+        break;  // indices moved: start over
       }
-      i = j + 1;
+      i = last + (s.size() - before);
     }
-    out.swap(next);
   }
   return res;
+}
+
+void refineToTarget(SweepResult& res, const SweepRequest& req, const DistanceAt& distance,
+                    const BoundOver& bound, double target, double slack) {
+  if (res.samples.size() < 2) return;
+  Refiner r(res, req, distance, bound);
+  const double c = req.threshold, e = req.accuracy;
+  r.refine(1, res.samples.size() - 1, target,
+           [&](const PairSample& a, const PairSample& b, double lb, double best) {
+             return lb >= best - slack && ((a.d < c && b.d < c) || lb >= c - e);
+           });
 }
 
 }  // namespace olp::vet

@@ -82,7 +82,7 @@ class Vetter {
         m_(robot_.model),
         motion_(cell, program, Path::build(robot_.model, program)),
         path_(motion_.path()),
-        world_(cell),
+        world_(cell, s.broadphase),
         bounds_(robot_.model) {
     accuracy_ = s.checks.tolerance * s.accuracy_fraction;
     collision_depth_ = s.checks.tolerance - accuracy_;
@@ -108,6 +108,15 @@ class Vetter {
     collectEvents(r);
     checkGrasps(r);
     segmentSummaries(r);
+    for (const auto& [pair, tr] : tracks_) {
+      PairMinimum pm;
+      pm.bodies = {world_.body(pair.a).name, world_.body(pair.b).name};
+      pm.distance = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < tr.samples.size(); ++i)
+        if (tr.samples[i].d < pm.distance)
+          pm.distance = tr.samples[i].d, pm.t = tr.samples[i].t, pm.expected = tr.expected[i];
+      r.pair_minima.push_back(pm);
+    }
 
     std::stable_sort(r.findings.begin(), r.findings.end(), [](const Finding& a, const Finding& b) {
       return a.t_start != b.t_start ? a.t_start < b.t_start : a.t_worst < b.t_worst;
@@ -390,9 +399,14 @@ class Vetter {
         moved[static_cast<size_t>(i)] = bounds_.pairBound(path_, att[static_cast<size_t>(i)], still, wa, wb);
         max_moved = std::max(max_moved, moved[static_cast<size_t>(i)]);
       }
+      struct Swept {
+        BodyPair pair;
+        PairClass cls;
+        SweepRequest req;
+        SweepResult res;
+      };
+      std::vector<Swept> swept;
       for (const BodyPair& p : world_.candidatePairs(reach + 2 * max_moved)) {
-        const Attachment& A = att[static_cast<size_t>(p.a)];
-        const Attachment& B = att[static_cast<size_t>(p.b)];
         if (moved[static_cast<size_t>(p.a)] <= 0 && moved[static_cast<size_t>(p.b)] <= 0) continue;
         // Boxes grown by each body's own motion bound.
         Eigen::AlignedBox3d ba = world_.bounds(p.a), bb = world_.bounds(p.b);
@@ -403,32 +417,52 @@ class Vetter {
         if (ba.exteriorDistance(bb) > reach) continue;
         const PairClass cls = classify(p.a, p.b, tm);
         if (cls == PairClass::Skip) continue;
-
-        SweepRequest req;
-        req.t0 = wa;
-        req.t1 = wb;
-        req.threshold = cls == PairClass::Expected ? 0.0 : s_.checks.clearance;
-        req.accuracy = accuracy_;
-        const auto& ga = world_.body(p.a).geometry;
-        const auto& gb = world_.body(p.b).geometry;
-        const SweepResult res = sweepPair(
-            req,
-            [&](double t) {
-              const Pose Xa = poseAt(p.a, t), Xb = poseAt(p.b, t);
-              const collision::DistanceResult d = collision::distance(ga, Xa, gb, Xb, true);
-              return PairSample{t, d.distance, d.p_A, d.p_B};
-            },
-            [&](double t0, double t1) { return bounds_.pairBound(path_, A, B, t0, t1); });
-        queries_ += res.queries;
-        Track& tr = tracks_[p];
-        for (const PairSample& smp : res.samples) {
+        Swept sw{p, cls, {}, {}};
+        sw.req.t0 = wa;
+        sw.req.t1 = wb;
+        sw.req.threshold = cls == PairClass::Expected ? 0.0 : s_.checks.clearance;
+        sw.req.accuracy = accuracy_;
+        if (auto it = tracks_.find(p); it != tracks_.end() && !it->second.samples.empty())
+          sw.req.start = it->second.samples.back();
+        sw.res = sweepPair(sw.req, distanceOf(p), boundOf(p, att));
+        swept.push_back(std::move(sw));
+      }
+      // The window's smallest clearance, accurate: every pair refined against it.
+      double target = std::numeric_limits<double>::infinity();
+      for (const Swept& sw : swept)
+        if (sw.cls == PairClass::Normal)
+          for (const PairSample& smp : sw.res.samples) target = std::min(target, smp.d);
+      // A clearance that is no finding is reported to the tolerance (growing above the
+      // clearance), a finding to the finer sweep accuracy.
+      const double slack = target < s_.checks.clearance
+                               ? accuracy_
+                               : s_.checks.tolerance + 0.1 * (target - s_.checks.clearance);
+      for (Swept& sw : swept) {
+        if (sw.cls == PairClass::Normal && std::isfinite(target))
+          refineToTarget(sw.res, sw.req, distanceOf(sw.pair), boundOf(sw.pair, att), target, slack);
+        queries_ += sw.res.queries;
+        Track& tr = tracks_[sw.pair];
+        for (const PairSample& smp : sw.res.samples) {
           if (!tr.samples.empty() && smp.t <= tr.samples.back().t) continue;
           tr.samples.push_back(smp);
-          tr.thresholds.push_back(req.threshold);
-          tr.expected.push_back(cls == PairClass::Expected);
+          tr.thresholds.push_back(sw.req.threshold);
+          tr.expected.push_back(sw.cls == PairClass::Expected);
         }
       }
     }
+  }
+
+  DistanceAt distanceOf(const BodyPair& p) const {
+    return [this, p](double t) {
+      const collision::DistanceResult d = collision::distance(
+          world_.body(p.a).geometry, poseAt(p.a, t), world_.body(p.b).geometry, poseAt(p.b, t), true);
+      return PairSample{t, d.distance, d.p_A, d.p_B};
+    };
+  }
+
+  BoundOver boundOf(const BodyPair& p, const std::vector<Attachment>& att) const {
+    const Attachment A = att[static_cast<size_t>(p.a)], B = att[static_cast<size_t>(p.b)];
+    return [this, A, B](double t0, double t1) { return bounds_.pairBound(path_, A, B, t0, t1); };
   }
 
   // --- findings from the tracks -------------------------------------------------------------

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/cell/cell.hpp"
+#include "engine/collision/world.hpp"
 #include "engine/path/program.hpp"
 #include "engine/report/report.hpp"
 
@@ -15,9 +16,11 @@ struct VetSettings {
   CheckSettings checks;  ///< the cell's CHECKS, with any command-line overrides applied
   /// Pairs farther apart than clearance + horizon are not measured; a segment whose pairs are
   /// all that far reports no min_clearance (mm).
-  double horizon = 50.0;
+  double horizon = 20.0;
   /// Fraction of `tolerance` used as the sweep's accuracy (see sweep.hpp).
   double accuracy_fraction = 0.25;
+  /// The broadphase that proposes pairs (Bullet's; FCL's to compare).
+  collision::BroadphaseKind broadphase = collision::BroadphaseKind::Bullet;
 
   /// Throws InputError for a setting out of its range.
   void validate() const;

@@ -3,6 +3,11 @@
 set -u
 olp=$1
 case_name=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+cell=$root/scenes/pick-place/pick-place.olp
+prog=$root/scenes/pick-place/pick-place.pts
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
@@ -89,6 +94,66 @@ case $case_name in
     done
     run
     [ "$rc" -eq 2 ] || fail "no subcommand: exit $rc, expected 2"
+    ;;
+  info_pick_place)
+    run info "$cell"
+    [ "$rc" -eq 0 ] || fail "exit $rc: $err"
+    grep -q 'block_a' <<<"$out" || fail "no block_a in: $out"
+    grep -q 'RVM1' <<<"$out" || fail "no robot in: $out"
+    run info "$cell" --json
+    python3 -c 'import json,sys; j=json.load(sys.stdin); assert len(j["objects"])==4, j' <<<"$out" \
+      || fail "info --json: $out"
+    ;;
+  path_csv)
+    run path "$cell" "$prog" --csv "$tmp/frames.csv" --fps 10
+    [ "$rc" -eq 0 ] || fail "exit $rc: $err"
+    grep -q '^cycle time: ' <<<"$out" || fail "no cycle time in: $out"
+    [ "$(head -1 "$tmp/frames.csv")" = "t,j1,j2,j3,j4,j5,j6,grip" ] || fail "csv header"
+    # One row per frame at 10 per second from 0 to the cycle time, plus the last moment.
+    python3 - "$tmp/frames.csv" "$out" <<'PY' || fail "csv rows"
+import sys
+rows = open(sys.argv[1]).read().splitlines()[1:]
+cycle = float([l for l in sys.argv[2].splitlines() if l.startswith("cycle time")][0].split()[2])
+ts = [float(r.split(",")[0]) for r in rows]
+assert ts[0] == 0 and abs(ts[-1] - cycle) < 1e-3, (ts[0], ts[-1], cycle)
+assert all(abs(b - a - 0.1) < 1e-3 for a, b in zip(ts, ts[1:-1])), "step"
+assert all(len(r.split(",")) == 8 for r in rows)
+PY
+    run path "$cell" "$prog" --fps 0
+    [ "$rc" -eq 2 ] || fail "--fps 0: exit $rc, expected 2"
+    ;;
+  export_dialects)
+    run export "$cell" "$prog" --dialect rvm1-basic -o "$tmp/p.bas"
+    [ "$rc" -eq 0 ] || fail "exit $rc: $err"
+    [ "$(head -1 "$tmp/p.bas")" = 'OPEN "COM1:9600,E,7,2,CS5000,DS5000" FOR RANDOM AS #1' ] || fail "first line"
+    [ "$(tail -1 "$tmp/p.bas")" = 'END' ] || fail "last line"
+    [ "$(grep -c '^PRINT #1, "PD ' "$tmp/p.bas")" -eq 26 ] || fail "one PD per point"
+    run export "$cell" "$prog" --dialect movemaster
+    [ "$rc" -eq 0 ] || fail "movemaster: exit $rc: $err"
+    [[ $out == "TL 107.0"$'\r'* ]] || fail "movemaster does not start with TL 107.0 CR LF"
+    run export "$cell" "$prog" --dialect val2
+    [ "$rc" -eq 2 ] || fail "unknown dialect: exit $rc, expected 2"
+    # A program that crushes its block fails vetting: nothing is written unless --force.
+    cp "$cell" "$tmp/c.olp"
+    awk '$1 == 4 && NF == 12 { $12 = "20.0" } { print }' "$prog" > "$tmp/c.pts"
+    run export "$tmp/c.olp" "$tmp/c.pts" --dialect movemaster -o "$tmp/c.txt"
+    [ "$rc" -eq 1 ] || fail "failing program: exit $rc, expected 1"
+    [ ! -e "$tmp/c.txt" ] || fail "a failing program was written"
+    grep -q 'grasp_crush' <<<"$err" || fail "no reason: $err"
+    run export "$tmp/c.olp" "$tmp/c.pts" --dialect movemaster -o "$tmp/c.txt" --force
+    [ "$rc" -eq 0 ] || fail "--force: exit $rc"
+    [ -s "$tmp/c.txt" ] || fail "--force wrote nothing"
+    ;;
+  vet_exit_codes)
+    run vet "$cell" "$prog" --json "$tmp/r.json"
+    [ "$rc" -eq 0 ] || fail "pick-place: exit $rc: $out $err"
+    grep -q '^verdict: pass' <<<"$out" || fail "verdict: $out"
+    python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["format"]=="olp-vet-report" and j["verdict"]=="pass" and len(j["grasps"])==3, j' "$tmp/r.json" \
+      || fail "json report"
+    printf 'ROBOT MODELS\n1 RVM1\nOBJECT POSITIONS\n1 0 0 0 0 0\n' > "$tmp/bad.olp"
+    run vet "$tmp/bad.olp" "$prog"
+    [ "$rc" -eq 2 ] || fail "bad cell: exit $rc, expected 2"
+    [[ $err == "olp: $tmp/bad.olp:4: "* ]] || fail "message: $err"
     ;;
   *)
     fail "unknown case '$case_name'"
