@@ -210,8 +210,12 @@ JointVector Path::eval(double t, Derivative d) const {
 double Path::totalVariation(int joint, double t0, double t1) const {
   if (t1 <= t0) return 0;
   double v = 0;
-  for (const PathSegment& s : segments_) {
-    if (s.motion_time <= 0 || s.t_start >= t1) continue;
+  // The segments are in time order: start at the first one still running at t0.
+  auto first = std::upper_bound(segments_.begin(), segments_.end(), t0,
+                                [](double t, const PathSegment& s) { return t < s.t_end(); });
+  for (auto it = first; it != segments_.end() && it->t_start < t1; ++it) {
+    const PathSegment& s = *it;
+    if (s.motion_time <= 0) continue;
     const double m_end = s.t_start + s.motion_time;
     if (m_end <= t0) continue;
     const double a = std::max(t0, s.t_start) - s.t_start, b = std::min(t1, m_end) - s.t_start;
@@ -230,7 +234,10 @@ double Path::totalVariation(int joint, double t0, double t1) const {
 double Path::gripVariation(double t0, double t1) const {
   if (t1 <= t0) return 0;
   double v = 0;
-  for (const PathSegment& s : segments_) {
+  auto first = std::upper_bound(segments_.begin(), segments_.end(), t0,
+                                [](double t, const PathSegment& s) { return t < s.t_end(); });
+  for (auto it = first; it != segments_.end() && it->t_start < t1; ++it) {
+    const PathSegment& s = *it;
     if (s.grip_time <= 0) continue;
     const double a = std::max(t0, s.t_start), b = std::min(t1, s.t_start + s.grip_time);
     if (b > a) v += std::abs(s.grip_to - s.grip_from) * (b - a) / s.grip_time;
