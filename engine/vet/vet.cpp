@@ -476,6 +476,9 @@ class Vetter {
     return b.name;
   }
 
+  // One finding per event: a run of samples closer than the pair's threshold, from the
+  // moment it comes within the clearance until it is clear again; a collision when its
+  // deepest moment penetrates beyond the tolerance, else a near miss unless expected.
   void collectEvents(Report& r) const {
     for (const auto& [pair, tr] : tracks_) {
       size_t i = 0;
