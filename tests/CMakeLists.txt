@@ -30,10 +30,14 @@ list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp)
 # Scene expectations (engine/report/expect).
 list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
 
+# engine/report/html: the HTML report, parsed.
+list(APPEND OLP_TEST_SOURCES report/html_test.cpp)
+
 add_executable(olp_tests ${OLP_TEST_SOURCES})
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(olp_tests PRIVATE olp::robots olp::io olp::collision
-                      olp::collision_bullet_reference olp::vet GTest::gtest_main olp_warnings)
+                      olp::collision_bullet_reference olp::vet olp::report_html GTest::gtest_main
+                      olp_warnings)
 gtest_discover_tests(olp_tests DISCOVERY_TIMEOUT 60)
 
 # The `olp` command, run as a user runs it: one ctest test per case of cli/cli_test.sh.

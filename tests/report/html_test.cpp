@@ -1,0 +1,421 @@
+// The HTML report of a fault scene (a held block set down onto a fixture pin): the page parses
+// as well-formed markup, its findings table has one row per finding with the finding's kind
+// and bodies, the clearance chart has its curve, threshold and markers, and the views draw
+// the finding's two bodies highlighted. The page is parsed, not searched for words.
+
+#include "engine/report/html.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/core/text.hpp"
+#include "engine/io/olp_file.hpp"
+#include "engine/io/pts_file.hpp"
+#include "engine/vet/vet.hpp"
+#include "geometry/temp_dir.hpp"
+#include "support/support.hpp"
+
+namespace olp {
+namespace {
+
+// --- a small strict parser for XML-compatible markup --------------------------------------
+
+struct Node {
+  std::string name;
+  std::map<std::string, std::string> attrs;
+  std::vector<std::unique_ptr<Node>> children;
+  std::string text;  ///< this element's own text, references decoded
+
+  std::string attr(const std::string& a) const {
+    auto it = attrs.find(a);
+    return it == attrs.end() ? "" : it->second;
+  }
+  bool hasClass(const std::string& c) const {
+    std::istringstream in(attr("class"));
+    for (std::string w; in >> w;)
+      if (w == c) return true;
+    return false;
+  }
+  std::string textContent() const {
+    std::string s = text;
+    for (const auto& c : children) s += c->textContent();
+    return s;
+  }
+};
+
+class Parser {
+ public:
+  explicit Parser(std::string s) : s_(std::move(s)) {}
+
+  // The document's root element; throws std::runtime_error saying where the markup breaks.
+  std::unique_ptr<Node> parse() {
+    skipSpace();
+    if (s_.compare(i_, 9, "<!DOCTYPE") == 0) i_ = need(s_.find('>', i_)) + 1;
+    skipMisc();
+    auto root = std::make_unique<Node>();
+    std::vector<Node*> stack{root.get()};
+    while (i_ < s_.size()) {
+      if (s_.compare(i_, 4, "<!--") == 0) {
+        i_ = need(s_.find("-->", i_)) + 3;
+      } else if (s_.compare(i_, 2, "</") == 0) {
+        const size_t end = need(s_.find('>', i_));
+        const std::string name = s_.substr(i_ + 2, end - i_ - 2);
+        if (stack.size() < 2 || stack.back()->name != name)
+          fail("</" + name + "> closes <" + stack.back()->name + ">");
+        stack.pop_back();
+        i_ = end + 1;
+      } else if (s_[i_] == '<') {
+        auto node = std::make_unique<Node>();
+        Node* n = node.get();
+        const bool closed = readTag(*n);
+        stack.back()->children.push_back(std::move(node));
+        if (!closed) stack.push_back(n);
+      } else {
+        const size_t end = std::min(s_.find('<', i_), s_.size());
+        stack.back()->text += decode(s_.substr(i_, end - i_));
+        i_ = end;
+      }
+    }
+    if (stack.size() != 1) fail("<" + stack.back()->name + "> is never closed");
+    if (root->children.size() != 1) fail("expected one root element");
+    return std::move(root->children.front());
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error("at offset " + std::to_string(i_) + ": " + what);
+  }
+  size_t need(size_t pos) const {
+    if (pos == std::string::npos) fail("unterminated markup");
+    return pos;
+  }
+  void skipSpace() {
+    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+  void skipMisc() { skipSpace(); }
+  static bool nameChar(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == ':';
+  }
+  std::string readName() {
+    const size_t b = i_;
+    while (i_ < s_.size() && nameChar(s_[i_])) ++i_;
+    if (b == i_) fail("expected a name");
+    return s_.substr(b, i_ - b);
+  }
+  // Reads <name a="v" ...> or <name .../>; true when it closes itself.
+  bool readTag(Node& n) {
+    ++i_;
+    n.name = readName();
+    for (;;) {
+      skipSpace();
+      if (i_ >= s_.size()) fail("unterminated tag <" + n.name + ">");
+      if (s_.compare(i_, 2, "/>") == 0) return i_ += 2, true;
+      if (s_[i_] == '>') return ++i_, false;
+      const std::string a = readName();
+      skipSpace();
+      if (i_ >= s_.size() || s_[i_] != '=') fail("attribute " + a + " without a value");
+      ++i_;
+      skipSpace();
+      if (i_ >= s_.size() || s_[i_] != '"') fail("attribute " + a + " not in double quotes");
+      const size_t end = need(s_.find('"', i_ + 1));
+      const std::string raw = s_.substr(i_ + 1, end - i_ - 1);
+      if (raw.find('<') != std::string::npos) fail("'<' in attribute " + a);
+      if (!n.attrs.emplace(a, decode(raw)).second) fail("attribute " + a + " twice");
+      i_ = end + 1;
+    }
+  }
+  // Character references: the five named ones of XML and numeric ones; a bare '&' or '>'
+  // outside markup is an error here (the report escapes them all).
+  std::string decode(const std::string& raw) const {
+    std::string out;
+    for (size_t k = 0; k < raw.size(); ++k) {
+      if (raw[k] == '>') fail("unescaped '>' in text");
+      if (raw[k] != '&') {
+        out += raw[k];
+        continue;
+      }
+      const size_t semi = raw.find(';', k);
+      if (semi == std::string::npos) fail("bare '&'");
+      const std::string ref = raw.substr(k + 1, semi - k - 1);
+      static const std::map<std::string, std::string> named = {
+          {"amp", "&"}, {"lt", "<"}, {"gt", ">"}, {"quot", "\""}, {"apos", "'"}};
+      if (auto it = named.find(ref); it != named.end()) {
+        out += it->second;
+      } else if (ref.size() > 1 && ref[0] == '#' &&
+                 ref.find_first_not_of("0123456789", 1) == std::string::npos) {
+        const long c = std::strtol(ref.c_str() + 1, nullptr, 10);
+        if (c < 128)
+          out += static_cast<char>(c);
+        else
+          out += "?";  // any non-ASCII character; the tests only compare ASCII text
+      } else {
+        fail("unknown reference &" + ref + ";");
+      }
+      k = semi;
+    }
+    return out;
+  }
+
+  std::string s_;
+  size_t i_ = 0;
+};
+
+void collect(const Node& n, const std::function<bool(const Node&)>& pred,
+             std::vector<const Node*>& out) {
+  if (pred(n)) out.push_back(&n);
+  for (const auto& c : n.children) collect(*c, pred, out);
+}
+std::vector<const Node*> all(const Node& n, const std::function<bool(const Node&)>& pred) {
+  std::vector<const Node*> out;
+  collect(n, pred, out);
+  return out;
+}
+std::vector<const Node*> byName(const Node& n, const std::string& name) {
+  return all(n, [&](const Node& x) { return x.name == name; });
+}
+const Node* byId(const Node& n, const std::string& id) {
+  auto v = all(n, [&](const Node& x) { return x.attr("id") == id; });
+  return v.size() == 1 ? v.front() : nullptr;
+}
+
+// --- the fault scene -----------------------------------------------------------------------
+
+constexpr const char* kCell = R"(# a held block set down onto a fixture pin
+ROBOT MODELS
+1 RVM1
+ROBOT POSITIONS
+1 BS 0.0 0.0 0.0 90.0 0.0 0.0
+OBJECT GEOMETRY
+1 box 600 500 20
+2 box 30 30 30
+3 cylinder 4 8
+OBJECT NAMES
+1 table
+2 block
+3 pin
+OBJECT PHYSICS
+1 fixed
+2 free friction 0.5
+3 fixed
+OBJECT POSITIONS
+1 0 250 -20 0 0 0
+2 -120 280 0 0 0 0
+3 120 280 0 0 0 0
+FLOOR
+-20
+CHECKS
+clearance 5
+tolerance 0.1
+grasp_tolerance 1
+)";
+
+constexpr const char* kProgram = R"(JOINT ANGLES
+   1   1   0     7     1    0.000000   37.563866  -88.036519   50.472653    0.000000    0.000000   60.0
+   2   2   0     7     1   23.198591   26.597594  -86.146820   59.549226   23.198591    0.000000   60.0
+   3   3   0     3     0   23.198591    9.899371  -78.509819   68.610447   23.198591    0.000000   60.0
+   4   4   0     3     0   23.198591    9.899371  -78.509819   68.610447   23.198591    0.000000   30.0
+   5   5   0     3     0   23.198591   26.597594  -86.146820   59.549226   23.198591    0.000000   30.0
+   6   6   0     7     1  -23.198591   26.597594  -86.146820   59.549226  -23.198591    0.000000   30.0
+   7   7   0     3     0  -23.198591    9.899371  -78.509819   68.610447  -23.198591    0.000000   30.0
+   8   8   0     3     0  -23.198591    9.899371  -78.509819   68.610447  -23.198591    0.000000   60.0
+   9   9   0     3     0  -23.198591   26.597594  -86.146820   59.549226  -23.198591    0.000000   60.0
+  10  10   0     7     1    0.000000   37.563866  -88.036519   50.472653    0.000000    0.000000   60.0
+OBJECT STATUS
+   1   1   0   0 0 0
+   2   2   0   0 0 0
+   3   3   0   0 0 0
+   4   4   0   0 1 0
+   5   5   0   0 1 0
+   6   6   0   0 1 0
+   7   7   0   0 1 0
+   8   8   0   0 0 0
+   9   9   0   0 0 0
+  10  10   0   0 0 0
+)";
+
+struct Scene {
+  Cell cell;
+  Program program;
+  Report report;
+};
+
+const Scene& faultScene() {
+  static const Scene s = [] {
+    Scene sc;
+    sc.cell = parseCell(kCell, "fixture.olp", "",
+                        [](const std::string&, const std::string&) { return test::rvm1(); });
+    sc.program = parseProgram(kProgram, "fixture.pts");
+    checkProgramForCell(sc.program, sc.cell);
+    vet::VetSettings vs;
+    vs.checks = sc.cell.checks;
+    sc.report = vet::vetProgram(sc.cell, sc.program, vs, "fixture.olp", "fixture.pts");
+    return sc;
+  }();
+  return s;
+}
+
+// Writes the page to a file as `olp vet --html` does, reads it back and parses it.
+std::unique_ptr<Node> writeAndParse(const Report& r) {
+  const Scene& sc = faultScene();
+  test::TempDir dir;
+  const auto file = dir.path() / "report.html";
+  writeFileAtomically(file, reportHtml(r, sc.cell, sc.program));
+  return Parser(readTextFile(file)).parse();
+}
+
+std::vector<std::pair<double, double>> polylinePoints(const Node& n) {
+  std::vector<std::pair<double, double>> out;
+  std::istringstream in(n.attr("points"));
+  for (std::string xy; in >> xy;) {
+    const size_t comma = xy.find(',');
+    EXPECT_NE(comma, std::string::npos) << xy;
+    const auto x = parseDouble(xy.substr(0, comma)), y = parseDouble(xy.substr(comma + 1));
+    EXPECT_TRUE(x && y) << xy;
+    if (x && y) out.emplace_back(*x, *y);
+  }
+  return out;
+}
+
+TEST(ReportHtml, FaultSceneHasItsFindingAndPictures) {
+  const Scene& sc = faultScene();
+  const Report& r = sc.report;
+  ASSERT_EQ(r.verdict(), "fail");
+  ASSERT_FALSE(r.findings.empty());
+
+  std::unique_ptr<Node> root;
+  ASSERT_NO_THROW(root = writeAndParse(r));
+  EXPECT_EQ(root->name, "html");
+  EXPECT_EQ(root->attr("xmlns"), "http://www.w3.org/1999/xhtml");
+  ASSERT_NE(byId(*root, "verdict"), nullptr);
+  EXPECT_EQ(byId(*root, "verdict")->textContent(), "fail");
+
+  // One row per finding, its kind and bodies in their cells.
+  const Node* table = byId(*root, "findings");
+  ASSERT_NE(table, nullptr);
+  const auto bodies = byName(*table, "tbody");
+  ASSERT_EQ(bodies.size(), 1u);
+  const auto rows = byName(*bodies.front(), "tr");
+  ASSERT_EQ(rows.size(), r.findings.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const Finding& f = r.findings[i];
+    const auto cells = byName(*rows[i], "td");
+    ASSERT_EQ(cells.size(), 10u);
+    EXPECT_EQ(cells[1]->textContent(), f.kind);
+    EXPECT_EQ(cells[2]->textContent(), f.severity == Severity::Fail ? "fail" : "warn");
+    for (const auto& b : f.bodies)
+      EXPECT_NE(cells[3]->textContent().find(b), std::string::npos) << b;
+    EXPECT_EQ(cells[4]->textContent(), std::to_string(f.segment));
+    EXPECT_EQ(cells[9]->textContent(), f.message);
+  }
+  bool block_on_pin = false;
+  for (const auto& f : r.findings)
+    block_on_pin |= f.kind == "collision" && f.bodies == std::vector<std::string>{"block", "pin"};
+  EXPECT_TRUE(block_on_pin);
+
+  // The clearance chart: a curve of many samples inside the chart, the threshold, a marker
+  // per finding, a line per segment.
+  const Node* chart = byId(*root, "clearance");
+  ASSERT_NE(chart, nullptr);
+  EXPECT_EQ(chart->name, "svg");
+  EXPECT_EQ(chart->attr("xmlns"), "http://www.w3.org/2000/svg");
+  const auto curves =
+      all(*chart, [](const Node& n) { return n.name == "polyline" && n.hasClass("clearance"); });
+  ASSERT_FALSE(curves.empty());
+  size_t points = 0;
+  for (const Node* c : curves) {
+    const auto p = polylinePoints(*c);
+    points += p.size();
+    for (size_t k = 1; k < p.size(); ++k) EXPECT_GE(p[k].first, p[k - 1].first);  // in time order
+  }
+  EXPECT_GT(points, 10u);
+  const auto threshold = all(*chart, [](const Node& n) { return n.hasClass("threshold"); });
+  ASSERT_EQ(threshold.size(), 1u);
+  EXPECT_EQ(threshold.front()->name, "line");
+  EXPECT_EQ(threshold.front()->attr("y1"), threshold.front()->attr("y2"));
+  EXPECT_EQ(all(*chart, [](const Node& n) { return n.hasClass("marker"); }).size(),
+            r.findings.size());
+  EXPECT_EQ(all(*chart, [](const Node& n) { return n.hasClass("seg"); }).size(), r.segments.size());
+
+  // A pair of views per finding (up to four), the finding's two bodies highlighted, and
+  // nothing else.
+  const auto figures =
+      all(*root, [](const Node& n) { return n.name == "figure" && n.hasClass("views"); });
+  ASSERT_EQ(figures.size(), std::min<size_t>(r.findings.size(), 4));
+  for (size_t i = 0; i < figures.size(); ++i) {
+    const Finding& f = r.findings[i];
+    const auto svgs = byName(*figures[i], "svg");
+    ASSERT_EQ(svgs.size(), 2u);
+    EXPECT_TRUE(svgs[0]->hasClass("view") && svgs[0]->hasClass("top"));
+    EXPECT_TRUE(svgs[1]->hasClass("view") && svgs[1]->hasClass("side"));
+    for (const Node* svg : svgs) {
+      std::map<std::string, bool> highlighted;
+      for (const Node* p : byName(*svg, "polygon"))
+        if (p->hasClass("body")) highlighted[p->attr("data-body")] = p->hasClass("hl");
+      EXPECT_TRUE(highlighted.count("rvm1.finger_left")) << "the robot is drawn";
+      EXPECT_TRUE(highlighted.count("table"));
+      for (const auto& [name, hl] : highlighted) {
+        const bool of_finding = std::find(f.bodies.begin(), f.bodies.end(), name) != f.bodies.end();
+        EXPECT_EQ(hl, of_finding) << name;
+      }
+      for (const auto& b : f.bodies) EXPECT_TRUE(highlighted[b]) << b;
+      const auto path = all(*svg, [](const Node& n) { return n.hasClass("toolpath"); });
+      ASSERT_EQ(path.size(), 1u);
+      EXPECT_GT(polylinePoints(*path.front()).size(), 10u);
+    }
+  }
+
+  // Self-contained: no scripts, no fetched resources, links only within the page.
+  EXPECT_TRUE(byName(*root, "script").empty());
+  EXPECT_TRUE(byName(*root, "link").empty());
+  EXPECT_TRUE(byName(*root, "img").empty());
+  for (const Node* n : all(*root, [](const Node&) { return true; })) {
+    EXPECT_EQ(n->attrs.count("src"), 0u) << n->name;
+    if (n->attrs.count("href")) {
+      EXPECT_EQ(n->attr("href").rfind('#', 0), 0u) << n->attr("href");
+    }
+  }
+}
+
+TEST(ReportHtml, TextIsEscaped) {
+  EXPECT_EQ(htmlEscape("<a href=\"x\">&'</a>"), "&lt;a href=&quot;x&quot;&gt;&amp;&#39;&lt;/a&gt;");
+  Report r = faultScene().report;
+  ASSERT_FALSE(r.findings.empty());
+  const std::string nasty = "<script>alert('x & y')</script> \"quoted\"";
+  r.findings[0].message = nasty;
+  r.program = "a<b>&c.pts";
+  std::unique_ptr<Node> root;
+  ASSERT_NO_THROW(root = writeAndParse(r));
+  EXPECT_TRUE(byName(*root, "script").empty());
+  const auto rows = byName(*byId(*root, "findings"), "tr");
+  ASSERT_GE(rows.size(), 2u);  // the header and the first finding
+  EXPECT_EQ(byName(*rows[1], "td")[9]->textContent(), nasty);
+  EXPECT_NE(byName(*root, "title").front()->textContent().find("a<b>&c.pts"), std::string::npos);
+}
+
+TEST(ReportHtml, PassShowsOneUnhighlightedPairOfViewsAtTheStart) {
+  Report r = faultScene().report;
+  r.findings.clear();
+  ASSERT_EQ(r.verdict(), "pass");
+  std::unique_ptr<Node> root;
+  ASSERT_NO_THROW(root = writeAndParse(r));
+  EXPECT_EQ(byId(*root, "findings"), nullptr);
+  EXPECT_NE(byId(*root, "no-findings"), nullptr);
+  EXPECT_NE(byId(*root, "clearance"), nullptr);
+  const Node* start = byId(*root, "view-start");
+  ASSERT_NE(start, nullptr);
+  EXPECT_EQ(byName(*start, "svg").size(), 2u);
+  EXPECT_TRUE(all(*root, [](const Node& n) { return n.hasClass("hl"); }).empty());
+}
+
+}  // namespace
+}  // namespace olp
