@@ -7,6 +7,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
+#include "engine/report/html.hpp"
 #include "engine/vet/vet.hpp"
 #include "tools/common.hpp"
 
@@ -39,7 +40,7 @@ int vetExit(const Report& r, bool strict) {
 
 Command addVet(CLI::App& parent) {
   struct Opts {
-    std::string cell, program, json;
+    std::string cell, program, json, html;
     VetOptions vet;
   };
   auto o = std::make_shared<Opts>();
@@ -51,9 +52,17 @@ Command addVet(CLI::App& parent) {
   app->add_option("PROGRAM", o->program, "the program (.pts)")->required();
   addVetOptions(*app, o->vet);
   app->add_option("--json", o->json, "write the JSON report to FILE ('-': standard output)");
+  app->add_option("--html", o->html,
+                  "write the report with its clearance chart and views of the cell to FILE "
+                  "(one self-contained HTML page)");
   return {app, [o]() {
             const Report r = runVet(o->cell, o->program, o->vet);
             if (!o->json.empty()) writeOutput(o->json, reportJson(r));
+            if (!o->html.empty()) {
+              const Cell cell = loadCellFile(o->cell);
+              const Program prog = loadProgramFor(o->program, cell);
+              writeFileAtomically(o->html, reportHtml(r, cell, prog));
+            }
             if (o->json != "-") std::cout << reportText(r);
             return vetExit(r, o->vet.strict);
           }};
