@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -162,6 +164,8 @@ struct BrokenFile {
   std::string text;
   std::string error;
 };
+// Test names carry the case's name; this keeps ctest's listing to it too.
+[[maybe_unused]] void PrintTo(const BrokenFile& c, std::ostream* os) { *os << c.what; }
 
 class BrokenByu : public ::testing::TestWithParam<BrokenFile> {};
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include <cctype>
 #include <string>
 
@@ -464,6 +466,8 @@ struct BrokenCell {
   std::string text;
   std::string error;  ///< "{dir}" stands for the cell's folder
 };
+// Test names carry the case's name; this keeps ctest's listing to it too.
+[[maybe_unused]] void PrintTo(const BrokenCell& c, std::ostream* os) { *os << c.what; }
 
 class BrokenCellFile : public ::testing::TestWithParam<BrokenCell> {};
 

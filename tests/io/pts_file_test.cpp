@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include <string>
 
 #include "engine/core/error.hpp"
@@ -169,6 +171,8 @@ struct BrokenProgram {
   std::string text;
   std::string error;
 };
+// Test names carry the case's name; this keeps ctest's listing to it too.
+[[maybe_unused]] void PrintTo(const BrokenProgram& c, std::ostream* os) { *os << c.what; }
 
 class BrokenPointsFile : public ::testing::TestWithParam<BrokenProgram> {};
 
