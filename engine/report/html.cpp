@@ -77,30 +77,145 @@ std::vector<double> sampleTimes(const Report& r, const Path& path, int n) {
   return ts;
 }
 
-// The pairs the curve watches: those whose closest approach was not expected proximity, and
-// those of the findings.
-std::vector<BodyPair> watchedPairs(const Report& r, const CollisionWorld& world) {
+// The pairs the curve watches: those whose closest approach was not expected proximity,
+// those with a free object (whose expected moments expectedAt() leaves out), and those of
+// the findings.
+std::vector<BodyPair> watchedPairs(const Report& r, const Cell& cell, const CollisionWorld& world) {
   std::set<BodyPair> pairs;
   auto add = [&](const std::string& a, const std::string& b) {
     const int ia = world.find(a), ib = world.find(b);
     if (ia < 0 || ib < 0 || ia == ib) return;
     pairs.insert(BodyPair{std::min(ia, ib), std::max(ia, ib)});
   };
+  auto free = [&](const std::string& name) {
+    const Object* o = cell.findObject(name);
+    return o && !o->physics.fixed;
+  };
   for (const auto& pm : r.pair_minima)
-    if (!pm.expected) add(pm.bodies[0], pm.bodies[1]);
+    if (!pm.expected || free(pm.bodies[0]) || free(pm.bodies[1])) add(pm.bodies[0], pm.bodies[1]);
   for (const auto& f : r.findings)
     if (f.bodies.size() == 2) add(f.bodies[0], f.bodies[1]);
   return {pairs.begin(), pairs.end()};
 }
 
-Samples sample(const Report& r, const Motion& motion, CollisionWorld& world, int n) {
+// The moments of vetting.md's expected proximity around each hold, to leave them out of the
+// curve as the check does: the hand and the part from the approach to the grasp to the
+// retreat from the release; the part and what it touched at the grasp during the retreat;
+// the part and what it touches at the release during the approach. (The report gives each
+// segment's minimum by the check's own rules; this only draws the curve between.)
+class Expectations {
+ public:
+  Expectations(const Cell& cell, const Motion& motion, CollisionWorld& world, double touch)
+      : world_(world) {
+    for (int i = 0; i < world.size(); ++i) {
+      const collision::Body& b = world.body(i);
+      if (b.kind == BodyKind::RobotLink && cell.robots[static_cast<size_t>(b.robot)]
+                                                   .model.links[static_cast<size_t>(b.link)]
+                                                   .frame == LinkGeometry::kToolFrame)
+        hand_.insert(i);
+      if (b.kind == BodyKind::Object) body_of_object_[b.object] = i;
+    }
+    const Path& path = motion.path();
+    for (const Hold& h : motion.holds()) {
+      Span sp;
+      sp.body = body_of_object_.count(h.object) ? body_of_object_[h.object] : -1;
+      sp.hand_from = approachStart(path, h.t_grasp);
+      sp.t_grasp = h.t_grasp;
+      sp.grasp_retreat_end = retreatEnd(path, h.t_grasp);
+      sp.t_release = std::min(h.t_release, path.cycleTime());
+      sp.release_approach_start = approachStart(path, sp.t_release);
+      sp.hand_to = std::isfinite(h.t_release) ? retreatEnd(path, h.t_release) : path.cycleTime();
+      sp.at_grasp = touching(motion, sp.body, h.t_grasp, touch);
+      if (std::isfinite(h.t_release)) sp.at_release = touching(motion, sp.body, h.t_release, touch);
+      spans_.push_back(std::move(sp));
+    }
+  }
+
+  enum class Class { Normal, Expected, Ignored };
+  /// How the pair's proximity at state `st` counts: two bodies that nothing moves, and the
+  /// hand on its part (judged by the grasp check alone), not at all; other expected
+  /// proximity only as a collision.
+  Class classify(const BodyPair& p, const State& st) const {
+    const double t = st.t;
+    if (!moving(p.a, st) && !moving(p.b, st)) return Class::Ignored;
+    Class c = Class::Normal;
+    for (const Span& sp : spans_) {
+      if (sp.body != p.a && sp.body != p.b) continue;
+      const int other = sp.body == p.a ? p.b : p.a;
+      if (hand_.count(other) && t >= sp.hand_from && t <= sp.hand_to) return Class::Ignored;
+      if (sp.at_grasp.count(other) && t >= sp.t_grasp && t <= sp.grasp_retreat_end)
+        c = Class::Expected;
+      if (sp.at_release.count(other) && t >= sp.release_approach_start && t <= sp.t_release)
+        c = Class::Expected;
+    }
+    return c;
+  }
+
+ private:
+  struct Span {
+    int body = -1;
+    double hand_from = 0, hand_to = 0, t_grasp = 0, grasp_retreat_end = 0;
+    double release_approach_start = 0, t_release = 0;
+    std::set<int> at_grasp, at_release;
+  };
+
+  bool moving(int i, const State& st) const {
+    const collision::Body& b = world_.body(i);
+    if (b.kind == BodyKind::RobotLink) return !b.is_static;
+    if (b.kind == BodyKind::Object) {
+      const auto k = static_cast<size_t>(b.object);
+      return k < st.held.size() && st.held[k];
+    }
+    return false;
+  }
+  // The start of the last segment in which the joints move that begins before t.
+  static double approachStart(const Path& path, double t) {
+    double from = 0;
+    for (const PathSegment& s : path.segments())
+      if (s.motion_time > 0 && s.t_start < t - 1e-9) from = s.t_start;
+    return from;
+  }
+  // The end of the first segment in which the joints move that begins at or after t.
+  static double retreatEnd(const Path& path, double t) {
+    for (const PathSegment& s : path.segments())
+      if (s.motion_time > 0 && s.t_start >= t - 1e-9) return s.t_end();
+    return path.cycleTime();
+  }
+  std::set<int> touching(const Motion& motion, int body, double t, double touch) {
+    std::set<int> out;
+    if (body < 0) return out;
+    world_.update(motion.stateAt(t));
+    for (int i = 0; i < world_.size(); ++i) {
+      if (i == body || hand_.count(i)) continue;
+      const BodyPair p{std::min(i, body), std::max(i, body)};
+      if (world_.body(p.a).is_static && world_.body(p.b).is_static) continue;
+      if (world_.distance({.pair = p}).distance <= touch) out.insert(i);
+    }
+    return out;
+  }
+
+  CollisionWorld& world_;
+  std::set<int> hand_;
+  std::map<int, int> body_of_object_;
+  std::vector<Span> spans_;
+};
+
+Samples sample(const Report& r, const Cell& cell, const Motion& motion, CollisionWorld& world,
+               int n) {
   Samples s;
   s.t = sampleTimes(r, motion.path(), n);
-  const std::vector<BodyPair> pairs = watchedPairs(r, world);
+  const std::vector<BodyPair> pairs = watchedPairs(r, cell, world);
+  const Expectations expect(cell, motion, world, std::max(r.tolerance, r.grasp_tolerance));
   for (double t : s.t) {
-    world.update(motion.stateAt(t));
+    const State st = motion.stateAt(t);
+    world.update(st);
     double d = kInf;
-    for (const BodyPair& p : pairs) d = std::min(d, world.distance({.pair = p}).distance);
+    for (const BodyPair& p : pairs) {
+      const Expectations::Class c = expect.classify(p, st);
+      if (c == Expectations::Class::Ignored) continue;
+      const double dp = world.distance({.pair = p}).distance;
+      if (c == Expectations::Class::Normal || dp < -r.tolerance) d = std::min(d, dp);
+    }
     s.d.push_back(d);
     s.tool.push_back(motion.toolPose(t).translation());
   }
@@ -611,7 +726,7 @@ std::string reportHtml(const Report& r, const Cell& cell, const Program& program
   if (cell.robots.empty()) throw InputError(r.cell, 0, "the cell has no robot");
   const Motion motion(cell, program, Path::build(cell.robots[0].model, program));
   CollisionWorld world(cell);
-  const Samples s = sample(r, motion, world, settings.samples);
+  const Samples s = sample(r, cell, motion, world, settings.samples);
 
   const std::string verdict = r.verdict();
   std::string o;
