@@ -33,6 +33,9 @@ list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
 # engine/report/html: the HTML report, parsed.
 list(APPEND OLP_TEST_SOURCES report/html_test.cpp)
 
+# engine/physics: settling after release.
+list(APPEND OLP_TEST_SOURCES physics/physics_test.cpp)
+
 add_executable(olp_tests ${OLP_TEST_SOURCES})
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(olp_tests PRIVATE olp::robots olp::io olp::collision

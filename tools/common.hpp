@@ -38,6 +38,7 @@ Command addRegress(CLI::App& app);
 struct VetOptions {
   std::optional<double> clearance;
   bool strict = false;
+  bool no_physics = false;  ///< --no-physics: no settling after release
 };
 void addVetOptions(CLI::App& app, VetOptions& o);
 /// Reads the cell and program and vets them.

@@ -17,6 +17,9 @@ void addVetOptions(CLI::App& app, VetOptions& o) {
   app.add_option("--clearance", o.clearance,
                  "near-miss distance in mm (default: the cell's CHECKS clearance, else 5)");
   app.add_flag("--strict", o.strict, "exit 1 on warnings too");
+  app.add_flag("--no-physics", o.no_physics,
+               "skip settling released parts under gravity (no placement_drift, dropped or "
+               "disturbed checks; same as CHECKS physics off)");
 }
 
 Report runVet(const std::string& cell_path, const std::string& program_path, const VetOptions& o) {
@@ -30,6 +33,7 @@ Report runVet(const std::string& cell_path, const std::string& program_path, con
       throw InputError(fmt::format("--clearance: expected a distance >= 0, got {}", *o.clearance));
     s.checks.clearance = *o.clearance;
   }
+  if (o.no_physics) s.checks.physics = false;
   return vet::vetProgram(cell, prog, s, cell_path, program_path);
 }
 

@@ -1,6 +1,7 @@
 #include "engine/vet/vet.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
@@ -14,6 +15,7 @@
 #include "engine/core/text.hpp"
 #include "engine/geometry/mesh.hpp"
 #include "engine/path/motion.hpp"
+#include "engine/physics/physics.hpp"
 #include "engine/vet/bounds.hpp"
 #include "engine/vet/sweep.hpp"
 
@@ -97,10 +99,12 @@ class Vetter {
     r.clearance = s_.checks.clearance;
     r.tolerance = s_.checks.tolerance;
     r.grasp_tolerance = s_.checks.grasp_tolerance;
-    r.physics = false;  // settling after release is not simulated yet
+    r.physics = s_.checks.physics;
     r.cycle_time = path_.cycleTime();
 
     classifyBodies();
+    // Before the rest: settled poses move later grasps, and the sweep sees the real stacks.
+    if (s_.checks.physics) settle(r);
     checkPoints(r);
     checkJointLimits(r);
     holdSpans();
@@ -183,6 +187,83 @@ class Vetter {
           (wildcardMatch(p, nb) && wildcardMatch(q, na)))
         return true;
     return false;
+  }
+
+  // --- physics -----------------------------------------------------------------------------
+
+  void settle(Report& r) {
+    const physics::Outcome o =
+        physics::simulate(motion_, s_.checks.settle_mm, s_.checks.settle_deg, s_.physics);
+    for (const physics::Settled& st : o.settled) {
+      const Hold& h = motion_.holds()[static_cast<size_t>(st.hold)];
+      const Object& ob = cell_.objects[static_cast<size_t>(st.object)];
+      PlacementOutcome p;
+      p.point = program_.points[static_cast<size_t>(h.release_point)].number;
+      p.object = ob.name;
+      p.drift = st.drift;
+      p.tilt = st.tilt;
+      // Off its support: it ended lower by more than half its own height (a part let go a
+      // few mm above its support drops only those mm).
+      const Eigen::AlignedBox3d b = ob.shape.kind == Shape::Kind::Mesh
+                                        ? [&] { const TriangleMesh m = shapeMesh(ob.shape);
+                                                return shapeBounds(ob.shape, &m); }()
+                                        : shapeBounds(ob.shape);
+      const double height = b.sizes().z();
+      const bool below_floor =
+          cell_.floor_z && st.X_rest.translation().z() < *cell_.floor_z - s_.checks.settle_mm;
+      const bool fell = st.drop > 0.5 * height;
+      const bool tipped = st.tilt > 45.0;
+      const bool drifted = st.drift > s_.checks.settle_mm || st.tilt > s_.checks.settle_deg;
+      p.ok = !(below_floor || fell || tipped || drifted);
+      r.placements.push_back(p);
+      Finding f;
+      f.point = p.point;
+      f.t_start = st.t_release;
+      f.t_end = f.t_worst = st.t_rest;
+      f.segment = segmentAt(st.t_release);
+      f.bodies = {ob.name};
+      f.points = {st.X_release.translation(), st.X_rest.translation()};
+      const std::string moved = fmt::format("drift {} mm, tilt {} deg", formatFixed(st.drift, 1),
+                                            formatFixed(st.tilt, 1));
+      if (below_floor || fell || tipped) {
+        f.kind = "dropped";
+        f.message = fmt::format("{} released at point {} {} ({})", ob.name, p.point,
+                                below_floor ? "ends below the floor"
+                                : tipped    ? "tips over"
+                                            : fmt::format("falls off its support, {} mm down",
+                                                          formatFixed(st.drop, 1)),
+                                moved);
+        r.findings.push_back(std::move(f));
+      } else if (drifted) {
+        f.kind = "placement_drift";
+        f.severity = Severity::Warn;
+        f.message = fmt::format("{} released at point {} settles {} from where it was let go "
+                                "(settle {} mm, {} deg)",
+                                ob.name, p.point, moved, formatNumber(s_.checks.settle_mm),
+                                formatNumber(s_.checks.settle_deg));
+        r.findings.push_back(std::move(f));
+      }
+    }
+    for (const physics::Disturbance& d : o.disturbances) {
+      const Object& ob = cell_.objects[static_cast<size_t>(d.object)];
+      Finding f;
+      f.kind = "disturbed";
+      f.t_start = f.t_end = f.t_worst = d.t;
+      f.segment = segmentAt(d.t);
+      f.bodies = {ob.name};
+      std::vector<std::string> by;
+      for (int b : d.by) {
+        const std::string name = b < 0 ? m_.name + " (robot)" : cell_.objects[static_cast<size_t>(b)].name;
+        if (b < 0) f.bodies.push_back(m_.name);
+        else f.bodies.push_back(name);
+        by.push_back(name);
+      }
+      f.message = fmt::format("{} is moved {} mm, tilted {} deg while nobody holds it{}, {}", ob.name,
+                              formatFixed(d.drift, 1), formatFixed(d.tilt, 1),
+                              by.empty() ? "" : fmt::format(" (touching {})", fmt::join(by, ", ")),
+                              segmentText(f.segment));
+      r.findings.push_back(std::move(f));
+    }
   }
 
   // --- points and joint ranges --------------------------------------------------------------

@@ -8,6 +8,7 @@
 #include "engine/cell/cell.hpp"
 #include "engine/collision/world.hpp"
 #include "engine/path/program.hpp"
+#include "engine/physics/physics.hpp"
 #include "engine/report/report.hpp"
 
 namespace olp::vet {
@@ -21,6 +22,9 @@ struct VetSettings {
   double accuracy_fraction = 0.25;
   /// The broadphase that proposes pairs (Bullet's; FCL's to compare).
   collision::BroadphaseKind broadphase = collision::BroadphaseKind::Bullet;
+
+  /// Settling after release (checks.physics turns it on or off).
+  physics::PhysicsSettings physics;
 
   /// Throws InputError for a setting out of its range.
   void validate() const;

@@ -1,0 +1,68 @@
+#pragma once
+// Settling after release (vetting.md, Physics): the cell in Bullet's dynamics world under
+// gravity. Fixed objects and the floor are static bodies, free objects dynamic (mass and
+// friction from OBJECT PHYSICS), robot 1's links kinematic bodies driven along the path, so
+// that they push what they meet. Fixed time step, no wall time: a run repeats bit for bit.
+// Lengths in mm and poses in {S} at this interface.
+
+#include <vector>
+
+#include "engine/cell/cell.hpp"
+#include "engine/path/motion.hpp"
+
+namespace olp::physics {
+
+struct PhysicsSettings {
+  double step = 1.0 / 480;   ///< s, the fixed time step
+  double max_settle = 2.0;   ///< s: a settle ends here even when something still moves
+  double rest_speed = 2.0;   ///< mm/s: slower than this (every free object) is at rest ...
+  double rest_spin = 2.0;    ///< deg/s: ... turning slower than this ...
+  double rest_time = 0.1;    ///< s: ... for this long
+  bool robot = true;         ///< robot 1's links take part as kinematic bodies
+};
+
+/// One release and where its object came to rest.
+struct Settled {
+  int hold = 0;             ///< index into Motion::holds()
+  int object = 0;           ///< 0-based object index
+  double t_release = 0;     ///< s
+  double t_rest = 0;        ///< s: when it came to rest (or the settle time ran out)
+  bool rested = false;      ///< false: it still moved when max_settle ran out
+  Pose X_release = Pose::Identity(), X_rest = Pose::Identity();
+  double drift = 0;         ///< mm: how far its origin moved
+  double tilt = 0;          ///< deg: the angle between its z axes at release and at rest
+  double drop = 0;          ///< mm: how much lower its origin ended (negative: higher)
+};
+
+/// A free object that is not held and not settling after its own release, moved from where
+/// it lay by more than the thresholds: pushed by the robot or by another object.
+struct Disturbance {
+  int object = 0;
+  double t = 0;             ///< s: when it first moved beyond the thresholds
+  double drift = 0, tilt = 0;  ///< mm, deg at that moment
+  std::vector<int> by;      ///< what touched it then: object indexes, or -1 for the robot
+};
+
+struct Outcome {
+  std::vector<Settled> settled;  ///< in release order
+  std::vector<Disturbance> disturbances;
+  long steps = 0;
+};
+
+/// Runs the whole cycle (and up to max_settle beyond it) and, at the end of each settle,
+/// moves the released object's pose in `motion` to where it came to rest
+/// (Motion::setRestPose), so that later grasps take it from there. An object moves beyond
+/// `settle_mm` / `settle_deg` to count as disturbed. Throws InputError for geometry it cannot
+/// use.
+Outcome simulate(Motion& motion, double settle_mm, double settle_deg,
+                 const PhysicsSettings& settings = {});
+
+/// Lets the cell's free objects, placed at `X_SO` (one pose per object), settle without
+/// the robot until every one rests or max_settle passes; gives their final poses.
+std::vector<Pose> settleObjects(const Cell& cell, const std::vector<Pose>& X_SO,
+                                const PhysicsSettings& settings = {});
+
+/// The angle between the z axes of two poses (deg).
+double tiltBetween(const Pose& a, const Pose& b);
+
+}  // namespace olp::physics
