@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <cstdio>
 #include <memory>
+#include <unistd.h>
 
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
@@ -34,7 +36,19 @@ Report runVet(const std::string& cell_path, const std::string& program_path, con
     s.checks.clearance = *o.clearance;
   }
   if (o.no_physics) s.checks.physics = false;
-  return vet::vetProgram(cell, prog, s, cell_path, program_path);
+  // Progress on a terminal only: "physics 12.3 / 60.8 s", rewritten in place.
+  const bool tty = isatty(STDERR_FILENO);
+  if (tty)
+    s.progress = [last = std::string(), shown = -1.0](const char* stage, double t,
+                                                        double T) mutable {
+      if (last == stage && t < shown + 1.0) return;  // a line a simulated second at most
+      last = stage, shown = t;
+      fmt::print(stderr, "\r\033[Kvetting: {} {:.1f} / {:.1f} s", stage, t, T);
+      std::fflush(stderr);
+    };
+  Report r = vet::vetProgram(cell, prog, s, cell_path, program_path);
+  if (tty) fmt::print(stderr, "\r\033[K");
+  return r;
 }
 
 int vetExit(const Report& r, bool strict) {

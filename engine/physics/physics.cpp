@@ -439,6 +439,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     if (s.robot) w.moveRobot(cell, motion.stateAt(tc));
     w.step(dt);
     ++out.steps;
+    if (s.progress && out.steps % 480 == 0) s.progress(tc, T);
     w.touching(touched);
 
     const bool still = w.quiet(v_rest, w_rest);

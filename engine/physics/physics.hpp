@@ -5,6 +5,7 @@
 // that they push what they meet. Fixed time step, no wall time: a run repeats bit for bit.
 // Lengths in mm and poses in {S} at this interface.
 
+#include <functional>
 #include <vector>
 
 #include "engine/cell/cell.hpp"
@@ -19,6 +20,8 @@ struct PhysicsSettings {
   double rest_spin = 2.0;    ///< deg/s: ... turning slower than this ...
   double rest_time = 0.1;    ///< s: ... for this long
   bool robot = true;         ///< robot 1's links take part as kinematic bodies
+  /// Called now and then with the simulated time and the cycle time (s), for progress.
+  std::function<void(double t, double cycle)> progress;
 };
 
 /// One release and where its object came to rest.

@@ -191,9 +191,16 @@ class Vetter {
 
   // --- physics -----------------------------------------------------------------------------
 
+  physics::PhysicsSettings physicsSettings() const {
+    physics::PhysicsSettings ps = s_.physics;
+    if (s_.progress && !ps.progress)
+      ps.progress = [this](double t, double T) { s_.progress("physics", t, T); };
+    return ps;
+  }
+
   void settle(Report& r) {
     const physics::Outcome o =
-        physics::simulate(motion_, s_.checks.settle_mm, s_.checks.settle_deg, s_.physics);
+        physics::simulate(motion_, s_.checks.settle_mm, s_.checks.settle_deg, physicsSettings());
     for (const physics::Settled& st : o.settled) {
       const Hold& h = motion_.holds()[static_cast<size_t>(st.hold)];
       const Object& ob = cell_.objects[static_cast<size_t>(st.object)];
@@ -466,6 +473,7 @@ class Vetter {
       const double wa = bps[w - 1], wb = bps[w];
       if (wb - wa <= 1e-12) continue;
       const double tm = 0.5 * (wa + wb);
+      if (s_.progress) s_.progress("sweep", wa, path_.cycleTime());
       held_in_window_.assign(cell_.objects.size(), -1);
       for (size_t hi = 0; hi < motion_.holds().size(); ++hi) {
         const Hold& h = motion_.holds()[hi];

@@ -3,6 +3,7 @@
 // check along the whole path, joint ranges along the spline, reachability of the points,
 // grasps, and the report.
 
+#include <functional>
 #include <string>
 
 #include "engine/cell/cell.hpp"
@@ -25,6 +26,10 @@ struct VetSettings {
 
   /// Settling after release (checks.physics turns it on or off).
   physics::PhysicsSettings physics;
+
+  /// Called as the work goes on: the stage ("physics", "sweep"), the path time it has
+  /// reached and the cycle time (s). Empty: no progress.
+  std::function<void(const char* stage, double t, double cycle)> progress;
 
   /// Throws InputError for a setting out of its range.
   void validate() const;
