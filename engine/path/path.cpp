@@ -166,10 +166,15 @@ Path Path::build(const RobotModel& m, const Program& p) {
   return path;
 }
 
+std::vector<PathSegment>::const_iterator Path::firstRunningAt(double t) const {
+  // The segments are in time order: the first one that has not ended by t.
+  return std::upper_bound(segments_.begin(), segments_.end(), t,
+                          [](double v, const PathSegment& s) { return v < s.t_end(); });
+}
+
 const PathSegment* Path::segmentAt(double t) const {
   if (segments_.empty()) return nullptr;
-  auto it = std::upper_bound(segments_.begin(), segments_.end(), t,
-                             [](double v, const PathSegment& s) { return v < s.t_end(); });
+  auto it = firstRunningAt(t);
   if (it == segments_.end()) return &segments_.back();
   return &*it;
 }
@@ -210,10 +215,7 @@ JointVector Path::eval(double t, Derivative d) const {
 double Path::totalVariation(int joint, double t0, double t1) const {
   if (t1 <= t0) return 0;
   double v = 0;
-  // The segments are in time order: start at the first one still running at t0.
-  auto first = std::upper_bound(segments_.begin(), segments_.end(), t0,
-                                [](double t, const PathSegment& s) { return t < s.t_end(); });
-  for (auto it = first; it != segments_.end() && it->t_start < t1; ++it) {
+  for (auto it = firstRunningAt(t0); it != segments_.end() && it->t_start < t1; ++it) {
     const PathSegment& s = *it;
     if (s.motion_time <= 0) continue;
     const double m_end = s.t_start + s.motion_time;
@@ -234,9 +236,7 @@ double Path::totalVariation(int joint, double t0, double t1) const {
 double Path::gripVariation(double t0, double t1) const {
   if (t1 <= t0) return 0;
   double v = 0;
-  auto first = std::upper_bound(segments_.begin(), segments_.end(), t0,
-                                [](double t, const PathSegment& s) { return t < s.t_end(); });
-  for (auto it = first; it != segments_.end() && it->t_start < t1; ++it) {
+  for (auto it = firstRunningAt(t0); it != segments_.end() && it->t_start < t1; ++it) {
     const PathSegment& s = *it;
     if (s.grip_time <= 0) continue;
     const double a = std::max(t0, s.t_start), b = std::min(t1, s.t_start + s.grip_time);

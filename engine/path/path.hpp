@@ -91,6 +91,7 @@ class Path {
 
  private:
   enum class Derivative { Value, First, Second };
+  std::vector<PathSegment>::const_iterator firstRunningAt(double t) const;
   JointVector eval(double t, Derivative d) const;
 
   int dof_ = 0;

@@ -11,13 +11,7 @@ namespace {
 
 Cell oneBlockCell() {
   Cell c;
-  RobotInstance r;
-  r.index = 1;
-  r.model_name = "RVM1";
-  r.model = test::rvm1();
-  r.X_SB = poseFromXyzRzyx(0, 0, 0, {90, 0, 0});
-  r.X_WT = r.model.X_WT;
-  c.robots.push_back(r);
+  c.robots.push_back(test::rvm1Robot());
   Object o;
   o.index = 1;
   o.name = "block";

@@ -10,12 +10,8 @@ namespace olp {
 namespace {
 
 RobotInstance robot() {
-  RobotInstance r;
-  r.index = 1;
-  r.model = test::rvm1();
-  r.X_SB = poseFromXyzRzyx(100, -50, 0, {30, 0, 0});  // PD values must not depend on this
-  r.X_WT = r.model.X_WT;
-  return r;
+  // PD values must not depend on where the robot stands.
+  return test::rvm1Robot(poseFromXyzRzyx(100, -50, 0, {30, 0, 0}));
 }
 
 ProgramPoint pt(int n, std::array<double, 6> j, double grip, int speed, bool high, int via = 0,

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "engine/core/pose.hpp"
+#include "engine/cell/cell.hpp"
 #include "engine/robot/robot_model.hpp"
 #include "robots/robots.hpp"
 
@@ -18,6 +19,18 @@ namespace olp::test {
 inline const RobotModel& rvm1() {
   static const RobotModel m = robots::loadModel("rvm1");
   return m;
+}
+
+/// The bundled RV-M1 as robot 1 of a cell, its base at X_SB (default: turned 90 degrees about
+/// z, as in the thesis' cells, so that {S} is the controller's frame), with its own tool.
+inline RobotInstance rvm1Robot(const Pose& X_SB = poseFromXyzRzyx(0, 0, 0, {90, 0, 0})) {
+  RobotInstance r;
+  r.index = 1;
+  r.model_name = "RVM1";
+  r.model = rvm1();
+  r.X_SB = X_SB;
+  r.X_WT = r.model.X_WT;
+  return r;
 }
 
 /// Joint values drawn uniformly in each joint's range.

@@ -29,13 +29,7 @@ Object box(int index, const std::string& name, Vec3 size, Vec3 at, double rz = 0
 
 Cell clutteredCell() {
   Cell c;
-  RobotInstance r;
-  r.index = 1;
-  r.model_name = "RVM1";
-  r.model = test::rvm1();
-  r.X_SB = poseFromXyzRzyx(0, 0, 0, {90, 0, 0});
-  r.X_WT = r.model.X_WT;
-  c.robots.push_back(r);
+  c.robots.push_back(test::rvm1Robot());
   c.objects.push_back(box(1, "post", {60, 60, 250}, {220, 260, 0}, 20));
   c.objects.push_back(box(2, "wall", {300, 20, 180}, {-50, 430, 0}));
   c.objects.push_back(box(3, "shelf", {200, 150, 10}, {-250, 150, 220}, -30));
