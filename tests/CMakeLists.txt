@@ -31,7 +31,7 @@ list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp)
 list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
 
 # engine/report/html: the HTML report, parsed.
-list(APPEND OLP_TEST_SOURCES report/html_test.cpp)
+list(APPEND OLP_TEST_SOURCES report/html_test.cpp report/report_test.cpp)
 
 # engine/physics: settling after release.
 list(APPEND OLP_TEST_SOURCES physics/physics_test.cpp)

@@ -109,10 +109,17 @@ std::string reportText(const Report& r) {
     out += fmt::format("grasp at point {}: {} {} (finger gaps {} / {} mm)\n", g.point, g.object,
                        g.ok ? "ok" : "FAILED", formatFixed(g.finger_gaps[0], 2),
                        formatFixed(g.finger_gaps[1], 2));
-  for (const auto& p : r.placements)
+  for (const auto& p : r.placements) {
+    // A placement that is not ok is a warning (it drifted) unless a failing finding (it
+    // dropped) concerns the same object at the same point.
+    const bool failed = std::any_of(r.findings.begin(), r.findings.end(), [&](const Finding& f) {
+      return f.severity == Severity::Fail && f.point == p.point &&
+             std::find(f.bodies.begin(), f.bodies.end(), p.object) != f.bodies.end();
+    });
     out += fmt::format("placement at point {}: {} {} (drift {} mm, tilt {} deg)\n", p.point,
-                       p.object, p.ok ? "ok" : "FAILED", formatFixed(p.drift, 2),
+                       p.object, p.ok ? "ok" : failed ? "FAILED" : "moved", formatFixed(p.drift, 2),
                        formatFixed(p.tilt, 2));
+  }
   if (r.findings.empty()) out += "findings: none\n";
   for (const auto& f : r.findings)
     out += fmt::format("{} {}: {}\n", f.severity == Severity::Fail ? "FAIL" : "warn", f.kind,
