@@ -64,7 +64,8 @@ Command addVet(CLI::App& parent) {
   auto o = std::make_shared<Opts>();
   CLI::App* app = parent.add_subcommand(
       "vet", "Vet a program before download: collisions, near misses, self-collisions, joint "
-             "ranges along the spline, unreachable points and grasps, along the continuous path. "
+             "ranges along the spline, unreachable points and grasps, along the continuous path, "
+             "and how released parts settle under gravity. "
              "Exit 0 pass, 1 findings (fail, or warn with --strict)");
   app->add_option("CELL", o->cell, "the workcell (.olp)")->required();
   app->add_option("PROGRAM", o->program, "the program (.pts)")->required();
