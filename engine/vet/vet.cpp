@@ -90,7 +90,7 @@ class Vetter {
     collision_depth_ = s.checks.tolerance - accuracy_;
   }
 
-  Report run(const std::string& cell_name, const std::string& program_name) {
+  VetResult run(const std::string& cell_name, const std::string& program_name) {
     const auto start = std::chrono::steady_clock::now();
     Report r;
     r.cell = cell_name;
@@ -128,7 +128,7 @@ class Vetter {
     r.distance_queries = queries_;
     r.elapsed_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    return r;
+    return VetResult{std::move(r), Trace{motion_, std::move(curve_)}};
   }
 
  private:
@@ -538,6 +538,48 @@ class Vetter {
           tr.expected.push_back(sw.cls == PairClass::Expected);
         }
       }
+      addToCurve(swept);
+    }
+  }
+
+  // The window's part of the clearance curve: at every moment some counted pair was sampled,
+  // the smallest distance among the pairs the check counts there. A pair of normal proximity
+  // counts throughout (linear between its samples); a pair of expected proximity only at its
+  // samples that penetrate beyond the collision depth, as the events count it.
+  template <class Swept>
+  void addToCurve(const std::vector<Swept>& swept) {
+    std::vector<double> ts;
+    for (const Swept& sw : swept)
+      for (const PairSample& smp : sw.res.samples)
+        if (sw.cls == PairClass::Normal || smp.d < -collision_depth_) ts.push_back(smp.t);
+    std::sort(ts.begin(), ts.end());
+    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+    for (double t : ts) {
+      if (!curve_.empty() && t <= curve_.back().t) continue;
+      CurveSample c;
+      c.t = t;
+      c.distance = std::numeric_limits<double>::infinity();
+      for (const Swept& sw : swept) {
+        const std::vector<PairSample>& v = sw.res.samples;
+        double d = std::numeric_limits<double>::infinity();
+        if (sw.cls == PairClass::Normal) {
+          const auto it = std::lower_bound(v.begin(), v.end(), t,
+                                           [](const PairSample& a, double x) { return a.t < x; });
+          if (it == v.end()) continue;
+          if (it->t == t || it == v.begin()) {
+            d = it->d;
+          } else {
+            const PairSample& a = *(it - 1);
+            d = a.d + (it->d - a.d) * (t - a.t) / (it->t - a.t);
+          }
+        } else {
+          for (const PairSample& smp : v)
+            if (smp.t == t && smp.d < -collision_depth_) d = smp.d;
+        }
+        if (d < c.distance)
+          c.distance = d, c.bodies = {world_.body(sw.pair.a).name, world_.body(sw.pair.b).name};
+      }
+      if (std::isfinite(c.distance)) curve_.push_back(std::move(c));
     }
   }
 
@@ -752,6 +794,7 @@ class Vetter {
   std::vector<HoldSpans> spans_;
   std::vector<int> held_in_window_;
   std::map<BodyPair, Track> tracks_;
+  std::vector<CurveSample> curve_;
   long queries_ = 0;
   mutable double fk_t_ = std::numeric_limits<double>::quiet_NaN();
   mutable FkFrames fk_;
@@ -759,12 +802,17 @@ class Vetter {
 
 }  // namespace
 
-Report vetProgram(const Cell& cell, const Program& program, const VetSettings& settings,
-                  const std::string& cell_name, const std::string& program_name) {
+VetResult vetProgramTraced(const Cell& cell, const Program& program, const VetSettings& settings,
+                           const std::string& cell_name, const std::string& program_name) {
   settings.validate();
   if (cell.robots.empty()) throw InputError(cell_name, 0, "the cell has no robot to run the program");
   Vetter v(cell, program, settings);
   return v.run(cell_name, program_name);
+}
+
+Report vetProgram(const Cell& cell, const Program& program, const VetSettings& settings,
+                  const std::string& cell_name, const std::string& program_name) {
+  return vetProgramTraced(cell, program, settings, cell_name, program_name).report;
 }
 
 }  // namespace olp::vet
