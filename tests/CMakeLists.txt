@@ -25,7 +25,8 @@ list(APPEND OLP_TEST_SOURCES collision/distance_test.cpp collision/world_test.cp
 list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/motion_test.cpp robots/rvm1_dialects_test.cpp)
 
 # engine/vet: the continuous check against dense sampling.
-list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp)
+list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp
+  vet/mesh_vet_test.cpp)
 
 # Scene expectations (engine/report/expect).
 list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
@@ -56,6 +57,7 @@ set(OLP_CLI_CASES
   path_csv
   export_dialects
   vet_exit_codes
+  vet_html_stdout
 )
 foreach(case ${OLP_CLI_CASES})
   add_test(NAME cli.${case}

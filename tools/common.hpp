@@ -12,6 +12,7 @@
 #include "engine/path/program.hpp"
 #include "engine/report/report.hpp"
 #include "engine/robot/robot_model.hpp"
+#include "engine/vet/trace.hpp"
 
 namespace olp::cli {
 
@@ -41,8 +42,10 @@ struct VetOptions {
   bool no_physics = false;  ///< --no-physics: no settling after release
 };
 void addVetOptions(CLI::App& app, VetOptions& o);
-/// Reads the cell and program and vets them.
-Report runVet(const std::string& cell_path, const std::string& program_path, const VetOptions& o);
+/// Vets a program read from `program_path` in the cell read from `cell_path` (the names
+/// the report gives them), with the options applied to the cell's CHECKS.
+vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& cell_path,
+                      const std::string& program_path, const VetOptions& o);
 /// 0 for a pass (or warnings without strict), 1 otherwise.
 int vetExit(const Report& r, bool strict);
 

@@ -34,7 +34,7 @@ Command addExport(CLI::App& parent) {
             const Cell cell = loadCellFile(o->cell);
             if (cell.robots.empty()) throw InputError(o->cell, 0, "the cell has no robot");
             const Program prog = loadProgramFor(o->program, cell);
-            const Report r = runVet(o->cell, o->program, o->vet);
+            const Report r = runVet(cell, prog, o->cell, o->program, o->vet).report;
             const int verdict = vetExit(r, o->vet.strict);
             if (verdict != kOk) {
               for (const Finding& f : r.findings)

@@ -84,7 +84,9 @@ Outcome runScene(const Scene& s) {
   Outcome o;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    o.report = runVet(s.cell, s.program, VetOptions{});
+    const Cell cell = loadCellFile(s.cell);
+    const Program prog = loadProgramFor(s.program, cell);
+    o.report = runVet(cell, prog, s.cell, s.program, VetOptions{}).report;
     o.loaded = true;
     o.verdict = o.report.verdict();
     o.findings = o.report.findings.size();

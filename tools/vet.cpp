@@ -24,10 +24,9 @@ void addVetOptions(CLI::App& app, VetOptions& o) {
                "disturbed checks; same as CHECKS physics off)");
 }
 
-Report runVet(const std::string& cell_path, const std::string& program_path, const VetOptions& o) {
-  const Cell cell = loadCellFile(cell_path);
+vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& cell_path,
+                      const std::string& program_path, const VetOptions& o) {
   if (cell.robots.empty()) throw InputError(cell_path, 0, "the cell has no robot");
-  const Program prog = loadProgramFor(program_path, cell);
   vet::VetSettings s;
   s.checks = cell.checks;
   if (o.clearance) {
@@ -46,7 +45,7 @@ Report runVet(const std::string& cell_path, const std::string& program_path, con
       fmt::print(stderr, "\r\033[Kvetting: {} {:.1f} / {:.1f} s", stage, t, T);
       std::fflush(stderr);
     };
-  Report r = vet::vetProgram(cell, prog, s, cell_path, program_path);
+  vet::VetResult r = vet::vetProgramTraced(cell, prog, s, cell_path, program_path);
   if (tty) fmt::print(stderr, "\r\033[K");
   return r;
 }
@@ -73,16 +72,17 @@ Command addVet(CLI::App& parent) {
   app->add_option("--json", o->json, "write the JSON report to FILE ('-': standard output)");
   app->add_option("--html", o->html,
                   "write the report with its clearance chart and views of the cell to FILE "
-                  "(one self-contained HTML page)");
+                  "(one self-contained HTML page; '-': standard output)");
   return {app, [o]() {
-            const Report r = runVet(o->cell, o->program, o->vet);
+            if (o->json == "-" && o->html == "-")
+              throw InputError("--json - and --html - cannot both write to standard output");
+            const Cell cell = loadCellFile(o->cell);
+            const Program prog = loadProgramFor(o->program, cell);
+            const vet::VetResult v = runVet(cell, prog, o->cell, o->program, o->vet);
+            const Report& r = v.report;
             if (!o->json.empty()) writeOutput(o->json, reportJson(r));
-            if (!o->html.empty()) {
-              const Cell cell = loadCellFile(o->cell);
-              const Program prog = loadProgramFor(o->program, cell);
-              writeFileAtomically(o->html, reportHtml(r, cell, prog));
-            }
-            if (o->json != "-") std::cout << reportText(r);
+            if (!o->html.empty()) writeOutput(o->html, reportHtml(r, v.trace));
+            if (o->json != "-" && o->html != "-") std::cout << reportText(r);
             return vetExit(r, o->vet.strict);
           }};
 }

@@ -4,7 +4,7 @@ find_package(fcl REQUIRED)
 include(/usr/lib/x86_64-linux-gnu/cmake/bullet/BulletConfig-float64.cmake)
 
 olp_library(olp_collision olp::collision
-  SOURCES distance.cpp world.cpp
+  SOURCES distance.cpp model.cpp world.cpp
   DEPS olp::cell olp::geometry olp::robot)
 target_link_libraries(olp_collision PRIVATE fcl BulletCollision-float64 LinearMath-float64)
 target_compile_definitions(olp_collision PRIVATE ${BULLET_DEFINITIONS})

@@ -170,6 +170,21 @@ Geometry::Kind Geometry::kind() const {
   return impl_->kind;
 }
 
+const Eigen::AlignedBox3d& Geometry::localBounds() const {
+  return impl_->local_bounds;
+}
+
+TriangleMesh Geometry::surface(int segments) const {
+  switch (impl_->kind) {
+    case Kind::Mesh:
+      return impl_->mesh;
+    case Kind::HalfSpace:
+      return {};
+    default:
+      return primitiveMesh(impl_->shape, segments);
+  }
+}
+
 bool Geometry::convex() const {
   return impl_->kind == Kind::Box || impl_->kind == Kind::Cylinder || impl_->kind == Kind::Sphere;
 }

@@ -34,6 +34,12 @@ class Geometry {
   /// The axis-aligned box in {S} that holds the geometry placed at X_SG (exact for
   /// primitives, the placed local box for meshes, a very large slab for the half-space).
   Eigen::AlignedBox3d bounds(const Pose& X_SG) const;
+  /// The axis-aligned box that holds the geometry in its own frame (meshes included: computed
+  /// once, when the geometry is made; the half-space's very large slab).
+  const Eigen::AlignedBox3d& localBounds() const;
+  /// The surface in its own frame, for pictures: a mesh's own triangles, a primitive
+  /// triangulated with `segments` facets around (primitiveMesh); empty for the half-space.
+  TriangleMesh surface(int segments = 16) const;
   /// "box 30 60 30", "mesh (120 triangles)", "half-space".
   std::string describe() const;
 

@@ -9,10 +9,9 @@
 #include <set>
 #include <utility>
 
-#include "engine/collision/world.hpp"
+#include "engine/collision/model.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
-#include "engine/geometry/mesh.hpp"
 #include "engine/path/motion.hpp"
 #include "engine/path/path.hpp"
 
@@ -20,8 +19,7 @@ namespace olp {
 namespace {
 
 using collision::BodyKind;
-using collision::BodyPair;
-using collision::CollisionWorld;
+using collision::CollisionModel;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -57,9 +55,8 @@ double tickStep(double span, int count) {
 
 // --- sampling ------------------------------------------------------------------------------
 
-struct Samples {
-  std::vector<double> t;
-  std::vector<double> d;   ///< smallest distance among the watched pairs (inf: none)
+// The tool's path, sampled for the views' line.
+struct ToolPath {
   std::vector<Vec3> tool;  ///< tool point in {S}
 };
 
@@ -77,161 +74,23 @@ std::vector<double> sampleTimes(const Report& r, const Path& path, int n) {
   return ts;
 }
 
-// The pairs the curve watches: those whose closest approach was not expected proximity,
-// those with a free object (whose expected moments expectedAt() leaves out), and those of
-// the findings.
-std::vector<BodyPair> watchedPairs(const Report& r, const Cell& cell, const CollisionWorld& world) {
-  std::set<BodyPair> pairs;
-  auto add = [&](const std::string& a, const std::string& b) {
-    const int ia = world.find(a), ib = world.find(b);
-    if (ia < 0 || ib < 0 || ia == ib) return;
-    pairs.insert(BodyPair{std::min(ia, ib), std::max(ia, ib)});
-  };
-  auto free = [&](const std::string& name) {
-    const Object* o = cell.findObject(name);
-    return o && !o->physics.fixed;
-  };
-  for (const auto& pm : r.pair_minima)
-    if (!pm.expected || free(pm.bodies[0]) || free(pm.bodies[1])) add(pm.bodies[0], pm.bodies[1]);
-  for (const auto& f : r.findings)
-    if (f.bodies.size() == 2) add(f.bodies[0], f.bodies[1]);
-  return {pairs.begin(), pairs.end()};
-}
-
-// The moments of vetting.md's expected proximity around each hold, to leave them out of the
-// curve as the check does: the hand and the part from the approach to the grasp to the
-// retreat from the release; the part and what it touched at the grasp during the retreat;
-// the part and what it touches at the release during the approach. (The report gives each
-// segment's minimum by the check's own rules; this only draws the curve between.)
-class Expectations {
- public:
-  Expectations(const Cell& cell, const Motion& motion, CollisionWorld& world, double touch)
-      : world_(world) {
-    for (int i = 0; i < world.size(); ++i) {
-      const collision::Body& b = world.body(i);
-      if (b.kind == BodyKind::RobotLink && cell.robots[static_cast<size_t>(b.robot)]
-                                                   .model.links[static_cast<size_t>(b.link)]
-                                                   .frame == LinkGeometry::kToolFrame)
-        hand_.insert(i);
-      if (b.kind == BodyKind::Object) body_of_object_[b.object] = i;
-    }
-    const Path& path = motion.path();
-    for (const Hold& h : motion.holds()) {
-      Span sp;
-      sp.body = body_of_object_.count(h.object) ? body_of_object_[h.object] : -1;
-      sp.hand_from = approachStart(path, h.t_grasp);
-      sp.t_grasp = h.t_grasp;
-      sp.grasp_retreat_end = retreatEnd(path, h.t_grasp);
-      sp.t_release = std::min(h.t_release, path.cycleTime());
-      sp.release_approach_start = approachStart(path, sp.t_release);
-      sp.hand_to = std::isfinite(h.t_release) ? retreatEnd(path, h.t_release) : path.cycleTime();
-      sp.at_grasp = touching(motion, sp.body, h.t_grasp, touch);
-      if (std::isfinite(h.t_release)) sp.at_release = touching(motion, sp.body, h.t_release, touch);
-      spans_.push_back(std::move(sp));
-    }
-  }
-
-  enum class Class { Normal, Expected, Ignored };
-  /// How the pair's proximity at state `st` counts: two bodies that nothing moves, and the
-  /// hand on its part (judged by the grasp check alone), not at all; other expected
-  /// proximity only as a collision.
-  Class classify(const BodyPair& p, const State& st) const {
-    const double t = st.t;
-    if (!moving(p.a, st) && !moving(p.b, st)) return Class::Ignored;
-    Class c = Class::Normal;
-    for (const Span& sp : spans_) {
-      if (sp.body != p.a && sp.body != p.b) continue;
-      const int other = sp.body == p.a ? p.b : p.a;
-      if (hand_.count(other) && t >= sp.hand_from && t <= sp.hand_to) return Class::Ignored;
-      if (sp.at_grasp.count(other) && t >= sp.t_grasp && t <= sp.grasp_retreat_end)
-        c = Class::Expected;
-      if (sp.at_release.count(other) && t >= sp.release_approach_start && t <= sp.t_release)
-        c = Class::Expected;
-    }
-    return c;
-  }
-
- private:
-  struct Span {
-    int body = -1;
-    double hand_from = 0, hand_to = 0, t_grasp = 0, grasp_retreat_end = 0;
-    double release_approach_start = 0, t_release = 0;
-    std::set<int> at_grasp, at_release;
-  };
-
-  bool moving(int i, const State& st) const {
-    const collision::Body& b = world_.body(i);
-    if (b.kind == BodyKind::RobotLink) return !b.is_static;
-    if (b.kind == BodyKind::Object) {
-      const auto k = static_cast<size_t>(b.object);
-      return k < st.held.size() && st.held[k];
-    }
-    return false;
-  }
-  // The start of the last segment in which the joints move that begins before t.
-  static double approachStart(const Path& path, double t) {
-    double from = 0;
-    for (const PathSegment& s : path.segments())
-      if (s.motion_time > 0 && s.t_start < t - 1e-9) from = s.t_start;
-    return from;
-  }
-  // The end of the first segment in which the joints move that begins at or after t.
-  static double retreatEnd(const Path& path, double t) {
-    for (const PathSegment& s : path.segments())
-      if (s.motion_time > 0 && s.t_start >= t - 1e-9) return s.t_end();
-    return path.cycleTime();
-  }
-  std::set<int> touching(const Motion& motion, int body, double t, double touch) {
-    std::set<int> out;
-    if (body < 0) return out;
-    world_.update(motion.stateAt(t));
-    for (int i = 0; i < world_.size(); ++i) {
-      if (i == body || hand_.count(i)) continue;
-      const BodyPair p{std::min(i, body), std::max(i, body)};
-      if (world_.body(p.a).is_static && world_.body(p.b).is_static) continue;
-      if (world_.distance({.pair = p}).distance <= touch) out.insert(i);
-    }
-    return out;
-  }
-
-  CollisionWorld& world_;
-  std::set<int> hand_;
-  std::map<int, int> body_of_object_;
-  std::vector<Span> spans_;
-};
-
-Samples sample(const Report& r, const Cell& cell, const Motion& motion, CollisionWorld& world,
-               int n) {
-  Samples s;
-  s.t = sampleTimes(r, motion.path(), n);
-  const std::vector<BodyPair> pairs = watchedPairs(r, cell, world);
-  const Expectations expect(cell, motion, world, std::max(r.tolerance, r.grasp_tolerance));
-  for (double t : s.t) {
-    const State st = motion.stateAt(t);
-    world.update(st);
-    double d = kInf;
-    for (const BodyPair& p : pairs) {
-      const Expectations::Class c = expect.classify(p, st);
-      if (c == Expectations::Class::Ignored) continue;
-      const double dp = world.distance({.pair = p}).distance;
-      if (c == Expectations::Class::Normal || dp < -r.tolerance) d = std::min(d, dp);
-    }
-    s.d.push_back(d);
-    s.tool.push_back(motion.toolPose(t).translation());
-  }
+ToolPath toolPath(const Report& r, const Motion& motion, int n) {
+  ToolPath s;
+  for (double t : sampleTimes(r, motion.path(), n)) s.tool.push_back(motion.toolPose(t).translation());
   return s;
 }
 
 // --- the clearance chart -------------------------------------------------------------------
 
-std::string clearanceChart(const Report& r, const Path& path, const Samples& s) {
+std::string clearanceChart(const Report& r, const Path& path,
+                           const std::vector<vet::CurveSample>& curve) {
   const double W = 960, H = 300, ml = 56, mr = 16, mt = 26, mb = 40;
   const double pw = W - ml - mr, ph = H - mt - mb;
   const double T = std::max(path.cycleTime(), 1e-9);
 
   double dmin = kInf, dmax = -kInf;
-  for (double d : s.d)
-    if (std::isfinite(d)) dmin = std::min(dmin, d), dmax = std::max(dmax, d);
+  for (const vet::CurveSample& c : curve)
+    dmin = std::min(dmin, c.distance), dmax = std::max(dmax, c.distance);
   for (const auto& f : r.findings)
     if (f.distance) dmin = std::min(dmin, *f.distance);
   const bool any = std::isfinite(dmax);
@@ -309,18 +168,21 @@ std::string clearanceChart(const Report& r, const Path& path, const Samples& s) 
   if (ylo < 0)
     o += fmt::format("<line class=\"zero\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"/>\n", ml,
                      px(Y(0)), ml + pw, px(Y(0)));
-  // The curve: one polyline per run of samples where some watched pair exists.
+  // The curve: one polyline per run of samples. The check samples each window between two
+  // breakpoints of the path from end to end where some pair is within reach, so a breakpoint
+  // strictly between two samples means no pair was within reach there.
+  const std::vector<double> bps = path.breakpoints();
   std::string pts;
   auto flush = [&]() {
     if (!pts.empty()) o += "<polyline class=\"clearance\" points=\"" + pts + "\"/>\n";
     pts.clear();
   };
-  for (size_t i = 0; i < s.t.size(); ++i) {
-    if (!std::isfinite(s.d[i])) {
-      flush();
-      continue;
+  for (size_t i = 0; i < curve.size(); ++i) {
+    if (i > 0) {
+      const auto gap = std::upper_bound(bps.begin(), bps.end(), curve[i - 1].t);
+      if (gap != bps.end() && *gap < curve[i].t) flush();
     }
-    pts += (pts.empty() ? "" : " ") + px(X(s.t[i])) + "," + px(Y(s.d[i]));
+    pts += (pts.empty() ? "" : " ") + px(X(curve[i].t)) + "," + px(Y(curve[i].distance));
   }
   flush();
   // Findings where they happen.
@@ -374,20 +236,12 @@ std::vector<Point2> hull(std::vector<Point2> p) {
   return h;
 }
 
-// Each drawn body's vertices in its own frame.
-std::vector<std::vector<Vec3>> bodyVertices(const Cell& cell, const CollisionWorld& world) {
-  std::vector<std::vector<Vec3>> out(static_cast<size_t>(world.size()));
-  for (int i = 0; i < world.size(); ++i) {
-    const collision::Body& b = world.body(i);
-    const Shape* shape = nullptr;
-    if (b.kind == BodyKind::RobotLink)
-      shape =
-          &cell.robots[static_cast<size_t>(b.robot)].model.links[static_cast<size_t>(b.link)].shape;
-    else if (b.kind == BodyKind::Object)
-      shape = &cell.objects[static_cast<size_t>(b.object)].shape;
-    if (!shape) continue;
-    out[static_cast<size_t>(i)] = shapeMesh(*shape, 16).vertices;
-  }
+// Each drawn body's vertices in its own frame (the floor is drawn as a line).
+std::vector<std::vector<Vec3>> bodyVertices(const CollisionModel& model) {
+  std::vector<std::vector<Vec3>> out(static_cast<size_t>(model.size()));
+  for (int i = 0; i < model.size(); ++i)
+    if (model.body(i).kind != BodyKind::Floor)
+      out[static_cast<size_t>(i)] = model.body(i).geometry.surface(16).vertices;
   return out;
 }
 
@@ -406,8 +260,8 @@ struct ViewScene {
   Vec3 tool = Vec3::Zero();
 };
 
-std::string viewSvg(const Cell& cell, const CollisionWorld& world, const ViewScene& v,
-                    const Samples& s, Plane plane) {
+std::string viewSvg(const Cell& cell, const CollisionModel& world, const ViewScene& v,
+                    const ToolPath& s, Plane plane) {
   // Extent: every body and the tool path.
   double x0 = kInf, x1 = -kInf, y0 = kInf, y1 = -kInf;
   auto grow = [&](Point2 p) {
@@ -509,11 +363,17 @@ std::string viewSvg(const Cell& cell, const CollisionWorld& world, const ViewSce
   return o;
 }
 
-ViewScene sceneAt(const Motion& motion, CollisionWorld& world, double t) {
+// The cell at time t as the vet saw it: the motion's state, released parts where physics let
+// them come to rest.
+ViewScene sceneAt(const Motion& motion, const CollisionModel& world,
+                  const std::vector<std::vector<Vec3>>& local, double t) {
   ViewScene v;
   v.t = t;
   const State st = motion.stateAt(t);
-  world.update(st);
+  const collision::BodyPoses X = world.poses(st);
+  v.world_vertices.resize(local.size());
+  for (size_t i = 0; i < local.size(); ++i)
+    for (const Vec3& p : local[i]) v.world_vertices[i].push_back(X[i] * p);
   v.tool = motion.toolPose(t).translation();
   v.held.assign(static_cast<size_t>(world.size()), false);
   for (int i = 0; i < world.size(); ++i) {
@@ -524,15 +384,10 @@ ViewScene sceneAt(const Motion& motion, CollisionWorld& world, double t) {
   return v;
 }
 
-std::string views(const Report& r, const Cell& cell, const Motion& motion, CollisionWorld& world,
-                  const Samples& s, int max_views) {
-  const auto local = bodyVertices(cell, world);
-  auto place = [&](ViewScene& v) {
-    v.world_vertices.resize(local.size());
-    for (int i = 0; i < world.size(); ++i)
-      for (const Vec3& p : local[static_cast<size_t>(i)])
-        v.world_vertices[static_cast<size_t>(i)].push_back(world.body(i).X_SG * p);
-  };
+std::string views(const Report& r, const Motion& motion, const CollisionModel& world,
+                  const ToolPath& s, int max_views) {
+  const Cell& cell = motion.cell();
+  const auto local = bodyVertices(world);
   auto figure = [&](const ViewScene& v, const std::string& caption, const std::string& id) {
     std::string o = "<figure class=\"views\"" + (id.empty() ? "" : " id=\"" + id + "\"") + ">\n";
     o += "<figcaption>" + caption + "</figcaption>\n<div class=\"pair\">\n";
@@ -544,8 +399,7 @@ std::string views(const Report& r, const Cell& cell, const Motion& motion, Colli
 
   std::string o;
   if (r.findings.empty()) {
-    ViewScene v = sceneAt(motion, world, 0.0);
-    place(v);
+    ViewScene v = sceneAt(motion, world, local, 0.0);
     o += figure(v, "The cell at the start (t = 0 s), with the tool's path over the whole program.",
                 "view-start");
     return o;
@@ -553,13 +407,13 @@ std::string views(const Report& r, const Cell& cell, const Motion& motion, Colli
   const int n = std::min(static_cast<int>(r.findings.size()), std::max(0, max_views));
   for (int i = 0; i < n; ++i) {
     const Finding& f = r.findings[static_cast<size_t>(i)];
-    ViewScene v = sceneAt(motion, world, std::clamp(f.t_worst, 0.0, motion.path().cycleTime()));
-    place(v);
+    ViewScene v =
+        sceneAt(motion, world, local, std::clamp(f.t_worst, 0.0, motion.path().cycleTime()));
     for (const auto& b : f.bodies)
       if (const int k = world.find(b); k >= 0) v.highlight.insert(k);
     v.points = f.points;
     const std::string caption = fmt::format(
-        "<a href=\"#finding-{0}\">Finding {0}</a>: <span class=\"{1}\">{2}</span> of "
+        "<a href=\"#finding-{0}\">Finding {0}</a>: <span class=\"sev-{1}\">{2}</span> of "
         "<span class=\"hlname\">{3}</span> at its worst moment, t = {4} s{5}.",
         i + 1, severityName(f.severity), esc(f.kind), esc(joinBodies(f.bodies)), num(f.t_worst, 3),
         f.distance ? esc(fmt::format(", distance {} mm", num(*f.distance, 2))) : "");
@@ -649,8 +503,8 @@ h2 { font-size: 1.15em; margin-top: 1.6em; border-bottom: 1px solid #ccc; }
 .files { color: #555; margin-top: 0; }
 .verdict { display: inline-block; font-size: 1.3em; font-weight: bold; padding: 0.2em 0.8em;
   border-radius: 4px; color: #fff; }
-.verdict.pass { background: #2a8a4a; } .verdict.warn { background: #c98a00; }
-.verdict.fail { background: #c0283c; }
+.verdict.pass { background: #1e7a3c; } .verdict.warn { background: #8a5a00; }
+.verdict.fail { background: #b0243a; }
 table { border-collapse: collapse; font-size: 0.9em; }
 th, td { border: 1px solid #ccc; padding: 0.25em 0.5em; text-align: left; vertical-align: top; }
 th { background: #f0f0f0; }
@@ -681,7 +535,7 @@ figure.views { margin: 1em 0; } figcaption { margin-bottom: 0.3em; }
 .body.held { fill: #f0a040; }
 .body.hl { fill: #e0245e; stroke: #7a0020; stroke-width: 1.5; fill-opacity: 0.9; }
 .hlname { color: #e0245e; font-weight: bold; }
-span.fail { color: #c0283c; font-weight: bold; } span.warn { color: #a87200; font-weight: bold; }
+.sev-fail { color: #c0283c; font-weight: bold; } .sev-warn { color: #8a5a00; font-weight: bold; }
 .floor { stroke: #8a7a60; stroke-width: 2; }
 .toolpath { fill: none; stroke: #1f5fbf; stroke-width: 1.2; stroke-opacity: 0.8; }
 .tool { fill: #1f5fbf; stroke: #fff; stroke-width: 1; }
@@ -721,12 +575,10 @@ std::string htmlEscape(std::string_view s) {
   return out;
 }
 
-std::string reportHtml(const Report& r, const Cell& cell, const Program& program,
-                       const HtmlSettings& settings) {
-  if (cell.robots.empty()) throw InputError(r.cell, 0, "the cell has no robot");
-  const Motion motion(cell, program, Path::build(cell.robots[0].model, program));
-  CollisionWorld world(cell);
-  const Samples s = sample(r, cell, motion, world, settings.samples);
+std::string reportHtml(const Report& r, const vet::Trace& trace, const HtmlSettings& settings) {
+  const Motion& motion = trace.motion;
+  const CollisionModel world(motion.cell());
+  const ToolPath s = toolPath(r, motion, settings.samples);
 
   const std::string verdict = r.verdict();
   std::string o;
@@ -751,17 +603,18 @@ std::string reportHtml(const Report& r, const Cell& cell, const Program& program
 
   o += "<h2>Findings</h2>\n" + findingsTable(r);
   o += "<h2>Minimum clearance over time</h2>\n";
-  o += "<p class=\"note\">The smallest distance, at each of " + std::to_string(s.t.size()) +
-       " moments, among the pairs of bodies that came near each other without it being "
-       "expected (and the findings' pairs); vertical lines begin the numbered segments, the "
-       "dashed line is the clearance, shaded spans and dots are the findings.</p>\n";
-  o += clearanceChart(r, motion.path(), s);
+  o += "<p class=\"note\">The smallest distance among the pairs of bodies the check counts, "
+       "at each of the " + std::to_string(trace.curve.size()) +
+       " moments it measured (expected contact left out as the check leaves it out); vertical "
+       "lines begin the numbered segments, the dashed line is the clearance, shaded spans and "
+       "dots are the findings.</p>\n";
+  o += clearanceChart(r, motion.path(), trace.curve);
   o += "<h2>Views</h2>\n";
   o += "<p class=\"note\">Outlines of every body projected on the x-y and x-z planes of the "
        "cell ({S}, mm): robot links blue-grey, fixed objects grey, free objects yellow, held "
        "objects orange, a finding's two bodies red; the line is the tool's path, the dot "
        "where the tool is.</p>\n";
-  o += views(r, cell, motion, world, s, settings.max_views);
+  o += views(r, motion, world, s, settings.max_views);
   o += "<h2>Grasps</h2>\n" + graspsTable(r);
   o += "<h2>Placements</h2>\n" + placementsTable(r);
   o += "<h2>Segments</h2>\n" + segmentsTable(r);

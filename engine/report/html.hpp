@@ -1,33 +1,29 @@
 #pragma once
-// The vet report as one self-contained HTML page for people (issue 6): the verdict, the
-// findings, grasps and placements, and pictures drawn here from the cell's geometry as inline
-// SVG: the minimum clearance over the whole program, and a top and a side view of the cell at
-// the worst moment of each finding. No scripts, fonts or anything fetched from elsewhere; the
+// The vet report as one self-contained HTML page for people (docs/report.md): the verdict,
+// the findings, grasps and placements, and pictures drawn as inline SVG from what the vet
+// computed (its trace): the clearance curve the check measured, and a top and a side view of
+// the cell at the worst moment of each finding, parts where physics let them rest. No scripts, fonts or anything fetched from elsewhere; the
 // markup is XHTML-compatible (every element closed, all text escaped).
 
 #include <string>
 #include <string_view>
 
-#include "engine/cell/cell.hpp"
-#include "engine/path/program.hpp"
 #include "engine/report/report.hpp"
+#include "engine/vet/trace.hpp"
 
 namespace olp {
 
 struct HtmlSettings {
-  /// Evenly spaced times at which the clearance curve and the tool path are measured (the
-  /// findings' moments and the segment boundaries are added to them).
+  /// Evenly spaced times at which the tool's path is drawn (the findings' moments and the
+  /// segment boundaries are added to them).
   int samples = 400;
   /// Findings that get a pair of views, in time order; a pass gets one pair at t = 0.
   int max_views = 4;
 };
 
-/// The page for report `r`, the outcome of vetting `program` in `cell` (robot 1 runs it).
-/// Distances for the curve are measured again with the collision world, among the pairs the
-/// report lists in pair_minima whose closest approach was not expected and the findings'
-/// pairs. Throws InputError for geometry it cannot read, as the collision world does.
-std::string reportHtml(const Report& r, const Cell& cell, const Program& program,
-                       const HtmlSettings& settings = {});
+/// The page for report `r` drawn from the same run's trace (vetProgramTraced): the curve is
+/// the trace's, the bodies stand where trace.motion has them. Nothing is measured again.
+std::string reportHtml(const Report& r, const vet::Trace& trace, const HtmlSettings& settings = {});
 
 /// `s` with & < > " ' replaced by their character references.
 std::string htmlEscape(std::string_view s);

@@ -4,7 +4,6 @@
 #include <cassert>
 #include <cmath>
 
-#include "engine/geometry/mesh.hpp"
 
 namespace olp::vet {
 namespace {
@@ -30,13 +29,13 @@ MotionBounds::MotionBounds(const RobotModel& m) : model_(&m) {
   link_length_.push_back(m.X_WT.translation().norm());
 }
 
-double MotionBounds::linkRadius(const LinkGeometry& g) const {
-  double r = cornerRadius(shapeBounds(g.shape), g.X_FG);
+double MotionBounds::linkRadius(const LinkGeometry& g, const Eigen::AlignedBox3d& local) const {
+  double r = cornerRadius(local, g.X_FG);
   return r + std::abs(g.slide) * model_->gripper.stroke / 2;
 }
 
-double MotionBounds::heldRadius(const Shape& shape, const Pose& X_TO) {
-  return cornerRadius(shapeBounds(shape), X_TO);
+double MotionBounds::heldRadius(const Eigen::AlignedBox3d& local, const Pose& X_TO) {
+  return cornerRadius(local, X_TO);
 }
 
 Attachment MotionBounds::attach(int frame, double rho, double slide) const {

@@ -4,10 +4,10 @@
 // between them of (total variation of the joint) x (the largest distance from that joint's
 // axis to any point of the moving body), plus the fingers' slide.
 
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "engine/core/pose.hpp"
-#include "engine/geometry/shape.hpp"
 #include "engine/path/path.hpp"
 #include "engine/robot/robot_model.hpp"
 
@@ -31,10 +31,12 @@ class MotionBounds {
   /// The attachment of a body on `frame` (0..n+1; LinkGeometry::kToolFrame = the tool) whose
   /// points lie within `rho` mm of that frame's origin.
   Attachment attach(int frame, double rho, double slide = 0) const;
-  /// rho for a link piece: its shape's box corners placed in the link frame, plus the slide.
-  double linkRadius(const LinkGeometry& g) const;
-  /// rho for an object of shape `shape` held at X_TO in the tool frame.
-  static double heldRadius(const Shape& shape, const Pose& X_TO);
+  /// rho for a link piece whose geometry has the local bounds `local`: the box's corners
+  /// placed in the link frame, plus the slide.
+  double linkRadius(const LinkGeometry& g, const Eigen::AlignedBox3d& local) const;
+  /// rho for an object whose geometry has the local bounds `local`, held at X_TO in the tool
+  /// frame.
+  static double heldRadius(const Eigen::AlignedBox3d& local, const Pose& X_TO);
 
   /// Bound on how far any point of B moves relative to A (or A relative to B) over [t0, t1].
   double pairBound(const Path& path, const Attachment& a, const Attachment& b, double t0,

@@ -4,7 +4,6 @@
 #include <functional>
 
 #include "engine/cell/cell.hpp"
-#include "engine/collision/world.hpp"
 #include "engine/physics/physics.hpp"
 
 namespace olp::vet {
@@ -16,8 +15,6 @@ struct VetSettings {
   double horizon = 20.0;
   /// Fraction of `tolerance` used as the sweep's accuracy (see sweep.hpp).
   double accuracy_fraction = 0.25;
-  /// The broadphase that proposes pairs (Bullet's; FCL's to compare).
-  collision::BroadphaseKind broadphase = collision::BroadphaseKind::Bullet;
 
   /// Settling after release (checks.physics turns it on or off).
   physics::PhysicsSettings physics;

@@ -15,6 +15,7 @@
 #include "engine/core/text.hpp"
 #include "engine/geometry/mesh.hpp"
 #include "engine/path/motion.hpp"
+#include "engine/robot/kinematics.hpp"
 #include "engine/physics/physics.hpp"
 #include "engine/vet/bounds.hpp"
 #include "engine/vet/sweep.hpp"
@@ -50,6 +51,9 @@ void VetSettings::validate() const {
 
 namespace {
 
+/// mm: how finely the grasp check resolves a finger's depth in a mesh part.
+constexpr double kGraspDepthResolution = 1e-3;
+
 using collision::Body;
 using collision::BodyKind;
 using collision::BodyPair;
@@ -84,7 +88,8 @@ class Vetter {
         m_(robot_.model),
         motion_(cell, program, Path::build(robot_.model, program)),
         path_(motion_.path()),
-        world_(cell, s.broadphase),
+        model_(cell),
+        world_(model_),
         bounds_(robot_.model) {
     accuracy_ = s.checks.tolerance * s.accuracy_fraction;
     collision_depth_ = s.checks.tolerance - accuracy_;
@@ -114,7 +119,7 @@ class Vetter {
     segmentSummaries(r);
     for (const auto& [pair, tr] : tracks_) {
       PairMinimum pm;
-      pm.bodies = {world_.body(pair.a).name, world_.body(pair.b).name};
+      pm.bodies = {model_.body(pair.a).name, model_.body(pair.b).name};
       pm.distance = std::numeric_limits<double>::infinity();
       for (size_t i = 0; i < tr.samples.size(); ++i)
         if (tr.samples[i].d < pm.distance)
@@ -134,39 +139,40 @@ class Vetter {
  private:
   // --- bodies -------------------------------------------------------------------------------
 
-  bool isRobotLink(int i) const { return world_.body(i).kind == BodyKind::RobotLink; }
+  bool isRobotLink(int i) const { return model_.body(i).kind == BodyKind::RobotLink; }
   bool isMovingLink(int i) const {
-    const Body& b = world_.body(i);
+    const Body& b = model_.body(i);
     return b.kind == BodyKind::RobotLink && b.robot == 0 && !b.is_static;
   }
   const LinkGeometry& link(int i) const {
-    const Body& b = world_.body(i);
+    const Body& b = model_.body(i);
     return cell_.robots[static_cast<size_t>(b.robot)].model.links[static_cast<size_t>(b.link)];
   }
   int linkFrame(int i) const {
     const LinkGeometry& g = link(i);
-    const int n = cell_.robots[static_cast<size_t>(world_.body(i).robot)].model.dof();
+    const int n = cell_.robots[static_cast<size_t>(model_.body(i).robot)].model.dof();
     return g.frame == LinkGeometry::kToolFrame ? n + 1 : g.frame;
   }
 
   void classifyBodies() {
-    for (int i = 0; i < world_.size(); ++i) {
+    for (int i = 0; i < model_.size(); ++i) {
       if (!isMovingLink(i)) continue;
       const LinkGeometry& g = link(i);
       if (g.frame == LinkGeometry::kToolFrame) hand_.push_back(i);
       if (g.slide != 0) fingers_.push_back(i);
       if (g.slide > 0) finger_left_ = i;
       if (g.slide < 0) finger_right_ = i;
-      link_attach_[i] = bounds_.attach(g.frame, bounds_.linkRadius(g), g.slide);
+      link_attach_[i] =
+          bounds_.attach(g.frame, bounds_.linkRadius(g, model_.body(i).geometry.localBounds()), g.slide);
     }
     // What each robot's base stands on: bodies touching its frame-0 links at the start.
-    world_.update(motion_.stateAt(0));
-    for (int i = 0; i < world_.size(); ++i) {
-      const Body& b = world_.body(i);
+    const collision::BodyPoses X0 = model_.poses(motion_.stateAt(0));
+    for (int i = 0; i < model_.size(); ++i) {
+      const Body& b = model_.body(i);
       if (b.kind != BodyKind::RobotLink || linkFrame(i) != 0) continue;
-      for (int j = 0; j < world_.size(); ++j) {
+      for (int j = 0; j < model_.size(); ++j) {
         if (isRobotLink(j)) continue;
-        if (world_.distance({BodyPair{std::min(i, j), std::max(i, j)}, true}).distance <=
+        if (model_.distance(BodyPair{std::min(i, j), std::max(i, j)}, X0).distance <=
             s_.checks.tolerance)
           stands_on_.insert({std::min(i, j), std::max(i, j)});
       }
@@ -174,14 +180,14 @@ class Vetter {
   }
 
   bool adjacentLinks(int a, int b) const {
-    const Body& A = world_.body(a);
-    const Body& B = world_.body(b);
+    const Body& A = model_.body(a);
+    const Body& B = model_.body(b);
     return A.robot == B.robot && std::abs(linkFrame(a) - linkFrame(b)) <= 1;
   }
 
   bool allowed(int a, int b) const {
-    const std::string& na = world_.body(a).name;
-    const std::string& nb = world_.body(b).name;
+    const std::string& na = model_.body(a).name;
+    const std::string& nb = model_.body(b).name;
     for (const auto& [p, q] : s_.checks.allow)
       if ((wildcardMatch(p, na) && wildcardMatch(q, nb)) ||
           (wildcardMatch(p, nb) && wildcardMatch(q, na)))
@@ -211,10 +217,7 @@ class Vetter {
       p.tilt = st.tilt;
       // Off its support: it ended lower by more than half its own height (a part let go a
       // few mm above its support drops only those mm).
-      const Eigen::AlignedBox3d b = ob.shape.kind == Shape::Kind::Mesh
-                                        ? [&] { const TriangleMesh m = shapeMesh(ob.shape);
-                                                return shapeBounds(ob.shape, &m); }()
-                                        : shapeBounds(ob.shape);
+      const Eigen::AlignedBox3d& b = model_.body(model_.objectBody(st.object)).geometry.localBounds();
       const double height = b.sizes().z();
       const bool below_floor =
           cell_.floor_z && st.X_rest.translation().z() < *cell_.floor_z - s_.checks.settle_mm;
@@ -366,23 +369,19 @@ class Vetter {
   }
 
   std::vector<int> touching(int object, double t) {
-    world_.update(motion_.stateAt(t));
+    const collision::BodyPoses X = model_.poses(motion_.stateAt(t));
     const int ob = objectBody(object);
     std::vector<int> out;
-    for (int j = 0; j < world_.size(); ++j) {
+    for (int j = 0; j < model_.size(); ++j) {
       if (j == ob || isRobotLink(j)) continue;
-      if (world_.distance({BodyPair{std::min(ob, j), std::max(ob, j)}, true}).distance <=
+      if (model_.distance(BodyPair{std::min(ob, j), std::max(ob, j)}, X).distance <=
           s_.checks.grasp_tolerance)
         out.push_back(j);
     }
     return out;
   }
 
-  int objectBody(int object) const {
-    for (int i = 0; i < world_.size(); ++i)
-      if (world_.body(i).kind == BodyKind::Object && world_.body(i).object == object) return i;
-    return -1;
-  }
+  int objectBody(int object) const { return model_.objectBody(object); }
 
   void holdSpans() {
     for (const Hold& h : motion_.holds()) {
@@ -443,23 +442,23 @@ class Vetter {
 
   // Body i's geometry frame at time t within the current window.
   Pose poseAt(int i, double t) const {
-    const Body& b = world_.body(i);
+    const Body& b = model_.body(i);
     if (isMovingLink(i)) return geometryPose(link(i), framesAt(t), path_.grip(t));
     if (b.kind == BodyKind::Object) {
       const int h = held_in_window_[static_cast<size_t>(b.object)];
       if (h >= 0) return framesAt(t).X_ST * motion_.holds()[static_cast<size_t>(h)].X_TO;
     }
-    return b.X_SG;
+    return window_X_[static_cast<size_t>(i)];
   }
 
   Attachment attachmentOf(int i) const {
     if (isMovingLink(i)) return link_attach_.at(i);
-    const Body& b = world_.body(i);
+    const Body& b = model_.body(i);
     if (b.kind == BodyKind::Object) {
       const int h = held_in_window_[static_cast<size_t>(b.object)];
       if (h >= 0)
         return bounds_.attach(LinkGeometry::kToolFrame,
-                              MotionBounds::heldRadius(cell_.objects[static_cast<size_t>(b.object)].shape,
+                              MotionBounds::heldRadius(b.geometry.localBounds(),
                                                        motion_.holds()[static_cast<size_t>(h)].X_TO));
     }
     return Attachment{};
@@ -479,11 +478,12 @@ class Vetter {
         const Hold& h = motion_.holds()[hi];
         if (tm >= h.t_grasp && tm < h.t_release) held_in_window_[static_cast<size_t>(h.object)] = static_cast<int>(hi);
       }
-      world_.update(motion_.stateAt(wa));
-      std::vector<Attachment> att(static_cast<size_t>(world_.size()));
-      std::vector<double> moved(static_cast<size_t>(world_.size()), 0.0);
+      window_X_ = model_.poses(motion_.stateAt(wa));
+      const collision::BodyPoses& X = window_X_;
+      std::vector<Attachment> att(static_cast<size_t>(model_.size()));
+      std::vector<double> moved(static_cast<size_t>(model_.size()), 0.0);
       double max_moved = 0;
-      for (int i = 0; i < world_.size(); ++i) {
+      for (int i = 0; i < model_.size(); ++i) {
         att[static_cast<size_t>(i)] = attachmentOf(i);
         moved[static_cast<size_t>(i)] = bounds_.pairBound(path_, att[static_cast<size_t>(i)], still, wa, wb);
         max_moved = std::max(max_moved, moved[static_cast<size_t>(i)]);
@@ -495,10 +495,11 @@ class Vetter {
         SweepResult res;
       };
       std::vector<Swept> swept;
-      for (const BodyPair& p : world_.candidatePairs(reach + 2 * max_moved)) {
+      for (const BodyPair& p : world_.candidatePairs(X, reach + 2 * max_moved)) {
         if (moved[static_cast<size_t>(p.a)] <= 0 && moved[static_cast<size_t>(p.b)] <= 0) continue;
         // Boxes grown by each body's own motion bound.
-        Eigen::AlignedBox3d ba = world_.bounds(p.a), bb = world_.bounds(p.b);
+        Eigen::AlignedBox3d ba = collision::bodyBounds(model_.body(p.a), X[static_cast<size_t>(p.a)]);
+        Eigen::AlignedBox3d bb = collision::bodyBounds(model_.body(p.b), X[static_cast<size_t>(p.b)]);
         ba.min().array() -= moved[static_cast<size_t>(p.a)];
         ba.max().array() += moved[static_cast<size_t>(p.a)];
         bb.min().array() -= moved[static_cast<size_t>(p.b)];
@@ -577,7 +578,7 @@ class Vetter {
             if (smp.t == t && smp.d < -collision_depth_) d = smp.d;
         }
         if (d < c.distance)
-          c.distance = d, c.bodies = {world_.body(sw.pair.a).name, world_.body(sw.pair.b).name};
+          c.distance = d, c.bodies = {model_.body(sw.pair.a).name, model_.body(sw.pair.b).name};
       }
       if (std::isfinite(c.distance)) curve_.push_back(std::move(c));
     }
@@ -586,7 +587,7 @@ class Vetter {
   DistanceAt distanceOf(const BodyPair& p) const {
     return [this, p](double t) {
       const collision::DistanceResult d = collision::distance(
-          world_.body(p.a).geometry, poseAt(p.a, t), world_.body(p.b).geometry, poseAt(p.b, t), true);
+          model_.body(p.a).geometry, poseAt(p.a, t), model_.body(p.b).geometry, poseAt(p.b, t), true);
       return PairSample{t, d.distance, d.p_A, d.p_B};
     };
   }
@@ -599,7 +600,7 @@ class Vetter {
   // --- findings from the tracks -------------------------------------------------------------
 
   std::string label(int i, double t) const {
-    const Body& b = world_.body(i);
+    const Body& b = model_.body(i);
     if (b.kind == BodyKind::Object) {
       for (const Hold& h : motion_.holds())
         if (h.object == b.object && t >= h.t_grasp && t < h.t_release) return b.name + " (held)";
@@ -635,7 +636,7 @@ class Vetter {
           f.t_end = tr.samples[j].t;
           f.t_worst = w.t;
           f.segment = segmentAt(w.t);
-          f.bodies = {world_.body(pair.a).name, world_.body(pair.b).name};
+          f.bodies = {model_.body(pair.a).name, model_.body(pair.b).name};
           f.distance = w.d;
           f.points = {w.p_A, w.p_B};
           const std::string la = label(pair.a, w.t), lb = label(pair.b, w.t);
@@ -678,15 +679,34 @@ class Vetter {
         r.grasps.push_back(g);
         continue;
       }
-      world_.update(motion_.stateAt(h.t_grasp));
+      const State st = motion_.stateAt(h.t_grasp);
+      const collision::BodyPoses X = model_.poses(st);
       const int obody = objectBody(h.object);
       auto gap = [&](int finger) {
-        return world_.distance({BodyPair{std::min(finger, obody), std::max(finger, obody)}, true})
-            .distance;
+        const BodyPair pair{std::min(finger, obody), std::max(finger, obody)};
+        const collision::DistanceResult d = model_.distance(pair, X);
+        if (d.distance > 0 || d.penetration_exact) return d.distance;
+        // A mesh pair that touches or crosses gives no exact depth: the finger's depth in the
+        // part is how far it must open to clear it, found by bisection on its slide.
+        const LinkGeometry& g = model_.link(finger);
+        const double stroke = std::max(m_.gripper.stroke, 1.0);
+        collision::BodyPoses Xs = X;
+        auto clearAt = [&](double s) {
+          Xs[static_cast<size_t>(finger)] =
+              geometryPose(g, st.robots[0].frames, st.robots[0].grip + 2 * s);
+          return model_.distance(pair, Xs, false).distance > 0;
+        };
+        double lo = 0, hi = stroke;
+        if (!clearAt(hi)) return -hi;
+        while (hi - lo > kGraspDepthResolution) {
+          const double mid = 0.5 * (lo + hi);
+          (clearAt(mid) ? hi : lo) = mid;
+        }
+        return -lo;
       };
       g.finger_gaps = {gap(finger_left_), gap(finger_right_)};
       // Opposite sides: the part's centre lies between the fingers' inner faces.
-      const Vec3 c_T = h.X_TO * shapeBoundsCentre(ob.shape);
+      const Vec3 c_T = h.X_TO * model_.body(obody).geometry.localBounds().center();
       const bool between = std::abs(c_T.x()) < grip / 2;
       const double gt = s_.checks.grasp_tolerance;
       const bool missed = !between || g.finger_gaps[0] > gt || g.finger_gaps[1] > gt;
@@ -697,7 +717,7 @@ class Vetter {
                                            formatFixed(g.finger_gaps[1], 1));
       if (missed) {
         f.kind = "missed_grasp";
-        f.bodies = {ob.name, world_.body(finger_left_).name, world_.body(finger_right_).name};
+        f.bodies = {ob.name, model_.body(finger_left_).name, model_.body(finger_right_).name};
         f.message = between ? fmt::format("missed grasp of {} at point {}: {} (grasp tolerance {} mm)",
                                           ob.name, point, gaps, formatNumber(gt))
                             : fmt::format("missed grasp of {} at point {}: it is not between the "
@@ -707,7 +727,7 @@ class Vetter {
       }
       if (crush) {
         f.kind = "grasp_crush";
-        f.bodies = {ob.name, world_.body(finger_left_).name, world_.body(finger_right_).name};
+        f.bodies = {ob.name, model_.body(finger_left_).name, model_.body(finger_right_).name};
         f.message = fmt::format("the fingers crush {} at point {}: {} (grasp tolerance {} mm; the "
                                 "opening {} mm is narrower than the part)",
                                 ob.name, point, gaps, formatNumber(gt), formatFixed(grip, 1));
@@ -749,8 +769,6 @@ class Vetter {
     }
   }
 
-  static Vec3 shapeBoundsCentre(const Shape& s) { return shapeBounds(s).center(); }
-
   void segmentSummaries(Report& r) const {
     for (const PathSegment& s : path_.segments()) {
       SegmentSummary ss;
@@ -768,7 +786,7 @@ class Vetter {
           if (tr.expected[i] || smp.t < s.t_start || smp.t > s.t_end()) continue;
           if (!ss.min_clearance || smp.d < *ss.min_clearance) {
             ss.min_clearance = smp.d;
-            ss.closest = {world_.body(pair.a).name, world_.body(pair.b).name};
+            ss.closest = {model_.body(pair.a).name, model_.body(pair.b).name};
           }
         }
       }
@@ -783,6 +801,7 @@ class Vetter {
   const RobotModel& m_;
   Motion motion_;
   const Path& path_;
+  collision::CollisionModel model_;
   CollisionWorld world_;
   MotionBounds bounds_;
   double accuracy_ = 0, collision_depth_ = 0;
@@ -793,6 +812,7 @@ class Vetter {
   std::set<std::pair<int, int>> stands_on_;
   std::vector<HoldSpans> spans_;
   std::vector<int> held_in_window_;
+  collision::BodyPoses window_X_;  ///< every body at the start of the window being swept
   std::map<BodyPair, Track> tracks_;
   std::vector<CurveSample> curve_;
   long queries_ = 0;

@@ -1,11 +1,14 @@
 # olp_bench: forward and closed-form inverse kinematics per call, and a numerical solver on
-# the same targets for comparison; vetting against dense sampling and FCL's broadphase. Not a test; run it by hand in a Release build.
+# the same targets for comparison; vetting against dense sampling; Bullet's broadphase against
+# FCL's. Not a test; run it by hand in a Release build. Dense sampling and FCL's broadphase
+# live here, out of the engine.
 find_package(benchmark REQUIRED)
+find_package(fcl REQUIRED)
 find_package(orocos_kdl REQUIRED)
 
-add_executable(olp_bench kinematics_bench.cpp vet_bench.cpp)
+add_executable(olp_bench kinematics_bench.cpp vet_bench.cpp dense.cpp fcl_broadphase.cpp)
 target_compile_definitions(olp_bench PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(olp_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 # The package names its library but exports no target; link it by that name.
-target_link_libraries(olp_bench PRIVATE olp::robots olp::io olp::vet benchmark::benchmark ${orocos_kdl_LIBRARIES}
+target_link_libraries(olp_bench PRIVATE olp::robots olp::io olp::vet fcl benchmark::benchmark ${orocos_kdl_LIBRARIES}
                       olp_warnings)

@@ -1,6 +1,6 @@
-// Vetting speed: the continuous check on a bundled scene, against, in the same run, (a) dense
-// sampling at the step that gives the same guarantee and (b) the same check with FCL's own
-// broadphase (DynamicAABBTreeCollisionManager) in place of Bullet's.
+// Vetting speed: the continuous check on a bundled scene, against, in the same run, dense
+// sampling at the step that gives the same guarantee; and Bullet's broadphase against FCL's
+// own (DynamicAABBTreeCollisionManager) over the states of a whole program.
 //
 //   build-bench/tests/bench/olp_bench --benchmark_filter=Vet
 
@@ -12,8 +12,11 @@
 
 #include "engine/io/olp_file.hpp"
 #include "engine/io/pts_file.hpp"
-#include "engine/vet/dense.hpp"
+#include "engine/collision/world.hpp"
+#include "engine/path/motion.hpp"
 #include "engine/vet/vet.hpp"
+#include "dense.hpp"
+#include "fcl_broadphase.hpp"
 #include "robots/robots.hpp"
 
 namespace {
@@ -37,17 +40,15 @@ const Scene& scene(const std::string& name) {
   return cache.emplace(name, std::move(s)).first->second;
 }
 
-olp::vet::VetSettings settings(const Scene& s, olp::collision::BroadphaseKind b) {
+olp::vet::VetSettings settings(const Scene& s) {
   olp::vet::VetSettings v;
   v.checks = s.cell.checks;
-  v.broadphase = b;
   return v;
 }
 
-void BM_VetContinuous(benchmark::State& state, const std::string& name,
-                      olp::collision::BroadphaseKind b) {
+void BM_VetContinuous(benchmark::State& state, const std::string& name) {
   const Scene& s = scene(name);
-  const auto v = settings(s, b);
+  const auto v = settings(s);
   long queries = 0;
   for (auto _ : state) {
     const olp::Report r = olp::vet::vetProgram(s.cell, s.program, v, name, name);
@@ -60,7 +61,7 @@ void BM_VetContinuous(benchmark::State& state, const std::string& name,
 
 void BM_VetDenseSampling(benchmark::State& state, const std::string& name) {
   const Scene& s = scene(name);
-  const auto v = settings(s, olp::collision::BroadphaseKind::Bullet);
+  const auto v = settings(s);
   olp::vet::DenseResult d;
   for (auto _ : state) {
     d = olp::vet::denseCheck(s.cell, s.program, v);
@@ -71,22 +72,41 @@ void BM_VetDenseSampling(benchmark::State& state, const std::string& name) {
   state.counters["samples"] = static_cast<double>(d.samples);
 }
 
-using olp::collision::BroadphaseKind;
-BENCHMARK_CAPTURE(BM_VetContinuous, pick_place, std::string("pick-place"), BroadphaseKind::Bullet)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_VetContinuous, pick_place_fcl_broadphase, std::string("pick-place"),
-                  BroadphaseKind::Fcl)
+// The pairs proposed at 200 moments of the program, by one broadphase or the other.
+void BM_Broadphase(benchmark::State& state, const std::string& name, bool fcl) {
+  const Scene& s = scene(name);
+  const olp::Motion motion(s.cell, s.program,
+                           olp::Path::build(s.cell.robots.front().model, s.program));
+  const olp::collision::CollisionModel model(s.cell);
+  std::vector<olp::collision::BodyPoses> poses;
+  for (int k = 0; k <= 200; ++k)
+    poses.push_back(model.poses(motion.stateAt(motion.path().cycleTime() * k / 200)));
+  olp::collision::CollisionWorld bullet(model);
+  olp::bench::FclBroadphase other(model);
+  const double margin = s.cell.checks.clearance + 20;
+  long pairs = 0;
+  for (auto _ : state) {
+    pairs = 0;
+    for (const auto& X : poses)
+      pairs += static_cast<long>(fcl ? other.candidatePairs(X, margin).size()
+                                     : bullet.candidatePairs(X, margin).size());
+  }
+  state.counters["pairs"] = static_cast<double>(pairs);
+}
+
+BENCHMARK_CAPTURE(BM_VetContinuous, pick_place, std::string("pick-place"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetDenseSampling, pick_place, std::string("pick-place"))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(BM_VetContinuous, pallet, std::string("pallet"), BroadphaseKind::Bullet)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_VetContinuous, pallet_fcl_broadphase, std::string("pallet"),
-                  BroadphaseKind::Fcl)
+BENCHMARK_CAPTURE(BM_VetContinuous, pallet, std::string("pallet"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetDenseSampling, pallet, std::string("pallet"))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+BENCHMARK_CAPTURE(BM_Broadphase, pallet_bullet, std::string("pallet"), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Broadphase, pallet_fcl, std::string("pallet"), true)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

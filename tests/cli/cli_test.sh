@@ -155,6 +155,18 @@ PY
     [ "$rc" -eq 2 ] || fail "bad cell: exit $rc, expected 2"
     [[ $err == "olp: $tmp/bad.olp:4: "* ]] || fail "message: $err"
     ;;
+  vet_html_stdout)
+    # --html - writes the page to standard output (and no text report), no file named '-'.
+    (cd "$tmp" && "$olp" vet "$cell" "$prog" --no-physics --html - > page.html 2> err.txt)
+    rc=$?
+    [ "$rc" -eq 0 ] || fail "exit $rc: $(cat "$tmp/err.txt")"
+    [ ! -e "$tmp/-" ] || fail "wrote a file named -"
+    head -c 15 "$tmp/page.html" | grep -q '<!DOCTYPE html>' || fail "not a page: $(head -c 80 "$tmp/page.html")"
+    grep -q '^verdict:' "$tmp/page.html" && fail "the text report is mixed into the page"
+    tail -c 10 "$tmp/page.html" | grep -q '</html>' || fail "page not whole"
+    run vet "$cell" "$prog" --json - --html -
+    [ "$rc" -eq 2 ] || fail "--json - --html -: exit $rc, expected 2"
+    ;;
   *)
     fail "unknown case '$case_name'"
     ;;

@@ -1,6 +1,6 @@
-// The collision world of a cell: bodies where forward kinematics puts them, the fingers
-// `opening` apart, and a broadphase that misses no pair closer than its margin (against
-// brute-force all-pairs distances).
+// The collision model and world of a cell: bodies where forward kinematics puts them, the
+// fingers `opening` apart, a mesh file shared by several bodies built once, and a broadphase
+// that misses no pair closer than its margin (against brute-force all-pairs distances).
 
 #include "engine/collision/world.hpp"
 
@@ -11,7 +11,10 @@
 #include <set>
 #include <stdexcept>
 
+#include "engine/core/text.hpp"
+#include "engine/geometry/mesh.hpp"
 #include "engine/robot/kinematics.hpp"
+#include "geometry/temp_dir.hpp"
 #include "support/support.hpp"
 
 namespace olp::collision {
@@ -64,7 +67,7 @@ State stateOf(const Cell& c, const JointVector& q, double grip) {
 
 TEST(CollisionWorld, HoldsEveryLinkEveryObjectAndTheFloor) {
   const Cell c = clutteredCell();
-  const CollisionWorld w(c);
+  const CollisionModel w(c);
   const RobotModel& m = test::rvm1();
   ASSERT_EQ(w.size(), static_cast<int>(m.links.size() + c.objects.size() + 1));
   for (size_t l = 0; l < m.links.size(); ++l) {
@@ -94,23 +97,23 @@ TEST(CollisionWorld, HoldsEveryLinkEveryObjectAndTheFloor) {
 
   Cell no_floor = robotCell();
   no_floor.floor_z.reset();
-  EXPECT_EQ(CollisionWorld(no_floor).find("floor"), -1);
+  EXPECT_EQ(CollisionModel(no_floor).find("floor"), -1);
 }
 
 TEST(CollisionWorld, BodiesStandWhereForwardKinematicsPutsThem) {
   Cell c = robotCell();
   c.robots[0].X_SB = poseFromXyzRzyx(100, -50, 30, {30, 0, 0});
-  CollisionWorld w(c);
+  const CollisionModel w(c);
   const RobotModel& m = test::rvm1();
   std::mt19937 rng(11);
   for (int i = 0; i < 20; ++i) {
     const JointVector q = test::randomInRange(m, rng);
     const double grip = std::uniform_real_distribution<double>(0, m.gripper.stroke)(rng);
     const State s = stateOf(c, q, grip);
-    w.update(s);
+    const BodyPoses X = w.poses(s);
     for (size_t l = 0; l < m.links.size(); ++l) {
       const Pose expected = geometryPose(m.links[l], s.robots[0].frames, grip);
-      EXPECT_TRUE(test::posesNear(w.body(static_cast<int>(l)).X_SG, expected, 1e-12, 1e-12))
+      EXPECT_TRUE(test::posesNear(X[l], expected, 1e-12, 1e-12))
           << m.links[l].name << " at " << test::str(q);
     }
   }
@@ -118,36 +121,36 @@ TEST(CollisionWorld, BodiesStandWhereForwardKinematicsPutsThem) {
 
 TEST(CollisionWorld, FingersAreTheOpeningApart) {
   const Cell c = robotCell();
-  CollisionWorld w(c);
+  const CollisionModel w(c);
   const RobotModel& m = test::rvm1();
   const int left = w.find("rvm1.finger_left"), right = w.find("rvm1.finger_right");
   JointVector q(m.dof());
   q << 10, 20, -60, -40, 30;
   for (double opening : {2.0, 5.0, 12.5, 30.0, m.gripper.stroke}) {
-    w.update(stateOf(c, q, opening));
-    const DistanceResult r = w.distance({{left, right}});
+    const DistanceResult r = w.distance({left, right}, w.poses(stateOf(c, q, opening)));
     EXPECT_NEAR(r.distance, opening, 1e-6) << "opening " << opening;
   }
 }
 
 TEST(CollisionWorld, ObjectsFollowTheState) {
   const Cell c = clutteredCell();
-  CollisionWorld w(c);
+  const CollisionModel w(c);
   State s = stateOf(c, JointVector::Zero(test::rvm1().dof()), 0);
   const int ball = w.find("ball");
   s.X_SO[static_cast<size_t>(w.body(ball).object)] = Pose(Eigen::Translation3d(0, 0, 500));
-  w.update(s);
-  EXPECT_TRUE(test::posesNear(w.body(ball).X_SG, Pose(Eigen::Translation3d(0, 0, 500)), 0, 0));
-  const DistanceResult r = w.distance({{ball, w.find("floor")}});
+  const BodyPoses X = w.poses(s);
+  EXPECT_TRUE(test::posesNear(X[static_cast<size_t>(ball)], Pose(Eigen::Translation3d(0, 0, 500)), 0, 0));
+  const DistanceResult r = w.distance({ball, w.find("floor")}, X);
   EXPECT_NEAR(r.distance, 500, 1e-9);
 
   s.X_SO.pop_back();
-  EXPECT_THROW(w.update(s), std::invalid_argument);
+  EXPECT_THROW(w.poses(s), std::invalid_argument);
 }
 
 TEST(CollisionWorld, BroadphaseProposesEveryPairCloserThanTheMargin) {
   const Cell c = clutteredCell();
-  CollisionWorld w(c);
+  const CollisionModel w(c);
+  CollisionWorld world(w);
   const RobotModel& m = test::rvm1();
   std::mt19937 rng(5);
   int close_pairs = 0;
@@ -162,9 +165,9 @@ TEST(CollisionWorld, BroadphaseProposesEveryPairCloserThanTheMargin) {
         s.X_SO[o] = s.X_SO[o] *
                     Eigen::Translation3d(std::uniform_real_distribution<double>(-60, 60)(rng),
                                          std::uniform_real_distribution<double>(-60, 60)(rng), 0);
-    w.update(s);
+    const BodyPoses X = w.poses(s);
     for (double margin : {0.0, 5.0, 40.0}) {
-      const std::vector<BodyPair> pairs = w.candidatePairs(margin);
+      const std::vector<BodyPair> pairs = world.candidatePairs(X, margin);
       ASSERT_TRUE(std::is_sorted(pairs.begin(), pairs.end()));
       const std::set<BodyPair> proposed(pairs.begin(), pairs.end());
       for (const BodyPair& p : pairs) {
@@ -175,7 +178,7 @@ TEST(CollisionWorld, BroadphaseProposesEveryPairCloserThanTheMargin) {
       for (int a = 0; a < w.size(); ++a)
         for (int b = a + 1; b < w.size(); ++b) {
           if (w.body(a).is_static && w.body(b).is_static) continue;
-          const double d = w.distance({{a, b}, false}).distance;
+          const double d = w.distance({a, b}, X, false).distance;
           if (d >= margin && !(margin == 0 && d <= 0)) continue;
           ++close_pairs;
           EXPECT_TRUE(proposed.count({a, b}))
@@ -190,10 +193,42 @@ TEST(CollisionWorld, BroadphaseProposesEveryPairCloserThanTheMargin) {
 TEST(CollisionWorld, BroadphaseLeavesFarPairsOut) {
   Cell c = robotCell();
   c.objects.push_back(object(1, "far", Shape::makeBox(10, 10, 10), {2000, 0, 500}, false));
-  CollisionWorld w(c);
+  const CollisionModel w(c);
+  CollisionWorld world(w);
+  const BodyPoses X = w.poses(stateOf(c, JointVector::Zero(test::rvm1().dof()), 0));
   const int far = w.find("far");
-  for (const BodyPair& p : w.candidatePairs(10)) EXPECT_NE(p.b, far) << w.body(p.a).name;
-  EXPECT_THROW(w.candidatePairs(-1), std::invalid_argument);
+  for (const BodyPair& p : world.candidatePairs(X, 10)) EXPECT_NE(p.b, far) << w.body(p.a).name;
+  EXPECT_THROW(world.candidatePairs(X, -1), std::invalid_argument);
+  EXPECT_THROW(world.candidatePairs({}, 10), std::invalid_argument);
+}
+
+// Bricks cut from one BYU file: the file is read once and every brick shares its prepared
+// geometry; the local bounds come with it (no caller needs the mesh to get them).
+TEST(CollisionModel, MeshesArePreparedOncePerShapeWithTheirBounds) {
+  test::TempDir dir;
+  const auto file = dir.path() / "bricks.byu";
+  MeshParts parts;
+  for (int k = 0; k < 2; ++k) {
+    TriangleMesh m = primitiveMesh(Shape::makeBox(20, 10, 10 + 10 * k));
+    parts.parts.push_back(m);
+    parts.names.emplace_back();
+  }
+  writeFileAtomically(file, writeByu(parts));
+  Cell c = robotCell();
+  for (int i = 0; i < 3; ++i)
+    c.objects.push_back(object(i + 1, "brick" + std::to_string(i), Shape::makeMesh(file.string(), i == 2 ? "2" : "1"),
+                               {200.0 + 40 * i, 0, 0}, false));
+  c.objects.push_back(object(4, "all", Shape::makeMesh(file.string()), {0, 300, 0}, true));
+  const CollisionModel w(c);
+  const Geometry& g0 = w.body(w.find("brick0")).geometry;
+  const Geometry& g1 = w.body(w.find("brick1")).geometry;
+  EXPECT_EQ(&g0.impl(), &g1.impl()) << "the same part, prepared once";
+  EXPECT_NE(&g0.impl(), &w.body(w.find("brick2")).geometry.impl());
+  EXPECT_EQ(g0.localBounds().min(), Vec3(-10, -5, 0));
+  EXPECT_EQ(g0.localBounds().max(), Vec3(10, 5, 10));
+  EXPECT_EQ(w.body(w.find("brick2")).geometry.localBounds().max(), Vec3(10, 5, 20));
+  EXPECT_EQ(w.body(w.find("all")).geometry.localBounds().max(), Vec3(10, 5, 20));
+  EXPECT_EQ(g0.surface().triangles.size(), 12u);
 }
 
 }  // namespace

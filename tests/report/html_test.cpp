@@ -8,11 +8,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -195,20 +198,24 @@ struct Scene {
   Cell cell;
   Program program;
   Report report;
+  std::optional<vet::VetResult> vetted;  ///< the run's trace refers to cell and program
 };
 
 const Scene& faultScene() {
-  static const Scene s = [] {
+  static Scene s = [] {
     Scene sc;
     sc.cell = parseCell(test::kFixtureCell, "fixture.olp", "",
                         [](const std::string&, const std::string&) { return test::rvm1(); });
     sc.program = parseProgram(test::kFixtureProgram, "fixture.pts");
     checkProgramForCell(sc.program, sc.cell);
-    vet::VetSettings vs;
-    vs.checks = sc.cell.checks;
-    sc.report = vet::vetProgram(sc.cell, sc.program, vs, "fixture.olp", "fixture.pts");
     return sc;
   }();
+  if (!s.vetted) {
+    vet::VetSettings vs;
+    vs.checks = s.cell.checks;
+    s.vetted.emplace(vet::vetProgramTraced(s.cell, s.program, vs, "fixture.olp", "fixture.pts"));
+    s.report = s.vetted->report;
+  }
   return s;
 }
 
@@ -217,7 +224,7 @@ std::unique_ptr<Node> writeAndParse(const Report& r) {
   const Scene& sc = faultScene();
   test::TempDir dir;
   const auto file = dir.path() / "report.html";
-  writeFileAtomically(file, reportHtml(r, sc.cell, sc.program));
+  writeFileAtomically(file, reportHtml(r, sc.vetted->trace));
   return Parser(readTextFile(file)).parse();
 }
 
@@ -363,6 +370,138 @@ TEST(ReportHtml, PassShowsOneUnhighlightedPairOfViewsAtTheStart) {
   ASSERT_NE(start, nullptr);
   EXPECT_EQ(byName(*start, "svg").size(), 2u);
   EXPECT_TRUE(all(*root, [](const Node& n) { return n.hasClass("hl"); }).empty());
+}
+
+// --- the verdict's colours, by the page's own style sheet ------------------------------------
+
+struct CssRule {
+  std::string selector;
+  std::map<std::string, std::string> decl;
+  size_t order = 0;
+};
+
+std::string trim(const std::string& s) {
+  const size_t b = s.find_first_not_of(" \n\t"), e = s.find_last_not_of(" \n\t");
+  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+std::vector<CssRule> parseCss(const std::string& css) {
+  std::vector<CssRule> out;
+  size_t i = 0;
+  for (size_t open; (open = css.find('{', i)) != std::string::npos;) {
+    const size_t close = css.find('}', open);
+    const std::string sels = css.substr(i, open - i), body = css.substr(open + 1, close - open - 1);
+    std::map<std::string, std::string> decl;
+    std::istringstream d(body);
+    for (std::string item; std::getline(d, item, ';');) {
+      const size_t colon = item.find(':');
+      if (colon != std::string::npos) decl[trim(item.substr(0, colon))] = trim(item.substr(colon + 1));
+    }
+    std::istringstream sl(sels);
+    for (std::string sel; std::getline(sl, sel, ',');) out.push_back({trim(sel), decl, out.size()});
+    i = close + 1;
+  }
+  return out;
+}
+
+// The specificity (ids, classes, tags) with which a selector's last compound (tag, #id,
+// .classes) matches the element, or nothing. Ancestor parts are taken as matching, which only
+// ever adds rules: the check is the stricter for it.
+std::optional<std::array<int, 3>> specificity(const std::string& selector, const std::string& tag,
+                                              const std::string& id,
+                                              const std::vector<std::string>& classes) {
+  const size_t cut = selector.find_last_of(" >");
+  const std::string last = cut == std::string::npos ? selector : selector.substr(cut + 1);
+  std::array<int, 3> sp{0, 0, 0};
+  size_t i = 0;
+  auto word = [&]() {
+    const size_t b = i;
+    while (i < last.size() && last[i] != '.' && last[i] != '#') ++i;
+    return last.substr(b, i - b);
+  };
+  const std::string t = word();
+  if (!t.empty()) {
+    if (t != tag) return std::nullopt;
+    ++sp[2];
+  }
+  while (i < last.size()) {
+    const char kind = last[i++];
+    const std::string w = word();
+    if (kind == '#') {
+      if (w != id) return std::nullopt;
+      ++sp[0];
+    } else {
+      if (std::find(classes.begin(), classes.end(), w) == classes.end()) return std::nullopt;
+      ++sp[1];
+    }
+  }
+  return sp;
+}
+
+// The value the cascade gives `property` on the element, or "" when no rule sets it.
+std::string cascade(const std::vector<CssRule>& rules, const std::string& property,
+                    const std::string& tag, const std::string& id,
+                    const std::vector<std::string>& classes) {
+  std::optional<std::pair<std::array<int, 3>, size_t>> best;
+  std::string value;
+  for (const CssRule& r : rules) {
+    auto it = r.decl.find(property);
+    if (it == r.decl.end()) continue;
+    const auto sp = specificity(r.selector, tag, id, classes);
+    if (!sp) continue;
+    const std::pair<std::array<int, 3>, size_t> key{*sp, r.order};
+    if (!best || key > *best) best = key, value = it->second;
+  }
+  return value;
+}
+
+// WCAG's relative luminance of "#rrggbb".
+double luminance(const std::string& hex) {
+  EXPECT_EQ(hex.size(), 7u) << hex;
+  auto channel = [&](int k) {
+    const double c = std::stoi(hex.substr(static_cast<size_t>(1 + 2 * k), 2), nullptr, 16) / 255.0;
+    return c <= 0.03928 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+  };
+  return 0.2126 * channel(0) + 0.7152 * channel(1) + 0.0722 * channel(2);
+}
+
+double contrast(const std::string& a, const std::string& b) {
+  const double la = luminance(a), lb = luminance(b);
+  return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+
+// The verdict badge of every verdict is readable: its text colour against its background,
+// as the page's style sheet resolves them, has a contrast of at least 4.5 (WCAG AA). A
+// failing report used to draw "fail" red on its red badge.
+TEST(ReportHtml, VerdictIsReadableOnItsBadge) {
+  Report fail = faultScene().report;
+  ASSERT_EQ(fail.verdict(), "fail");
+  Report warn = fail;
+  for (Finding& f : warn.findings) f.severity = Severity::Warn;
+  Report pass = fail;
+  pass.findings.clear();
+  for (const Report* r : {&fail, &warn, &pass}) {
+    const auto root = writeAndParse(*r);
+    const Node* badge = byId(*root, "verdict");
+    ASSERT_NE(badge, nullptr);
+    const std::string verdict = r->verdict();
+    EXPECT_EQ(badge->textContent(), verdict);
+    std::vector<std::string> classes;
+    std::istringstream in(badge->attr("class"));
+    for (std::string w; in >> w;) classes.push_back(w);
+    const auto styles = byName(*root, "style");
+    ASSERT_EQ(styles.size(), 1u);
+    const auto rules = parseCss(styles.front()->textContent());
+    const std::string color = cascade(rules, "color", badge->name, "verdict", classes);
+    const std::string background = cascade(rules, "background", badge->name, "verdict", classes);
+    ASSERT_FALSE(color.empty()) << verdict;
+    ASSERT_FALSE(background.empty()) << verdict;
+    auto full = [](std::string c) {
+      return c.size() == 4 ? std::string{'#', c[1], c[1], c[2], c[2], c[3], c[3]} : c;
+    };
+    EXPECT_GE(contrast(full(color), full(background)), 4.5)
+        << verdict << ": " << color << " on " << background;
+  }
 }
 
 }  // namespace

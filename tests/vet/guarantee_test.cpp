@@ -9,7 +9,7 @@
 #include <map>
 #include <random>
 
-#include "engine/collision/world.hpp"
+#include "engine/collision/model.hpp"
 #include "engine/path/motion.hpp"
 #include "engine/vet/vet.hpp"
 #include "support/support.hpp"
@@ -94,7 +94,7 @@ std::map<std::pair<std::string, std::string>, Dense> denseSample(const Cell& cel
                                                                   double tol,
                                                                   std::vector<double>* seg_min) {
   const Motion motion(cell, prog, Path::build(cell.robots[0].model, prog));
-  collision::CollisionWorld world(cell);
+  const collision::CollisionModel world(cell);
   const RobotModel& m = cell.robots[0].model;
   auto frame = [&](int i) {
     const int f = m.links[static_cast<size_t>(world.body(i).link)].frame;
@@ -108,7 +108,7 @@ std::map<std::pair<std::string, std::string>, Dense> denseSample(const Cell& cel
   seg_min->assign(segs.size(), std::numeric_limits<double>::infinity());
   for (int k = 0; k <= n; ++k) {
     const double t = std::min(T, k * step);
-    world.update(motion.stateAt(t));
+    const collision::BodyPoses X = world.poses(motion.stateAt(t));
     for (int a = 0; a < world.size(); ++a) {
       for (int b = a + 1; b < world.size(); ++b) {
         const bool ma = isLink(a) && frame(a) > 0, mb = isLink(b) && frame(b) > 0;
@@ -119,7 +119,7 @@ std::map<std::pair<std::string, std::string>, Dense> denseSample(const Cell& cel
           const std::string& other = isLink(a) ? world.body(b).name : world.body(a).name;
           if (other == "floor") continue;
         }
-        const double d = world.distance({collision::BodyPair{a, b}, true}).distance;
+        const double d = world.distance(collision::BodyPair{a, b}, X).distance;
         Dense& e = out[{world.body(a).name, world.body(b).name}];
         if (d < e.min) e.min = d, e.t = t;
         for (size_t s = 0; s < segs.size(); ++s)
@@ -210,17 +210,17 @@ TEST(VetGuarantee, FindsAThinPlateCrossedBetweenTwoFrames) {
   p.points = {point(1, 1, 0, a, 9), point(2, 2, 0, b, 9)};
   p.held.assign(2, std::vector<bool>(1, false));
   const Motion motion(cell, p, Path::build(cell.robots[0].model, p));
-  collision::CollisionWorld world(cell);
+  const collision::CollisionModel world(cell);
   const int plate = world.find("plate");
   // No frame at 30 per second has any part of the robot touching the plate.
   const double T = motion.path().cycleTime();
   int frames = 0;
   for (double t = 0; t <= T; t += 1.0 / 30, ++frames) {
-    world.update(motion.stateAt(t));
+    const collision::BodyPoses X = world.poses(motion.stateAt(t));
     for (int i = 0; i < world.size(); ++i) {
       if (i == plate || world.body(i).kind != collision::BodyKind::RobotLink) continue;
       const collision::BodyPair pair{std::min(i, plate), std::max(i, plate)};
-      ASSERT_GT(world.distance({pair, true}).distance, 0.0)
+      ASSERT_GT(world.distance(pair, X).distance, 0.0)
           << world.body(i).name << " touches the plate in the frame at t = " << t;
     }
   }

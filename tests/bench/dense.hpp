@@ -1,15 +1,13 @@
 #pragma once
 // The reference the continuous check is measured against: sampling the path at one uniform
 // step per segment, the step at which sampling gives the same guarantee (no body moves more
-// than twice the sweep accuracy between two samples). Kept for the benchmark and cross-checks,
-// as a legacy collider is kept to test a new one.
+// than twice the sweep accuracy between two samples). Only the benchmark uses it.
 
 #include <array>
 #include <string>
 #include <vector>
 
 #include "engine/cell/cell.hpp"
-#include "engine/collision/world.hpp"
 #include "engine/path/program.hpp"
 #include "engine/vet/vet.hpp"
 
@@ -23,7 +21,6 @@ struct DenseResult {
 
 /// Samples the program's path densely enough for the guarantee and measures every pair the
 /// broadphase proposes within clearance + horizon, skipping pairs of two resting bodies.
-DenseResult denseCheck(const Cell& cell, const Program& program, const VetSettings& settings,
-                       collision::BroadphaseKind broadphase = collision::BroadphaseKind::Bullet);
+DenseResult denseCheck(const Cell& cell, const Program& program, const VetSettings& settings);
 
 }  // namespace olp::vet

@@ -1,4 +1,4 @@
-#include "engine/vet/dense.hpp"
+#include "dense.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,23 +9,26 @@
 
 namespace olp::vet {
 
-DenseResult denseCheck(const Cell& cell, const Program& program, const VetSettings& s,
-                       collision::BroadphaseKind broadphase) {
+DenseResult denseCheck(const Cell& cell, const Program& program, const VetSettings& s) {
   s.validate();
   const RobotInstance& robot = cell.robots.front();
   const RobotModel& m = robot.model;
   const Motion motion(cell, program, Path::build(m, program));
   const Path& path = motion.path();
-  collision::CollisionWorld world(cell, broadphase);
+  const collision::CollisionModel model(cell);
+  collision::CollisionWorld world(model);
   const MotionBounds mb(m);
   const double accuracy = s.checks.tolerance * s.accuracy_fraction;
 
   // The farthest any body reaches from each joint's axis: the tool frame with the largest
   // link or held part.
   double rho = 0;
-  for (const LinkGeometry& g : m.links) rho = std::max(rho, mb.linkRadius(g));
+  for (int i = 0; i < model.size(); ++i)
+    if (model.body(i).kind == collision::BodyKind::RobotLink && model.body(i).robot == 0)
+      rho = std::max(rho, mb.linkRadius(model.link(i), model.body(i).geometry.localBounds()));
   for (const Hold& h : motion.holds())
-    rho = std::max(rho, MotionBounds::heldRadius(cell.objects[static_cast<size_t>(h.object)].shape, h.X_TO));
+    rho = std::max(rho, MotionBounds::heldRadius(
+                            model.body(model.objectBody(h.object)).geometry.localBounds(), h.X_TO));
   const Attachment far = mb.attach(LinkGeometry::kToolFrame, rho, 1);
 
   DenseResult out;
@@ -48,18 +51,18 @@ DenseResult denseCheck(const Cell& cell, const Program& program, const VetSettin
     for (long k = 0; k <= n; ++k) {
       const double t = seg.t_start + seg.duration * static_cast<double>(k) / static_cast<double>(n);
       const State st = motion.stateAt(t);
-      world.update(st);
+      const collision::BodyPoses X = model.poses(st);
       ++out.samples;
-      for (const collision::BodyPair& p : world.candidatePairs(s.checks.clearance + s.horizon)) {
-        const collision::Body& A = world.body(p.a);
-        const collision::Body& B = world.body(p.b);
+      for (const collision::BodyPair& p : world.candidatePairs(X, s.checks.clearance + s.horizon)) {
+        const collision::Body& A = model.body(p.a);
+        const collision::Body& B = model.body(p.b);
         const bool moving_a = (A.kind == collision::BodyKind::RobotLink && !A.is_static) ||
                               (A.kind == collision::BodyKind::Object && st.held[static_cast<size_t>(A.object)]);
         const bool moving_b = (B.kind == collision::BodyKind::RobotLink && !B.is_static) ||
                               (B.kind == collision::BodyKind::Object && st.held[static_cast<size_t>(B.object)]);
         if (!moving_a && !moving_b) continue;
         ++out.distance_queries;
-        out.min_distance = std::min(out.min_distance, world.distance({p, true}).distance);
+        out.min_distance = std::min(out.min_distance, model.distance(p, X).distance);
       }
     }
   }
