@@ -3,9 +3,9 @@
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 
-add_executable(olp_bench kinematics_bench.cpp vet_bench.cpp)
+add_executable(olp_bench kinematics_bench.cpp vet_bench.cpp studio_bench.cpp)
 target_compile_definitions(olp_bench PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(olp_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 # The package names its library but exports no target; link it by that name.
-target_link_libraries(olp_bench PRIVATE olp::robots olp::io olp::vet benchmark::benchmark ${orocos_kdl_LIBRARIES}
+target_link_libraries(olp_bench PRIVATE olp::robots olp::io olp::vet olp::studio benchmark::benchmark ${orocos_kdl_LIBRARIES}
                       olp_warnings)

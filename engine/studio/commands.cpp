@@ -1,0 +1,536 @@
+#include "engine/studio/commands.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <exception>
+
+#include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
+
+namespace olp::studio {
+
+namespace {
+
+using Op = Command::Op;
+
+Reply reply(bool ok, std::string text) {
+  Reply r;
+  r.ok = ok;
+  r.text = std::move(text);
+  return r;
+}
+
+const char* axisName(Axis a) {
+  switch (a) {
+    case Axis::X: return "x";
+    case Axis::Y: return "y";
+    case Axis::Z: return "z";
+    case Axis::Pitch: return "pitch";
+    case Axis::Roll: return "roll";
+  }
+  return "x";
+}
+
+std::optional<Axis> axisOf(const std::string& s) {
+  if (s == "x") return Axis::X;
+  if (s == "y") return Axis::Y;
+  if (s == "z") return Axis::Z;
+  if (s == "pitch" || s == "p") return Axis::Pitch;
+  if (s == "roll" || s == "r") return Axis::Roll;
+  return std::nullopt;
+}
+
+// "j3" -> 2; anything else -> nullopt.
+std::optional<int> jointOf(const std::string& s) {
+  if (s.size() < 2 || (s[0] != 'j' && s[0] != 'J')) return std::nullopt;
+  const auto n = parseInt(std::string_view(s).substr(1));
+  if (!n || *n < 1 || *n > 6) return std::nullopt;
+  return static_cast<int>(*n) - 1;
+}
+
+std::string num(double v) { return formatNumber(v); }
+
+// The words of a line and a cursor over them, with errors that say what was expected.
+struct Words {
+  std::vector<std::string> w;
+  size_t i = 0;
+  std::string cmd;
+
+  bool done() const { return i >= w.size(); }
+  std::string fail(const std::string& expected) const {
+    if (done()) return fmt::format("{}: expected {}", cmd, expected);
+    return fmt::format("{}: expected {}, got '{}'", cmd, expected, w[i]);
+  }
+  std::optional<double> number() {
+    if (done()) return std::nullopt;
+    const auto v = parseDouble(w[i]);
+    if (!v || !std::isfinite(*v)) return std::nullopt;
+    ++i;
+    return v;
+  }
+  // A point number (1-based) into a 0-based index.
+  std::optional<int> point() {
+    if (done()) return std::nullopt;
+    const auto v = parseInt(w[i]);
+    if (!v || *v < 1 || *v > 100000) return std::nullopt;
+    ++i;
+    return static_cast<int>(*v) - 1;
+  }
+};
+
+}  // namespace
+
+std::variant<Command, std::string> parseCommand(std::string_view line) {
+  Words in;
+  in.w = splitFields(line);
+  if (in.w.empty()) return std::string("expected a command (help lists them)");
+  in.cmd = in.w[0];
+  in.i = 1;
+  Command c;
+  const std::string& k = in.cmd;
+  auto end = [&]() -> std::optional<std::string> {
+    if (in.done()) return std::nullopt;
+    return fmt::format("{}: expected nothing more, got '{}'", k, in.w[in.i]);
+  };
+  auto finish = [&]() -> std::variant<Command, std::string> {
+    if (auto e = end()) return *e;
+    return c;
+  };
+  auto optionalPoint = [&]() -> std::optional<std::string> {
+    if (in.done()) return std::nullopt;
+    const auto p = in.point();
+    if (!p) return in.fail("a point number (1, 2, ...)");
+    c.index = *p;
+    return std::nullopt;
+  };
+
+  if (const auto j = jointOf(k)) {
+    c.op = Op::Joint;
+    c.index = *j;
+    const auto v = in.number();
+    if (!v) return in.fail(fmt::format("the value of joint {} (deg or mm)", *j + 1));
+    c.values = {*v};
+    return finish();
+  }
+  if (k == "joints") {
+    c.op = Op::Joints;
+    while (!in.done() && in.w[in.i] != "grip") {
+      const auto v = in.number();
+      if (!v) return in.fail("joint values (numbers), then optionally 'grip MM'");
+      c.values.push_back(*v);
+    }
+    if (c.values.empty()) return in.fail("joint values J1 J2 ... (numbers)");
+    if (!in.done()) {
+      ++in.i;
+      const auto g = in.number();
+      if (!g) return in.fail("the gripper opening (mm)");
+      c.grip = *g;
+    }
+    return finish();
+  }
+  if (k == "grip" || k == "gripper") {
+    c.op = Op::Grip;
+    const auto v = in.number();
+    if (!v) return in.fail("the gripper opening (mm)");
+    c.values = {*v};
+    return finish();
+  }
+  if (k == "jog") {
+    if (!in.done()) {
+      if (const auto j = jointOf(in.w[in.i])) {
+        ++in.i;
+        c.op = Op::JogJoint;
+        c.index = *j;
+        const auto v = in.number();
+        if (!v) return in.fail("a step (deg or mm)");
+        c.values = {*v};
+        return finish();
+      }
+    }
+    c.op = Op::Jog;
+    if (!in.done() && (in.w[in.i] == "world" || in.w[in.i] == "tool"))
+      c.frame = in.w[in.i++] == "tool" ? Frame::Tool : Frame::World;
+    if (!in.done() && (in.w[in.i] == "wrist" || in.w[in.i] == "nowrist"))
+      c.wrist = in.w[in.i++] == "wrist";
+    const auto a = in.done() ? std::nullopt : axisOf(in.w[in.i]);
+    if (!a) return in.fail("an axis (x, y, z, pitch, roll) or a joint (j1 ...)");
+    ++in.i;
+    c.axis = *a;
+    const auto v = in.number();
+    if (!v) return in.fail(c.axis == Axis::Pitch || c.axis == Axis::Roll ? "a step (deg)" : "a step (mm)");
+    c.values = {*v};
+    return finish();
+  }
+  if (k == "goto") {
+    c.op = Op::Goto;
+    for (const char* what : {"x (mm)", "y (mm)", "z (mm)", "pitch (deg)", "roll (deg)"}) {
+      const auto v = in.number();
+      if (!v) return in.fail(fmt::format("X Y Z PITCH ROLL: {}", what));
+      c.values.push_back(*v);
+    }
+    return finish();
+  }
+  if (k == "world" || k == "tool") {
+    c.op = Op::Mode;
+    c.frame = k == "tool" ? Frame::Tool : Frame::World;
+    return finish();
+  }
+  if (k == "wrist") {
+    c.op = Op::Mode;
+    if (in.done() || (in.w[in.i] != "on" && in.w[in.i] != "off")) return in.fail("on or off");
+    c.wrist = in.w[in.i++] == "on";
+    return finish();
+  }
+  if (k == "hold" || k == "release") {
+    c.op = k == "hold" ? Op::Hold : Op::Release;
+    while (!in.done()) c.names.push_back(in.w[in.i++]);
+    if (c.names.empty()) return in.fail("object names");
+    return c;
+  }
+  if (k == "add" || k == "via" || k == "compute" || k == "reset" || k == "state" || k == "help") {
+    c.op = k == "add" ? Op::Add : k == "via" ? Op::Via : k == "compute" ? Op::Compute
+         : k == "reset" ? Op::Reset : k == "state" ? Op::State : Op::Help;
+    return finish();
+  }
+  if (k == "insert") {
+    c.op = Op::Insert;
+    const auto p = in.point();
+    if (!p) return in.fail("the point number to insert before (1, 2, ...)");
+    c.index = *p;
+    if (!in.done() && in.w[in.i] == "via") c.flag = true, ++in.i;
+    return finish();
+  }
+  if (k == "replace" || k == "delete" || k == "up" || k == "down") {
+    c.op = k == "replace" ? Op::Replace : k == "delete" ? Op::Delete : k == "up" ? Op::Up : Op::Down;
+    if (auto e = optionalPoint()) return *e;
+    return finish();
+  }
+  if (k == "point") {
+    c.op = Op::Point;
+    const auto p = in.point();
+    if (!p) return in.fail("a point number (1, 2, ...)");
+    c.index = *p;
+    return finish();
+  }
+  if (k == "speed") {
+    c.op = Op::Speed;
+    const auto v = in.done() ? std::nullopt : parseInt(in.w[in.i]);
+    if (!v || *v < 0 || *v > 9) return in.fail("a speed level 0..9");
+    ++in.i;
+    c.values = {static_cast<double>(*v)};
+    if (auto e = optionalPoint()) return *e;
+    return finish();
+  }
+  if (k == "accel") {
+    c.op = Op::Accel;
+    if (in.done() || (in.w[in.i] != "h" && in.w[in.i] != "l" && in.w[in.i] != "H" && in.w[in.i] != "L"))
+      return in.fail("h (high) or l (low)");
+    c.flag = in.w[in.i] == "h" || in.w[in.i] == "H";
+    ++in.i;
+    if (auto e = optionalPoint()) return *e;
+    return finish();
+  }
+  if (k == "holds") {
+    c.op = Op::PointHold;
+    const auto p = in.point();
+    if (!p) return in.fail("a point number, then the names of the objects held there");
+    c.index = *p;
+    while (!in.done()) c.names.push_back(in.w[in.i++]);
+    return c;
+  }
+  if (k == "vet") {
+    c.op = Op::Vet;
+    if (!in.done()) {
+      const auto v = in.number();
+      if (!v || *v < 0) return in.fail("a clearance in mm (>= 0) or nothing");
+      c.values = {*v};
+    }
+    return finish();
+  }
+  if (k == "export") {
+    c.op = Op::Export;
+    if (in.done()) return in.fail("a dialect (rvm1-basic, movemaster)");
+    c.name = in.w[in.i++];
+    if (!in.done() && in.w[in.i] == "force") c.flag = true, ++in.i;
+    return finish();
+  }
+  if (k == "save") {
+    c.op = Op::Save;
+    if (!in.done() && in.w[in.i] == "cell") c.op = Op::SaveCell, ++in.i;
+    if (!in.done()) c.name = in.w[in.i++];
+    return finish();
+  }
+  if (k == "object") {
+    if (in.done()) return in.fail("an object name");
+    c.name = in.w[in.i++];
+    if (in.done()) return in.fail("pose, fixed, free or name");
+    const std::string what = in.w[in.i++];
+    if (what == "pose") {
+      c.op = Op::ObjectPose;
+      for (const char* v_name : {"x", "y", "z", "rz", "ry", "rx"}) {
+        const auto v = in.number();
+        if (!v) return in.fail(fmt::format("X Y Z RZ RY RX (mm, deg): {}", v_name));
+        c.values.push_back(*v);
+      }
+      return finish();
+    }
+    if (what == "fixed" || what == "free") {
+      c.op = Op::ObjectFixed;
+      c.flag = what == "fixed";
+      return finish();
+    }
+    if (what == "name") {
+      c.op = Op::ObjectName;
+      if (in.done()) return in.fail("the new name");
+      c.text = in.w[in.i++];
+      return finish();
+    }
+    --in.i;
+    return in.fail("pose, fixed, free or name");
+  }
+  return fmt::format("unknown command '{}' (help lists them)", k);
+}
+
+std::string Command::line() const {
+  auto pt = [&](const std::string& s) { return index >= 0 ? fmt::format("{} {}", s, index + 1) : s; };
+  auto join = [](const std::vector<std::string>& v) {
+    std::string out;
+    for (const auto& s : v) out += " " + s;
+    return out;
+  };
+  switch (op) {
+    case Op::Joints: {
+      std::string s = "joints";
+      for (double v : values) s += " " + num(v);
+      if (grip) s += " grip " + num(*grip);
+      return s;
+    }
+    case Op::Joint: return fmt::format("j{} {}", index + 1, num(values.at(0)));
+    case Op::Grip: return "grip " + num(values.at(0));
+    case Op::JogJoint: return fmt::format("jog j{} {}", index + 1, num(values.at(0)));
+    case Op::Jog: {
+      std::string s = "jog";
+      if (frame) s += *frame == Frame::Tool ? " tool" : " world";
+      if (wrist) s += *wrist ? " wrist" : " nowrist";
+      return s + fmt::format(" {} {}", axisName(axis), num(values.at(0)));
+    }
+    case Op::Goto:
+      return fmt::format("goto {} {} {} {} {}", num(values.at(0)), num(values.at(1)), num(values.at(2)),
+                         num(values.at(3)), num(values.at(4)));
+    case Op::Mode:
+      if (wrist) return std::string("wrist ") + (*wrist ? "on" : "off");
+      return frame == Frame::Tool ? "tool" : "world";
+    case Op::Hold: return "hold" + join(names);
+    case Op::Release: return "release" + join(names);
+    case Op::Add: return "add";
+    case Op::Via: return "via";
+    case Op::Insert: return fmt::format("insert {}{}", index + 1, flag ? " via" : "");
+    case Op::Replace: return pt("replace");
+    case Op::Delete: return pt("delete");
+    case Op::Up: return pt("up");
+    case Op::Down: return pt("down");
+    case Op::Point: return fmt::format("point {}", index + 1);
+    case Op::Speed: return pt(fmt::format("speed {}", static_cast<int>(values.at(0))));
+    case Op::Accel: return pt(std::string("accel ") + (flag ? "h" : "l"));
+    case Op::PointHold: return fmt::format("holds {}", index + 1) + join(names);
+    case Op::Compute: return "compute";
+    case Op::Vet: return values.empty() ? "vet" : "vet " + num(values[0]);
+    case Op::Export: return "export " + name + (flag ? " force" : "");
+    case Op::Save: return name.empty() ? "save" : "save " + name;
+    case Op::SaveCell: return name.empty() ? "save cell" : "save cell " + name;
+    case Op::ObjectPose: {
+      std::string s = "object " + name + " pose";
+      for (double v : values) s += " " + num(v);
+      return s;
+    }
+    case Op::ObjectFixed: return "object " + name + (flag ? " fixed" : " free");
+    case Op::ObjectName: return "object " + name + " name " + text;
+    case Op::Reset: return "reset";
+    case Op::State: return "state";
+    case Op::Help: return "help";
+  }
+  return "help";
+}
+
+std::string CommandWindow::help() {
+  return "j1 .. j5 VALUE          set a joint (deg)\n"
+         "joints J1 .. J5 [grip G] set every joint (and the gripper, mm)\n"
+         "grip MM                 open the gripper to MM\n"
+         "jog j1 .. j5 DELTA      move a joint by DELTA\n"
+         "jog [world|tool] [wrist|nowrist] x|y|z|pitch|roll DELTA\n"
+         "                        move the tool (mm, deg) in the frame of the mode or the one named\n"
+         "goto X Y Z PITCH ROLL   go to a controller position (mm, deg)\n"
+         "world | tool            jog in world or tool coordinates\n"
+         "wrist on|off            wrist-roll compensation for world jogs\n"
+         "hold NAME... | release NAME...  take objects into the hand, let them go\n"
+         "add | via               add a start/end point or a via point at the end\n"
+         "insert N [via]          insert the current position before point N\n"
+         "replace [N] | delete [N] | up [N] | down [N]   edit point N (default: the current)\n"
+         "point N                 go to point N and make it current\n"
+         "speed 0..9 [N] | accel h|l [N]   a point's speed level and acceleration\n"
+         "holds N [NAME...]       the objects the hand holds at point N\n"
+         "compute                 time the path\n"
+         "vet [CLEARANCE]         vet the program (near misses closer than CLEARANCE mm)\n"
+         "export DIALECT [force]  the device code (rvm1-basic, movemaster); refused when vetting fails\n"
+         "save [FILE] | save cell [FILE]   write the program (.pts) or the cell (.olp)\n"
+         "object NAME pose X Y Z RZ RY RX | fixed | free | name NEW   the objects subsystem\n"
+         "reset                   objects back to their positions in the cell\n"
+         "state                   where the robot is, the clearance, the current point\n"
+         "help                    this list\n";
+}
+
+void CommandWindow::record(std::string line, const Reply& r) {
+  log_.push_back({std::move(line), r.ok, r.text});
+  if (log_.size() > 500) log_.erase(log_.begin());
+}
+
+Reply CommandWindow::run(std::string_view line) {
+  auto parsed = parseCommand(line);
+  if (auto* err = std::get_if<std::string>(&parsed)) {
+    Reply r = reply(false, *err);
+    record(std::string(line), r);
+    return r;
+  }
+  return execute(std::get<Command>(parsed));
+}
+
+Reply CommandWindow::execute(const Command& c) {
+  Reply r;
+  try {
+    r = perform(c);
+  } catch (const InputError& e) {
+    r = reply(false, e.what());
+  }
+  record(c.line(), r);
+  return r;
+}
+
+namespace {
+
+Reply fromResult(const Result& res, std::string done = "") {
+  return reply(res.ok, res.ok ? std::move(done) : res.message);
+}
+
+std::string stateText(const Studio& s) {
+  const auto c = s.controller();
+  const PointLabel l = s.label();
+  std::string joints;
+  for (int j = 0; j < s.state().q.size(); ++j) joints += (j ? " " : "") + formatFixed(s.state().q[j], 2);
+  std::string out = fmt::format("joints {} grip {}\nx {} y {} z {} pitch {} roll {}\npoint {}:{} {}{}\n",
+                                joints, formatFixed(s.state().grip, 1), formatFixed(c.x, 2),
+                                formatFixed(c.y, 2), formatFixed(c.z, 2), formatFixed(c.pitch, 2),
+                                formatFixed(c.roll, 2), l.point, l.segment, l.via,
+                                s.dirty() ? " (unsaved changes)" : "");
+  const Clearance& cl = s.clearance();
+  if (cl.valid)
+    out += fmt::format("clearance {} mm: {} - {}\n", formatFixed(cl.distance, 1), cl.bodies[0], cl.bodies[1]);
+  return out;
+}
+
+}  // namespace
+
+Reply CommandWindow::perform(const Command& c) {
+  Studio& s = *studio_;
+  const int current = s.state().current;
+  const int at = c.index >= 0 ? c.index : current;
+  auto names = [&](bool into) -> Reply {
+    for (const auto& n : c.names)
+      if (s.findObject(n) < 0) return reply(false, fmt::format("no object named '{}'", n));
+    for (const auto& n : c.names)
+      if (Result r = s.setHeld(s.findObject(n), into); !r) return fromResult(r);
+    return {};
+  };
+  switch (c.op) {
+    case Op::Joints: {
+      JointVector q(static_cast<int>(c.values.size()));
+      for (size_t i = 0; i < c.values.size(); ++i) q[static_cast<int>(i)] = c.values[i];
+      return fromResult(s.setJoints(q, c.grip ? *c.grip : s.state().grip));
+    }
+    case Op::Joint: return fromResult(s.setJoint(c.index, c.values.at(0)));
+    case Op::Grip: return fromResult(s.setGripper(c.values.at(0)));
+    case Op::JogJoint: return fromResult(s.jogJoint(c.index, c.values.at(0)));
+    case Op::Jog:
+      return fromResult(s.jog(c.frame.value_or(s.state().frame), c.axis, c.values.at(0),
+                              c.wrist.value_or(s.state().wrist_compensation)));
+    case Op::Goto:
+      return fromResult(s.gotoController({c.values.at(0), c.values.at(1), c.values.at(2),
+                                          c.values.at(3), c.values.at(4)}));
+    case Op::Mode:
+      s.setMode(c.frame.value_or(s.state().frame), c.wrist.value_or(s.state().wrist_compensation));
+      return {};
+    case Op::Hold: return names(true);
+    case Op::Release: return names(false);
+    case Op::Add:
+    case Op::Via: {
+      const Result res = s.addPoint(c.op == Op::Via);
+      const PointLabel l = s.label();
+      return fromResult(res, fmt::format("point {}:{} {}", l.point, l.segment, l.via));
+    }
+    case Op::Insert: return fromResult(s.insertPoint(c.index, c.flag));
+    case Op::Replace: return fromResult(s.replacePoint(at));
+    case Op::Delete: return fromResult(s.deletePoint(at));
+    case Op::Up: return fromResult(s.movePoint(at, -1));
+    case Op::Down: return fromResult(s.movePoint(at, 1));
+    case Op::Point: return fromResult(s.selectPoint(c.index));
+    case Op::Speed: return fromResult(s.setPointSpeed(at, static_cast<int>(c.values.at(0))));
+    case Op::Accel: return fromResult(s.setPointAccel(at, c.flag));
+    case Op::PointHold: return fromResult(s.setPointHold(c.index, c.names));
+    case Op::Compute: {
+      Reply r;
+      r.path = s.computePath();
+      const size_t n = r.path->segments().size();
+      r.text = fmt::format("{} points, {} segment{}, cycle time {} s", r.path->pointCount(), n,
+                           n == 1 ? "" : "s", formatFixed(r.path->cycleTime(), 3));
+      return r;
+    }
+    case Op::Vet: {
+      Reply r;
+      r.report = s.vet(c.values.empty() ? std::nullopt : std::optional<double>(c.values[0]));
+      r.text = reportText(*r.report);
+      return r;
+    }
+    case Op::Export: {
+      Studio::ExportResult e = s.exportCode(c.name, c.flag);
+      Reply r = reply(e.ok, e.ok ? e.code : e.message);
+      r.report = std::move(e.report);
+      if (e.ok) r.code = std::move(e.code);
+      return r;
+    }
+    case Op::Save: {
+      const std::string path = c.name.empty() ? s.program().path : c.name;
+      Reply r = fromResult(s.saveProgram(path), "wrote " + path);
+      if (r.ok) r.written = path;
+      return r;
+    }
+    case Op::SaveCell: {
+      const std::string path = c.name.empty() ? s.cell().path : c.name;
+      Reply r = fromResult(s.saveCell(path), "wrote " + path);
+      if (r.ok) r.written = path;
+      return r;
+    }
+    case Op::ObjectPose: {
+      const int i = s.findObject(c.name);
+      if (i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
+      return fromResult(s.setObjectPose(
+          i, poseFromXyzRzyx(c.values.at(0), c.values.at(1), c.values.at(2),
+                             {c.values.at(3), c.values.at(4), c.values.at(5)})));
+    }
+    case Op::ObjectFixed: {
+      const int i = s.findObject(c.name);
+      if (i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
+      return fromResult(s.setObjectFixed(i, c.flag));
+    }
+    case Op::ObjectName: {
+      const int i = s.findObject(c.name);
+      if (i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
+      return fromResult(s.setObjectName(i, c.text));
+    }
+    case Op::Reset: return fromResult(s.resetObjects());
+    case Op::State: return reply(true, stateText(s));
+    case Op::Help: return reply(true, help());
+  }
+  return reply(false, "unknown command");
+}
+
+}  // namespace olp::studio

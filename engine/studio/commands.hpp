@@ -1,0 +1,110 @@
+#pragma once
+// The command window (RS's, and its users' second comment): every studio action as a short
+// line of text, `j1 30`, `jog z -10`, `tool`, `add`, `via`, `compute`, `vet`, `save`. A line
+// is parsed strictly into a Command; a button of the page builds the same Command, so that the
+// window logs each press as the line that does it. `help` lists the language.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "engine/path/path.hpp"
+#include "engine/report/report.hpp"
+#include "engine/studio/studio.hpp"
+
+namespace olp::studio {
+
+struct Command {
+  enum class Op {
+    Joints,      ///< joints J1 .. Jn [grip G]
+    Joint,       ///< jN VALUE
+    Grip,        ///< grip MM
+    JogJoint,    ///< jog jN DELTA
+    Jog,         ///< jog [world|tool] [wrist] AXIS DELTA
+    Goto,        ///< goto X Y Z PITCH ROLL
+    Mode,        ///< world | tool | wrist on|off
+    Hold,        ///< hold NAME...   (into the hand)
+    Release,     ///< release NAME...
+    Add,         ///< add
+    Via,         ///< via
+    Insert,      ///< insert N [via]
+    Replace,     ///< replace [N]
+    Delete,      ///< delete [N]
+    Up,          ///< up [N]
+    Down,        ///< down [N]
+    Point,       ///< point N (go there)
+    Speed,       ///< speed LEVEL [N]
+    Accel,       ///< accel h|l [N]
+    PointHold,   ///< holds N [NAME...]
+    Compute,     ///< compute
+    Vet,         ///< vet [CLEARANCE]
+    Export,      ///< export DIALECT [force]
+    Save,        ///< save [FILE]
+    SaveCell,    ///< save cell [FILE]
+    ObjectPose,  ///< object NAME pose X Y Z RZ RY RX
+    ObjectFixed, ///< object NAME fixed | free
+    ObjectName,  ///< object NAME name NEW
+    Reset,       ///< reset (objects back to their initial poses)
+    State,       ///< state
+    Help,        ///< help
+  };
+  Op op = Op::Help;
+  std::vector<double> values;      ///< joint values, deltas, positions, poses
+  int index = -1;                  ///< a point (0-based) or a joint (0-based); -1: the current
+  Axis axis = Axis::X;
+  std::optional<Frame> frame;      ///< Jog: the frame named, else the studio's mode
+  std::optional<bool> wrist;       ///< Jog, Mode: wrist-roll compensation named
+  std::optional<double> grip;      ///< Joints: the gripper opening named
+  bool flag = false;               ///< Accel: high; ObjectFixed: fixed; Insert: via; Export: force
+  std::string name;                ///< an object, a dialect, a file
+  std::vector<std::string> names;  ///< objects
+  std::string text;                ///< ObjectName: the new name
+
+  /// The line that does this, as the command window shows it (numbers read back exactly).
+  std::string line() const;
+};
+
+/// A line parsed, or why it is not one: "jog: expected an axis (x, y, z, pitch, roll), got 'w'".
+std::variant<Command, std::string> parseCommand(std::string_view line);
+
+/// What running a command gave.
+struct Reply {
+  bool ok = true;
+  std::string text;                 ///< what the window prints
+  std::optional<Path> path;         ///< compute
+  std::optional<Report> report;     ///< vet, export
+  std::optional<std::string> code;  ///< export: the device code
+  std::string written;              ///< save: the file written
+};
+
+/// One line of the window's log.
+struct LogEntry {
+  std::string line;
+  bool ok = true;
+  std::string text;
+};
+
+class CommandWindow {
+ public:
+  explicit CommandWindow(Studio& studio) : studio_(&studio) {}
+
+  /// Parses and runs a line typed into the window; a line that does not parse is logged with
+  /// what was expected and changes nothing.
+  Reply run(std::string_view line);
+  /// Runs a command a button built; logged as its line().
+  Reply execute(const Command& c);
+  /// The lines run so far (the most recent 500).
+  const std::vector<LogEntry>& log() const { return log_; }
+  /// The language, one command a line.
+  static std::string help();
+
+ private:
+  Reply perform(const Command& c);
+  void record(std::string line, const Reply& r);
+  Studio* studio_;
+  std::vector<LogEntry> log_;
+};
+
+}  // namespace olp::studio

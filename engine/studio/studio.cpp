@@ -1,0 +1,552 @@
+#include "engine/studio/studio.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cctype>
+#include <exception>
+
+#include "engine/collision/world.hpp"
+#include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
+#include "engine/io/olp_file.hpp"
+#include "engine/io/pts_file.hpp"
+#include "engine/path/motion.hpp"
+#include "engine/robot/kinematics.hpp"
+#include "engine/vet/vet.hpp"
+#include "robots/jog.hpp"
+
+namespace olp::studio {
+
+struct Studio::Live {
+  explicit Live(const Cell& cell) : world(cell) {}
+  collision::CollisionWorld world;
+};
+
+namespace {
+
+JointVector zeroInRange(const RobotModel& m) {
+  JointVector q = JointVector::Zero(m.dof());
+  for (int j = 0; j < m.dof(); ++j)
+    q[j] = std::clamp(0.0, m.joints[static_cast<size_t>(j)].min, m.joints[static_cast<size_t>(j)].max);
+  return q;
+}
+
+std::string rangeRefusal(const RobotModel& m, const JointVector& q) {
+  const int j = m.firstOutOfRange(q);
+  const Joint& jt = m.joints[static_cast<size_t>(j)];
+  return fmt::format("joint {} ({}) would leave its range {}..{} (asked {})", j + 1, jt.name,
+                     formatNumber(jt.min), formatNumber(jt.max), formatNumber(q[j]));
+}
+
+bool finite(const JointVector& q) { return q.allFinite(); }
+
+// The smallest gap between two axis-aligned boxes: a lower bound on the distance of what they
+// hold.
+double boxGap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  const Vec3 gap = (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(0.0);
+  return gap.norm();
+}
+
+}  // namespace
+
+Studio::Studio(Cell cell, Program program) : cell_(std::move(cell)), program_(std::move(program)) {
+  if (cell_.robots.empty()) throw InputError(cell_.path, 0, "the cell has no robot");
+  checkProgramForCell(program_, cell_);
+  const RobotModel& m = robot().model;
+  state_.q = zeroInRange(m);
+  state_.grip = m.gripper.stroke;
+  state_.X_SO.reserve(cell_.objects.size());
+  for (const Object& o : cell_.objects) state_.X_SO.push_back(o.X_SO);
+  state_.held.assign(cell_.objects.size(), false);
+  state_.X_TO.assign(cell_.objects.size(), Pose::Identity());
+  live_ = std::make_unique<Live>(cell_);
+  if (!program_.points.empty()) {
+    const Result r = selectPoint(0);
+    if (!r) throw InputError(program_.path, program_.lines.empty() ? 0 : program_.lines[0], r.message);
+  }
+  measure();
+}
+
+Studio::~Studio() = default;
+
+Pose Studio::toolPose() const {
+  const RobotInstance& r = robot();
+  return forwardKinematics(r.model, state_.q, r.X_SB, r.X_WT).X_ST;
+}
+
+robots::ControllerPosition Studio::controller() const {
+  return robots::controllerPosition(robot().model, state_.q, robot().X_WT);
+}
+
+PointLabel Studio::label() const {
+  if (state_.current < 0) return {};
+  const ProgramPoint& p = program_.points[static_cast<size_t>(state_.current)];
+  return {p.number, p.segment, p.via};
+}
+
+State Studio::cellState() const {
+  State s;
+  for (size_t r = 0; r < cell_.robots.size(); ++r) {
+    const RobotInstance& inst = cell_.robots[r];
+    RobotState rs;
+    rs.q = r == 0 ? state_.q : zeroInRange(inst.model);
+    rs.grip = r == 0 ? state_.grip : 0.0;
+    rs.frames = forwardKinematics(inst.model, rs.q, inst.X_SB, inst.X_WT);
+    s.robots.push_back(std::move(rs));
+  }
+  s.X_SO = state_.X_SO;
+  s.held = state_.held;
+  return s;
+}
+
+// The robot and what it holds against everything else. Pairs are taken in the order of their
+// bounding boxes' gaps, a lower bound on their distance, and measured exactly until that bound
+// passes the smallest distance found: the minimum over the whole cell without measuring every
+// pair.
+void Studio::measure() {
+  collision::CollisionWorld& w = live_->world;
+  w.update(cellState());
+  std::vector<int> movers, others;
+  for (int i = 0; i < w.size(); ++i) {
+    const collision::Body& b = w.body(i);
+    const bool mover = (b.kind == collision::BodyKind::RobotLink && b.robot == 0) ||
+                       (b.kind == collision::BodyKind::Object &&
+                        state_.held[static_cast<size_t>(b.object)]);
+    (mover ? movers : others).push_back(i);
+  }
+  struct Candidate {
+    double bound;
+    int a, b;
+  };
+  std::vector<Candidate> pairs;
+  std::vector<Eigen::AlignedBox3d> box(static_cast<size_t>(w.size()));
+  for (int i = 0; i < w.size(); ++i) box[static_cast<size_t>(i)] = w.bounds(i);
+  for (int a : movers)
+    for (int b : others)
+      pairs.push_back({boxGap(box[static_cast<size_t>(a)], box[static_cast<size_t>(b)]), a, b});
+  std::sort(pairs.begin(), pairs.end(),
+            [](const Candidate& x, const Candidate& y) { return x.bound < y.bound; });
+  Clearance best;
+  for (const Candidate& c : pairs) {
+    // Overlapping boxes (bound 0) may hide a deeper penetration than the deepest found yet.
+    if (best.valid && c.bound > 0 && c.bound >= best.distance) break;
+    const int lo = std::min(c.a, c.b), hi = std::max(c.a, c.b);
+    const collision::DistanceResult d = w.distance({.pair = {lo, hi}, .signed_distance = true});
+    if (best.valid && d.distance >= best.distance) continue;
+    best.valid = true;
+    best.distance = d.distance;
+    const bool a_first = lo == c.a;
+    best.bodies = {w.body(c.a).name, w.body(c.b).name};
+    best.p_A = a_first ? d.p_A : d.p_B;
+    best.p_B = a_first ? d.p_B : d.p_A;
+  }
+  clearance_ = best;
+}
+
+Result Studio::move(const JointVector& q, double grip) {
+  const RobotModel& m = robot().model;
+  if (q.size() != m.dof())
+    return Result::refuse(fmt::format("expected {} joint values, got {}", m.dof(), q.size()));
+  if (!finite(q) || !std::isfinite(grip)) return Result::refuse("joint values must be numbers");
+  if (!m.inRange(q)) return Result::refuse(rangeRefusal(m, q));
+  if (grip < 0 || grip > m.gripper.stroke + 1e-9)
+    return Result::refuse(fmt::format("the gripper opens 0..{} mm (asked {})",
+                                      formatNumber(m.gripper.stroke), formatNumber(grip)));
+  state_.q = q;
+  state_.grip = grip;
+  const Pose X_ST = toolPose();
+  for (size_t i = 0; i < state_.held.size(); ++i)
+    if (state_.held[i]) state_.X_SO[i] = X_ST * state_.X_TO[i];
+  measure();
+  return {};
+}
+
+Result Studio::setJoints(const JointVector& q, double grip) { return move(q, grip); }
+
+Result Studio::setJoint(int joint, double value) {
+  if (joint < 0 || joint >= robot().model.dof())
+    return Result::refuse(fmt::format("no joint {} (the robot has {})", joint + 1, robot().model.dof()));
+  JointVector q = state_.q;
+  q[joint] = value;
+  return move(q, state_.grip);
+}
+
+Result Studio::jogJoint(int joint, double delta) {
+  const robots::JogResult r = robots::jogJoint(robot().model, state_.q, joint, delta);
+  if (!r.ok) return Result::refuse(r.refused);
+  return move(r.q, state_.grip);
+}
+
+Result Studio::setGripper(double opening) { return move(state_.q, opening); }
+
+Result Studio::jog(Frame frame, Axis axis, double delta, bool wrist_compensation) {
+  if (!std::isfinite(delta)) return Result::refuse("the step must be a number");
+  const RobotInstance& r = robot();
+  if (axis == Axis::Pitch || axis == Axis::Roll) {
+    robots::ControllerPosition c = controller();
+    (axis == Axis::Pitch ? c.pitch : c.roll) += delta;
+    return gotoController(c);
+  }
+  Vec3 d = Vec3::Zero();
+  d[axis == Axis::X ? 0 : axis == Axis::Y ? 1 : 2] = delta;
+  const robots::JogMode mode = frame == Frame::Tool ? robots::JogMode::Tool
+                               : wrist_compensation ? robots::JogMode::RollCompensated
+                                                    : robots::JogMode::World;
+  const robots::JogResult j = robots::jogCartesian(r.model, state_.q, r.X_SB, r.X_WT, d, mode);
+  if (!j.ok) return Result::refuse(j.refused);
+  return move(j.q, state_.grip);
+}
+
+void Studio::setMode(Frame frame, bool wrist_compensation) {
+  state_.frame = frame;
+  state_.wrist_compensation = wrist_compensation;
+}
+
+Result Studio::gotoController(const robots::ControllerPosition& c) {
+  for (double v : {c.x, c.y, c.z, c.pitch, c.roll})
+    if (!std::isfinite(v)) return Result::refuse("a controller position is five numbers");
+  const RobotInstance& r = robot();
+  const Pose X_0T = robots::toolPoseFromController(r.model, c, r.X_WT);
+  const robots::IkResult ik = robots::solveIk(r.model, X_0T, r.X_WT, &state_.q);
+  if (ik.solutions.empty()) return Result::refuse("out of the workspace: " + ik.unreachable);
+  const robots::IkSolution* best = ik.nearestInRange(state_.q);
+  if (!best) return Result::refuse(rangeRefusal(r.model, ik.solutions.front().q));
+  return move(best->q, state_.grip);
+}
+
+Result Studio::checkObject(int object) const {
+  if (object < 0 || object >= static_cast<int>(cell_.objects.size()))
+    return Result::refuse(
+        fmt::format("no object {} (the cell has {})", object + 1, cell_.objects.size()));
+  return {};
+}
+
+Result Studio::setHeld(int object, bool held) {
+  if (Result r = checkObject(object); !r) return r;
+  const auto i = static_cast<size_t>(object);
+  if (held && cell_.objects[i].physics.fixed)
+    return Result::refuse(fmt::format("{} is fixed: the hand cannot take it", cell_.objects[i].name));
+  if (held && !state_.held[i]) state_.X_TO[i] = toolPose().inverse() * state_.X_SO[i];
+  state_.held[i] = held;
+  measure();
+  return {};
+}
+
+int Studio::findObject(const std::string& name) const {
+  for (size_t i = 0; i < cell_.objects.size(); ++i)
+    if (cell_.objects[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+// -- Points -------------------------------------------------------------------------------
+
+std::vector<bool> Studio::heldHere() const { return state_.held; }
+
+ProgramPoint Studio::pointHere(bool via) const {
+  ProgramPoint p;
+  p.via = via ? 1 : 0;
+  for (int j = 0; j < state_.q.size() && j < 6; ++j) p.joints[static_cast<size_t>(j)] = state_.q[j];
+  p.grip = state_.grip;
+  return p;
+}
+
+// S/E point k carries segment k; the via points after it carry k and count 1, 2, ... (the
+// numbering the .pts reader checks).
+void Studio::renumber() {
+  int stops = 0, vias = 0;
+  for (size_t i = 0; i < program_.points.size(); ++i) {
+    ProgramPoint& p = program_.points[i];
+    p.number = static_cast<int>(i) + 1;
+    if (p.isStop()) {
+      p.segment = ++stops;
+      vias = 0;
+    } else {
+      p.segment = stops;
+      p.via = ++vias;
+    }
+  }
+  program_.lines.assign(program_.points.size(), 0);
+  if (!cell_.objects.empty() || !program_.held.empty())
+    program_.held_lines.assign(program_.held.size(), 0);
+}
+
+Result Studio::checkIndex(int index, bool allow_end) const {
+  const int n = static_cast<int>(program_.points.size());
+  if (index < 0 || index > n || (index == n && !allow_end)) {
+    if (n == 0) return Result::refuse("the program has no points yet");
+    return Result::refuse(fmt::format("no point {} (the program has {}: 1..{})", index + 1, n, n));
+  }
+  return {};
+}
+
+Result Studio::insertPoint(int index, bool via) {
+  if (Result r = checkIndex(index, true); !r) return r;
+  if (index == 0 && via) return Result::refuse("the first point must be a start/end point, not a via point");
+  if (via && index > 0) {
+    // A via point lies within a segment: the gripper opening stays that of its start.
+    const ProgramPoint& before = program_.points[static_cast<size_t>(index - 1)];
+    if (std::abs(before.grip - state_.grip) > 1e-9)
+      return Result::refuse(fmt::format(
+          "a via point keeps its segment's gripper opening ({} mm); the gripper is at {} mm",
+          formatNumber(before.grip), formatNumber(state_.grip)));
+  }
+  if (program_.held.empty() && !cell_.objects.empty())
+    program_.held.assign(program_.points.size(), std::vector<bool>(cell_.objects.size(), false));
+  program_.points.insert(program_.points.begin() + index, pointHere(via));
+  if (!cell_.objects.empty())
+    program_.held.insert(program_.held.begin() + index, heldHere());
+  renumber();
+  state_.current = index;
+  state_.program_dirty = true;
+  return {};
+}
+
+Result Studio::addPoint(bool via) { return insertPoint(static_cast<int>(program_.points.size()), via); }
+
+Result Studio::replacePoint(int index) {
+  if (Result r = checkIndex(index); !r) return r;
+  ProgramPoint& p = program_.points[static_cast<size_t>(index)];
+  if (!p.isStop() && std::abs(program_.points[static_cast<size_t>(index - 1)].grip - state_.grip) > 1e-9)
+    return Result::refuse(fmt::format(
+        "a via point keeps its segment's gripper opening ({} mm); the gripper is at {} mm",
+        formatNumber(program_.points[static_cast<size_t>(index - 1)].grip), formatNumber(state_.grip)));
+  ProgramPoint here = pointHere(!p.isStop());
+  here.speed = p.speed;
+  here.accel_high = p.accel_high;
+  here.interp = p.interp;
+  here.number = p.number, here.segment = p.segment, here.via = p.via;
+  p = here;
+  if (!program_.held.empty()) program_.held[static_cast<size_t>(index)] = heldHere();
+  state_.current = index;
+  state_.program_dirty = true;
+  return {};
+}
+
+Result Studio::deletePoint(int index) {
+  if (Result r = checkIndex(index); !r) return r;
+  if (index == 0 && program_.points.size() > 1 && !program_.points[1].isStop())
+    return Result::refuse("point 2 is a via point and cannot become the first point; delete it first");
+  program_.points.erase(program_.points.begin() + index);
+  if (!program_.held.empty()) program_.held.erase(program_.held.begin() + index);
+  renumber();
+  const int n = static_cast<int>(program_.points.size());
+  state_.current = std::min(index, n - 1);
+  state_.program_dirty = true;
+  return {};
+}
+
+Result Studio::movePoint(int index, int step) {
+  if (Result r = checkIndex(index); !r) return r;
+  if (step != -1 && step != 1) return Result::refuse("a point moves one place up (-1) or down (+1)");
+  const int to = index + step;
+  if (to < 0 || to >= static_cast<int>(program_.points.size()))
+    return Result::refuse(fmt::format("point {} is already the {}", index + 1, step < 0 ? "first" : "last"));
+  const int first = std::min(index, to);
+  // The first point stays a start/end point.
+  if (first == 0 && !program_.points[1].isStop())
+    return Result::refuse("a via point cannot become the first point");
+  std::swap(program_.points[static_cast<size_t>(index)], program_.points[static_cast<size_t>(to)]);
+  if (!program_.held.empty())
+    std::swap(program_.held[static_cast<size_t>(index)], program_.held[static_cast<size_t>(to)]);
+  renumber();
+  state_.current = to;
+  state_.program_dirty = true;
+  return {};
+}
+
+Result Studio::selectPoint(int index) {
+  if (Result r = checkIndex(index); !r) return r;
+  const ProgramPoint& p = program_.points[static_cast<size_t>(index)];
+  const RobotModel& m = robot().model;
+  JointVector q(m.dof());
+  for (int j = 0; j < m.dof(); ++j) q[j] = p.joints[static_cast<size_t>(j)];
+  const StudioState before = state_;
+  // Objects where the program has them on arrival at the point, when the program runs.
+  try {
+    const Path path = computePath();
+    const Motion motion(cell_, program_, path);
+    const double t = path.arrivalTime(index);
+    for (size_t i = 0; i < cell_.objects.size(); ++i)
+      state_.X_SO[i] = motion.objectPose(static_cast<int>(i), t);
+  } catch (const InputError&) {
+    // A program still being taught (a via point last): the objects stay where they are.
+  }
+  if (!program_.held.empty()) state_.held = program_.held[static_cast<size_t>(index)];
+  state_.held.resize(cell_.objects.size(), false);
+  if (Result r = move(q, p.grip); !r) {
+    state_ = before;
+    return Result::refuse(fmt::format("point {}: {}", index + 1, r.message));
+  }
+  const Pose X_TS = toolPose().inverse();
+  for (size_t i = 0; i < state_.held.size(); ++i)
+    if (state_.held[i]) state_.X_TO[i] = X_TS * state_.X_SO[i];
+  state_.current = index;
+  return {};
+}
+
+Result Studio::setPointSpeed(int index, int speed) {
+  if (Result r = checkIndex(index); !r) return r;
+  if (speed < 0 || speed > 9) return Result::refuse(fmt::format("speed: expected a level 0..9, got {}", speed));
+  program_.points[static_cast<size_t>(index)].speed = speed;
+  state_.program_dirty = true;
+  return {};
+}
+
+Result Studio::setPointAccel(int index, bool high) {
+  if (Result r = checkIndex(index); !r) return r;
+  program_.points[static_cast<size_t>(index)].accel_high = high;
+  state_.program_dirty = true;
+  return {};
+}
+
+Result Studio::setPointHold(int index, const std::vector<std::string>& names) {
+  if (Result r = checkIndex(index); !r) return r;
+  std::vector<bool> flags(cell_.objects.size(), false);
+  for (const std::string& n : names) {
+    const int i = findObject(n);
+    if (i < 0) return Result::refuse(fmt::format("no object named '{}'", n));
+    if (cell_.objects[static_cast<size_t>(i)].physics.fixed)
+      return Result::refuse(fmt::format("{} is fixed: the hand cannot take it", n));
+    flags[static_cast<size_t>(i)] = true;
+  }
+  if (program_.held.empty())
+    program_.held.assign(program_.points.size(), std::vector<bool>(cell_.objects.size(), false));
+  program_.held[static_cast<size_t>(index)] = flags;
+  state_.program_dirty = true;
+  return {};
+}
+
+// -- Compute, vet, export -----------------------------------------------------------------
+
+Path Studio::computePath() const {
+  const std::string name = program_.path.empty() ? "program" : program_.path;
+  if (program_.points.empty()) throw InputError(name, 0, "the program has no points");
+  if (!program_.points.back().isStop())
+    throw InputError(name, 0,
+                     fmt::format("the last point {} is a via point; a program ends at a start/end point",
+                                 program_.points.back().number));
+  return Path::build(robot().model, program_);
+}
+
+Report Studio::vet(std::optional<double> clearance, bool physics) const {
+  (void)computePath();  // refuses a program that cannot run, with the reason
+  vet::VetSettings s;
+  s.checks = cell_.checks;
+  if (clearance) {
+    if (!(*clearance >= 0) || !std::isfinite(*clearance))
+      throw InputError(fmt::format("clearance: expected a distance >= 0 mm, got {}", *clearance));
+    s.checks.clearance = *clearance;
+  }
+  if (!physics) s.checks.physics = false;
+  return vet::vetProgram(cell_, program_, s, cell_.path.empty() ? "cell" : cell_.path,
+                         program_.path.empty() ? "program" : program_.path);
+}
+
+Studio::ExportResult Studio::exportCode(const std::string& dialect, bool force, bool strict) const {
+  ExportResult out;
+  const auto& dialects = robot().model.dialects;
+  if (std::find(dialects.begin(), dialects.end(), dialect) == dialects.end()) {
+    std::string list;
+    for (const auto& d : dialects) list += (list.empty() ? "" : ", ") + d;
+    out.message = fmt::format("dialect: expected one of {}, got '{}'", list, dialect);
+    return out;
+  }
+  out.report = vet();
+  const bool fails = out.report.hasFailures() || (strict && out.report.hasWarnings());
+  if (fails && !force) {
+    out.message = fmt::format("vetting says {}: no device code (force writes it anyway)",
+                              out.report.verdict());
+    return out;
+  }
+  try {
+    out.code = robots::exportProgram(robot(), program_, dialect);
+  } catch (const InputError& e) {
+    out.message = e.what();
+    return out;
+  }
+  out.ok = true;
+  return out;
+}
+
+// -- Objects ------------------------------------------------------------------------------
+
+Result Studio::setObjectPose(int object, const Pose& X_SO) {
+  if (Result r = checkObject(object); !r) return r;
+  if (!X_SO.matrix().allFinite()) return Result::refuse("a pose is six numbers");
+  const auto i = static_cast<size_t>(object);
+  if (state_.held[i])
+    return Result::refuse(fmt::format("{} is in the hand: take it out first", cell_.objects[i].name));
+  cell_.objects[i].X_SO = X_SO;
+  state_.X_SO[i] = X_SO;
+  state_.cell_dirty = true;
+  measure();
+  return {};
+}
+
+Result Studio::resetObjects() {
+  for (size_t i = 0; i < cell_.objects.size(); ++i)
+    if (!state_.held[i]) state_.X_SO[i] = cell_.objects[i].X_SO;
+  measure();
+  return {};
+}
+
+Result Studio::setObjectFixed(int object, bool fixed) {
+  if (Result r = checkObject(object); !r) return r;
+  const auto i = static_cast<size_t>(object);
+  if (fixed && state_.held[i])
+    return Result::refuse(fmt::format("{} is in the hand: take it out first", cell_.objects[i].name));
+  if (cell_.objects[i].physics.fixed == fixed) return {};
+  cell_.objects[i].physics.fixed = fixed;
+  live_ = std::make_unique<Live>(cell_);  // which bodies are static changed
+  state_.cell_dirty = true;
+  measure();
+  return {};
+}
+
+Result Studio::setObjectName(int object, const std::string& name) {
+  if (Result r = checkObject(object); !r) return r;
+  if (name.empty() || std::any_of(name.begin(), name.end(), [](unsigned char c) {
+        return std::isspace(c) || !std::isprint(c);
+      }))
+    return Result::refuse(fmt::format("name: expected one word without spaces, got '{}'", name));
+  const int other = findObject(name);
+  if (other >= 0 && other != object)
+    return Result::refuse(fmt::format("object {} is already named '{}'", other + 1, name));
+  cell_.objects[static_cast<size_t>(object)].name = name;
+  live_ = std::make_unique<Live>(cell_);  // bodies carry the names
+  state_.cell_dirty = true;
+  measure();
+  return {};
+}
+
+// -- Files --------------------------------------------------------------------------------
+
+Result Studio::saveProgram(const std::string& path) {
+  if (path.empty()) return Result::refuse("save: the program has no file name yet; give one");
+  const std::string text = writeProgram(program_);
+  try {
+    (void)parseProgram(text, path);  // the rules of the format, checked as a reader checks them
+    writeFileAtomically(path, text);
+  } catch (const std::exception& e) {
+    return Result::refuse(fmt::format("nothing written: {}", e.what()));
+  }
+  program_.path = path;
+  state_.program_dirty = false;
+  return {};
+}
+
+Result Studio::saveCell(const std::string& path) {
+  if (path.empty()) return Result::refuse("save: the cell has no file name yet; give one");
+  try {
+    writeFileAtomically(path, writeCell(cell_));
+  } catch (const std::exception& e) {
+    return Result::refuse(fmt::format("nothing written: {}", e.what()));
+  }
+  cell_.path = path;
+  state_.cell_dirty = false;
+  return {};
+}
+
+}  // namespace olp::studio

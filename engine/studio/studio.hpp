@@ -1,0 +1,181 @@
+#pragma once
+// The studio (RS's path and objects subsystems as library calls): a cell and the program being
+// taught (the model) beside the robot's live configuration, the gripper, the objects the hand
+// holds and where every object stands (the state). Every change goes through one call that
+// either does all of it or, refused, leaves the state as it was and says why. After each move
+// the live clearance is measured: the smallest distance from the programmed robot and what it
+// holds to everything else in the cell. No web types; the server is a thin adapter over this.
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/cell/cell.hpp"
+#include "engine/cell/state.hpp"
+#include "engine/path/path.hpp"
+#include "engine/path/program.hpp"
+#include "engine/report/report.hpp"
+#include "robots/robots.hpp"
+
+namespace olp::studio {
+
+/// What a call did: ok, or refused with the reason (the state is then unchanged).
+struct Result {
+  bool ok = true;
+  std::string message;  ///< why it was refused; empty when ok
+  static Result refuse(std::string why) { return {false, std::move(why)}; }
+  explicit operator bool() const { return ok; }
+};
+
+enum class Frame { World, Tool };
+enum class Axis { X, Y, Z, Pitch, Roll };
+
+/// The smallest distance from robot 1 (its links and what the hand holds) to everything else:
+/// the other objects, the floor, other robots.
+struct Clearance {
+  bool valid = false;  ///< false: there is nothing else to measure against
+  double distance = 0; ///< mm; negative: they interpenetrate by that much
+  std::array<std::string, 2> bodies;  ///< the robot's (or held object's) body first
+  Vec3 p_A = Vec3::Zero(), p_B = Vec3::Zero();  ///< the nearest points in {S}
+};
+
+/// RS's current-point display `point:segment via`; all 0 before the first point.
+struct PointLabel {
+  int point = 0, segment = 0, via = 0;
+};
+
+/// The live state; everything here changes with the user's moves.
+struct StudioState {
+  JointVector q;       ///< robot 1's joints (deg or mm)
+  double grip = 0;     ///< gripper opening, mm
+  std::vector<Pose> X_SO;         ///< every object's pose in {S} now
+  std::vector<bool> held;         ///< the hand's current objects (RS's CURRENT OBJECTS)
+  std::vector<Pose> X_TO;         ///< for each held object, its pose in the tool frame
+  int current = -1;               ///< 0-based index of the current point, -1: none
+  Frame frame = Frame::World;     ///< the frame Cartesian jogs use when none is named
+  bool wrist_compensation = false;
+  bool program_dirty = false, cell_dirty = false;
+};
+
+class Studio {
+ public:
+  /// Opens the studio on a cell (robot 1 is taught) and a program (may have no points).
+  /// The robot starts at the program's first point, else at zero joints clamped into range
+  /// with the gripper open. Throws InputError for a cell without a robot, a program that does
+  /// not fit the cell, or geometry the collision world cannot use.
+  Studio(Cell cell, Program program);
+  ~Studio();
+  Studio(const Studio&) = delete;
+  Studio& operator=(const Studio&) = delete;
+
+  const Cell& cell() const { return cell_; }
+  const Program& program() const { return program_; }
+  const RobotInstance& robot() const { return cell_.robots.front(); }
+  const StudioState& state() const { return state_; }
+  bool dirty() const { return state_.program_dirty || state_.cell_dirty; }
+
+  /// The tool frame in {S} and the controller's position of the current joints.
+  Pose toolPose() const;
+  robots::ControllerPosition controller() const;
+  /// The live clearance, measured after the last change.
+  const Clearance& clearance() const { return clearance_; }
+  PointLabel label() const;
+  /// The cell at the current moment: robot joints, objects where they stand now.
+  State cellState() const;
+
+  // -- The path subsystem: moving the robot ----------------------------------------------
+
+  /// Sets every joint and the gripper opening (forward kinematics sliders).
+  Result setJoints(const JointVector& q, double grip);
+  /// Sets joint j (0-based) to `value`, the rest unchanged.
+  Result setJoint(int joint, double value);
+  /// Moves joint j (0-based) by `delta`.
+  Result jogJoint(int joint, double delta);
+  Result setGripper(double opening);
+  /// Moves the tool by `delta` (mm along x, y, z; degrees of the controller's pitch or roll),
+  /// along {S} or the tool's own axes. Wrist-roll compensation (world jogs only) keeps a
+  /// vertical tool's heading in {S} while the waist turns. IK picks the in-range solution
+  /// nearest the current one.
+  Result jog(Frame frame, Axis axis, double delta, bool wrist_compensation);
+  /// The jogging mode every view shares: world or tool, wrist-roll compensation.
+  void setMode(Frame frame, bool wrist_compensation);
+  /// Goes to a position in the controller's coordinates (x y z mm, pitch roll deg).
+  Result gotoController(const robots::ControllerPosition& c);
+  /// Puts object `object` (0-based) into the hand or takes it out (RS's CURRENT OBJECTS).
+  /// An object taken up keeps its pose relative to the tool from now on (thesis Eq. 4.1).
+  Result setHeld(int object, bool held);
+
+  // -- The path subsystem: the points ----------------------------------------------------
+
+  /// ADD S/E POINT, ADD VIA POINT: appends the current configuration and current objects.
+  Result addPoint(bool via);
+  /// Inserts the current configuration before point `index` (0-based; size() appends).
+  Result insertPoint(int index, bool via);
+  /// Replaces point `index`'s joints, gripper and held objects with the current ones.
+  Result replacePoint(int index);
+  Result deletePoint(int index);
+  /// Moves point `index` one place up (-1) or down (+1).
+  Result movePoint(int index, int step);
+  /// Makes `index` the current point and moves the robot, the hand and the objects there.
+  Result selectPoint(int index);
+  Result setPointSpeed(int index, int speed);
+  Result setPointAccel(int index, bool high);
+  /// The objects the hand holds at point `index`, by name.
+  Result setPointHold(int index, const std::vector<std::string>& names);
+
+  // -- Compute, vet, export --------------------------------------------------------------
+
+  /// The timed path of the program. Throws InputError when the program cannot run (no
+  /// points, a via point last or changing the gripper opening).
+  Path computePath() const;
+  /// Vets the program as `olp vet` does (the cell's CHECKS, a clearance override).
+  Report vet(std::optional<double> clearance = std::nullopt, bool physics = true) const;
+  struct ExportResult {
+    bool ok = false;
+    std::string code;     ///< the device code, when ok
+    std::string message;  ///< why not
+    Report report;        ///< the vetting that decided
+  };
+  /// The device code in `dialect`, refused when vetting fails (or warns, with `strict`) unless
+  /// `force`, as `olp export` does.
+  ExportResult exportCode(const std::string& dialect, bool force, bool strict = false) const;
+
+  // -- The objects subsystem -------------------------------------------------------------
+
+  /// SET OBJECT POSITION: the object's initial pose in the cell (and where it stands now).
+  Result setObjectPose(int object, const Pose& X_SO);
+  /// RESET OBJECT POSITION: every object not in the hand back to its initial pose.
+  Result resetObjects();
+  Result setObjectFixed(int object, bool fixed);
+  Result setObjectName(int object, const std::string& name);
+  /// The object named `name`, or -1.
+  int findObject(const std::string& name) const;
+
+  // -- Files -----------------------------------------------------------------------------
+
+  /// Writes the program as a .pts, whole or not at all. Refused (nothing written) when the
+  /// program is not one the format can hold. Clears the program's unsaved mark.
+  Result saveProgram(const std::string& path);
+  /// Writes the cell as a .olp, whole or not at all. Clears the cell's unsaved mark.
+  Result saveCell(const std::string& path);
+
+ private:
+  Result move(const JointVector& q, double grip);
+  void measure();
+  void renumber();
+  ProgramPoint pointHere(bool via) const;
+  std::vector<bool> heldHere() const;
+  Result checkIndex(int index, bool allow_end = false) const;
+  Result checkObject(int object) const;
+
+  Cell cell_;
+  Program program_;
+  StudioState state_;
+  Clearance clearance_;
+  struct Live;
+  std::unique_ptr<Live> live_;  ///< the collision world, kept at the live state
+};
+
+}  // namespace olp::studio

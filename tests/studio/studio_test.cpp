@@ -1,0 +1,335 @@
+// engine/studio: teaching by hand. Every call does all it says or, refused, leaves the state
+// as it was with the reason; the live clearance is the minimum over every pair of the robot
+// (and what it holds) with the rest, checked against measuring every pair.
+
+#include "engine/studio/studio.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "engine/collision/world.hpp"
+#include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
+#include "engine/io/olp_file.hpp"
+#include "engine/io/pts_file.hpp"
+#include "engine/robot/kinematics.hpp"
+#include "geometry/temp_dir.hpp"
+#include "support/support.hpp"
+
+namespace olp::studio {
+namespace {
+
+std::string scene(const std::string& name, const std::string& ext) {
+  return std::string(OLP_SOURCE_DIR) + "/scenes/" + name + "/" + name + ext;
+}
+
+Cell loadSceneCell(const std::string& name) {
+  return loadCell(scene(name, ".olp"), [](const std::string& model, const std::string& dir) {
+    return robots::loadModel(model, {std::filesystem::path(dir)});
+  });
+}
+
+JointVector jointsOf(const ProgramPoint& p, int dof) {
+  JointVector q(dof);
+  for (int j = 0; j < dof; ++j) q[j] = p.joints[static_cast<size_t>(j)];
+  return q;
+}
+
+// Everything a refused call must leave as it was.
+void expectSameState(const Studio& s, const StudioState& before, const Clearance& c) {
+  EXPECT_EQ(s.state().q, before.q);
+  EXPECT_EQ(s.state().grip, before.grip);
+  EXPECT_EQ(s.state().held, before.held);
+  EXPECT_EQ(s.state().current, before.current);
+  ASSERT_EQ(s.state().X_SO.size(), before.X_SO.size());
+  for (size_t i = 0; i < before.X_SO.size(); ++i)
+    EXPECT_TRUE(s.state().X_SO[i].isApprox(before.X_SO[i]));
+  EXPECT_EQ(s.clearance().distance, c.distance);
+  EXPECT_EQ(s.clearance().bodies, c.bodies);
+}
+
+TEST(Studio, OpensAtTheProgramsFirstPoint) {
+  const Program prog = loadProgram(scene("pick-place", ".pts"));
+  Studio s(loadSceneCell("pick-place"), prog);
+  EXPECT_EQ(s.state().q, jointsOf(prog.points[0], 5));
+  EXPECT_EQ(s.state().grip, 60.0);
+  EXPECT_EQ(s.label().point, 1);
+  EXPECT_EQ(s.label().segment, 1);
+  EXPECT_FALSE(s.dirty());
+  EXPECT_TRUE(s.clearance().valid);
+}
+
+TEST(Studio, AnEmptyProgramStartsAtZeroWithTheGripperOpen) {
+  Studio s(loadSceneCell("pick-place"), Program{});
+  EXPECT_EQ(s.state().current, -1);
+  EXPECT_EQ(s.label().point, 0);
+  EXPECT_EQ(s.state().grip, s.robot().model.gripper.stroke);
+  EXPECT_TRUE(s.robot().model.inRange(s.state().q));
+}
+
+TEST(Studio, RefusedMovesChangeNothingAndSayWhy) {
+  Studio s(loadSceneCell("pick-place"), loadProgram(scene("pick-place", ".pts")));
+  const StudioState before = s.state();
+  const Clearance c = s.clearance();
+  JointVector q = before.q;
+  q[1] = 200;
+  Result r = s.setJoints(q, 30);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.message.rfind("joint 2 (", 0), 0u) << r.message;
+  EXPECT_NE(r.message.find("would leave its range"), std::string::npos) << r.message;
+  expectSameState(s, before, c);
+
+  r = s.setJoints(JointVector::Zero(4), 30);
+  EXPECT_EQ(r.message, "expected 5 joint values, got 4");
+  expectSameState(s, before, c);
+
+  r = s.setGripper(500);
+  EXPECT_EQ(r.message, "the gripper opens 0..60 mm (asked 500)");
+  r = s.setGripper(std::nan(""));
+  EXPECT_FALSE(r.ok);
+  r = s.jog(Frame::World, Axis::X, 5000, false);
+  EXPECT_EQ(r.message.rfind("out of the workspace", 0), 0u) << r.message;
+  r = s.gotoController({2000, 0, 0, -90, 0});
+  EXPECT_EQ(r.message.rfind("out of the workspace", 0), 0u) << r.message;
+  r = s.setJoint(7, 0);
+  EXPECT_EQ(r.message, "no joint 8 (the robot has 5)");
+  expectSameState(s, before, c);
+  EXPECT_FALSE(s.dirty());
+}
+
+TEST(Studio, JogsMoveTheToolByWhatWasAsked) {
+  Studio s(loadSceneCell("pick-place"), loadProgram(scene("pick-place", ".pts")));
+  const Pose before = s.toolPose();
+  ASSERT_TRUE(s.jog(Frame::World, Axis::Z, -10, false)) << "";
+  EXPECT_NEAR((s.toolPose().translation() - before.translation() - Vec3(0, 0, -10)).norm(), 0, 1e-9);
+  const Pose mid = s.toolPose();
+  ASSERT_TRUE(s.jog(Frame::Tool, Axis::Z, 5, false));
+  const Vec3 along = mid.linear().col(2) * 5;
+  EXPECT_NEAR((s.toolPose().translation() - mid.translation() - along).norm(), 0, 1e-9);
+  const auto c0 = s.controller();
+  ASSERT_TRUE(s.jog(Frame::World, Axis::Pitch, -5, false));
+  EXPECT_NEAR(s.controller().pitch, c0.pitch - 5, 1e-9);
+  EXPECT_NEAR(s.controller().x, c0.x, 1e-9);
+  EXPECT_NEAR(s.controller().z, c0.z, 1e-9);
+  ASSERT_TRUE(s.jogJoint(0, 10));
+  ASSERT_TRUE(s.gotoController(c0));
+  EXPECT_NEAR(s.controller().y, c0.y, 1e-9);
+  EXPECT_NEAR(s.controller().pitch, c0.pitch, 1e-9);
+}
+
+// The reference: every pair of a robot link or held object with any other body, measured.
+Clearance everyPair(const Studio& s) {
+  collision::CollisionWorld w(s.cell());
+  w.update(s.cellState());
+  Clearance best;
+  for (int a = 0; a < w.size(); ++a)
+    for (int b = 0; b < w.size(); ++b) {
+      auto mover = [&](int i) {
+        const auto& body = w.body(i);
+        return (body.kind == collision::BodyKind::RobotLink && body.robot == 0) ||
+               (body.kind == collision::BodyKind::Object && s.state().held[static_cast<size_t>(body.object)]);
+      };
+      if (!mover(a) || mover(b)) continue;
+      const double d = w.distance({.pair = {std::min(a, b), std::max(a, b)}}).distance;
+      if (!best.valid || d < best.distance) {
+        best.valid = true;
+        best.distance = d;
+        best.bodies = {w.body(a).name, w.body(b).name};
+      }
+    }
+  return best;
+}
+
+TEST(Studio, LiveClearanceIsTheSmallestOverEveryPair) {
+  Studio s(loadSceneCell("pallet"), loadProgram(scene("pallet", ".pts")));
+  std::mt19937 rng(1234);
+  int checked = 0;
+  for (int k = 0; k < 60; ++k) {
+    const JointVector q = test::randomInRange(s.robot().model, rng);
+    if (!s.setJoints(q, 10)) continue;
+    const Clearance ref = everyPair(s);
+    ASSERT_TRUE(s.clearance().valid);
+    EXPECT_NEAR(s.clearance().distance, ref.distance, 1e-9) << test::str(q);
+    if (std::abs(s.clearance().distance - ref.distance) < 1e-9 && ref.distance > 1e-6) {
+      EXPECT_NEAR((s.clearance().p_A - s.clearance().p_B).norm(), ref.distance, 1e-6);
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(Studio, HeldObjectsMoveWithTheToolAndCountAsTheRobots) {
+  const Program prog = loadProgram(scene("pick-place", ".pts"));
+  Studio s(loadSceneCell("pick-place"), prog);
+  ASSERT_TRUE(s.selectPoint(3));  // the grasp of block_a
+  const int a = s.findObject("block_a");
+  ASSERT_GE(a, 0);
+  EXPECT_TRUE(s.state().held[static_cast<size_t>(a)]);
+  const Pose X_SO = s.state().X_SO[static_cast<size_t>(a)];
+  ASSERT_TRUE(s.jog(Frame::World, Axis::Z, 40, false));
+  EXPECT_NEAR((s.state().X_SO[static_cast<size_t>(a)].translation() - X_SO.translation() -
+               Vec3(0, 0, 40)).norm(), 0, 1e-9);
+  // No pair of the hand with what it holds.
+  for (const auto& b : s.clearance().bodies) EXPECT_NE(b, "rvm1.finger_left");
+  const Clearance ref = everyPair(s);
+  EXPECT_NEAR(s.clearance().distance, ref.distance, 1e-9);
+  // Let go: it stays where the hand left it.
+  ASSERT_TRUE(s.setHeld(a, false));
+  ASSERT_TRUE(s.jog(Frame::World, Axis::Z, 10, false));
+  EXPECT_NEAR((s.state().X_SO[static_cast<size_t>(a)].translation() - X_SO.translation() -
+               Vec3(0, 0, 40)).norm(), 0, 1e-9);
+  EXPECT_EQ(s.setHeld(s.findObject("table"), true).message, "table is fixed: the hand cannot take it");
+}
+
+// Teaching the bundled pick-and-place point by point gives back its .pts.
+TEST(Studio, TeachingThePickAndPlaceGivesItsProgram) {
+  const Program ref = loadProgram(scene("pick-place", ".pts"));
+  Studio s(loadSceneCell("pick-place"), Program{});
+  for (size_t k = 0; k < ref.points.size(); ++k) {
+    const ProgramPoint& p = ref.points[k];
+    ASSERT_TRUE(s.setJoints(jointsOf(p, 5), p.grip)) << k;
+    for (size_t i = 0; i < s.cell().objects.size(); ++i)
+      if (s.state().held[i] != ref.held[k][i]) {
+        ASSERT_TRUE(s.setHeld(static_cast<int>(i), ref.held[k][i]));
+      }
+    ASSERT_TRUE(s.addPoint(false));
+    ASSERT_TRUE(s.setPointSpeed(static_cast<int>(k), p.speed));
+    ASSERT_TRUE(s.setPointAccel(static_cast<int>(k), p.accel_high));
+  }
+  EXPECT_TRUE(s.dirty());
+  EXPECT_EQ(writeProgram(s.program()), writeProgram(ref));
+  test::TempDir dir;
+  const std::string out = (dir.path() / "taught.pts").string();
+  ASSERT_TRUE(s.saveProgram(out));
+  EXPECT_FALSE(s.dirty());
+  EXPECT_EQ(writeProgram(loadProgram(out)), writeProgram(ref));
+  const Path path = s.computePath();
+  EXPECT_EQ(path.pointCount(), 26);
+}
+
+TEST(Studio, PointsAreNumberedAsTheFormatRequires) {
+  Studio s(loadSceneCell("pick-place"), Program{});
+  ASSERT_TRUE(s.setJoints(jointsOf(loadProgram(scene("pick-place", ".pts")).points[0], 5), 60));
+  EXPECT_EQ(s.addPoint(true).message, "the first point must be a start/end point, not a via point");
+  ASSERT_TRUE(s.addPoint(false));
+  ASSERT_TRUE(s.jog(Frame::World, Axis::X, 10, false));
+  ASSERT_TRUE(s.addPoint(true));
+  ASSERT_TRUE(s.jog(Frame::World, Axis::X, 10, false));
+  ASSERT_TRUE(s.addPoint(true));
+  EXPECT_EQ(s.label().point, 3);
+  EXPECT_EQ(s.label().segment, 1);
+  EXPECT_EQ(s.label().via, 2);
+  // A program cannot end at a via point: computing and saving say so, and write nothing.
+  EXPECT_THROW(
+      {
+        try {
+          (void)s.computePath();
+        } catch (const InputError& e) {
+          EXPECT_EQ(std::string(e.what()),
+                    "program: the last point 3 is a via point; a program ends at a start/end point");
+          throw;
+        }
+      },
+      InputError);
+  test::TempDir dir;
+  const auto out = dir.path() / "p.pts";
+  const Result r = s.saveProgram(out.string());
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.message.rfind("nothing written: ", 0), 0u) << r.message;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  ASSERT_TRUE(s.jog(Frame::World, Axis::X, 10, false));
+  ASSERT_TRUE(s.addPoint(false));
+  ASSERT_TRUE(s.addPoint(false));
+  const auto& pts = s.program().points;
+  ASSERT_EQ(pts.size(), 5u);
+  const std::vector<std::array<int, 3>> want = {{1, 1, 0}, {2, 1, 1}, {3, 1, 2}, {4, 2, 0}, {5, 3, 0}};
+  for (size_t i = 0; i < pts.size(); ++i)
+    EXPECT_EQ((std::array<int, 3>{pts[i].number, pts[i].segment, pts[i].via}), want[i]) << i;
+  // Deleting a via point renumbers the rest; a via point cannot become the first.
+  ASSERT_TRUE(s.deletePoint(1));
+  EXPECT_EQ(s.program().points[1].via, 1);
+  EXPECT_EQ(s.program().points[2].segment, 2);
+  EXPECT_EQ(s.movePoint(1, -1).message, "a via point cannot become the first point");
+  EXPECT_EQ(s.deletePoint(0).message,
+            "point 2 is a via point and cannot become the first point; delete it first");
+  EXPECT_EQ(s.deletePoint(9).message, "no point 10 (the program has 4: 1..4)");
+  ASSERT_TRUE(s.movePoint(2, 1));
+  EXPECT_EQ(s.state().current, 3);
+  // A via point keeps its segment's gripper opening.
+  ASSERT_TRUE(s.setGripper(20));
+  EXPECT_EQ(s.insertPoint(1, true).message,
+            "a via point keeps its segment's gripper opening (60 mm); the gripper is at 20 mm");
+  EXPECT_EQ(s.setPointSpeed(0, 12).message, "speed: expected a level 0..9, got 12");
+  EXPECT_EQ(s.setPointHold(0, {"nothing"}).message, "no object named 'nothing'");
+  ASSERT_TRUE(s.computePath().cycleTime() > 0);
+}
+
+TEST(Studio, SelectingAPointPutsTheObjectsWhereTheProgramHasThem) {
+  const Program prog = loadProgram(scene("pick-place", ".pts"));
+  Studio s(loadSceneCell("pick-place"), prog);
+  ASSERT_TRUE(s.selectPoint(7));  // block_a set down on the tower
+  const Path path = s.computePath();
+  const int a = s.findObject("block_a");
+  const Pose X_ST7 = s.toolPose();
+  EXPECT_FALSE(s.state().held[static_cast<size_t>(a)]);
+  // Where the hand left it at point 7, not where it started.
+  ASSERT_TRUE(s.selectPoint(6));
+  EXPECT_TRUE(s.state().held[static_cast<size_t>(a)]);
+  EXPECT_LT((s.state().X_SO[static_cast<size_t>(a)].translation() - X_ST7.translation()).norm(), 50);
+  EXPECT_GT((s.state().X_SO[static_cast<size_t>(a)].translation() -
+             s.cell().objects[static_cast<size_t>(a)].X_SO.translation()).norm(), 50);
+  EXPECT_EQ(s.selectPoint(40).message, "no point 41 (the program has 26: 1..26)");
+}
+
+TEST(Studio, ObjectsSubsystem) {
+  Studio s(loadSceneCell("pick-place"), loadProgram(scene("pick-place", ".pts")));
+  const int b = s.findObject("block_b");
+  EXPECT_EQ(s.setObjectName(b, "block_a").message, "object 2 is already named 'block_a'");
+  EXPECT_EQ(s.setObjectName(b, "two words").message,
+            "name: expected one word without spaces, got 'two words'");
+  ASSERT_TRUE(s.setObjectName(b, "brick"));
+  EXPECT_EQ(s.findObject("brick"), b);
+  EXPECT_TRUE(s.dirty());
+  const Pose X = poseFromXyzRzyx(100, 200, 20, {30, 0, 0});
+  ASSERT_TRUE(s.setObjectPose(b, X));
+  EXPECT_TRUE(s.cell().objects[static_cast<size_t>(b)].X_SO.isApprox(X));
+  ASSERT_TRUE(s.setObjectFixed(b, true));
+  EXPECT_EQ(s.setHeld(b, true).message, "brick is fixed: the hand cannot take it");
+  test::TempDir dir;
+  const std::string out = (dir.path() / "cell.olp").string();
+  ASSERT_TRUE(s.saveCell(out));
+  EXPECT_FALSE(s.dirty());
+  const Cell back = loadCell(out, [](const std::string& m, const std::string& d) {
+    return robots::loadModel(m, {std::filesystem::path(d)});
+  });
+  EXPECT_EQ(back.objects[static_cast<size_t>(b)].name, "brick");
+  EXPECT_TRUE(back.objects[static_cast<size_t>(b)].physics.fixed);
+  EXPECT_TRUE(back.objects[static_cast<size_t>(b)].X_SO.isApprox(X, 1e-6));
+}
+
+TEST(Studio, ExportRefusesAFailingProgramUnlessForced) {
+  const std::string dir = std::string(OLP_SOURCE_DIR) + "/scenes/faults/floor/";
+  Cell cell = loadCell(dir + "floor.olp", [](const std::string& m, const std::string& d) {
+    return robots::loadModel(m, {std::filesystem::path(d)});
+  });
+  Studio s(std::move(cell), loadProgram(dir + "floor.pts"));
+  EXPECT_EQ(s.exportCode("basic", false).message.rfind("dialect: expected one of ", 0), 0u);
+  const auto refused = s.exportCode("rvm1-basic", false);
+  EXPECT_FALSE(refused.ok);
+  EXPECT_EQ(refused.message, "vetting says fail: no device code (force writes it anyway)");
+  EXPECT_TRUE(refused.code.empty());
+  EXPECT_TRUE(refused.report.hasFailures());
+  const auto forced = s.exportCode("rvm1-basic", true);
+  EXPECT_TRUE(forced.ok) << forced.message;
+  EXPECT_FALSE(forced.code.empty());
+  // A passing program exports without force.
+  Studio pass(loadSceneCell("pick-place"), loadProgram(scene("pick-place", ".pts")));
+  const auto ok = pass.exportCode("rvm1-basic", false);
+  EXPECT_TRUE(ok.ok) << ok.message;
+  EXPECT_EQ(ok.report.verdict(), "pass");
+}
+
+}  // namespace
+}  // namespace olp::studio
