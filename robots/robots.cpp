@@ -78,8 +78,13 @@ const IkSolution* IkResult::nearestInRange(const JointVector& q) const {
 }
 
 IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT, const JointVector* q_hint) {
-  if (m.ik == "rvm1") return rvm1::solveIk(m, X_0T, X_WT, q_hint ? (*q_hint)[0] : 0.0);
-  noCode(m, "inverse kinematics");
+  if (m.ik != "rvm1") noCode(m, "inverse kinematics");
+  IkResult r = rvm1::solveIk(m, X_0T, X_WT, q_hint ? (*q_hint)[0] : 0.0);
+  // Joint values that are not finite (a pose of 1e308) are never a solution.
+  std::erase_if(r.solutions, [](const IkSolution& s) { return !s.q.allFinite(); });
+  if (r.solutions.empty() && r.unreachable.empty())
+    r.unreachable = "no finite joint values reach the pose";
+  return r;
 }
 
 ControllerPosition controllerPosition(const RobotModel& m, const JointVector& q, const Pose& X_WT) {

@@ -62,6 +62,34 @@ foreach(case ${OLP_CLI_CASES})
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:olp> ${case})
 endforeach()
 
+# Bad input and hostile use of the command (cli/hostile_test.sh), one ctest test a case.
+set(OLP_HOSTILE_CASES
+  output_keeps_mode
+  output_through_symlink
+  output_into_device
+  output_into_pipe
+  output_missing_folder
+  stdout_full
+  html_to_stdout
+  outputs_all_or_none
+  clearance_not_finite
+  unknown_subcommand
+  folder_as_cell
+  relative_robot_path
+  subnormal_numbers
+  far_coordinates
+  ik_fk_huge
+  path_huge_joints
+  path_csv_bounded
+  cell_without_robot
+  byu_index_out_of_range
+  vet_deterministic
+)
+foreach(case ${OLP_HOSTILE_CASES})
+  add_test(NAME cli.hostile.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_test.sh $<TARGET_FILE:olp> ${case})
+endforeach()
+
 # The bundled scenes against their expect.json, and `olp regress` itself on copies of two.
 add_test(NAME scenes COMMAND $<TARGET_FILE:olp> regress ${PROJECT_SOURCE_DIR}/scenes
          --junit ${CMAKE_BINARY_DIR}/scenes-junit.xml)

@@ -8,6 +8,10 @@
 #include "engine/io/pts_file.hpp"
 #include "robots/robots.hpp"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 
 namespace olp::cli {
@@ -17,6 +21,10 @@ std::vector<double> parseList(const std::string& s, const std::string& what, siz
   if (!v) throw InputError(fmt::format("{}: expected comma-separated numbers, got '{}'", what, s));
   if (n && v->size() != n)
     throw InputError(fmt::format("{}: expected {} values, got {}", what, n, v->size()));
+  for (double x : *v)
+    if (std::abs(x) > kMaxMagnitude)
+      throw InputError(
+          fmt::format("{}: expected values within -1e6..1e6, got {}", what, formatNumber(x)));
   return *v;
 }
 
@@ -49,8 +57,19 @@ nlohmann::json poseJson(const Pose& X) {
 
 Cell loadCellFile(const std::string& path) {
   return loadCell(path, [](const std::string& name, const std::string& cell_dir) {
-    return robots::loadModel(name, {std::filesystem::path(cell_dir)});
+    namespace fs = std::filesystem;
+    // A relative .robot path is the cell's, as its mesh paths are; a model name is looked up
+    // in the cell's folder, then among the built-in models.
+    if (name.ends_with(".robot") && fs::path(name).is_relative() && !cell_dir.empty())
+      return robots::loadModel((fs::path(cell_dir) / name).lexically_normal().string());
+    return robots::loadModel(name, {fs::path(cell_dir)});
   });
+}
+
+const RobotInstance& requireRobot(const Cell& cell) {
+  if (cell.robots.empty())
+    throw InputError(cell.path, cell.last_line, "the cell has no robot (no ROBOT MODELS section)");
+  return cell.robots.front();
 }
 
 Program loadProgramFor(const std::string& path, const Cell& cell) {
@@ -60,11 +79,27 @@ Program loadProgramFor(const std::string& path, const Cell& cell) {
 }
 
 void writeOutput(const std::string& out, const std::string& text) {
-  if (out.empty() || out == "-") {
-    std::cout << text << std::flush;
-    return;
+  writeOutputs({{out.empty() ? std::string("-") : out, text}});
+}
+
+void writeOutputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  std::vector<OutputFile> files;
+  for (const auto& [name, text] : outputs)
+    if (!name.empty() && name != "-") files.push_back({name, text});
+  writeFilesAtomically(files);
+  for (const auto& [name, text] : outputs)
+    if (name == "-") std::cout << text << std::flush;
+}
+
+bool flushStandardOutput() {
+  std::cout.flush();
+  const bool lost = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (lost) {
+    const int err = errno;
+    fmt::print(stderr, "olp: error while writing standard output{}\n",
+               err ? fmt::format(" ({})", std::strerror(err)) : std::string());
   }
-  writeFileAtomically(out, text);
+  return !lost;
 }
 
 }  // namespace olp::cli

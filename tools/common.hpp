@@ -47,15 +47,25 @@ Report runVet(const std::string& cell_path, const std::string& program_path, con
 int vetExit(const Report& r, bool strict);
 
 /// Reads a cell, its robots' models looked up in the cell's folder and then among the built-in
-/// models.
+/// models (a relative .robot path is taken from the cell's folder, as mesh paths are).
 Cell loadCellFile(const std::string& path);
+/// The cell's first robot; an input error at the cell's last line when it has none.
+const RobotInstance& requireRobot(const Cell& cell);
 /// Reads a program and checks it against the cell (one OBJECT STATUS flag per object).
 Program loadProgramFor(const std::string& path, const Cell& cell);
 
 /// Writes `text` to `out` ("-" or "" = standard output), whole or not at all.
 void writeOutput(const std::string& out, const std::string& text);
+/// Writes a command's outputs all or none (writeFilesAtomically); those named "-" go to
+/// standard output, after the files, in order. Outputs named "" are skipped.
+void writeOutputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 
-/// Parses "a,b,c" into n numbers (n = 0: any count); `what` names the option in errors.
+/// Flushes standard output; false (with a message on standard error) if anything written to it
+/// was lost (`> /dev/full`, a closed pipe).
+bool flushStandardOutput();
+
+/// Parses "a,b,c" into n numbers (n = 0: any count), each within +-kMaxMagnitude; `what` names
+/// the option in errors.
 std::vector<double> parseList(const std::string& s, const std::string& what, size_t n = 0);
 
 /// Joint values for a model from "J1,J2,...": exactly dof values.

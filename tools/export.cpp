@@ -32,7 +32,7 @@ Command addExport(CLI::App& parent) {
                 "export via points as ordinary stops (the RV-M1 cannot pass through via points)");
   return {app, [o]() {
             const Cell cell = loadCellFile(o->cell);
-            if (cell.robots.empty()) throw InputError(o->cell, 0, "the cell has no robot");
+            requireRobot(cell);
             const Program prog = loadProgramFor(o->program, cell);
             const Report r = runVet(o->cell, o->program, o->vet);
             const int verdict = vetExit(r, o->vet.strict);

@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 
+#include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
 #include "engine/robot/kinematics.hpp"
 #include "robots/robots.hpp"
@@ -30,6 +32,9 @@ Command addFk(CLI::App& parent) {
             const JointVector q = parseJoints(o->joints, m);
             const Pose X_0T = toolPose(m, q);
             const auto c = robots::controllerPosition(m, q, m.X_WT);
+            if (!X_0T.matrix().allFinite() ||
+                !std::isfinite(c.x + c.y + c.z + c.pitch + c.roll))
+              throw InputError(fmt::format("--joints: {} give no finite tool pose", o->joints));
             const int bad = m.firstOutOfRange(q);
             if (o->json) {
               nlohmann::json j;

@@ -8,6 +8,8 @@ packages=(
   libeigen3-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
   libassimp-dev libbullet-dev libfcl-dev libccd-dev
+  # the fuzz preset: clang with libFuzzer and the sanitizers' runtimes (docs/testing.md)
+  clang libclang-rt-14-dev
 )
 
 missing=()

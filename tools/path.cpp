@@ -32,7 +32,7 @@ Command addPath(CLI::App& parent) {
             if (!(o->fps > 0 && o->fps <= 10000))
               throw InputError(fmt::format("--fps: expected a rate in (0, 10000], got {}", o->fps));
             const Cell cell = loadCellFile(o->cell);
-            if (cell.robots.empty()) throw InputError(o->cell, 0, "the cell has no robot");
+            requireRobot(cell);
             const Program prog = loadProgramFor(o->program, cell);
             const RobotModel& m = cell.robots.front().model;
             const Path path = Path::build(m, prog);
@@ -43,6 +43,13 @@ Command addPath(CLI::App& parent) {
 
             if (!o->csv.empty()) {
               std::string text = "t,j1,j2,j3,j4,j5,j6,grip\n";
+              // The rows are bounded, not the joint values: a million frames is over nine
+              // hours at 30 fps.
+              constexpr double kMaxFrames = 1e6;
+              if (path.cycleTime() * o->fps > kMaxFrames)
+                throw InputError(fmt::format(
+                    "--csv: the path's {} s at {} fps are more than {:.0f} frames",
+                    formatFixed(path.cycleTime(), 1), formatNumber(o->fps), kMaxFrames));
               const auto frames = static_cast<long>(std::floor(path.cycleTime() * o->fps + 1e-9));
               auto row = [&](double t) {
                 const JointVector q = path.q(t);

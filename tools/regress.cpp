@@ -119,7 +119,29 @@ std::string xmlEscape(const std::string& s) {
   return out;
 }
 
-std::string junitXml(const std::vector<Scene>& scenes, const std::vector<Outcome>& outcomes) {
+// "K/N" of --shard: the K-th of N slices, 1 <= K <= N.
+std::pair<size_t, size_t> parseShard(const std::string& s) {
+  const size_t slash = s.find('/');
+  const auto k = slash == std::string::npos ? std::nullopt : parseInt(s.substr(0, slash));
+  const auto n = slash == std::string::npos ? std::nullopt : parseInt(s.substr(slash + 1));
+  if (!k || !n || *n < 1 || *k < 1 || *k > *n)
+    throw InputError(fmt::format("--shard: expected K/N with 1 <= K <= N (2/4), got '{}'", s));
+  return {static_cast<size_t>(*k), static_cast<size_t>(*n)};
+}
+
+// The scenes of shard K of N: every N-th scene in path order, starting at the K-th, so that
+// each runner of a CI matrix takes its own slice and the slices together are the whole suite.
+std::vector<Scene> shardOf(std::vector<Scene> scenes, size_t k, size_t n) {
+  // By path, whatever the order of the folders on the command line.
+  std::stable_sort(scenes.begin(), scenes.end(),
+                   [](const Scene& a, const Scene& b) { return a.dir < b.dir; });
+  std::vector<Scene> out;
+  for (size_t i = k - 1; i < scenes.size(); i += n) out.push_back(scenes[i]);
+  return out;
+}
+
+std::string junitXml(const std::vector<Scene>& scenes, const std::vector<Outcome>& outcomes,
+                     const std::string& suite) {
   size_t failures = 0;
   double total = 0;
   for (const Outcome& o : outcomes) {
@@ -130,9 +152,9 @@ std::string junitXml(const std::vector<Scene>& scenes, const std::vector<Outcome
   x += fmt::format("<testsuites tests=\"{}\" failures=\"{}\" errors=\"0\" time=\"{:.3f}\">\n",
                    scenes.size(), failures, total);
   x += fmt::format(
-      "  <testsuite name=\"olp regress\" tests=\"{}\" failures=\"{}\" errors=\"0\" skipped=\"0\" "
+      "  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"0\" skipped=\"0\" "
       "time=\"{:.3f}\">\n",
-      scenes.size(), failures, total);
+      xmlEscape(suite), scenes.size(), failures, total);
   for (size_t i = 0; i < scenes.size(); ++i) {
     const Outcome& o = outcomes[i];
     x += fmt::format("    <testcase classname=\"scenes\" name=\"{}\" time=\"{:.3f}\"",
@@ -159,6 +181,7 @@ Command addRegress(CLI::App& parent) {
     std::string junit;
     bool update = false;
     unsigned jobs = 0;
+    std::string shard;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* app = parent.add_subcommand(
@@ -171,10 +194,19 @@ Command addRegress(CLI::App& parent) {
                 "rewrite each differing scene's expect.json from what was found");
   app->add_option("--jobs", o->jobs, "scenes vetted at once (default: the number of cores)")
       ->check(CLI::PositiveNumber);
+  app->add_option("--shard", o->shard,
+                  "run only the K-th of N slices of the scenes (K/N: every N-th scene in path "
+                  "order from the K-th), for a CI matrix of N runners");
   return {app, [o]() {
-            const std::vector<Scene> scenes = findScenes(o->dirs);
+            std::vector<Scene> scenes = findScenes(o->dirs);
+            std::string suite = "olp regress";
+            if (!o->shard.empty()) {
+              const auto [k, n] = parseShard(o->shard);
+              scenes = shardOf(scenes, k, n);
+              suite += fmt::format(" (shard {}/{})", k, n);
+            }
             unsigned jobs = o->jobs ? o->jobs : std::max(1u, std::thread::hardware_concurrency());
-            jobs = std::min<unsigned>(jobs, static_cast<unsigned>(scenes.size()));
+            jobs = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(scenes.size())));
 
             std::vector<Outcome> outcomes(scenes.size());
             std::mutex m;
@@ -233,7 +265,7 @@ Command addRegress(CLI::App& parent) {
             threads.clear();
             if (progress) std::cerr << "\r\033[K" << std::flush;
             std::cout << fmt::format("{} passed, {} failed\n", passed, failed);
-            if (!o->junit.empty()) writeFileAtomically(o->junit, junitXml(scenes, outcomes));
+            if (!o->junit.empty()) writeFileAtomically(o->junit, junitXml(scenes, outcomes, suite));
             return failed ? kNegative : kOk;
           }};
 }

@@ -26,13 +26,14 @@ void addVetOptions(CLI::App& app, VetOptions& o) {
 
 Report runVet(const std::string& cell_path, const std::string& program_path, const VetOptions& o) {
   const Cell cell = loadCellFile(cell_path);
-  if (cell.robots.empty()) throw InputError(cell_path, 0, "the cell has no robot");
+  requireRobot(cell);
   const Program prog = loadProgramFor(program_path, cell);
   vet::VetSettings s;
   s.checks = cell.checks;
   if (o.clearance) {
-    if (!(*o.clearance >= 0))
-      throw InputError(fmt::format("--clearance: expected a distance >= 0, got {}", *o.clearance));
+    if (!(*o.clearance >= 0 && *o.clearance <= kMaxMagnitude))  // the cell's own range
+      throw InputError(
+          fmt::format("--clearance: expected a distance in 0..1e6 mm, got {}", *o.clearance));
     s.checks.clearance = *o.clearance;
   }
   if (o.no_physics) s.checks.physics = false;
@@ -73,16 +74,19 @@ Command addVet(CLI::App& parent) {
   app->add_option("--json", o->json, "write the JSON report to FILE ('-': standard output)");
   app->add_option("--html", o->html,
                   "write the report with its clearance chart and views of the cell to FILE "
-                  "(one self-contained HTML page)");
+                  "(one self-contained HTML page; '-': standard output)");
   return {app, [o]() {
             const Report r = runVet(o->cell, o->program, o->vet);
-            if (!o->json.empty()) writeOutput(o->json, reportJson(r));
+            std::string html;
             if (!o->html.empty()) {
               const Cell cell = loadCellFile(o->cell);
               const Program prog = loadProgramFor(o->program, cell);
-              writeFileAtomically(o->html, reportHtml(r, cell, prog));
+              html = reportHtml(r, cell, prog);
             }
-            if (o->json != "-") std::cout << reportText(r);
+            // All the outputs or none of them.
+            writeOutputs({{o->json, o->json.empty() ? std::string() : reportJson(r)},
+                          {o->html, html}});
+            if (o->json != "-" && o->html != "-") std::cout << reportText(r);
             return vetExit(r, o->vet.strict);
           }};
 }

@@ -88,6 +88,7 @@ struct CheckSettings {
 struct Cell {
   std::string path;  ///< the file it was read from ("" when built in code)
   std::string base_dir;  ///< the folder its relative paths were resolved against ("" = none)
+  int last_line = 0;     ///< the file's last line, where a section it lacks is missed (0: none)
   std::vector<Camera> cameras;
   std::vector<Light> lights;
   std::vector<Material> materials;

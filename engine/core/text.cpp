@@ -2,13 +2,20 @@
 
 #include <fmt/format.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "engine/core/error.hpp"
 
@@ -56,7 +63,10 @@ std::string formatNumber(double v) {
   if (v == 0.0) return "0";  // also folds -0
   for (int prec = 6; prec <= 17; ++prec) {
     std::string s = fmt::format("{:.{}g}", v, prec);
-    if (std::stod(s) == v) return s;
+    // Read back with from_chars: std::stod throws on subnormal values (1e-310).
+    double back = 0;
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), back);
+    if (ec == std::errc() && ptr == s.data() + s.size() && back == v) return s;
   }
   return fmt::format("{:.17g}", v);
 }
@@ -105,6 +115,13 @@ double Record::number(size_t i, std::string_view what) const {
   return *v;
 }
 
+double Record::bounded(size_t i, std::string_view what) const {
+  const double v = number(i, what);
+  if (std::abs(v) > kMaxMagnitude)
+    fail(fmt::format("{}: expected a value within -1e6..1e6, got {}", what, fields[i]));
+  return v;
+}
+
 long Record::integer(size_t i, std::string_view what, long lo, long hi) const {
   auto v = i < fields.size() ? parseInt(fields[i]) : std::nullopt;
   if (!v) fail(fmt::format("{}: expected an integer, got '{}'", what, i < fields.size() ? fields[i] : ""));
@@ -130,7 +147,34 @@ bool isIndex(const std::string& w) {
 }
 }  // namespace
 
-SectionFile parseSectionText(std::string_view text, std::string display_name) {
+std::string nearestName(std::string_view word, const std::vector<std::string_view>& candidates) {
+  // Levenshtein distance, one row at a time.
+  auto distance = [](std::string_view a, std::string_view b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+      size_t diagonal = row[0];
+      row[0] = i;
+      for (size_t j = 1; j <= b.size(); ++j) {
+        const size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diagonal = up;
+      }
+    }
+    return row[b.size()];
+  };
+  std::string best;
+  size_t best_d = 0;
+  for (std::string_view c : candidates) {
+    const size_t d = distance(word, c);
+    if (best.empty() || d < best_d) best = std::string(c), best_d = d;
+  }
+  return best;
+}
+
+SectionFile parseSectionText(std::string_view text, std::string display_name,
+                             const std::vector<std::string_view>& known,
+                             const std::vector<std::string_view>& word_sections) {
   SectionFile out;
   out.path = std::move(display_name);
   int line_no = 0;
@@ -141,22 +185,45 @@ SectionFile parseSectionText(std::string_view text, std::string display_name) {
     std::string_view line = text.substr(pos, end - pos);
     pos = end + 1;
     ++line_no;
+    if (end < text.size() || !line.empty()) out.last_line = line_no;  // not the empty tail
     if (auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
     auto fields = splitFields(line);
     if (fields.empty()) {
       if (end == text.size()) break;
       continue;
     }
-    // A header: upper-case words, optionally followed by one index ("CAMERA 3").
+    // Shaped like a header: upper-case words, optionally followed by one index ("CAMERA 3").
     bool header = isHeaderWord(fields[0]);
     size_t words = 0;
     while (header && words < fields.size() && isHeaderWord(fields[words])) ++words;
     if (header && words < fields.size())
       header = (words + 1 == fields.size()) && isIndex(fields.back());
+    std::string name;
+    if (header) {
+      for (size_t i = 0; i < words; ++i) name += (i ? " " : "") + fields[i];
+      if (std::find(known.begin(), known.end(), name) == known.end()) {
+        // One upper-case word alone in a section that takes words is a record (a model named
+        // TINY); anything else shaped like a header is a section this file does not have.
+        if (words == 1 && fields.size() == 1 && !out.sections.empty() &&
+            std::find(word_sections.begin(), word_sections.end(), out.sections.back().name) !=
+                word_sections.end()) {
+          header = false;
+        } else {
+          std::string header_text = name;
+          if (words < fields.size()) header_text += " " + fields.back();
+          const std::string nearest = nearestName(name, known);
+          out.fail(line_no, fmt::format("unknown section '{}'{}", header_text,
+                                        nearest.empty()
+                                            ? std::string()
+                                            : fmt::format(" (the nearest known one is {})",
+                                                          nearest)));
+        }
+      }
+    }
     if (header) {
       Section s;
       s.line = line_no;
-      for (size_t i = 0; i < words; ++i) s.name += (i ? " " : "") + fields[i];
+      s.name = name;
       s.header = s.name;
       if (words < fields.size()) {
         s.index = parseInt(fields.back());
@@ -179,36 +246,133 @@ SectionFile parseSectionText(std::string_view text, std::string display_name) {
 }
 
 std::string readTextFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path.string(), 0, "is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), 0, "cannot read the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read in blocks up to a limit, so that a device that never ends (/dev/zero) is an error.
+  constexpr size_t kLimit = size_t(256) << 20;
+  std::string out;
+  char block[1 << 16];
+  while (in.read(block, sizeof block) || in.gcount() > 0) {
+    out.append(block, static_cast<size_t>(in.gcount()));
+    if (out.size() > kLimit) throw InputError(path.string(), 0, "the file is larger than 256 MiB");
+  }
   if (in.bad()) throw InputError(path.string(), 0, "error while reading the file");
-  return ss.str();
+  return out;
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string why(int err) { return std::strerror(err); }
+
+// Where writing `path` lands: the final target of a chain of symbolic links (relative links
+// resolved against the folder of the link), or the path itself.
+fs::path linkTarget(fs::path path) {
+  for (int hops = 0; hops < 40; ++hops) {
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(path, ec))) return path;
+    const fs::path next = fs::read_symlink(path, ec);
+    if (ec) return path;
+    path = next.is_absolute() ? next : path.parent_path() / next;
+  }
+  throw InputError(path.string(), 0, "cannot write the file (too many symbolic links)");
+}
+
+bool writeAll(int fd, std::string_view content) {
+  while (!content.empty()) {
+    const ssize_t n = ::write(fd, content.data(), content.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    content.remove_prefix(static_cast<size_t>(n));
+  }
+  return true;
+}
+
+struct Pending {
+  std::string name;  ///< as the user gave it, for messages
+  fs::path target;   ///< where it lands
+  fs::path tmp;      ///< the temporary file beside it; empty for a device or pipe
+  int fd = -1;       ///< the open device or pipe
+  std::string_view content;
+};
+
+}  // namespace
+
+void writeFilesAtomically(const std::vector<OutputFile>& outputs) {
+  static std::atomic<unsigned> counter{0};
+  std::vector<Pending> pending;
+  auto discard = [&pending] {
+    for (Pending& p : pending) {
+      if (p.fd >= 0) ::close(p.fd);
+      if (!p.tmp.empty()) ::unlink(p.tmp.c_str());
+      p.fd = -1;
+      p.tmp.clear();
+    }
+  };
+  try {
+    // Everything that can fail before anything is replaced: temporary files written whole,
+    // devices and pipes opened.
+    for (const OutputFile& o : outputs) {
+      Pending p;
+      p.name = o.path.string();
+      p.content = o.content;
+      p.target = linkTarget(o.path);
+      struct stat st {};
+      const bool exists = ::stat(p.target.c_str(), &st) == 0;
+      if (exists && S_ISDIR(st.st_mode))
+        throw InputError(p.name, 0, "cannot write the file: it is a folder");
+      if (exists && !S_ISREG(st.st_mode)) {
+        p.fd = ::open(p.target.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+        if (p.fd < 0) throw InputError(p.name, 0, fmt::format("cannot write the file ({})", why(errno)));
+        pending.push_back(std::move(p));
+        continue;
+      }
+      const fs::path dir = p.target.has_parent_path() ? p.target.parent_path() : fs::path(".");
+      p.tmp = dir / fmt::format(".{}.tmp{}.{}", p.target.filename().string(), ::getpid(),
+                                counter++);
+      const int fd = ::open(p.tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+      if (fd < 0) {
+        const int err = errno;
+        p.tmp.clear();
+        throw InputError(p.name, 0, fmt::format("cannot write the file ({})", why(err)));
+      }
+      pending.push_back(std::move(p));
+      Pending& q = pending.back();
+      // A file that is replaced keeps its permissions; a new one gets those of the umask.
+      const bool ok = writeAll(fd, q.content) && (!exists || ::fchmod(fd, st.st_mode & 07777) == 0);
+      const int err = errno;
+      if (::close(fd) != 0 || !ok)
+        throw InputError(q.name, 0, fmt::format("error while writing the file ({})", why(err)));
+    }
+    // Devices and pipes first (they can still fail: /dev/full), then the renames.
+    for (Pending& p : pending) {
+      if (p.fd < 0) continue;
+      const bool ok = writeAll(p.fd, p.content);
+      const int err = errno;
+      const int fd = p.fd;
+      p.fd = -1;
+      if (::close(fd) != 0 || !ok)
+        throw InputError(p.name, 0, fmt::format("error while writing the file ({})", why(err)));
+    }
+    for (Pending& p : pending) {
+      if (p.tmp.empty()) continue;
+      if (::rename(p.tmp.c_str(), p.target.c_str()) != 0)
+        throw InputError(p.name, 0,
+                         fmt::format("cannot move the written file into place ({})", why(errno)));
+      p.tmp.clear();
+    }
+  } catch (...) {
+    discard();
+    throw;
+  }
 }
 
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
-  namespace fs = std::filesystem;
-  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  const fs::path tmp = dir / fmt::format(".{}.tmp{}", path.filename().string(), ::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path.string(), 0, "cannot write the file");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(path.string(), 0, "error while writing the file");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(path.string(), 0, "cannot move the written file into place");
-  }
+  writeFilesAtomically({OutputFile{path, std::string(content)}});
 }
 
 }  // namespace olp

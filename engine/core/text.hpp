@@ -29,6 +29,10 @@ std::string formatFixed(double v, int decimals);
 /// Parses a comma-separated list of numbers ("-90,24.4,-64.5"); nullopt if any is not one.
 std::optional<std::vector<double>> parseNumberList(std::string_view s);
 
+/// The largest magnitude a file's coordinates, sizes and joint values may have: a workcell
+/// spans metres, and numbers far beyond (1e200 mm) break the geometry's arithmetic.
+constexpr double kMaxMagnitude = 1e6;
+
 /// One record of a section: its fields, where it stands.
 struct Record {
   std::string path;     ///< the file's name as messages give it
@@ -47,6 +51,8 @@ struct Record {
   void expectFields(size_t lo, size_t hi, std::string_view layout) const;
   /// Field i as a number; `what` names it in the error.
   double number(size_t i, std::string_view what) const;
+  /// Field i as a number within +-kMaxMagnitude (a coordinate, a size, a joint value).
+  double bounded(size_t i, std::string_view what) const;
   /// Field i as an integer in [lo, hi].
   long integer(size_t i, std::string_view what, long lo, long hi) const;
 };
@@ -65,19 +71,43 @@ struct Section {
 struct SectionFile {
   std::string path;
   std::vector<Section> sections;
+  int last_line = 0;  ///< the number of the file's last line (where a missing section is missed)
 
   /// Throws InputError "FILE:LINE: message".
   [[noreturn]] void fail(int line, std::string_view message) const;
 };
 
 /// Parses text in the section grammar; `display_name` is the file name messages use.
-/// Records before the first header are an error.
-SectionFile parseSectionText(std::string_view text, std::string display_name);
+/// `known` lists the section names of the file's kind ("OBJECT POSITIONS", "CAMERA"): a line of
+/// upper-case words (and an index) is a header only when its words are one of them. In the
+/// sections of `word_sections` a line of one upper-case word is a record (a model named `TINY`
+/// under ROBOT NAME); any other line shaped like a header is an unknown section, and the error
+/// names the nearest known one. Records before the first header are an error.
+SectionFile parseSectionText(std::string_view text, std::string display_name,
+                             const std::vector<std::string_view>& known,
+                             const std::vector<std::string_view>& word_sections = {});
 
-/// Reads a whole text file; throws InputError naming it if it cannot be read.
+/// The name in `candidates` nearest to `word` by edit distance (ties: the first); "" if none.
+std::string nearestName(std::string_view word, const std::vector<std::string_view>& candidates);
+
+/// Reads a whole text file; throws InputError naming it if it cannot be read or is a folder.
 std::string readTextFile(const std::filesystem::path& path);
 
-/// Writes a file whole or not at all: to a temporary file beside it, then renamed into place.
+/// One output of a command: where it goes and what it holds.
+struct OutputFile {
+  std::filesystem::path path;
+  std::string content;
+};
+
+/// Writes files whole or not at all, and a command's outputs all or none. A regular file (or a
+/// new one) is written to a temporary file beside it, which then replaces it with the old
+/// file's permissions; a symbolic link is written through, to its target; a device or a pipe
+/// (`/dev/null`, `/dev/stdout`, a FIFO) is written straight into. Every temporary file is
+/// written and every device opened before anything is replaced, so an output that cannot be
+/// written (a missing folder) leaves all the others as they were. Throws InputError naming the
+/// file that failed.
+void writeFilesAtomically(const std::vector<OutputFile>& outputs);
+/// writeFilesAtomically of one file.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
 
 }  // namespace olp

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -128,7 +129,7 @@ class ByuReader {
         fail(line, fmt::format("the parts cover polygons 1..{}, the header says {} polygons",
                                range[1], npolygons_));
       part_last_.push_back(range[1]);
-      next_first = range[1] + 1;
+      if (p < nparts_) next_first = range[1] + 1;  // range[1] < npolygons_: no overflow
     }
     // The remaining lines hold the vertices and the connectivity.
     for (size_t i = static_cast<size_t>(nparts_) + 1; i < lines_.lines.size(); ++i)
@@ -136,10 +137,12 @@ class ByuReader {
   }
 
   void readVertices() {
+    // Compared before multiplying: a count near 2^63 would wrap.
+    if (static_cast<size_t>(nvertices_) > rest_.size() / 3)
+      fail(lastLine(), fmt::format("expected {} vertices (3 numbers each), the file ends after {} "
+                                   "numbers",
+                                   nvertices_, rest_.size()));
     const size_t need = static_cast<size_t>(nvertices_) * 3;
-    if (rest_.size() < need)
-      fail(lastLine(), fmt::format("expected {} vertices ({} numbers), the file ends after {}",
-                                   nvertices_, need, rest_.size()));
     vertices_.reserve(static_cast<size_t>(nvertices_));
     for (size_t v = 0; v < static_cast<size_t>(nvertices_); ++v) {
       double c[3];
@@ -147,6 +150,9 @@ class ByuReader {
         const Token& t = rest_[3 * v + k];
         auto x = parseDouble(t.text);
         if (!x) fail(t.line, fmt::format("vertex {}: expected a number, got '{}'", v + 1, t.text));
+        if (std::abs(*x) > kMaxMagnitude)
+          fail(t.line, fmt::format("vertex {}: expected a coordinate within -1e6..1e6, got {}",
+                                   v + 1, t.text));
         c[k] = *x;
       }
       vertices_.emplace_back(c[0], c[1], c[2]);
@@ -169,10 +175,11 @@ class ByuReader {
         fail(t.line, fmt::format("polygon {}: expected a vertex index, got '{}'", number, t.text));
       if (*v == 0)
         fail(t.line, fmt::format("polygon {}: vertex index 0 (indices are 1-based)", number));
+      // Compared before negating: -(-2^63) is out of range.
+      if (*v < -nvertices_ || *v > nvertices_)
+        fail(t.line, fmt::format("polygon {}: vertex index {} out of range 1..{}", number,
+                                 t.text.front() == '-' ? t.text.substr(1) : t.text, nvertices_));
       const long index = *v < 0 ? -*v : *v;
-      if (index > nvertices_)
-        fail(t.line, fmt::format("polygon {}: vertex index {} out of range 1..{}", number, index,
-                                 nvertices_));
       ++entries;
       polygon.push_back(static_cast<int>(index - 1));
       polygon_line = t.line;
@@ -199,9 +206,10 @@ class ByuReader {
   MeshParts build() const {
     MeshParts out;
     size_t first = 0;
+    // One map for all the parts, reset where a part used it: many parts cost no more than one.
+    std::vector<int> map(vertices_.size(), -1);
     for (long last : part_last_) {
       // Each part gets the vertices it uses, in the file's order.
-      std::vector<int> map(vertices_.size(), -1);
       std::vector<int> used;
       for (size_t p = first; p < static_cast<size_t>(last); ++p)
         for (int i : polygons_[p])
@@ -222,6 +230,7 @@ class ByuReader {
       }
       out.parts.push_back(std::move(m));
       out.names.emplace_back();
+      for (int i : used) map[i] = -1;
       first = static_cast<size_t>(last);
     }
     return out;

@@ -106,6 +106,9 @@ void requireMesh(const Shape& shape, const TriangleMesh* mesh, const char* what)
 MeshParts loadMeshFile(const std::string& path) {
   if (hasByuEnding(path)) return readByu(path);
   {
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+      throw InputError(path, 0, "cannot read the mesh: not a regular file");
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw InputError(path, 0, "cannot read the file");
   }
@@ -120,6 +123,14 @@ MeshParts loadMeshFile(const std::string& path) {
   MeshParts out;
   collect(*scene, *scene->mRootNode, aiMatrix4x4(), out);
   if (out.parts.empty()) throw InputError(path, 0, "the file holds no triangles");
+  // The same range as the text formats' coordinates (assimp's files have no lines to name).
+  for (size_t p = 0; p < out.parts.size(); ++p)
+    for (size_t v = 0; v < out.parts[p].vertices.size(); ++v)
+      if (!out.parts[p].vertices[v].allFinite() ||
+          out.parts[p].vertices[v].cwiseAbs().maxCoeff() > kMaxMagnitude)
+        throw InputError(path, 0,
+                         fmt::format("part {}, vertex {}: expected coordinates within -1e6..1e6",
+                                     p + 1, v + 1));
   return out;
 }
 

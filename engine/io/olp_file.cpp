@@ -26,6 +26,13 @@ constexpr int kMaxCameras = 6;
 constexpr int kMaxLights = 8;
 constexpr std::string_view kDrawModes[] = {"flat", "smooth", "wire", "box"};
 
+// The sections of a cell (formats.md); CAMERA and LIGHT take an index.
+const std::vector<std::string_view> kSections = {
+    "CAMERA",          "LIGHT",           "MATERIALS",         "BGCOLOR",
+    "ROBOT MODELS",    "ROBOT GEOMETRY",  "OBJECT GEOMETRY",   "ROBOT POSITIONS",
+    "OBJECT POSITIONS", "ROBOT ATTRIBUTES", "OBJECT ATTRIBUTES", "OBJECT NAMES",
+    "OBJECT PHYSICS",  "FLOOR",           "CHECKS"};
+
 std::string plural(size_t n, std::string_view word) {
   return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
 }
@@ -36,13 +43,13 @@ std::string range(size_t n) {
 }
 
 double positive(const Record& r, size_t i, std::string_view what) {
-  const double v = r.number(i, what);
+  const double v = r.bounded(i, what);
   if (v <= 0) r.fail(fmt::format("{} must be positive, got {}", what, r[i]));
   return v;
 }
 
 double nonNegative(const Record& r, size_t i, std::string_view what) {
-  const double v = r.number(i, what);
+  const double v = r.bounded(i, what);
   if (v < 0) r.fail(fmt::format("{} must not be negative, got {}", what, r[i]));
   return v;
 }
@@ -68,8 +75,8 @@ long indexField(const Record& r, size_t i, std::string_view what) {
 
 Pose readPose(const Record& r, size_t first) {
   return poseFromXyzRzyx(
-      r.number(first, "x"), r.number(first + 1, "y"), r.number(first + 2, "z"),
-      Rzyx{r.number(first + 3, "rz"), r.number(first + 4, "ry"), r.number(first + 5, "rx")});
+      r.bounded(first, "x"), r.bounded(first + 1, "y"), r.bounded(first + 2, "z"),
+      Rzyx{r.bounded(first + 3, "rz"), r.bounded(first + 4, "ry"), r.bounded(first + 5, "rx")});
 }
 
 bool validName(const std::string& name) {
@@ -95,9 +102,10 @@ class CellReader {
  public:
   CellReader(std::string_view text, const std::string& name, const std::string& base_dir,
              const ModelLoader& load_model)
-      : f_(parseSectionText(text, name)), base_dir_(base_dir), load_model_(load_model) {
+      : f_(parseSectionText(text, name, kSections)), base_dir_(base_dir), load_model_(load_model) {
     cell_.path = name;
     cell_.base_dir = base_dir;
+    cell_.last_line = std::max(f_.last_line, 1);
   }
 
   Cell read() {
@@ -219,18 +227,18 @@ class CellReader {
       } else if (key == "clip") {
         r.expectFields(3, "clip NEAR FAR");
         c.clip_near = positive(r, 1, "NEAR");
-        c.clip_far = r.number(2, "FAR");
+        c.clip_far = r.bounded(2, "FAR");
         if (c.clip_far <= c.clip_near)
           r.fail(fmt::format("clip: FAR {} must lie beyond NEAR {}", r[2], r[1]));
       } else if (key == "polar") {
         r.expectFields(5, "polar DIST AZIM INC TWIST, angles in tenths of a degree");
         c.distance = positive(r, 1, "DIST");
-        c.azimuth = r.number(2, "AZIM") / 10;
-        c.incidence = r.number(3, "INC") / 10;
-        c.twist = r.number(4, "TWIST") / 10;
+        c.azimuth = r.bounded(2, "AZIM") / 10;
+        c.incidence = r.bounded(3, "INC") / 10;
+        c.twist = r.bounded(4, "TWIST") / 10;
       } else if (key == "lookat") {
         r.expectFields(4, "lookat X Y Z");
-        c.lookat = Vec3(r.number(1, "X"), r.number(2, "Y"), r.number(3, "Z"));
+        c.lookat = Vec3(r.bounded(1, "X"), r.bounded(2, "Y"), r.bounded(3, "Z"));
       } else {
         r.fail(fmt::format("expected fovy, aspect, clip, polar or lookat, got '{}'", key));
       }
@@ -257,7 +265,7 @@ class CellReader {
     l.color = colour(r, 0, "r", "g", "b");
     l.ambient = colour(r, 3, "ar", "ag", "ab");
     l.position =
-        Eigen::Vector4d(r.number(6, "x"), r.number(7, "y"), r.number(8, "z"), r.number(9, "w"));
+        Eigen::Vector4d(r.bounded(6, "x"), r.bounded(7, "y"), r.bounded(8, "z"), r.bounded(9, "w"));
     if (s.records.size() > 2) s.records[2].fail("unexpected record after the light's 10 numbers");
     cell_.lights.push_back(l);
   }
@@ -565,7 +573,7 @@ class CellReader {
     if (r[0] == "off")
       cell_.floor_z.reset();
     else
-      cell_.floor_z = r.number(0, "Z");
+      cell_.floor_z = r.bounded(0, "Z");
     if (s.records.size() > 1) s.records[1].fail("expected one record (Z or off)");
   }
 

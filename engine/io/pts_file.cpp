@@ -69,8 +69,8 @@ ProgramPoint readPoint(const Record& r, int expected_number, const ProgramPoint*
   p.speed = level(r, 3, "speed", 0, 9, "a level 0..9");
   p.accel_high = level(r, 4, "accel", 0, 1, "0 (low) or 1 (high)") == 1;
   static constexpr std::string_view kJoint[6] = {"j1", "j2", "j3", "j4", "j5", "j6"};
-  for (size_t j = 0; j < 6; ++j) p.joints[j] = r.number(5 + j, kJoint[j]);
-  p.grip = r.number(11, "grip");
+  for (size_t j = 0; j < 6; ++j) p.joints[j] = r.bounded(5 + j, kJoint[j]);
+  p.grip = r.bounded(11, "grip");
   if (p.grip < 0) r.fail(fmt::format("grip: the opening must not be negative, got {}", r[11]));
   if (r.size() == 13) {
     if (r[12] != "J" && r[12] != "L")
@@ -175,7 +175,7 @@ std::string table(const std::vector<std::vector<std::string>>& rows, bool left_l
 }  // namespace
 
 Program parseProgram(std::string_view text, const std::string& display_name) {
-  const SectionFile f = parseSectionText(text, display_name);
+  const SectionFile f = parseSectionText(text, display_name, {"JOINT ANGLES", "OBJECT STATUS"});
   Program prog;
   prog.path = display_name;
   const Section* points = nullptr;
@@ -191,7 +191,7 @@ Program parseProgram(std::string_view text, const std::string& display_name) {
     *slot = &s;
   }
   if (points == nullptr)
-    f.fail(f.sections.empty() ? 1 : f.sections.back().line, "missing section JOINT ANGLES");
+    f.fail(std::max(f.last_line, 1), "missing section JOINT ANGLES");
   readPoints(*points, f, prog);
   if (status != nullptr) readStatus(*status, f, prog);
   return prog;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -15,9 +16,10 @@ namespace {
 constexpr std::string_view kPoseLayout = "x y z rz ry rx";
 
 Pose readPose(const Record& r, size_t first) {
-  return poseFromXyzRzyx(r.number(first, "x"), r.number(first + 1, "y"), r.number(first + 2, "z"),
-                         Rzyx{r.number(first + 3, "rz"), r.number(first + 4, "ry"),
-                              r.number(first + 5, "rx")});
+  return poseFromXyzRzyx(r.bounded(first, "x"), r.bounded(first + 1, "y"),
+                         r.bounded(first + 2, "z"),
+                         Rzyx{r.bounded(first + 3, "rz"), r.bounded(first + 4, "ry"),
+                              r.bounded(first + 5, "rx")});
 }
 
 const Record& single(const Section& s, const SectionFile& f) {
@@ -27,7 +29,7 @@ const Record& single(const Section& s, const SectionFile& f) {
 }
 
 double positive(const Record& r, size_t i, std::string_view what) {
-  const double v = r.number(i, what);
+  const double v = r.bounded(i, what);
   if (v <= 0) r.fail(fmt::format("{} must be positive, got {}", what, r[i]));
   return v;
 }
@@ -71,18 +73,18 @@ void readJoints(const Section& s, const SectionFile& f, RobotModel& m) {
     if (n != static_cast<long>(m.joints.size()) + 1)
       r.fail(fmt::format("expected joint {} next, got {}", m.joints.size() + 1, n));
     Joint j;
-    j.alpha = r.number(1, "alpha");
-    j.a = r.number(2, "a");
-    j.d = r.number(3, "d");
-    j.theta_offset = r.number(4, "theta_offset");
+    j.alpha = r.bounded(1, "alpha");
+    j.a = r.bounded(2, "a");
+    j.d = r.bounded(3, "d");
+    j.theta_offset = r.bounded(4, "theta_offset");
     if (r[5] == "R")
       j.type = JointType::Revolute;
     else if (r[5] == "P")
       j.type = JointType::Prismatic;
     else
       r.fail(fmt::format("joint type: expected R or P, got '{}'", r[5]));
-    j.min = r.number(6, "min");
-    j.max = r.number(7, "max");
+    j.min = r.bounded(6, "min");
+    j.max = r.bounded(7, "max");
     if (!(j.min < j.max)) r.fail(fmt::format("joint {}: min {} is not below max {}", n, r[6], r[7]));
     j.vmax = positive(r, 8, "vmax");
     j.name = r[9];
@@ -97,11 +99,11 @@ void readGripper(const Section& s, RobotModel& m) {
     r.expectFields(2, "stroke MM, time S or open_at MM");
     if (!seen.insert(r[0]).second) r.fail(fmt::format("duplicate '{}'", r[0]));
     if (r[0] == "stroke")
-      m.gripper.stroke = r.number(1, "stroke");
+      m.gripper.stroke = r.bounded(1, "stroke");
     else if (r[0] == "time")
       m.gripper.time = positive(r, 1, "time");
     else if (r[0] == "open_at") {
-      m.gripper.open_at = r.number(1, "open_at");
+      m.gripper.open_at = r.bounded(1, "open_at");
       open_at = &r;  // a bad open_at is reported on its own line
     } else
       r.fail(fmt::format("expected stroke, time or open_at, got '{}'", r[0]));
@@ -141,7 +143,7 @@ void readLinks(const Section& s, const std::string& base_dir, RobotModel& m) {
     g.X_FG = readPose(r, 2);
     size_t end = r.size();
     if (end >= 2 && r[end - 2] == "slide") {
-      g.slide = r.number(end - 1, "slide");
+      g.slide = r.bounded(end - 1, "slide");
       if (g.frame != LinkGeometry::kToolFrame) r.fail("slide needs the tool frame T");
       end -= 2;
     }
@@ -155,7 +157,11 @@ void readLinks(const Section& s, const std::string& base_dir, RobotModel& m) {
 
 RobotModel parseRobotModel(std::string_view text, const std::string& display_name,
                            const std::string& base_dir) {
-  const SectionFile f = parseSectionText(text, display_name);
+  const SectionFile f = parseSectionText(
+      text, display_name,
+      {"ROBOT NAME", "JOINTS", "TOOL", "GRIPPER", "ACCELERATION", "CONTROLLER FRAME", "IK",
+       "DIALECTS", "LINKS"},
+      {"ROBOT NAME", "IK", "DIALECTS"});
   RobotModel m;
   m.source = display_name;
   std::set<std::string> seen;
@@ -194,10 +200,11 @@ RobotModel parseRobotModel(std::string_view text, const std::string& display_nam
       f.fail(s.line, fmt::format("unknown section '{}'", s.header));
     }
   }
-  // A missing section has no line of its own: the message names the file alone.
-  if (m.name.empty()) f.fail(0, "missing section ROBOT NAME");
-  if (m.joints.empty()) f.fail(0, "missing section JOINTS");
-  if (!seen.count("ACCELERATION")) f.fail(0, "missing section ACCELERATION");
+  // A missing section is missed where the reader stopped: the file's last line.
+  const int end = std::max(f.last_line, 1);
+  if (m.name.empty()) f.fail(end, "missing section ROBOT NAME");
+  if (m.joints.empty()) f.fail(end, "missing section JOINTS");
+  if (!seen.count("ACCELERATION")) f.fail(end, "missing section ACCELERATION");
   if (links) readLinks(*links, base_dir, m);
   return m;
 }

@@ -16,16 +16,22 @@ constexpr double kFlangeLength = 72.0;  // mm from the pitch axis to the flange
 std::vector<std::string> commands(const RobotInstance& robot, const Program& p,
                                   const robots::ExportOptions& o) {
   const RobotModel& m = robot.model;
+  // The line of a point where the program has one (0 for a program built in code).
+  auto lineOf = [&p](size_t k) { return k < p.lines.size() ? p.lines[k] : 0; };
   if (p.points.size() > kMaxPositions)
-    throw InputError(p.path, 0,
+    throw InputError(p.path, lineOf(kMaxPositions),
                      fmt::format("the program has {} points; the RV-M1 holds positions 1..{}",
                                  p.points.size(), kMaxPositions));
   if (!o.vias_as_stops) {
     std::string vias;
-    for (const ProgramPoint& pt : p.points)
-      if (!pt.isStop()) vias += (vias.empty() ? "" : ", ") + std::to_string(pt.number);
+    int first_via = 0;
+    for (size_t k = 0; k < p.points.size(); ++k)
+      if (!p.points[k].isStop()) {
+        if (vias.empty()) first_via = lineOf(k);
+        vias += (vias.empty() ? "" : ", ") + std::to_string(p.points[k].number);
+      }
     if (!vias.empty())
-      throw InputError(p.path, 0,
+      throw InputError(p.path, first_via,
                        fmt::format("via points {}: the RV-M1 controller cannot pass through via "
                                    "points (export them as ordinary stops with --vias-as-stops)",
                                    vias));

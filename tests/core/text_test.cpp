@@ -3,7 +3,11 @@
 
 #include "engine/core/text.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <functional>
@@ -14,9 +18,17 @@
 namespace olp {
 namespace {
 
+// The section names of the made-up file kind these tests read.
+const std::vector<std::string_view> kKnown = {"OBJECT POSITIONS", "CAMERA", "ROBOT", "JOINTS",
+                                              "TOOL", "ROBOT NAME"};
+
+SectionFile parse(std::string_view text, const std::string& name = "x") {
+  return parseSectionText(text, name, kKnown, {"ROBOT NAME"});
+}
+
 std::string errorOf(std::string_view text, const std::string& name = "test.olp") {
   try {
-    parseSectionText(text, name);
+    parse(text, name);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -103,7 +115,7 @@ TEST(SectionGrammar, HeadersRecordsAndComments) {
       "CAMERA 3\n"
       "from 1 2 3\n"
       "ROBOT\n";
-  const SectionFile f = parseSectionText(text, "cells/x.olp");
+  const SectionFile f = parse(text, "cells/x.olp");
   EXPECT_EQ(f.path, "cells/x.olp");
   ASSERT_EQ(f.sections.size(), 3u);
 
@@ -134,7 +146,7 @@ TEST(SectionGrammar, HeadersRecordsAndComments) {
 }
 
 TEST(SectionGrammar, HeaderSpacingIsNormalised) {
-  const SectionFile f = parseSectionText("  OBJECT\t  POSITIONS  \nCAMERA   12\n", "x");
+  const SectionFile f = parse("  OBJECT\t  POSITIONS  \nCAMERA   12\n");
   ASSERT_EQ(f.sections.size(), 2u);
   EXPECT_EQ(f.sections[0].header, "OBJECT POSITIONS");
   EXPECT_EQ(f.sections[1].header, "CAMERA 12");
@@ -144,13 +156,13 @@ TEST(SectionGrammar, HeaderSpacingIsNormalised) {
 TEST(SectionGrammar, WhatIsNotAHeader) {
   // Lower case, a mixed word, two indices or a word after the index make a record.
   const SectionFile f =
-      parseSectionText("JOINTS\nwaist 1\nCAMERA 3 4\nCAMERA 3 x\nRvm1\nR 2.5\n", "x");
+      parse("JOINTS\nwaist 1\nCAMERA 3 4\nCAMERA 3 x\nRvm1\nR 2.5\n");
   ASSERT_EQ(f.sections.size(), 1u);
   EXPECT_EQ(f.sections[0].records.size(), 5u);
 }
 
 TEST(SectionGrammar, CrLfLineEndsAndNoFinalNewline) {
-  const SectionFile f = parseSectionText("JOINTS\r\n1 2\r\n\r\nTOOL\r\n0 0 179", "x");
+  const SectionFile f = parse("JOINTS\r\n1 2\r\n\r\nTOOL\r\n0 0 179");
   ASSERT_EQ(f.sections.size(), 2u);
   EXPECT_EQ(f.sections[0].name, "JOINTS");
   EXPECT_EQ(f.sections[0].records[0].fields, (std::vector<std::string>{"1", "2"}));
@@ -160,8 +172,8 @@ TEST(SectionGrammar, CrLfLineEndsAndNoFinalNewline) {
 }
 
 TEST(SectionGrammar, EmptyText) {
-  EXPECT_TRUE(parseSectionText("", "x").sections.empty());
-  EXPECT_TRUE(parseSectionText("# only a comment\n\n", "x").sections.empty());
+  EXPECT_TRUE(parse("").sections.empty());
+  EXPECT_TRUE(parse("# only a comment\n\n").sections.empty());
 }
 
 TEST(SectionGrammar, RecordBeforeAnyHeaderIsAnError) {
@@ -171,8 +183,60 @@ TEST(SectionGrammar, RecordBeforeAnyHeaderIsAnError) {
   EXPECT_EQ(errorOf("CAMERA 3 4\n"), "test.olp:1: expected a section header before 'CAMERA'");
 }
 
+TEST(SectionGrammar, OnlyKnownNamesAreHeaders) {
+  // A one-word record of upper-case letters (a model named TINY) in a section that takes one.
+  const SectionFile f = parse("ROBOT NAME\nTINY\nJOINTS\n1 2\n");
+  ASSERT_EQ(f.sections.size(), 2u);
+  ASSERT_EQ(f.sections[0].records.size(), 1u);
+  EXPECT_EQ(f.sections[0].records[0][0], "TINY");
+  EXPECT_EQ(f.sections[1].name, "JOINTS");
+  // Anything else shaped like a header and not known is an error naming the nearest name.
+  EXPECT_EQ(errorOf("OBJECT POSITION\n1 0 0 0 0 0 0\n"),
+            "test.olp:1: unknown section 'OBJECT POSITION' (the nearest known one is OBJECT "
+            "POSITIONS)");
+  EXPECT_EQ(errorOf("JOINTS\n1 2\nTOLL\n0 0 179 0 0 0\n"),
+            "test.olp:3: unknown section 'TOLL' (the nearest known one is TOOL)");
+  EXPECT_EQ(errorOf("CAMERAS 2\n"),
+            "test.olp:1: unknown section 'CAMERAS 2' (the nearest known one is CAMERA)");
+  EXPECT_EQ(errorOf("TINY\n"), "test.olp:1: unknown section 'TINY' (the nearest known one is TOOL)");
+  EXPECT_EQ(errorOf("ROBOT NAME\nTINY TOO\n"),
+            "test.olp:2: unknown section 'TINY TOO' (the nearest known one is JOINTS)");
+}
+
+TEST(SectionGrammar, LastLine) {
+  EXPECT_EQ(parse("JOINTS\n1 2\n\n# end\n").last_line, 4);
+  EXPECT_EQ(parse("JOINTS\n1 2").last_line, 2);
+}
+
+TEST(NearestName, ByEditDistance) {
+  EXPECT_EQ(nearestName("FLOR", {"FLOOR", "CHECKS"}), "FLOOR");
+  EXPECT_EQ(nearestName("vte", {"fk", "vet", "path"}), "vet");
+  EXPECT_EQ(nearestName("x", {}), "");
+}
+
+TEST(FormatNumber, SubnormalValues) {
+  // std::stod throws on these; formatting must not.
+  EXPECT_EQ(formatNumber(1e-310), "1e-310");
+  EXPECT_EQ(formatNumber(-4.9406564584124654e-324), "-4.94066e-324");
+  EXPECT_EQ(parseDouble(formatNumber(1e-320)), 1e-320);
+}
+
+TEST(Record, Bounded) {
+  const Record r = parse("JOINTS\n1e6 -1e6 1000001 -1e200 1e-310\n").sections[0].records[0];
+  EXPECT_EQ(r.bounded(0, "x"), 1e6);
+  EXPECT_EQ(r.bounded(1, "x"), -1e6);
+  EXPECT_EQ(r.bounded(4, "x"), 1e-310);
+  try {
+    r.bounded(3, "z");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "x:2: JOINTS: z: expected a value within -1e6..1e6, got -1e200");
+  }
+  EXPECT_THROW(r.bounded(2, "y"), InputError);
+}
+
 Record recordOf(std::string_view text) {
-  return parseSectionText(text, "cells/pallet.olp").sections.at(0).records.at(0);
+  return parse(text, "cells/pallet.olp").sections.at(0).records.at(0);
 }
 
 std::string failureOf(const std::function<void()>& f) {
@@ -215,7 +279,7 @@ TEST(Record, NumberAndInteger) {
 }
 
 TEST(SectionFile, Fail) {
-  const SectionFile f = parseSectionText("JOINTS\n", "a.robot");
+  const SectionFile f = parse("JOINTS\n", "a.robot");
   EXPECT_EQ(failureOf([&] { f.fail(1, "JOINTS: expected at least one joint"); }),
             "a.robot:1: JOINTS: expected at least one joint");
 }
@@ -252,8 +316,91 @@ TEST_F(TextFiles, ReadMissingFileNamesIt) {
 TEST_F(TextFiles, WriteIntoMissingFolderFails) {
   const auto p = dir_ / "no" / "such" / "out.txt";
   EXPECT_EQ(failureOf([&] { writeFileAtomically(p, "x"); }),
-            p.string() + ": cannot write the file");
+            p.string() + ": cannot write the file (No such file or directory)");
   EXPECT_FALSE(std::filesystem::exists(p));
+}
+
+TEST_F(TextFiles, ReadAFolderIsAnError) {
+  EXPECT_EQ(failureOf([&] { readTextFile(dir_); }), dir_.string() + ": is a folder, not a file");
+}
+
+TEST_F(TextFiles, ReplacedFileKeepsItsMode) {
+  namespace fs = std::filesystem;
+  const auto p = dir_ / "secret.txt";
+  writeFileAtomically(p, "old\n");
+  fs::permissions(p, fs::perms::owner_read | fs::perms::owner_write);
+  writeFileAtomically(p, "new\n");
+  EXPECT_EQ(readTextFile(p), "new\n");
+  EXPECT_EQ(fs::status(p).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write);
+}
+
+TEST_F(TextFiles, WritesThroughASymbolicLink) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir_ / "real");
+  writeFileAtomically(dir_ / "real" / "target.txt", "old\n");
+  fs::create_symlink("real/target.txt", dir_ / "link.txt");
+  writeFileAtomically(dir_ / "link.txt", "new\n");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir_ / "link.txt")));
+  EXPECT_EQ(readTextFile(dir_ / "real" / "target.txt"), "new\n");
+  // A dangling link creates its target.
+  fs::create_symlink("real/later.txt", dir_ / "dangling.txt");
+  writeFileAtomically(dir_ / "dangling.txt", "x");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir_ / "dangling.txt")));
+  EXPECT_EQ(readTextFile(dir_ / "real" / "later.txt"), "x");
+}
+
+// A device to write into: as root our own node of it (a broken writer would replace the
+// system's /dev/null), else the system's.
+std::filesystem::path device(const std::filesystem::path& dir, const char* name, int minor) {
+  const auto own = dir / name;
+  if (::geteuid() == 0 && ::mknod(own.c_str(), S_IFCHR | 0666, makedev(1, minor)) == 0) return own;
+  return std::filesystem::path("/dev") / name;
+}
+
+TEST_F(TextFiles, WritesStraightIntoDevicesAndPipes) {
+  namespace fs = std::filesystem;
+  const auto null = device(dir_, "null", 3);
+  const auto full = device(dir_, "full", 7);
+  writeFileAtomically(null, "nothing\n");
+  EXPECT_TRUE(fs::is_character_file(null));
+  const auto fifo = dir_ / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
+  writeFileAtomically(fifo, "through the pipe");
+  char buffer[64] = {};
+  const ssize_t n = ::read(reader, buffer, sizeof buffer);
+  ::close(reader);
+  EXPECT_EQ(std::string(buffer, n > 0 ? static_cast<size_t>(n) : 0), "through the pipe");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  // A device that fails on writing is an error naming it.
+  EXPECT_EQ(failureOf([&] { writeFileAtomically(full, "x"); }),
+            full.string() + ": error while writing the file (No space left on device)");
+}
+
+TEST_F(TextFiles, OutputsAreAllWrittenOrNone) {
+  const auto ok = dir_ / "ok.json";
+  const auto fresh = dir_ / "fresh.json";
+  writeFileAtomically(ok, "before\n");
+  const auto missing = dir_ / "missing" / "r.html";
+  EXPECT_EQ(failureOf([&] {
+              writeFilesAtomically({{ok, "after\n"}, {fresh, "new\n"}, {missing, "<html>"}});
+            }),
+            missing.string() + ": cannot write the file (No such file or directory)");
+  EXPECT_EQ(readTextFile(ok), "before\n");
+  EXPECT_FALSE(std::filesystem::exists(fresh));
+  // A device that fails leaves the files as they were too.
+  const auto full = device(dir_, "full", 7);
+  EXPECT_THROW(writeFilesAtomically({{ok, "after\n"}, {full, "x"}}), InputError);
+  EXPECT_EQ(readTextFile(ok), "before\n");
+  int entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir_))
+    if (e.path() != full) ++entries;
+  EXPECT_EQ(entries, 1);  // no temporary file left
+  writeFilesAtomically({{ok, "after\n"}, {fresh, "new\n"}});
+  EXPECT_EQ(readTextFile(ok), "after\n");
+  EXPECT_EQ(readTextFile(fresh), "new\n");
 }
 
 }  // namespace

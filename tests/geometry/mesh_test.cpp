@@ -201,7 +201,7 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenFile{"parts_short_of_npolygons", "1 4 4 12\n1 3\n" + kVerts + kPolys,
                    "bad.byu:2: the parts cover polygons 1..3, the header says 4 polygons"},
         BrokenFile{"too_few_vertices", "1 4 4 12\n1 4\n0 0 0  1 0 0  0 1\n",
-                   "bad.byu:3: expected 4 vertices (12 numbers), the file ends after 8"},
+                   "bad.byu:3: expected 4 vertices (3 numbers each), the file ends after 8 numbers"},
         BrokenFile{"vertex_not_number", "1 4 4 12\n1 4\n0 0 zero  1 0 0  0 1 0  0 0 1\n" + kPolys,
                    "bad.byu:3: vertex 1: expected a number, got 'zero'"},
         BrokenFile{"index_out_of_range",
@@ -219,6 +219,27 @@ INSTANTIATE_TEST_SUITE_P(
                    "bad.byu:7: expected 5 polygons (header), got 4"},
         BrokenFile{"more_polygons", "1 4 3 9\n1 3\n" + kVerts + kPolys,
                    "bad.byu:7: polygon 4 is beyond the header's 3 polygons"},
+        // Counts and indices at the edges of 64 bits (an ASan heap-buffer-overflow and a
+        // wrapped reserve before), coordinates beyond the workcell.
+        BrokenFile{"index_most_negative",
+                   "1 4 4 12\n1 4\n" + kVerts + "1 3 -9223372036854775808\n",
+                   "bad.byu:4: polygon 1: vertex index 9223372036854775808 out of range 1..4"},
+        BrokenFile{"index_most_positive", "1 4 4 12\n1 4\n" + kVerts + "9223372036854775807\n",
+                   "bad.byu:4: polygon 1: vertex index 9223372036854775807 out of range 1..4"},
+        BrokenFile{"vertex_count_near_2_63", "1 9223372036854775807 4 12\n1 4\n" + kVerts + kPolys,
+                   "bad.byu:7: expected 9223372036854775807 vertices (3 numbers each), the file "
+                   "ends after 24 numbers"},
+        BrokenFile{"vertex_count_times_3_wraps", "1 6148914691236517206 4 12\n1 4\n" + kVerts,
+                   "bad.byu:3: expected 6148914691236517206 vertices (3 numbers each), the file "
+                   "ends after 12 numbers"},
+        BrokenFile{"polygon_count_near_2_63",
+                   "1 4 9223372036854775807 12\n1 9223372036854775807\n" + kVerts + kPolys,
+                   "bad.byu:7: expected 9223372036854775807 polygons (header), got 4"},
+        BrokenFile{"part_count_near_2_63", "9223372036854775807 4 9223372036854775807 12\n1 4\n",
+                   "bad.byu:2: expected 9223372036854775807 part lines (first_polygon "
+                   "last_polygon) after the header, the file ends after 1"},
+        BrokenFile{"far_vertex", "1 4 4 12\n1 4\n0 0 0  1 0 0  0 1e200 0  0 0 1\n" + kPolys,
+                   "bad.byu:3: vertex 3: expected a coordinate within -1e6..1e6, got 1e200"},
         BrokenFile{"edges_disagree", "1 4 4 10\n1 4\n" + kVerts + kPolys,
                    "bad.byu:7: the connectivity list has 12 entries, the header says 10 edges"}),
     [](const ::testing::TestParamInfo<BrokenFile>& info) { return std::string(info.param.what); });

@@ -452,6 +452,20 @@ TEST_F(CellFile, LoadsAFileWithPathsRelativeToItsFolder) {
   EXPECT_EQ(inputErrorOf([&] { loadCell(missing, loadTiny); }), missing + ": cannot read the file");
 }
 
+TEST_F(CellFile, SubnormalNumbersReadAndWriteBack) {
+  // Writing them went through std::stod, which throws on subnormal values.
+  const Cell c = parse("FLOOR\n1e-310\nCHECKS\nclearance 1e-320\n");
+  EXPECT_EQ(*c.floor_z, 1e-310);
+  EXPECT_EQ(c.checks.clearance, 1e-320);
+  const Cell back = parse(writeCell(c));
+  EXPECT_EQ(*back.floor_z, 1e-310);
+  EXPECT_EQ(back.checks.clearance, 1e-320);
+}
+
+TEST_F(CellFile, LastLineIsKept) {
+  EXPECT_EQ(parse("FLOOR\n0\n\n# end\n").last_line, 4);
+}
+
 TEST_F(CellFile, WriterRefusesWhatNoFileCanHold) {
   Cell c;
   Object o;
@@ -475,6 +489,8 @@ TEST_P(BrokenCellFile, IsAnInputErrorWithFileAndLine) {
   TempDir dir;
   dir.write("three.byu", kThreeParts);
   dir.write("broken.byu", "1 4 4\n");
+  dir.write("minint.byu", "1 3 1 3\n1 1\n0 0 0 1 0 0 0 1 0\n1 2 -9223372036854775808\n");
+  std::filesystem::create_directories(dir.str() + "/sub");
   std::string expected = GetParam().error;
   if (auto at = expected.find("{dir}"); at != std::string::npos) expected.replace(at, 5, dir.str());
   EXPECT_EQ(inputErrorOf([&] { parseCell(GetParam().text, "bad.olp", dir.str(), loadTiny); }),
@@ -492,9 +508,41 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCell{"record_before_header", "1 box 1 1 1\n",
                    "bad.olp:1: expected a section header before '1'"},
         BrokenCell{"unknown_section", "# a comment\nGRAVITY\n9.81\n",
-                   "bad.olp:2: unknown section 'GRAVITY'"},
+                   "bad.olp:2: unknown section 'GRAVITY' (the nearest known one is CAMERA)"},
         BrokenCell{"unknown_indexed_section", "MATERIALS 2\n",
                    "bad.olp:1: unknown section 'MATERIALS 2'"},
+        // Only the known names are headers; the nearest is named.
+        BrokenCell{"misspelt_section", kBox + "OBJECT POSITION\n1 0 0 0 0 0 0\n",
+                   "bad.olp:3: unknown section 'OBJECT POSITION' (the nearest known one is "
+                   "OBJECT POSITIONS)"},
+        BrokenCell{"upper_case_word_in_a_section", "FLOOR\nOFF\n",
+                   "bad.olp:2: unknown section 'OFF' (the nearest known one is FLOOR)"},
+        // Numbers far beyond a workcell (FCL asserted on 1e200, distances failed at 1e160).
+        BrokenCell{"far_position", kBox + "OBJECT POSITIONS\n1 1e160 0 0 0 0 0\n",
+                   "bad.olp:4: OBJECT POSITIONS: x: expected a value within -1e6..1e6, got "
+                   "1e160"},
+        BrokenCell{"far_angle", kBox + "OBJECT POSITIONS\n1 0 0 0 0 0 -2e200\n",
+                   "bad.olp:4: OBJECT POSITIONS: rx: expected a value within -1e6..1e6, got "
+                   "-2e200"},
+        BrokenCell{"huge_box", "OBJECT GEOMETRY\n1 box 1 1e308 1\n",
+                   "bad.olp:2: OBJECT GEOMETRY: LY: expected a value within -1e6..1e6, got "
+                   "1e308"},
+        BrokenCell{"huge_sphere", "OBJECT GEOMETRY\n1 sphere 1000001\n",
+                   "bad.olp:2: OBJECT GEOMETRY: R: expected a value within -1e6..1e6, got "
+                   "1000001"},
+        BrokenCell{"far_floor", "FLOOR\n-1e200\n",
+                   "bad.olp:2: FLOOR: Z: expected a value within -1e6..1e6, got -1e200"},
+        BrokenCell{"far_robot", kRobot + "ROBOT POSITIONS\n1 BS 0 0 1e7 0 0 0\n",
+                   "bad.olp:4: ROBOT POSITIONS: z: expected a value within -1e6..1e6, got 1e7"},
+        BrokenCell{"huge_clearance", "CHECKS\nclearance 1e300\n",
+                   "bad.olp:2: CHECKS: clearance: expected a value within -1e6..1e6, got "
+                   "1e300"},
+        BrokenCell{"byu_index_most_negative", "OBJECT GEOMETRY\n1 minint.byu\n",
+                   "bad.olp:2: OBJECT GEOMETRY: mesh file 'minint.byu': {dir}/minint.byu:4: "
+                   "polygon 1: vertex index 9223372036854775808 out of range 1..3"},
+        BrokenCell{"mesh_is_a_folder", "OBJECT GEOMETRY\n1 sub\n",
+                   "bad.olp:2: OBJECT GEOMETRY: mesh file 'sub': {dir}/sub: cannot read the "
+                   "mesh: not a regular file"},
         BrokenCell{"duplicate_section", "FLOOR\n0\nFLOOR\n1\n",
                    "bad.olp:3: duplicate section FLOOR (first on line 1)"},
         BrokenCell{"duplicate_camera", "CAMERA 1\nfovy 350\nCAMERA 1\nfovy 300\n",

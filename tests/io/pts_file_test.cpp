@@ -192,10 +192,24 @@ INSTANTIATE_TEST_SUITE_P(
     Table, BrokenPointsFile,
     ::testing::Values(
         BrokenProgram{"unknown_section", "POINTS\n1 1 0\n",
-                      "bad.pts:1: unknown section 'POINTS' (expected JOINT ANGLES or OBJECT "
-                      "STATUS)"},
+                      "bad.pts:1: unknown section 'POINTS' (the nearest known one is JOINT "
+                      "ANGLES)"},
+        BrokenProgram{"misspelt_section", kTwo + "OBJECT STATE\n",
+                      "bad.pts:4: unknown section 'OBJECT STATE' (the nearest known one is "
+                      "OBJECT STATUS)"},
         BrokenProgram{"missing_joint_angles", kOs + "1 1 0 0\n",
-                      "bad.pts:1: missing section JOINT ANGLES"},
+                      "bad.pts:2: missing section JOINT ANGLES"},
+        // Joint values far beyond any joint's travel: `olp path` reported no motion at 1e308
+        // and ran out of memory at 1e15.
+        BrokenProgram{"huge_joint", kJa + "1 1 0 9 1 1e308 0 0 0 0 0 0\n",
+                      "bad.pts:2: JOINT ANGLES: j1: expected a value within -1e6..1e6, got "
+                      "1e308"},
+        BrokenProgram{"large_joint", kJa + pt(1, 1, 0) + "2 2 0 9 1 0 0 1e15 0 0 0 0\n",
+                      "bad.pts:3: JOINT ANGLES: j3: expected a value within -1e6..1e6, got "
+                      "1e15"},
+        BrokenProgram{"huge_grip", kJa + "1 1 0 9 1 0 0 0 0 0 0 1e300\n",
+                      "bad.pts:2: JOINT ANGLES: grip: expected a value within -1e6..1e6, got "
+                      "1e300"},
         BrokenProgram{"no_points", kJa, "bad.pts:1: JOINT ANGLES: expected at least one point"},
         BrokenProgram{"duplicate_section", kTwo + kJa + pt(1, 1, 0),
                       "bad.pts:4: duplicate section JOINT ANGLES"},

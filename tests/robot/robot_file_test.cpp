@@ -30,6 +30,15 @@ std::string errorOf(const std::string& text) {
   return "(no error)";
 }
 
+TEST(RobotFile, AModelNamedInOneUpperCaseWord) {
+  // TINY reads like a section header; under ROBOT NAME (and IK) it is the record.
+  const RobotModel m =
+      parseRobotModel("ROBOT NAME\nTINY\nIK\nRVM\n" + kJoints + kAccel, "test.robot", "");
+  EXPECT_EQ(m.name, "TINY");
+  EXPECT_EQ(m.ik, "RVM");
+  EXPECT_EQ(m.dof(), 2);
+}
+
 TEST(RobotFile, MinimalModel) {
   const RobotModel m = parseRobotModel(kGood, "test.robot", "");
   EXPECT_EQ(m.name, "TEST1");
@@ -141,13 +150,24 @@ std::vector<BrokenCase> brokenCases() {
        "test.robot:4: JOINTS: vmax must be positive, got 0"},
       {"empty JOINTS", kName + "JOINTS\n" + kAccel,
        "test.robot:3: JOINTS: expected at least one joint"},
-      {"unknown section", kGood + "CAMERA\n", "test.robot:9: unknown section 'CAMERA'"},
+      {"unknown section", kGood + "CAMERA\n",
+       "test.robot:9: unknown section 'CAMERA' (the nearest known one is JOINTS)"},
       {"section with an index", kGood + "JOINTS 2\n", "test.robot:9: unknown section 'JOINTS 2'"},
+      {"misspelt section", kGood + "CONTROLER FRAME\n0 0 0 90 0 0\n",
+       "test.robot:9: unknown section 'CONTROLER FRAME' (the nearest known one is CONTROLLER "
+       "FRAME)"},
       {"duplicate section", kGood + j1, "test.robot:9: duplicate section JOINTS"},
-      {"missing JOINTS", kName + kAccel, "test.robot: missing section JOINTS"},
-      {"missing ACCELERATION", kName + kJoints, "test.robot: missing section ACCELERATION"},
-      {"missing ROBOT NAME", kJoints + kAccel, "test.robot: missing section ROBOT NAME"},
-      {"empty file", "", "test.robot: missing section ROBOT NAME"},
+      // A missing section is missed at the file's last line.
+      {"missing JOINTS", kName + kAccel, "test.robot:5: missing section JOINTS"},
+      {"missing ACCELERATION", kName + kJoints, "test.robot:5: missing section ACCELERATION"},
+      {"missing ROBOT NAME", kJoints + kAccel, "test.robot:6: missing section ROBOT NAME"},
+      {"empty file", "", "test.robot:1: missing section ROBOT NAME"},
+      {"far link", kGood + "LINKS\nbase 0 0 0 1e200 0 0 0 box 1 1 1\n",
+       "test.robot:10: LINKS: z: expected a value within -1e6..1e6, got 1e200"},
+      {"huge link box", kGood + "LINKS\nbase 0 0 0 0 0 0 0 box 1 1e308 1\n",
+       "test.robot:10: LINKS: LY: expected a value within -1e6..1e6, got 1e308"},
+      {"huge joint offset", kName + "JOINTS\n1 0 1e160 300 0 R -150 150 120 waist\n" + kAccel,
+       "test.robot:4: JOINTS: a: expected a value within -1e6..1e6, got 1e160"},
       {"empty ROBOT NAME", "ROBOT NAME\n" + kJoints + kAccel,
        "test.robot:1: ROBOT NAME: expected one record, got 0"},
       {"name of two words", "ROBOT NAME\nTEST1 TEST2\n" + kJoints + kAccel,
@@ -244,7 +264,7 @@ TEST(RobotFile, LoadFromDisk) {
     loadRobotModel(p.string());
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), p.string() + ": missing section ACCELERATION");
+    EXPECT_EQ(std::string(e.what()), p.string() + ":5: missing section ACCELERATION");
   }
   fs::remove_all(dir);
   try {

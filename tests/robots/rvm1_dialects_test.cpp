@@ -83,14 +83,19 @@ TEST(Rvm1Dialects, BasicProgramWrapsTheSameCommands) {
 TEST(Rvm1Dialects, AProgramOf630PointsIsRefused) {
   Program p;
   p.path = "long.pts";
-  for (int i = 1; i <= 630; ++i) p.points.push_back(pt(i, {0, 0, 0, 90, 0, 0}, 0, 5, true));
+  for (int i = 1; i <= 630; ++i) {
+    p.points.push_back(pt(i, {0, 0, 0, 90, 0, 0}, 0, 5, true));
+    p.lines.push_back(i + 3);  // as read from a file: the error names point 630's line
+  }
   try {
     robots::exportProgram(robot(), p, "movemaster");
     FAIL() << "expected an error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "long.pts: the program has 630 points; the RV-M1 holds positions 1..629");
+    EXPECT_STREQ(e.what(),
+                 "long.pts:633: the program has 630 points; the RV-M1 holds positions 1..629");
   }
   p.points.pop_back();
+  p.lines.pop_back();
   EXPECT_NO_THROW(robots::exportProgram(robot(), p, "movemaster"));
 }
 
@@ -101,12 +106,13 @@ TEST(Rvm1Dialects, ViaPointsAreRefusedUnlessExportedAsStops) {
               pt(2, {10, 0, 0, 90, 0, 0}, 0, 5, true, 1, 1),
               pt(3, {20, 0, 0, 90, 0, 0}, 0, 5, true, 2, 1),
               pt(4, {30, 0, 0, 90, 0, 0}, 0, 5, true, 0, 2)};
+  p.lines = {5, 6, 7, 8};  // the error names the first via point's line
   try {
     robots::exportProgram(robot(), p, "rvm1-basic");
     FAIL() << "expected an error";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "via.pts: via points 2, 3: the RV-M1 controller cannot pass through via points "
+                 "via.pts:6: via points 2, 3: the RV-M1 controller cannot pass through via points "
                  "(export them as ordinary stops with --vias-as-stops)");
   }
   robots::ExportOptions o;

@@ -35,6 +35,37 @@ grep -q '^PASS .*/near-miss  (verdict warn, 1 finding, ' <<<"$out" || fail "no P
 counts=$(junit_counts "$tmp/junit.xml") || fail "bad JUnit XML"
 [ "$counts" = "2 0 " ] || fail "JUnit counts '$counts'"
 
+# --shard K/N: every N-th scene in path order from the K-th; the shards' JUnit files together
+# hold every scene once.
+out=$("$olp" regress "$tmp/s" --shard 1/2 --junit "$tmp/shard1.xml" 2>&1); rc=$?
+[ "$rc" -eq 0 ] || fail "shard 1/2: exit $rc: $out"
+[ "$(grep -c '^PASS' <<<"$out")" -eq 1 ] && grep -q '^PASS .*/crush ' <<<"$out" \
+  || fail "shard 1/2 should run crush alone: $out"
+out=$("$olp" regress "$tmp/s" --shard 2/2 --junit "$tmp/shard2.xml" 2>&1); rc=$?
+[ "$rc" -eq 0 ] || fail "shard 2/2: exit $rc: $out"
+[ "$(grep -c '^PASS' <<<"$out")" -eq 1 ] && grep -q '^PASS .*/near-miss ' <<<"$out" \
+  || fail "shard 2/2 should run near-miss alone: $out"
+merged=$(python3 - "$tmp/shard1.xml" "$tmp/shard2.xml" <<'PY'
+import sys, xml.etree.ElementTree as ET
+names = []
+for f in sys.argv[1:]:
+    suite = ET.parse(f).getroot().find("testsuite")
+    assert suite.get("name").startswith("olp regress (shard "), suite.get("name")
+    names += [c.get("name").rsplit("/", 1)[1] for c in suite.findall("testcase")]
+print(" ".join(sorted(names)))
+PY
+) || fail "shard JUnit files do not parse"
+[ "$merged" = "crush near-miss" ] || fail "merged shards hold '$merged'"
+out=$("$olp" regress "$tmp/s" --shard 3/3 2>&1); rc=$?
+[ "$rc" -eq 0 ] && [ "$(tail -n 1 <<<"$out")" = "0 passed, 0 failed" ] \
+  || fail "an empty shard is no failure: exit $rc: $out"
+for bad in 0/2 3/2 2 a/b 1/0; do
+  out=$("$olp" regress "$tmp/s" --shard "$bad" 2>&1); rc=$?
+  [ "$rc" -eq 2 ] || fail "--shard $bad: exit $rc, expected 2"
+  grep -q "^olp: --shard: expected K/N with 1 <= K <= N (2/4), got '$bad'$" <<<"$out" \
+    || fail "--shard $bad message: $out"
+done
+
 # The near miss's outcome changes: its expectation says pass; a <tag> in a name to escape.
 python3 - "$tmp/s/near-miss/expect.json" <<'PY'
 import json, sys

@@ -1,0 +1,219 @@
+#!/usr/bin/env bash
+# Bad input and hostile use of the `olp` command, one case a row: outputs into devices, pipes,
+# links and full disks, files that are folders, numbers far out of range, unknown words.
+# Each case checks the exit status and the message by its text. Usage: hostile_test.sh OLP CASE
+set -u
+olp=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")  # cases change the working folder
+case_name=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+scene=$root/scenes/pick-place
+cell=$scene/pick-place.olp
+prog=$scene/pick-place.pts
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# Runs olp, keeping stdout, stderr and the exit status in $out, $err, $rc.
+run() {
+  local e
+  e=$(mktemp)
+  out=$("$olp" "$@" 2>"$e")
+  rc=$?
+  err=$(cat "$e")
+  rm -f "$e"
+}
+expect() {  # expect RC MESSAGE: the exit status and the whole of standard error
+  [ "$rc" -eq "$1" ] || fail "exit $rc, expected $1: $err"
+  [ "$err" = "$2" ] || fail "message: '$err', expected '$2'"
+}
+
+# A copy of the pick-place cell with `sed` expressions applied; prints its path.
+cell_with() {
+  local c=$tmp/cell.olp
+  sed "$@" "$cell" >"$c"
+  echo "$c"
+}
+line_of() { grep -n -- "$1" "$2" | head -n 1 | cut -d: -f1; }  # first line holding TEXT in FILE
+mode_of() { stat -c %a "$1"; }
+
+case $case_name in
+  output_keeps_mode)
+    printf 'old\n' >"$tmp/r.json"
+    chmod 600 "$tmp/r.json"
+    run vet "$cell" "$prog" --no-physics --json "$tmp/r.json"
+    [ "$rc" -eq 0 ] || fail "exit $rc: $err"
+    [ "$(mode_of "$tmp/r.json")" = 600 ] || fail "mode became $(mode_of "$tmp/r.json")"
+    grep -q '"verdict"' "$tmp/r.json" || fail "not the report: $(head -c 200 "$tmp/r.json")"
+    ;;
+  output_through_symlink)
+    mkdir "$tmp/real"
+    ln -s real/prog.bas "$tmp/link.bas"
+    run export "$cell" "$prog" --dialect rvm1-basic --no-physics -o "$tmp/link.bas"
+    [ "$rc" -eq 0 ] || fail "exit $rc: $err"
+    [ -L "$tmp/link.bas" ] || fail "the link was replaced by a file"
+    grep -q 'PD' "$tmp/real/prog.bas" || fail "the link's target holds no program"
+    ;;
+  output_into_device)
+    # As root a broken writer would replace /dev/null itself: use a null device of our own.
+    dev=/dev/null
+    if [ "$(id -u)" -eq 0 ] && mknod "$tmp/null" c 1 3 2>/dev/null; then dev=$tmp/null; fi
+    run vet "$cell" "$prog" --no-physics --json "$dev" --html "$dev"
+    [ "$rc" -eq 0 ] || fail "exit $rc: $err"
+    [ -c "$dev" ] || fail "$dev is no longer a device"
+    ls -a "$(dirname "$dev")" | grep -q '^\.null\.tmp' && fail "a temporary file was left beside $dev"
+    ;;
+  output_into_pipe)
+    mkfifo "$tmp/fifo"
+    cat "$tmp/fifo" >"$tmp/from-pipe" &
+    reader=$!
+    run path "$cell" "$prog" --csv "$tmp/fifo"
+    wait "$reader"
+    [ "$rc" -eq 0 ] || fail "exit $rc: $err"
+    [ -p "$tmp/fifo" ] || fail "the pipe was replaced by a file"
+    [ "$(head -n 1 "$tmp/from-pipe")" = "t,j1,j2,j3,j4,j5,j6,grip" ] || fail "pipe got: $(head -n 2 "$tmp/from-pipe")"
+    ;;
+  output_missing_folder)
+    run export "$cell" "$prog" --dialect movemaster --no-physics -o "$tmp/no/such/p.txt"
+    expect 2 "olp: $tmp/no/such/p.txt: cannot write the file (No such file or directory)"
+    ;;
+  stdout_full)
+    for args in "export $cell $prog --dialect rvm1-basic --no-physics" "info $cell" \
+                "path $cell $prog --csv -" "fk --robot rvm1 --joints 0,0,0,90,0"; do
+      # shellcheck disable=SC2086
+      "$olp" $args >/dev/full 2>"$tmp/err"; rc=$?
+      [ "$rc" -eq 2 ] || fail "$args > /dev/full: exit $rc, expected 2"
+      grep -q '^olp: error while writing standard output' "$tmp/err" \
+        || fail "$args > /dev/full: $(cat "$tmp/err")"
+    done
+    ;;
+  html_to_stdout)
+    cd "$tmp" || exit 1
+    run vet "$cell" "$prog" --no-physics --html -
+    [ "$rc" -eq 0 ] || fail "exit $rc: $err"
+    [ ! -e "$tmp/-" ] || fail "wrote a file named '-'"
+    [[ $out == "<!DOCTYPE html>"* ]] || fail "standard output: $(head -c 100 <<<"$out")"
+    grep -q '^verdict:' <<<"$out" && fail "the text report was mixed into the page"
+    ;;
+  outputs_all_or_none)
+    run vet "$cell" "$prog" --no-physics --json "$tmp/ok.json" --html "$tmp/missing/r.html"
+    expect 2 "olp: $tmp/missing/r.html: cannot write the file (No such file or directory)"
+    [ ! -e "$tmp/ok.json" ] || fail "ok.json was written though r.html could not be"
+    ;;
+  clearance_not_finite)
+    for v in inf nan 1e308 -1; do
+      run vet "$cell" "$prog" --clearance "$v"
+      [ "$rc" -eq 2 ] || fail "--clearance $v: exit $rc: $err"
+      [[ $err == "olp: --clearance: expected a distance in 0..1e6 mm, got "* ]] \
+        || fail "--clearance $v: $err"
+    done
+    ;;
+  unknown_subcommand)
+    run vte "$cell" "$prog"
+    expect 2 "olp: unknown subcommand 'vte' (the nearest is vet; subcommands: fk, ik, info, path, export, vet, regress)
+Run 'olp --help' for usage."
+    ;;
+  folder_as_cell)
+    run info "$scene"
+    expect 2 "olp: $scene: is a folder, not a file"
+    run vet "$scene" "$prog"
+    expect 2 "olp: $scene: is a folder, not a file"
+    run vet "$cell" "$scene"
+    expect 2 "olp: $scene: is a folder, not a file"
+    ;;
+  relative_robot_path)
+    # A model file beside the cell, named relative to it, from another working folder; the
+    # model is named TINY, one upper-case word like a section header.
+    mkdir -p "$tmp/cell/models" "$tmp/elsewhere"
+    sed 's/^RVM1$/TINY/' "$root/robots/rvm1/rvm1.robot" >"$tmp/cell/models/tiny.robot"
+    sed 's/^1 RVM1$/1 models\/tiny.robot/' "$cell" >"$tmp/cell/c.olp"
+    cd "$tmp/elsewhere" || exit 1
+    run info "$tmp/cell/c.olp"
+    [ "$rc" -eq 0 ] || fail "exit $rc: $err"
+    grep -q 'TINY' <<<"$out" || fail "the model's name is not TINY: $out"
+    ;;
+  subnormal_numbers)
+    c=$(cell_with -e 's/^-20$/1e-310/' -e 's/^clearance 5$/clearance 1e-320/')
+    run info "$c"
+    [ "$rc" -eq 0 ] || fail "info: exit $rc: $err"
+    grep -q '1e-310' <<<"$out" || fail "info does not show the floor at 1e-310: $out"
+    run vet "$c" "$prog" --no-physics
+    [ "$rc" -le 1 ] || fail "vet: exit $rc: $err"
+    ;;
+  far_coordinates)
+    c=$(cell_with 's/^2 -160.0 220.0 0.0 /2 1e160 220.0 0.0 /')
+    run vet "$c" "$prog"
+    expect 2 "olp: $c:$(line_of '^2 1e160' "$c"): OBJECT POSITIONS: x: expected a value within -1e6..1e6, got 1e160"
+    c=$(cell_with 's/^3 box 30 30 30$/3 box 1e308 30 30/')
+    run info "$c"
+    expect 2 "olp: $c:$(line_of '^3 box 1e308' "$c"): OBJECT GEOMETRY: LX: expected a value within -1e6..1e6, got 1e308"
+    c=$(cell_with 's/^-20$/-2e200/')
+    run info "$c"
+    expect 2 "olp: $c:$(line_of '^-2e200' "$c"): FLOOR: Z: expected a value within -1e6..1e6, got -2e200"
+    ;;
+  ik_fk_huge)
+    run ik --robot rvm1 --pose 250,0,-39,1e308,0
+    expect 2 "olp: --pose: expected values within -1e6..1e6, got 1e+308"
+    run fk --robot rvm1 --joints 0,0,0,1e308,0
+    expect 2 "olp: --joints: expected values within -1e6..1e6, got 1e+308"
+    ;;
+  path_huge_joints)
+    for v in 1e308 1e15; do
+      awk -v v="$v" '/^OBJECT STATUS/{ s = 1 } !s && /^ *3 /{ $6 = v } { print }' "$prog" >"$tmp/p.pts"
+      run path "$cell" "$tmp/p.pts"
+      expect 2 "olp: $tmp/p.pts:$(grep -n "^3 .* $v " "$tmp/p.pts" | cut -d: -f1): JOINT ANGLES: j1: expected a value within -1e6..1e6, got $v"
+    done
+    ;;
+  path_csv_bounded)
+    # A long path at a high rate is refused, not written row by row into gigabytes.
+    awk '/^OBJECT STATUS/{ s = 1 } !s && /^ *3 /{ $6 = "900000" } { print }' "$prog" >"$tmp/p.pts"
+    run path "$cell" "$tmp/p.pts" --csv "$tmp/p.csv" --fps 10000
+    [ "$rc" -eq 2 ] || fail "exit $rc: $err"
+    [[ $err == "olp: --csv: the path's "*" s at 10000 fps are more than 1000000 frames" ]] || fail "message: $err"
+    [ ! -e "$tmp/p.csv" ] || fail "a CSV was written"
+    ;;
+  cell_without_robot)
+    c=$(cell_with -e '/^ROBOT MODELS$/d' -e '/^1 RVM1$/d' -e '/^ROBOT POSITIONS$/,/^1 BS/d')
+    n=$(wc -l <"$c")
+    for cmd in path vet export; do
+      run "$cmd" "$c" "$prog" --dialect movemaster
+      [ "$cmd" = export ] || run "$cmd" "$c" "$prog"
+      expect 2 "olp: $c:$n: the cell has no robot (no ROBOT MODELS section)"
+    done
+    ;;
+  byu_index_out_of_range)
+    printf '1 3 1 3\n1 1\n0 0 0 1 0 0 0 1 0\n1 2 -9223372036854775808\n' >"$tmp/m.byu"
+    c=$(cell_with 's/^4 box 30 30 30$/4 m.byu/')
+    run info "$c"
+    expect 2 "olp: $c:$(line_of '^4 m.byu' "$c"): OBJECT GEOMETRY: mesh file 'm.byu': $tmp/m.byu:4: polygon 1: vertex index 9223372036854775808 out of range 1..3"
+    printf '1 9223372036854775807 1 3\n1 1\n0 0 0 1 0 0 0 1 0\n1 2 -3\n' >"$tmp/m.byu"
+    run info "$c"
+    expect 2 "olp: $c:$(line_of '^4 m.byu' "$c"): OBJECT GEOMETRY: mesh file 'm.byu': $tmp/m.byu:4: expected 9223372036854775807 vertices (3 numbers each), the file ends after 12 numbers"
+    printf '1 6148914691236517206 1 3\n1 1\n0 0 0 1 0 0 0 1 0\n1 2 -3\n' >"$tmp/m.byu"
+    run info "$c"
+    expect 2 "olp: $c:$(line_of '^4 m.byu' "$c"): OBJECT GEOMETRY: mesh file 'm.byu': $tmp/m.byu:4: expected 6148914691236517206 vertices (3 numbers each), the file ends after 12 numbers"
+    ;;
+  vet_deterministic)
+    # The same report byte for byte on every run, less the timings.
+    for scene_dir in pick-place pallet physics/pyramid; do
+      c=$(ls "$root/scenes/$scene_dir"/*.olp)
+      p=$(ls "$root/scenes/$scene_dir"/*.pts)
+      for k in 1 2 3; do
+        "$olp" vet "$c" "$p" --json "$tmp/r$k.json" --html "$tmp/r$k.html" >"$tmp/r$k.txt" 2>&1
+        sed -i -E 's/"elapsed_ms": [0-9.e+-]+/"elapsed_ms": T/' "$tmp/r$k.json"
+        sed -i -E 's/, [0-9.]+ ms\)$/, T ms)/' "$tmp/r$k.txt"
+        sed -i -E 's/[0-9.]+ ms/T ms/g' "$tmp/r$k.html"
+      done
+      for k in 2 3; do
+        for ext in json txt html; do
+          cmp -s "$tmp/r1.$ext" "$tmp/r$k.$ext" \
+            || fail "$scene_dir: run $k's $ext report differs: $(diff "$tmp/r1.$ext" "$tmp/r$k.$ext" | head -n 10)"
+        done
+      done
+    done
+    ;;
+  *)
+    fail "no such case '$case_name'"
+    ;;
+esac
+echo ok
