@@ -26,12 +26,13 @@ void addVetOptions(CLI::App& app, VetOptions& o) {
 
 vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& cell_path,
                       const std::string& program_path, const VetOptions& o) {
-  if (cell.robots.empty()) throw InputError(cell_path, 0, "the cell has no robot");
+  requireRobot(cell);
   vet::VetSettings s;
   s.checks = cell.checks;
   if (o.clearance) {
-    if (!(*o.clearance >= 0))
-      throw InputError(fmt::format("--clearance: expected a distance >= 0, got {}", *o.clearance));
+    if (!(*o.clearance >= 0 && *o.clearance <= kMaxMagnitude))  // the cell's own range
+      throw InputError(
+          fmt::format("--clearance: expected a distance in 0..1e6 mm, got {}", *o.clearance));
     s.checks.clearance = *o.clearance;
   }
   if (o.no_physics) s.checks.physics = false;
@@ -80,8 +81,9 @@ Command addVet(CLI::App& parent) {
             const Program prog = loadProgramFor(o->program, cell);
             const vet::VetResult v = runVet(cell, prog, o->cell, o->program, o->vet);
             const Report& r = v.report;
-            if (!o->json.empty()) writeOutput(o->json, reportJson(r));
-            if (!o->html.empty()) writeOutput(o->html, reportHtml(r, v.trace));
+            // All the outputs or none of them.
+            writeOutputs({{o->json, o->json.empty() ? std::string() : reportJson(r)},
+                          {o->html, o->html.empty() ? std::string() : reportHtml(r, v.trace)}});
             if (o->json != "-" && o->html != "-") std::cout << reportText(r);
             return vetExit(r, o->vet.strict);
           }};
