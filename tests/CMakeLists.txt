@@ -1,6 +1,8 @@
 # One test executable for the whole tree. The test files mirror engine/ and robots/ file for
 # file; a part of the engine adds its tests by appending to OLP_TEST_SOURCES.
 find_package(GTest REQUIRED)
+# The closed-form box-box distance is checked against FCL's own GJK.
+find_package(fcl REQUIRED)
 include(GoogleTest)
 
 set(OLP_TEST_SOURCES
@@ -18,7 +20,8 @@ set(OLP_TEST_SOURCES
 # engine/geometry and engine/io: meshes, the .olp and .pts files.
 list(APPEND OLP_TEST_SOURCES geometry/mesh_test.cpp io/olp_file_test.cpp io/pts_file_test.cpp)
 
-# engine/collision: FCL distances (checked against Bullet), the collision world.
+# engine/collision: FCL distances (checked against Bullet), the closed-form box-box distance
+# (checked against FCL), the collision world.
 list(APPEND OLP_TEST_SOURCES collision/distance_test.cpp collision/world_test.cpp)
 
 # engine/path and the RV-M1's device code: splines, timing, held objects, dialects.
@@ -47,7 +50,7 @@ set_source_files_properties(studio/studio_test.cpp studio/commands_test.cpp PROP
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(olp_tests PRIVATE olp::robots olp::io olp::collision
                       olp::collision_bullet_reference olp::vet olp::report_html olp::studio GTest::gtest_main
-                      olp_warnings)
+                      fcl olp_warnings)
 gtest_discover_tests(olp_tests DISCOVERY_TIMEOUT 60)
 
 # The `olp` command, run as a user runs it: one ctest test per case of cli/cli_test.sh.

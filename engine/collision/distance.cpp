@@ -16,6 +16,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -332,6 +333,105 @@ DistanceResult penetration(const Geometry& a, const fcl::Transform3d& tf_a, cons
 
 }  // namespace
 
+namespace {
+
+// The closest points of segments [p0, p1] and [q0, q1] (Ericson, Real-Time Collision
+// Detection, 5.1.9), as the squared distance.
+double segmentSegment(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, Vec3& cp,
+                      Vec3& cq) {
+  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  const double c = d1.dot(r), b = d1.dot(d2);
+  const double denom = a * e - b * b;
+  double s = denom > 1e-12 * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+  double t = (b * s + f) / e;
+  if (t < 0) {
+    t = 0;
+    s = std::clamp(-c / a, 0.0, 1.0);
+  } else if (t > 1) {
+    t = 1;
+    s = std::clamp((b - c) / a, 0.0, 1.0);
+  }
+  cp = p0 + d1 * s;
+  cq = q0 + d2 * t;
+  return (cp - cq).squaredNorm();
+}
+
+// Whether two boxes (half extents ha, hb; B's centre frame in A's is R, T) are apart: some of
+// the 15 axes of the separating-axis test separates them (Gottschalk's OBB test).
+bool boxesApart(const Vec3& ha, const Vec3& hb, const Mat3& R, const Vec3& T) {
+  const Mat3 AR = R.cwiseAbs().array() + 1e-12;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(T[i]) > ha[i] + AR.row(i).dot(hb)) return true;
+  for (int j = 0; j < 3; ++j)
+    if (std::abs(T.dot(R.col(j))) > AR.col(j).dot(ha) + hb[j]) return true;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double ra = ha[i1] * AR(i2, j) + ha[i2] * AR(i1, j);
+      const double rb = hb[j1] * AR(i, j2) + hb[j2] * AR(i, j1);
+      if (std::abs(T[i2] * R(i1, j) - T[i1] * R(i2, j)) > ra + rb) return true;
+    }
+  return false;
+}
+
+// The corners of a box of half extents h about its centre, corner k at (+-x, +-y, +-z) by
+// k's bits; its 12 edges as corner pairs.
+std::array<Vec3, 8> corners(const Vec3& h, const Mat3& R = Mat3::Identity(),
+                            const Vec3& T = Vec3::Zero()) {
+  std::array<Vec3, 8> c;
+  for (int k = 0; k < 8; ++k)
+    c[static_cast<size_t>(k)] =
+        R * Vec3(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z()) + T;
+  return c;
+}
+constexpr std::array<std::array<int, 2>, 12> kBoxEdges = {{{0, 1}, {2, 3}, {4, 5}, {6, 7},
+                                                           {0, 2}, {1, 3}, {4, 6}, {5, 7},
+                                                           {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
+
+}  // namespace
+
+std::optional<DistanceResult> boxBoxDistance(const Vec3& size_a, const Pose& X_SA,
+                                             const Vec3& size_b, const Pose& X_SB) {
+  // In A's centre frame: B's centre frame is (R, T).
+  const Vec3 ha = size_a / 2, hb = size_b / 2;
+  const Pose C_A = X_SA * Eigen::Translation3d(0, 0, ha.z());
+  const Pose C_B = X_SB * Eigen::Translation3d(0, 0, hb.z());
+  const Mat3 R = C_A.linear().transpose() * C_B.linear();
+  const Vec3 T = C_A.linear().transpose() * (C_B.translation() - C_A.translation());
+  if (!boxesApart(ha, hb, R, T)) return std::nullopt;
+  // Two convex polyhedra apart: their closest points lie on a vertex of one and a face of the
+  // other, or on an edge of each. A vertex against the other box is exact by clamping.
+  const std::array<Vec3, 8> a = corners(ha), b = corners(hb, R, T);
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 best_a, best_b;  // in A's centre frame
+  for (const Vec3& v : b) {
+    const Vec3 q = v.cwiseMax(-ha).cwiseMin(ha);
+    const double d2 = (v - q).squaredNorm();
+    if (d2 < best) best = d2, best_a = q, best_b = v;
+  }
+  const Mat3 Rt = R.transpose();
+  for (const Vec3& v : a) {
+    const Vec3 v_B = Rt * (v - T);
+    const Vec3 q = R * v_B.cwiseMax(-hb).cwiseMin(hb) + T;
+    const double d2 = (v - q).squaredNorm();
+    if (d2 < best) best = d2, best_a = v, best_b = q;
+  }
+  for (const auto& ea : kBoxEdges)
+    for (const auto& eb : kBoxEdges) {
+      Vec3 p, q;
+      const double d2 = segmentSegment(a[static_cast<size_t>(ea[0])], a[static_cast<size_t>(ea[1])],
+                                       b[static_cast<size_t>(eb[0])], b[static_cast<size_t>(eb[1])], p, q);
+      if (d2 < best) best = d2, best_a = p, best_b = q;
+    }
+  DistanceResult r;
+  r.distance = std::sqrt(best);
+  if (!(r.distance > kBoxBoxContact)) return std::nullopt;
+  r.p_A = C_A * best_a;
+  r.p_B = C_A * best_b;
+  return r;
+}
+
 DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, const Pose& X_SB,
                         bool signed_distance) {
   const Geometry::Impl& ga = a.impl();
@@ -345,6 +445,11 @@ DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, 
     std::swap(r.p_A, r.p_B);
     return r;
   }
+
+  // Two boxes apart (most pairs of a workcell): in closed form.
+  if (ga.kind == Geometry::Kind::Box && gb.kind == Geometry::Kind::Box)
+    if (std::optional<DistanceResult> r = boxBoxDistance(ga.shape.box, X_SA, gb.shape.box, X_SB))
+      return *r;
 
   const bool both_convex = a.convex() && b.convex();
   const fcl::Transform3d tf_a = X_SA * ga.X_GF, tf_b = X_SB * gb.X_GF;

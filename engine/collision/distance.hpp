@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "engine/core/pose.hpp"
@@ -71,5 +72,16 @@ struct DistanceResult {
 /// never a silently huge distance.
 DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, const Pose& X_SB,
                         bool signed_distance = true);
+
+/// mm: boxes closer than this are measured by the general route (touching and penetrating
+/// pairs need a depth and a contact normal the closed form does not give).
+constexpr double kBoxBoxContact = 1e-6;
+
+/// Two boxes of sizes size_a and size_b (frames at the centre of the bottom face, as
+/// shape.hpp places them) at X_SA and X_SB: their exact distance and nearest points in {S} in
+/// closed form when they lie more than kBoxBoxContact apart, else nullopt. distance() uses it
+/// for every box pair; it is faster than FCL's GJK and exact to rounding.
+std::optional<DistanceResult> boxBoxDistance(const Vec3& size_a, const Pose& X_SA,
+                                             const Vec3& size_b, const Pose& X_SB);
 
 }  // namespace olp::collision

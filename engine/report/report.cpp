@@ -84,6 +84,7 @@ std::string reportJson(const Report& r) {
                                {"drift", r4(p.drift)},
                                {"tilt", r4(p.tilt)}});
   j["stats"] = {{"distance_queries", r.distance_queries},
+                {"pairs_swept", r.pairs_swept},
                 {"elapsed_ms", std::round(r.elapsed_ms * 10) / 10}};
   return j.dump(2) + "\n";
 }

@@ -70,6 +70,8 @@ struct Report {
   /// and cross-checks; not part of the JSON report.
   std::vector<PairMinimum> pair_minima;
   long distance_queries = 0;
+  /// Pairs the sweep measured, each counted once per stretch of the path it was swept over.
+  long pairs_swept = 0;
   double elapsed_ms = 0;
 
   /// "pass" (no findings), "warn" (warnings only) or "fail".

@@ -11,13 +11,19 @@ Pose linkTransform(const Joint& j, double q) {
 
 FkFrames forwardKinematics(const RobotModel& m, const JointVector& q, const Pose& X_SB,
                            const Pose& X_WT) {
-  assert(q.size() == m.dof());
   FkFrames out;
-  out.X_SL.reserve(m.joints.size() + 1);
-  out.X_SL.push_back(X_SB);
-  for (int i = 0; i < m.dof(); ++i) out.X_SL.push_back(out.X_SL.back() * linkTransform(m.joints[i], q[i]));
-  out.X_ST = out.X_SL.back() * X_WT;
+  forwardKinematics(m, q, X_SB, X_WT, out);
   return out;
+}
+
+void forwardKinematics(const RobotModel& m, const JointVector& q, const Pose& X_SB,
+                       const Pose& X_WT, FkFrames& out) {
+  assert(q.size() == m.dof());
+  out.X_SL.resize(static_cast<size_t>(m.dof()) + 1);
+  out.X_SL[0] = X_SB;
+  for (int i = 0; i < m.dof(); ++i)
+    out.X_SL[static_cast<size_t>(i) + 1] = out.X_SL[static_cast<size_t>(i)] * linkTransform(m.joints[i], q[i]);
+  out.X_ST = out.X_SL.back() * X_WT;
 }
 
 Pose toolPose(const RobotModel& m, const JointVector& q) {

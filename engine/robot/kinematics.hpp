@@ -18,6 +18,10 @@ struct FkFrames {
 /// Every link frame and the tool: X_ST = X_SB * X_0n(q) * X_nT (Eq. 3.9).
 FkFrames forwardKinematics(const RobotModel& m, const JointVector& q, const Pose& X_SB,
                            const Pose& X_WT);
+/// The same into `out`, reusing its storage: no allocation once `out` has held this model's
+/// frames (the sweep evaluates the kinematics at every sample).
+void forwardKinematics(const RobotModel& m, const JointVector& q, const Pose& X_SB,
+                       const Pose& X_WT, FkFrames& out);
 
 /// The tool in the base frame with the model's own tool.
 Pose toolPose(const RobotModel& m, const JointVector& q);

@@ -131,6 +131,7 @@ class Vetter {
       return a.t_start != b.t_start ? a.t_start < b.t_start : a.t_worst < b.t_worst;
     });
     r.distance_queries = queries_;
+    r.pairs_swept = pairs_swept_;
     r.elapsed_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return VetResult{std::move(r), Trace{motion_, std::move(curve_)}};
@@ -435,7 +436,7 @@ class Vetter {
   const FkFrames& framesAt(double t) const {
     if (t != fk_t_) {
       fk_t_ = t;
-      fk_ = forwardKinematics(m_, path_.q(t), robot_.X_SB, robot_.X_WT);
+      forwardKinematics(m_, path_.q(t), robot_.X_SB, robot_.X_WT, fk_);
     }
     return fk_;
   }
@@ -516,6 +517,7 @@ class Vetter {
           sw.req.start = it->second.samples.back();
         sw.res = sweepPair(sw.req, distanceOf(p), boundOf(p, att));
         swept.push_back(std::move(sw));
+        ++pairs_swept_;
       }
       // The window's smallest clearance, accurate: every pair refined against it.
       double target = std::numeric_limits<double>::infinity();
@@ -781,9 +783,13 @@ class Vetter {
                           : s.limited_by == "gripper" ? "gripper"
                                                       : "";
       for (const auto& [pair, tr] : tracks_) {
-        for (size_t i = 0; i < tr.samples.size(); ++i) {
+        // The track is sorted by time: only its samples within the segment.
+        const auto first = std::lower_bound(tr.samples.begin(), tr.samples.end(), s.t_start,
+                                            [](const PairSample& a, double t) { return a.t < t; });
+        for (size_t i = static_cast<size_t>(first - tr.samples.begin());
+             i < tr.samples.size() && tr.samples[i].t <= s.t_end(); ++i) {
           const PairSample& smp = tr.samples[i];
-          if (tr.expected[i] || smp.t < s.t_start || smp.t > s.t_end()) continue;
+          if (tr.expected[i]) continue;
           if (!ss.min_clearance || smp.d < *ss.min_clearance) {
             ss.min_clearance = smp.d;
             ss.closest = {model_.body(pair.a).name, model_.body(pair.b).name};
@@ -815,7 +821,7 @@ class Vetter {
   collision::BodyPoses window_X_;  ///< every body at the start of the window being swept
   std::map<BodyPair, Track> tracks_;
   std::vector<CurveSample> curve_;
-  long queries_ = 0;
+  long queries_ = 0, pairs_swept_ = 0;
   mutable double fk_t_ = std::numeric_limits<double>::quiet_NaN();
   mutable FkFrames fk_;
 };

@@ -15,6 +15,7 @@ namespace olp::vet {
 
 struct DenseResult {
   long samples = 0;           ///< moments sampled
+  long pairs = 0;             ///< pairs proposed by the broadphase and measured, over all samples
   long distance_queries = 0;  ///< pair distances computed
   double min_distance = 0;    ///< the smallest distance of any pair with a moving body (mm)
 };
@@ -22,5 +23,11 @@ struct DenseResult {
 /// Samples the program's path densely enough for the guarantee and measures every pair the
 /// broadphase proposes within clearance + horizon, skipping pairs of two resting bodies.
 DenseResult denseCheck(const Cell& cell, const Program& program, const VetSettings& settings);
+
+/// What an animation-based check does instead (RS, most of today's tools): the same
+/// measurement at each frame of a `fps` animation, with no bound on what happens between
+/// frames (it misses a thin plate passed between two of them).
+DenseResult frameCheck(const Cell& cell, const Program& program, const VetSettings& settings,
+                       double fps);
 
 }  // namespace olp::vet

@@ -1,6 +1,13 @@
 // Vetting speed: the continuous check on a bundled scene, against, in the same run, dense
-// sampling at the step that gives the same guarantee; and Bullet's broadphase against FCL's
-// own (DynamicAABBTreeCollisionManager) over the states of a whole program.
+// sampling at the step that gives the same guarantee and the frames of a 30 fps animation
+// (what an animation-based check measures, with no guarantee between frames); and Bullet's
+// broadphase against FCL's own (DynamicAABBTreeCollisionManager) over the states of a whole
+// program.
+//
+// The cases: the thesis-style blocks task (pick-place, 26 points), the pallet task (98), the
+// pallet task four times over (back and forth, built here from the pallet program), and the
+// pallet task with 200 small fixed boxes on the table beyond the pallet (built here); each
+// with physics on and off.
 //
 //   build-bench/tests/bench/olp_bench --benchmark_filter=Vet
 
@@ -26,17 +33,78 @@ struct Scene {
   olp::Program program;
 };
 
-// scenes/<name>/<name>.olp and .pts of the source tree.
-const Scene& scene(const std::string& name) {
-  static std::map<std::string, Scene> cache;
-  auto it = cache.find(name);
-  if (it != cache.end()) return it->second;
+Scene loadScene(const std::string& name) {
   const std::string dir = std::string(OLP_SOURCE_DIR) + "/scenes/" + name + "/";
   Scene s;
   s.cell = olp::loadCell(dir + name + ".olp", [](const std::string& model, const std::string& d) {
     return olp::robots::loadModel(model, {std::filesystem::path(d)});
   });
-  s.program = olp::loadProgram(dir + name + ".pts");
+  const std::string base = name.substr(name.find_last_of('/') + 1);
+  s.program = olp::loadProgram(dir + base + ".pts");
+  return s;
+}
+
+// The program backwards: the same points in reverse order, each move at the speed it had
+// forwards; a grasp becomes a release and a release a grasp, so the pallet task run backwards
+// carries the plates from the pallet back onto the feeder's stack in the order they came.
+olp::Program reversed(const olp::Program& p) {
+  olp::Program r;
+  const size_t n = p.points.size();
+  for (size_t k = 0; k < n; ++k) {
+    olp::ProgramPoint pt = p.points[n - 1 - k];
+    const olp::ProgramPoint& next = p.points[std::min(n - 1, n - k)];  // the forward move out of it
+    pt.speed = next.speed;
+    pt.accel_high = next.accel_high;
+    r.points.push_back(pt);
+    if (!p.held.empty()) r.held.push_back(p.held[n - 1 - k]);
+  }
+  return r;
+}
+
+// Programs one after another, the first point of each after the first dropped (it is the
+// last of the one before); points renumbered, every point a stop.
+olp::Program concatenated(const std::vector<olp::Program>& parts) {
+  olp::Program out;
+  for (size_t i = 0; i < parts.size(); ++i)
+    for (size_t k = i == 0 ? 0 : 1; k < parts[i].points.size(); ++k) {
+      olp::ProgramPoint pt = parts[i].points[k];
+      pt.number = pt.segment = static_cast<int>(out.points.size()) + 1;
+      pt.via = 0;
+      out.points.push_back(pt);
+      if (!parts[i].held.empty()) out.held.push_back(parts[i].held[k]);
+    }
+  return out;
+}
+
+// The cases by name: a scene under scenes/, or one built from the pallet scene.
+const Scene& scene(const std::string& name) {
+  static std::map<std::string, Scene> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  Scene s;
+  if (name == "pallet-x4") {
+    s = loadScene("pallet");
+    const olp::Program back = reversed(s.program);
+    s.program = concatenated({s.program, back, s.program, back});
+  } else if (name == "pallet-clutter") {
+    // 200 boxes of 4 mm on the table, 20 x 10 at 40 x 6 mm pitch, from 36 mm beyond the
+    // pallet's far edge (y = 404) on: fixed, never near the path.
+    s = loadScene("pallet");
+    for (int r = 0; r < 10; ++r)
+      for (int c = 0; c < 20; ++c) {
+        olp::Object ob;
+        ob.index = static_cast<int>(s.cell.objects.size()) + 1;
+        ob.name = "clutter_" + std::to_string(r * 20 + c + 1);
+        ob.shape = olp::Shape::makeBox(4, 4, 4);
+        ob.X_SO = olp::Pose::Identity();
+        ob.X_SO.translation() = olp::Vec3(-380.0 + 40.0 * c, 440.0 + 6.0 * r, 0.0);
+        ob.physics.fixed = true;
+        s.cell.objects.push_back(ob);
+      }
+    for (auto& row : s.program.held) row.resize(s.cell.objects.size(), false);
+  } else {
+    s = loadScene(name);
+  }
   return cache.emplace(name, std::move(s)).first->second;
 }
 
@@ -46,17 +114,37 @@ olp::vet::VetSettings settings(const Scene& s) {
   return v;
 }
 
-void BM_VetContinuous(benchmark::State& state, const std::string& name) {
+// The whole check (physics as the argument says), with the sweep's distance queries and the
+// pairs it proposed (a pair counted once per window or piece it is swept over).
+void BM_VetContinuous(benchmark::State& state, const std::string& name, bool physics) {
   const Scene& s = scene(name);
-  const auto v = settings(s);
-  long queries = 0;
+  auto v = settings(s);
+  v.checks.physics = physics;
+  olp::Report r;
   for (auto _ : state) {
-    const olp::Report r = olp::vet::vetProgram(s.cell, s.program, v, name, name);
-    queries = r.distance_queries;
+    r = olp::vet::vetProgram(s.cell, s.program, v, name, name);
     benchmark::DoNotOptimize(r.findings.size());
   }
   state.counters["points"] = static_cast<double>(s.program.points.size());
-  state.counters["queries"] = static_cast<double>(queries);
+  state.counters["queries"] = static_cast<double>(r.distance_queries);
+  state.counters["pairs"] = static_cast<double>(r.pairs_swept);
+  state.counters["findings"] = static_cast<double>(r.findings.size());
+  state.counters["path_s"] = r.cycle_time;
+}
+
+// Distances at each frame of a 30 fps animation of the same program (no physics).
+void BM_VetFrames30(benchmark::State& state, const std::string& name) {
+  const Scene& s = scene(name);
+  const auto v = settings(s);
+  olp::vet::DenseResult d;
+  for (auto _ : state) {
+    d = olp::vet::frameCheck(s.cell, s.program, v, 30.0);
+    benchmark::DoNotOptimize(d.min_distance);
+  }
+  state.counters["points"] = static_cast<double>(s.program.points.size());
+  state.counters["queries"] = static_cast<double>(d.distance_queries);
+  state.counters["pairs"] = static_cast<double>(d.pairs);
+  state.counters["samples"] = static_cast<double>(d.samples);
 }
 
 void BM_VetDenseSampling(benchmark::State& state, const std::string& name) {
@@ -94,12 +182,34 @@ void BM_Broadphase(benchmark::State& state, const std::string& name, bool fcl) {
   state.counters["pairs"] = static_cast<double>(pairs);
 }
 
-BENCHMARK_CAPTURE(BM_VetContinuous, pick_place, std::string("pick-place"))
+BENCHMARK_CAPTURE(BM_VetContinuous, blocks_nophysics, std::string("pick-place"), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetContinuous, blocks_physics, std::string("pick-place"), true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetFrames30, blocks, std::string("pick-place"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetDenseSampling, pick_place, std::string("pick-place"))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(BM_VetContinuous, pallet, std::string("pallet"))
+BENCHMARK_CAPTURE(BM_VetContinuous, pallet_nophysics, std::string("pallet"), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetContinuous, pallet_physics, std::string("pallet"), true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetFrames30, pallet, std::string("pallet"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetContinuous, pallet_x4_nophysics, std::string("pallet-x4"), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetContinuous, pallet_x4_physics, std::string("pallet-x4"), true)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_VetFrames30, pallet_x4, std::string("pallet-x4"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetContinuous, pallet_clutter_nophysics, std::string("pallet-clutter"), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetContinuous, pallet_clutter_physics, std::string("pallet-clutter"), true)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_VetFrames30, pallet_clutter, std::string("pallet-clutter"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetDenseSampling, pallet, std::string("pallet"))
     ->Unit(benchmark::kMillisecond)

@@ -10,10 +10,14 @@
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -167,6 +171,87 @@ TEST(CollisionDistance, MatchesBulletGjkOnRandomSeparatedConvexPairs) {
     EXPECT_TRUE(r.penetration_exact);
   }
   EXPECT_EQ(separated, 300);
+}
+
+// FCL's GJK (libccd, as distance() calls it for other primitives) on two boxes standing on
+// their bottom faces: the distance, or 0 when they touch or overlap.
+double fclBoxBox(const Vec3& a, const Pose& X_SA, const Vec3& b, const Pose& X_SB) {
+  const fcl::Boxd ba(a.x(), a.y(), a.z()), bb(b.x(), b.y(), b.z());
+  const fcl::Transform3d ta = X_SA * Eigen::Translation3d(0, 0, a.z() / 2);
+  const fcl::Transform3d tb = X_SB * Eigen::Translation3d(0, 0, b.z() / 2);
+  fcl::CollisionRequestd creq;
+  creq.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::CollisionResultd cres;
+  fcl::collide(&ba, ta, &bb, tb, creq, cres);
+  if (cres.isCollision()) return 0;
+  fcl::DistanceRequestd req;
+  req.gjk_solver_type = fcl::GST_LIBCCD;
+  req.distance_tolerance = 1e-9;
+  fcl::DistanceResultd res;
+  fcl::distance(&ba, ta, &bb, tb, req, res);
+  return res.min_distance;
+}
+
+// How far p lies outside the box of `size` at X_SG (0 inside or on it).
+double outside(const Vec3& size, const Pose& X_SG, const Vec3& p) {
+  const Vec3 q = X_SG.inverse() * p - Vec3(0, 0, size.z() / 2);
+  return (q - q.cwiseMax(-size / 2).cwiseMin(size / 2)).norm();
+}
+
+TEST(CollisionDistance, BoxBoxClosedFormMatchesFclOnRandomPairs) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> size(2, 120);
+  int apart = 0, touching = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 a(size(rng), size(rng), size(rng)), b(size(rng), size(rng), size(rng));
+    const Pose X_SA = randomPose(rng, 120), X_SB = randomPose(rng, 120);
+    SCOPED_TRACE("pair " + std::to_string(i));
+    const double ref = fclBoxBox(a, X_SA, b, X_SB);
+    const std::optional<DistanceResult> r = boxBoxDistance(a, X_SA, b, X_SB);
+    if (!r) {
+      ++touching;
+      EXPECT_LE(ref, kBoxBoxContact);
+      continue;
+    }
+    ++apart;
+    EXPECT_NEAR(r->distance, ref, 1e-6 * (1 + ref));
+    EXPECT_NEAR((r->p_A - r->p_B).norm(), r->distance, 1e-9 * (1 + r->distance));
+    EXPECT_LT(outside(a, X_SA, r->p_A), 1e-9 * (1 + r->distance));
+    EXPECT_LT(outside(b, X_SB, r->p_B), 1e-9 * (1 + r->distance));
+    // distance() takes the closed form for a box pair apart.
+    const DistanceResult d = distance(Geometry::fromShape(Shape::makeBox(a.x(), a.y(), a.z())), X_SA,
+                                      Geometry::fromShape(Shape::makeBox(b.x(), b.y(), b.z())), X_SB);
+    EXPECT_EQ(d.distance, r->distance);
+  }
+  EXPECT_GT(apart, 1000);
+  EXPECT_GT(touching, 300);
+}
+
+TEST(CollisionDistance, BoxBoxClosedFormIsExactFaceToFaceAndEdgeToEdge) {
+  // A plate 0.5 mm above another, faces parallel (every edge pair degenerate), then turned
+  // 90 degrees about z, then a box standing on an edge over a face, and crossed edges.
+  const Vec3 plate(40, 40, 10);
+  Pose up = Pose::Identity();
+  up.translation() = Vec3(3, -2, 10.5);
+  std::optional<DistanceResult> r = boxBoxDistance(plate, Pose::Identity(), plate, up);
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->distance, 0.5, 1e-12);
+  up.linear() = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+  r = boxBoxDistance(plate, Pose::Identity(), plate, up);
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->distance, 0.5, 1e-12);
+  // A 10 mm cube turned 45 degrees about x: its lowest edge hangs 5 sqrt(2) below its centre.
+  Pose edge = Pose::Identity();
+  edge.linear() = Eigen::AngleAxisd(M_PI / 4, Vec3::UnitX()).toRotationMatrix();
+  edge.translation() = Vec3(0, 0, 10 + 2 + 5 * std::sqrt(2.0)) - edge.linear() * Vec3(0, 0, 5);
+  r = boxBoxDistance(plate, Pose::Identity(), Vec3(10, 10, 10), edge);
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->distance, 2.0, 1e-9);
+  // Touching: left to the general route, which reads 0.
+  up.translation().z() = 10;
+  EXPECT_FALSE(boxBoxDistance(plate, Pose::Identity(), plate, up));
+  EXPECT_NEAR(distance(Geometry::fromShape(Shape::makeBox(40, 40, 10)), Pose::Identity(),
+                       Geometry::fromShape(Shape::makeBox(40, 40, 10)), up).distance, 0.0, 1e-6);
 }
 
 TEST(CollisionDistance, AgreesWithBulletEpaOnPenetratingConvexPairs) {
