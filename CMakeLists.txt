@@ -22,6 +22,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# The studio's server: websocketpp and standalone asio, header-only (tools/studio).
+find_path(WEBSOCKETPP_INCLUDE_DIR websocketpp/server.hpp REQUIRED)
+find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
 
 # olp_library(NAME ALIAS SOURCES... DEPS ...): one library per engine part.
 function(olp_library name alias)

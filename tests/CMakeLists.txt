@@ -37,15 +37,15 @@ list(APPEND OLP_TEST_SOURCES report/html_test.cpp report/report_test.cpp)
 list(APPEND OLP_TEST_SOURCES physics/physics_test.cpp)
 
 # engine/studio: teaching by hand, without a server.
-list(APPEND OLP_TEST_SOURCES studio/studio_test.cpp studio/commands_test.cpp)
+list(APPEND OLP_TEST_SOURCES studio/studio_test.cpp studio/commands_test.cpp studio/server_test.cpp)
 
 add_executable(olp_tests ${OLP_TEST_SOURCES})
 # The studio's tests open the bundled scenes.
-set_source_files_properties(studio/studio_test.cpp studio/commands_test.cpp PROPERTIES
+set_source_files_properties(studio/studio_test.cpp studio/commands_test.cpp studio/server_test.cpp PROPERTIES
                             COMPILE_DEFINITIONS OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(olp_tests PRIVATE olp::robots olp::io olp::collision
-                      olp::collision_bullet_reference olp::vet olp::report_html olp::studio GTest::gtest_main
+                      olp::collision_bullet_reference olp::vet olp::report_html olp::studio olp_studio_api GTest::gtest_main
                       olp_warnings)
 gtest_discover_tests(olp_tests DISCOVERY_TIMEOUT 60)
 
@@ -62,6 +62,7 @@ set(OLP_CLI_CASES
   path_csv
   export_dialects
   vet_exit_codes
+  studio_serves_and_stops
 )
 foreach(case ${OLP_CLI_CASES})
   add_test(NAME cli.${case}

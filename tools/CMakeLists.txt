@@ -1,4 +1,13 @@
-add_executable(olp main.cpp common.cpp fk.cpp ik.cpp info.cpp path.cpp export.cpp vet.cpp regress.cpp)
+# What the subcommands share, a library so that the studio's server and its tests use it too.
+add_library(olp_cli_common STATIC common.cpp)
+target_include_directories(olp_cli_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(olp_cli_common PUBLIC olp::robots olp::io olp::path olp::report CLI11::CLI11
+                      nlohmann_json::nlohmann_json PRIVATE olp_warnings)
+
+add_subdirectory(studio)
+
+add_executable(olp main.cpp fk.cpp ik.cpp info.cpp path.cpp export.cpp vet.cpp regress.cpp
+               studio.cpp)
 target_compile_definitions(olp PRIVATE OLP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(olp PRIVATE olp::robots olp::io olp::vet olp::report_html CLI11::CLI11
-                      nlohmann_json::nlohmann_json olp_warnings)
+target_link_libraries(olp PRIVATE olp_cli_common olp_studio_api olp::robots olp::io olp::vet
+                      olp::report_html CLI11::CLI11 nlohmann_json::nlohmann_json olp_warnings)

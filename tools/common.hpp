@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/cell/cell.hpp"
+#include "engine/path/path.hpp"
 #include "engine/path/program.hpp"
 #include "engine/report/report.hpp"
 #include "engine/robot/robot_model.hpp"
@@ -33,6 +34,7 @@ Command addPath(CLI::App& app);
 Command addExport(CLI::App& app);
 Command addVet(CLI::App& app);
 Command addRegress(CLI::App& app);
+Command addStudio(CLI::App& app);
 
 /// The vetting options `vet` and `export` share.
 struct VetOptions {
@@ -66,5 +68,11 @@ std::string joinFixed(const std::vector<double>& v, int decimals);
 std::string joinFixed(const JointVector& v, int decimals);
 
 nlohmann::json poseJson(const Pose& X);
+
+/// What limits a segment: its limiting joint's name, "gripper", or "" (nothing moves).
+std::string segmentLimit(const PathSegment& s, const RobotModel& m);
+/// The timed path as `olp path --json` writes it.
+nlohmann::json pathJson(const Path& path, const Program& prog, const RobotModel& m,
+                        const std::string& cell_name, const std::string& program_name);
 
 }  // namespace olp::cli

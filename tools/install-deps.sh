@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
   libassimp-dev libbullet-dev libfcl-dev libccd-dev
+  libwebsocketpp-dev libasio-dev
 )
 
 missing=()

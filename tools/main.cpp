@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<Command> commands = {addFk(app),   addIk(app),    addInfo(app),
                                    addPath(app), addExport(app), addVet(app),
-                                   addRegress(app)};
+                                   addRegress(app), addStudio(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -36,10 +36,7 @@ Command addPath(CLI::App& parent) {
             const Program prog = loadProgramFor(o->program, cell);
             const RobotModel& m = cell.robots.front().model;
             const Path path = Path::build(m, prog);
-            auto limit = [&](const PathSegment& s) -> std::string {
-              if (s.limiting_joint >= 0) return m.joints[static_cast<size_t>(s.limiting_joint)].name;
-              return s.limited_by == "gripper" ? "gripper" : "";
-            };
+            auto limit = [&](const PathSegment& s) { return segmentLimit(s, m); };
 
             if (!o->csv.empty()) {
               std::string text = "t,j1,j2,j3,j4,j5,j6,grip\n";
@@ -57,29 +54,7 @@ Command addPath(CLI::App& parent) {
             }
 
             if (o->json) {
-              nlohmann::json j;
-              j["cell"] = o->cell;
-              j["program"] = o->program;
-              j["robot"] = m.name;
-              j["cycle_time"] = path.cycleTime();
-              j["segments"] = nlohmann::json::array();
-              for (const auto& s : path.segments()) {
-                const std::string lim = limit(s);
-                j["segments"].push_back({{"index", s.index},
-                                         {"from_point", s.from_point},
-                                         {"to_point", s.to_point},
-                                         {"via_points", s.via_points},
-                                         {"t_start", s.t_start},
-                                         {"t_end", s.t_end()},
-                                         {"duration", s.duration},
-                                         {"limiting_joint", lim.empty() ? nlohmann::json() : nlohmann::json(lim)},
-                                         {"limited_by", s.limited_by.empty() ? nlohmann::json() : nlohmann::json(s.limited_by)}});
-              }
-              j["points"] = nlohmann::json::array();
-              for (int k = 0; k < path.pointCount(); ++k)
-                j["points"].push_back({{"point", prog.points[static_cast<size_t>(k)].number},
-                                       {"t_arrive", path.arrivalTime(k)}});
-              std::cout << j.dump(2) << "\n";
+              std::cout << pathJson(path, prog, m, o->cell, o->program).dump(2) << "\n";
               return kOk;
             }
             fmt::print("cell: {}\nprogram: {} ({} points, {} segments)\nrobot: {}\n", o->cell,

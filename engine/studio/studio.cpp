@@ -101,6 +101,13 @@ State Studio::cellState() const {
   return s;
 }
 
+std::vector<std::pair<std::string, Pose>> Studio::bodyPoses() const {
+  std::vector<std::pair<std::string, Pose>> out;
+  for (const collision::Body& b : live_->world.bodies())
+    if (b.kind != collision::BodyKind::Floor) out.emplace_back(b.name, b.X_SG);
+  return out;
+}
+
 // The robot and what it holds against everything else. Pairs are taken in the order of their
 // bounding boxes' gaps, a lower bound on their distance, and measured exactly until that bound
 // passes the smallest distance found: the minimum over the whole cell without measuring every
@@ -111,6 +118,10 @@ void Studio::measure() {
   std::vector<int> movers, others;
   for (int i = 0; i < w.size(); ++i) {
     const collision::Body& b = w.body(i);
+    // Links fixed to the base frame never move, so they come no nearer whatever the user does
+    // (and the base stands on its table): they are left out with the rest of the cell's static
+    // pairs.
+    if (b.kind == collision::BodyKind::RobotLink && b.robot == 0 && b.is_static) continue;
     const bool mover = (b.kind == collision::BodyKind::RobotLink && b.robot == 0) ||
                        (b.kind == collision::BodyKind::Object &&
                         state_.held[static_cast<size_t>(b.object)]);

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/cell/cell.hpp"
@@ -84,6 +85,9 @@ class Studio {
   PointLabel label() const;
   /// The cell at the current moment: robot joints, objects where they stand now.
   State cellState() const;
+  /// Every body of the cell (robot link pieces, objects; the collision world's names) and
+  /// the pose of its geometry frame in {S} now.
+  std::vector<std::pair<std::string, Pose>> bodyPoses() const;
 
   // -- The path subsystem: moving the robot ----------------------------------------------
 

@@ -155,6 +155,39 @@ PY
     [ "$rc" -eq 2 ] || fail "bad cell: exit $rc, expected 2"
     [[ $err == "olp: $tmp/bad.olp:4: "* ]] || fail "message: $err"
     ;;
+  studio_serves_and_stops)
+    run studio "$tmp/none.olp" --no-open
+    [ "$rc" -eq 2 ] || fail "missing cell: exit $rc, expected 2"
+    printf 'JOINT ANGLES\n1 1 0 9 1 0 0 0 0 0 0 60 extra\n' > "$tmp/bad.pts"
+    run studio "$cell" "$tmp/bad.pts" --no-open
+    [ "$rc" -eq 2 ] || fail "broken program: exit $rc, expected 2"
+    run studio "$cell" --no-open --token 'a b'
+    [ "$rc" -eq 2 ] || fail "bad token: exit $rc, expected 2"
+    "$olp" studio "$cell" "$prog" --no-open --token t0k >"$tmp/out" 2>&1 &
+    pid=$!
+    for _ in $(seq 50); do grep -q 'Ctrl-C' "$tmp/out" && break; sleep 0.1; done
+    url=$(grep -o 'http://127.0.0.1:[0-9]*' "$tmp/out") || fail "no URL: $(cat "$tmp/out")"
+    grep -q "$url/?token=t0k" "$tmp/out" || fail "URL without the token: $(cat "$tmp/out")"
+    python3 - "$url" <<'PY' || fail "requests"
+import sys, urllib.request, urllib.error
+url = sys.argv[1]
+def status(path, token=None, data=None):
+    req = urllib.request.Request(url + path, data=data)
+    if token: req.add_header("X-Olp-Token", token)
+    try:
+        return urllib.request.urlopen(req, timeout=5).status
+    except urllib.error.HTTPError as e:
+        return e.code
+assert status("/api/state") == 403
+assert status("/api/state", "t0k") == 200
+assert status("/api/jog", "t0k", b'{"axis":"z","delta":-5}') == 200
+PY
+    kill -INT "$pid"
+    wait "$pid"
+    rc=$?
+    [ "$rc" -eq 0 ] || fail "Ctrl-C: exit $rc, expected 0"
+    grep -q 'olp studio: stopped' "$tmp/out" || fail "no stop message: $(cat "$tmp/out")"
+    ;;
   *)
     fail "unknown case '$case_name'"
     ;;

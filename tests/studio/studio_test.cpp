@@ -128,10 +128,12 @@ Clearance everyPair(const Studio& s) {
     for (int b = 0; b < w.size(); ++b) {
       auto mover = [&](int i) {
         const auto& body = w.body(i);
-        return (body.kind == collision::BodyKind::RobotLink && body.robot == 0) ||
+        return (body.kind == collision::BodyKind::RobotLink && body.robot == 0 && !body.is_static) ||
                (body.kind == collision::BodyKind::Object && s.state().held[static_cast<size_t>(body.object)]);
       };
+      const auto& bb = w.body(b);
       if (!mover(a) || mover(b)) continue;
+      if (bb.kind == collision::BodyKind::RobotLink && bb.robot == 0) continue;  // its base
       const double d = w.distance({.pair = {std::min(a, b), std::max(a, b)}}).distance;
       if (!best.valid || d < best.distance) {
         best.valid = true;

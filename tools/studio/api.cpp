@@ -1,0 +1,490 @@
+#include "tools/studio/api.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/core/error.hpp"
+#include "engine/core/pose.hpp"
+#include "engine/report/report.hpp"
+#include "tools/common.hpp"
+
+namespace olp::cli {
+
+namespace {
+
+using nlohmann::json;
+using Cmd = studio::Command;
+using Op = Cmd::Op;
+
+// A request that is not one: answered 400, nothing changed.
+struct BadRequest : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+web::HttpResponse answer(int status, const json& body) {
+  return {status, "application/json", body.dump()};
+}
+
+web::HttpResponse error(int status, const std::string& message, json extra = json::object()) {
+  extra["error"] = message;
+  return answer(status, extra);
+}
+
+json parseBody(const web::HttpRequest& r) {
+  if (r.body.empty()) return json::object();
+  json j;
+  try {
+    j = json::parse(r.body);
+  } catch (const json::exception& e) {  // a syntax error, or a number out of range (1e999)
+    throw BadRequest(fmt::format("malformed JSON: {}", e.what()));
+  }
+  if (!j.is_object()) throw BadRequest("expected a JSON object");
+  return j;
+}
+
+double number(const json& j, const char* key, const std::string& where) {
+  if (!j.contains(key)) throw BadRequest(fmt::format("{}: expected \"{}\" (a number)", where, key));
+  const json& v = j[key];
+  if (!v.is_number()) throw BadRequest(fmt::format("{}: \"{}\" must be a number", where, key));
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) throw BadRequest(fmt::format("{}: \"{}\" must be finite", where, key));
+  return d;
+}
+
+std::optional<double> optionalNumber(const json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || j[key].is_null()) return std::nullopt;
+  return number(j, key, where);
+}
+
+std::string text(const json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || !j[key].is_string())
+    throw BadRequest(fmt::format("{}: expected \"{}\" (a string)", where, key));
+  return j[key].get<std::string>();
+}
+
+bool flag(const json& j, const char* key, const std::string& where, bool fallback = false) {
+  if (!j.contains(key) || j[key].is_null()) return fallback;
+  if (!j[key].is_boolean()) throw BadRequest(fmt::format("{}: \"{}\" must be true or false", where, key));
+  return j[key].get<bool>();
+}
+
+// A point index (0-based) into the program, or -1 for the current one.
+int pointIndex(const json& j, const std::string& where) {
+  if (!j.contains("index") || j["index"].is_null()) return -1;
+  if (!j["index"].is_number_integer() || j["index"].get<long>() < 0 || j["index"].get<long>() > 100000)
+    throw BadRequest(fmt::format("{}: \"index\" must be a point index 0, 1, ...", where));
+  return static_cast<int>(j["index"].get<long>());
+}
+
+json poseRows(const Pose& X) {
+  json rows = json::array();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) rows.push_back(X.matrix()(r, c));
+  return rows;
+}
+
+json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+}  // namespace
+
+StudioApi::StudioApi(studio::Studio& s, std::string token, std::function<void(const std::string&)> push)
+    : studio_(&s), window_(s), token_(std::move(token)), push_(std::move(push)) {}
+
+json StudioApi::stateJson() const {
+  const studio::Studio& s = *studio_;
+  const auto& st = s.state();
+  const auto c = s.controller();
+  const auto l = s.label();
+  json j;
+  j["joints"] = std::vector<double>(st.q.data(), st.q.data() + st.q.size());
+  j["gripper"] = st.grip;
+  j["controller"] = {{"x", c.x}, {"y", c.y}, {"z", c.z}, {"pitch", c.pitch}, {"roll", c.roll}};
+  j["tool_pose"] = poseRows(s.toolPose());
+  const auto& cl = s.clearance();
+  if (cl.valid)
+    j["clearance"] = {{"distance", cl.distance}, {"bodies", cl.bodies}, {"points", {vec(cl.p_A), vec(cl.p_B)}},
+                      {"limit", s.cell().checks.clearance}};
+  else
+    j["clearance"] = {{"distance", nullptr}, {"bodies", json::array()}, {"limit", s.cell().checks.clearance}};
+  j["point"] = l.point;
+  j["segment"] = l.segment;
+  j["via"] = l.via;
+  j["current"] = st.current;
+  j["dirty"] = s.dirty();
+  j["program_dirty"] = st.program_dirty;
+  j["cell_dirty"] = st.cell_dirty;
+  j["frame"] = st.frame == studio::Frame::Tool ? "tool" : "world";
+  j["wrist_compensation"] = st.wrist_compensation;
+  json held = json::array(), objects = json::array();
+  for (size_t i = 0; i < s.cell().objects.size(); ++i) {
+    const Object& o = s.cell().objects[i];
+    if (st.held[i]) held.push_back(o.name);
+    const XyzRzyx p = xyzRzyxFromPose(st.X_SO[i]);
+    const XyzRzyx p0 = xyzRzyxFromPose(o.X_SO);
+    objects.push_back({{"name", o.name},
+                       {"fixed", o.physics.fixed},
+                       {"held", static_cast<bool>(st.held[i])},
+                       {"pose", {p.x, p.y, p.z, p.r.rz, p.r.ry, p.r.rx}},
+                       {"initial", {p0.x, p0.y, p0.z, p0.r.rz, p0.r.ry, p0.r.rx}}});
+  }
+  j["held"] = held;
+  j["objects"] = objects;
+  json poses = json::object();
+  for (const auto& [name, X] : s.bodyPoses()) poses[name] = poseRows(X);
+  j["poses"] = poses;
+  const RobotModel& m = s.robot().model;
+  json joints = json::array();
+  for (const Joint& jt : m.joints) joints.push_back({{"name", jt.name}, {"min", jt.min}, {"max", jt.max}});
+  j["limits"] = {{"joints", joints}, {"gripper", m.gripper.stroke}};
+  return j;
+}
+
+json StudioApi::programJson() const {
+  const studio::Studio& s = *studio_;
+  const Program& p = s.program();
+  json pts = json::array();
+  for (size_t k = 0; k < p.points.size(); ++k) {
+    const ProgramPoint& pt = p.points[k];
+    json hold = json::array();
+    if (k < p.held.size())
+      for (size_t i = 0; i < p.held[k].size() && i < s.cell().objects.size(); ++i)
+        if (p.held[k][i]) hold.push_back(s.cell().objects[i].name);
+    pts.push_back({{"number", pt.number},
+                   {"segment", pt.segment},
+                   {"via", pt.via},
+                   {"speed", pt.speed},
+                   {"accel", pt.accel_high ? "H" : "L"},
+                   {"joints", pt.joints},
+                   {"grip", pt.grip},
+                   {"interp", std::string(1, pt.interp)},
+                   {"hold", hold}});
+  }
+  return {{"path", p.path}, {"cell", s.cell().path}, {"points", pts}};
+}
+
+std::string StudioApi::snapshot() const {
+  json log = json::array();
+  const auto& l = window_.log();
+  for (size_t i = l.size() > 200 ? l.size() - 200 : 0; i < l.size(); ++i)
+    log.push_back({{"line", l[i].line}, {"ok", l[i].ok}, {"text", l[i].text}});
+  return json{{"type", "snapshot"}, {"state", stateJson()}, {"program", programJson()}, {"log", log}}.dump();
+}
+
+bool StudioApi::authorised(const web::HttpRequest& r) const {
+  const std::string given = !r.header("X-Olp-Token").empty() ? r.header("X-Olp-Token") : r.query("token");
+  if (given.size() != token_.size()) return false;
+  unsigned diff = 0;
+  for (size_t i = 0; i < given.size(); ++i) diff |= static_cast<unsigned char>(given[i] ^ token_[i]);
+  return diff == 0;
+}
+
+bool StudioApi::acceptSocket(const web::HttpRequest& r) const {
+  return r.path() == "/ws" && authorised(r);
+}
+
+web::HttpResponse StudioApi::act(const Cmd& c, bool program_answer) {
+  const studio::Reply r = window_.execute(c);
+  push_(snapshot());
+  json body = {{"state", stateJson()}};
+  if (program_answer) body["program"] = programJson();
+  if (!r.ok) return error(409, r.text, body);
+  if (program_answer) return answer(200, body);
+  return answer(200, body["state"]);
+}
+
+web::HttpResponse StudioApi::handle(const web::HttpRequest& r) {
+  try {
+    return route(r);
+  } catch (const BadRequest& e) {
+    return error(400, e.what());
+  } catch (const json::exception& e) {
+    return error(400, fmt::format("bad request: {}", e.what()));
+  } catch (const InputError& e) {
+    push_(snapshot());
+    return error(409, e.what());
+  }
+}
+
+web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
+  const std::string path = r.path();
+  if (path == "/" || path == "/index.html") {
+    if (r.method != "GET") return error(405, "GET only");
+    return {200, "text/html; charset=utf-8", studioPage()};
+  }
+  if (path.rfind("/api/", 0) != 0) return error(404, "no such page: " + path);
+  if (!authorised(r)) return error(403, "missing or wrong token (X-Olp-Token header or token parameter)");
+  const bool get = r.method == "GET", post = r.method == "POST";
+  if (!get && !post) return error(405, "GET or POST only");
+  auto want = [&](bool ok) {
+    if (!ok) throw BadRequest(fmt::format("{} {}: wrong method", r.method, path));
+  };
+  studio::Studio& s = *studio_;
+
+  if (path == "/api/state") {
+    want(get);
+    return answer(200, stateJson());
+  }
+  if (path == "/api/program") {
+    want(get);
+    return answer(200, programJson());
+  }
+  if (path == "/api/log") {
+    want(get);
+    return {200, "application/json", snapshot()};
+  }
+  want(post);
+  const json body = parseBody(r);
+
+  if (path == "/api/joints") {
+    const std::string w = "joints";
+    if (!body.contains("joints") || !body["joints"].is_array())
+      throw BadRequest("joints: expected \"joints\" (an array of numbers)");
+    const json& arr = body["joints"];
+    const int dof = s.robot().model.dof();
+    if (static_cast<int>(arr.size()) != dof)
+      throw BadRequest(fmt::format("joints: expected {} values, got {}", dof, arr.size()));
+    Cmd c;
+    c.op = Op::Joints;
+    for (const json& v : arr) {
+      if (!v.is_number() || !std::isfinite(v.get<double>()))
+        throw BadRequest("joints: every value must be a finite number");
+      c.values.push_back(v.get<double>());
+    }
+    c.grip = optionalNumber(body, "gripper", w);
+    return act(c, false);
+  }
+  if (path == "/api/jog") {
+    const std::string w = "jog";
+    Cmd c;
+    const std::string axis = text(body, "axis", w);
+    const double delta = number(body, "delta", w);
+    if (axis.size() == 2 && axis[0] == 'j' && axis[1] >= '1' && axis[1] <= '6') {
+      c.op = Op::JogJoint;
+      c.index = axis[1] - '1';
+    } else {
+      c.op = Op::Jog;
+      if (axis == "x") c.axis = studio::Axis::X;
+      else if (axis == "y") c.axis = studio::Axis::Y;
+      else if (axis == "z") c.axis = studio::Axis::Z;
+      else if (axis == "pitch") c.axis = studio::Axis::Pitch;
+      else if (axis == "roll") c.axis = studio::Axis::Roll;
+      else throw BadRequest(fmt::format("jog: \"axis\" must be x, y, z, pitch, roll or j1..j6, got '{}'", axis));
+      if (body.contains("frame")) {
+        const std::string f = text(body, "frame", w);
+        if (f != "world" && f != "tool") throw BadRequest("jog: \"frame\" must be \"world\" or \"tool\"");
+        c.frame = f == "tool" ? studio::Frame::Tool : studio::Frame::World;
+      }
+      if (body.contains("wrist_compensation")) c.wrist = flag(body, "wrist_compensation", w);
+    }
+    c.values = {delta};
+    return act(c, false);
+  }
+  if (path == "/api/goto") {
+    if (!body.contains("controller") || !body["controller"].is_object())
+      throw BadRequest("goto: expected \"controller\": {x, y, z, pitch, roll}");
+    Cmd c;
+    c.op = Op::Goto;
+    for (const char* k : {"x", "y", "z", "pitch", "roll"}) c.values.push_back(number(body["controller"], k, "goto"));
+    return act(c, false);
+  }
+  if (path == "/api/mode") {
+    Cmd c;
+    c.op = Op::Mode;
+    if (body.contains("frame")) {
+      const std::string f = text(body, "frame", "mode");
+      if (f != "world" && f != "tool") throw BadRequest("mode: \"frame\" must be \"world\" or \"tool\"");
+      c.frame = f == "tool" ? studio::Frame::Tool : studio::Frame::World;
+    }
+    if (body.contains("wrist_compensation")) c.wrist = flag(body, "wrist_compensation", "mode");
+    if (!c.frame && !c.wrist) throw BadRequest("mode: expected \"frame\" or \"wrist_compensation\"");
+    if (c.frame && c.wrist) {  // two lines in the log, as two presses
+      Cmd f = c;
+      f.wrist.reset();
+      (void)window_.execute(f);
+      c.frame.reset();
+    }
+    return act(c, false);
+  }
+  if (path == "/api/hold") {
+    Cmd c;
+    c.op = flag(body, "held", "hold", true) ? Op::Hold : Op::Release;
+    c.names = {text(body, "object", "hold")};
+    return act(c, false);
+  }
+  if (path == "/api/points") {
+    const std::string w = "points";
+    const std::string action = text(body, "action", w);
+    const int index = pointIndex(body, w);
+    Cmd c;
+    if (action == "add" || action == "via") c.op = action == "add" ? Op::Add : Op::Via;
+    else if (action == "insert") c.op = Op::Insert, c.flag = flag(body, "via", w);
+    else if (action == "replace") c.op = Op::Replace;
+    else if (action == "delete") c.op = Op::Delete;
+    else if (action == "up") c.op = Op::Up;
+    else if (action == "down") c.op = Op::Down;
+    else if (action == "select") c.op = Op::Point;
+    else if (action == "set") c.op = Op::State;  // only the settings below
+    else
+      throw BadRequest(fmt::format(
+          "points: \"action\" must be add, via, insert, replace, delete, up, down, select or set, got '{}'",
+          action));
+    if ((c.op == Op::Insert || c.op == Op::Point) && index < 0)
+      throw BadRequest(fmt::format("points: {} needs \"index\"", action));
+    c.index = index;
+    const auto speed = optionalNumber(body, "speed", w);
+    if (speed && (*speed != std::floor(*speed) || *speed < 0 || *speed > 9))
+      throw BadRequest("points: \"speed\" must be a level 0..9");
+    std::optional<bool> accel;
+    if (body.contains("accel") && !body["accel"].is_null()) {
+      const std::string a = text(body, "accel", w);
+      if (a != "H" && a != "L") throw BadRequest("points: \"accel\" must be \"H\" or \"L\"");
+      accel = a == "H";
+    }
+    std::optional<std::vector<std::string>> hold;
+    if (body.contains("hold") && !body["hold"].is_null()) {
+      if (!body["hold"].is_array()) throw BadRequest("points: \"hold\" must be an array of object names");
+      hold.emplace();
+      for (const json& n : body["hold"]) {
+        if (!n.is_string()) throw BadRequest("points: \"hold\" must be an array of object names");
+        hold->push_back(n.get<std::string>());
+      }
+    }
+    if (c.op == Op::State && !speed && !accel && !hold)
+      throw BadRequest("points: set needs \"speed\", \"accel\" or \"hold\"");
+    if (c.op != Op::State) {
+      const studio::Reply r = window_.execute(c);
+      if (!r.ok) {
+        push_(snapshot());
+        return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
+      }
+    }
+    // The settings apply to the point just made or named.
+    const int at = c.op == Op::State ? index : s.state().current;
+    if (speed) {
+      Cmd sp;
+      sp.op = Op::Speed;
+      sp.index = at;
+      sp.values = {*speed};
+      const studio::Reply r = window_.execute(sp);
+      if (!r.ok) return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
+    }
+    if (accel) {
+      Cmd ac;
+      ac.op = Op::Accel;
+      ac.index = at;
+      ac.flag = *accel;
+      const studio::Reply r = window_.execute(ac);
+      if (!r.ok) return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
+    }
+    if (hold) {
+      Cmd h;
+      h.op = Op::PointHold;
+      h.index = at < 0 ? 0 : at;
+      h.names = *hold;
+      const studio::Reply r = window_.execute(h);
+      if (!r.ok) return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
+    }
+    push_(snapshot());
+    return answer(200, {{"state", stateJson()}, {"program", programJson()}});
+  }
+  if (path == "/api/path") {
+    Cmd c;
+    c.op = Op::Compute;
+    const studio::Reply r = window_.execute(c);
+    push_(snapshot());
+    if (!r.ok) return error(409, r.text);
+    const Program& p = s.program();
+    return answer(200, {{"path", pathJson(*r.path, p, s.robot().model, s.cell().path, p.path)}});
+  }
+  if (path == "/api/vet") {
+    Cmd c;
+    c.op = Op::Vet;
+    if (const auto cl = optionalNumber(body, "clearance", "vet")) {
+      if (*cl < 0) throw BadRequest("vet: \"clearance\" must be >= 0");
+      c.values = {*cl};
+    }
+    const bool strict = flag(body, "strict", "vet");
+    const studio::Reply r = window_.execute(c);
+    push_(snapshot());
+    if (!r.ok) return error(409, r.text);
+    const bool passes = !(r.report->hasFailures() || (strict && r.report->hasWarnings()));
+    return answer(200, {{"report", json::parse(reportJson(*r.report))},
+                        {"verdict", r.report->verdict()},
+                        {"passes", passes}});
+  }
+  if (path == "/api/export") {
+    Cmd c;
+    c.op = Op::Export;
+    c.name = text(body, "dialect", "export");
+    c.flag = flag(body, "force", "export");
+    const studio::Reply r = window_.execute(c);
+    push_(snapshot());
+    json out = json::object();
+    if (r.report) out["report"] = json::parse(reportJson(*r.report));
+    if (!r.ok) return error(409, r.text, out);
+    out["code"] = *r.code;
+    out["dialect"] = c.name;
+    return answer(200, out);
+  }
+  if (path == "/api/save") {
+    json written = json::array();
+    const bool any = body.contains("program") || body.contains("cell");
+    for (const char* what : {"program", "cell"}) {
+      if (any && !body.contains(what)) continue;
+      Cmd c;
+      c.op = std::string(what) == "cell" ? Op::SaveCell : Op::Save;
+      if (body.contains(what) && !body[what].is_null() && !(body[what].is_boolean() && body[what].get<bool>()))
+        c.name = text(body, what, "save");
+      if (std::string(what) == "cell" && !any) break;  // a bare save writes the program
+      const studio::Reply r = window_.execute(c);
+      if (!r.ok) {
+        push_(snapshot());
+        return error(409, r.text, {{"written", written}});
+      }
+      written.push_back(r.written);
+    }
+    push_(snapshot());
+    return answer(200, {{"written", written}, {"state", stateJson()}});
+  }
+  if (path == "/api/command") {
+    const std::string line = text(body, "line", "command");
+    if (line.size() > 2000) throw BadRequest("command: a line of at most 2000 characters");
+    const studio::Reply r = window_.run(line);
+    push_(snapshot());
+    json out = {{"ok", r.ok}, {"output", r.text}, {"state", stateJson()}, {"program", programJson()}};
+    if (r.report) out["report"] = json::parse(reportJson(*r.report));
+    return answer(200, out);
+  }
+  if (path == "/api/object") {
+    const std::string w = "object";
+    const std::string name = text(body, "name", w);
+    Cmd c;
+    c.name = name;
+    if (body.contains("pose")) {
+      if (!body["pose"].is_array() || body["pose"].size() != 6)
+        throw BadRequest("object: \"pose\" must be six numbers x y z rz ry rx");
+      c.op = Op::ObjectPose;
+      for (const json& v : body["pose"]) {
+        if (!v.is_number() || !std::isfinite(v.get<double>()))
+          throw BadRequest("object: \"pose\" must be six finite numbers");
+        c.values.push_back(v.get<double>());
+      }
+    } else if (body.contains("fixed")) {
+      c.op = Op::ObjectFixed;
+      c.flag = flag(body, "fixed", w);
+    } else if (body.contains("rename")) {
+      c.op = Op::ObjectName;
+      c.text = text(body, "rename", w);
+    } else if (body.contains("reset")) {
+      c.op = Op::Reset;
+    } else {
+      throw BadRequest("object: expected \"pose\", \"fixed\", \"rename\" or \"reset\"");
+    }
+    return act(c, false);
+  }
+  return error(404, "no such request: " + path);
+}
+
+}  // namespace olp::cli
