@@ -24,10 +24,9 @@ void addVetOptions(CLI::App& app, VetOptions& o) {
                "disturbed checks; same as CHECKS physics off)");
 }
 
-Report runVet(const std::string& cell_path, const std::string& program_path, const VetOptions& o) {
-  const Cell cell = loadCellFile(cell_path);
+vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& cell_path,
+                      const std::string& program_path, const VetOptions& o) {
   requireRobot(cell);
-  const Program prog = loadProgramFor(program_path, cell);
   vet::VetSettings s;
   s.checks = cell.checks;
   if (o.clearance) {
@@ -47,7 +46,7 @@ Report runVet(const std::string& cell_path, const std::string& program_path, con
       fmt::print(stderr, "\r\033[Kvetting: {} {:.1f} / {:.1f} s", stage, t, T);
       std::fflush(stderr);
     };
-  Report r = vet::vetProgram(cell, prog, s, cell_path, program_path);
+  vet::VetResult r = vet::vetProgramTraced(cell, prog, s, cell_path, program_path);
   if (tty) fmt::print(stderr, "\r\033[K");
   return r;
 }
@@ -76,16 +75,15 @@ Command addVet(CLI::App& parent) {
                   "write the report with its clearance chart and views of the cell to FILE "
                   "(one self-contained HTML page; '-': standard output)");
   return {app, [o]() {
-            const Report r = runVet(o->cell, o->program, o->vet);
-            std::string html;
-            if (!o->html.empty()) {
-              const Cell cell = loadCellFile(o->cell);
-              const Program prog = loadProgramFor(o->program, cell);
-              html = reportHtml(r, cell, prog);
-            }
+            if (o->json == "-" && o->html == "-")
+              throw InputError("--json - and --html - cannot both write to standard output");
+            const Cell cell = loadCellFile(o->cell);
+            const Program prog = loadProgramFor(o->program, cell);
+            const vet::VetResult v = runVet(cell, prog, o->cell, o->program, o->vet);
+            const Report& r = v.report;
             // All the outputs or none of them.
             writeOutputs({{o->json, o->json.empty() ? std::string() : reportJson(r)},
-                          {o->html, html}});
+                          {o->html, o->html.empty() ? std::string() : reportHtml(r, v.trace)}});
             if (o->json != "-" && o->html != "-") std::cout << reportText(r);
             return vetExit(r, o->vet.strict);
           }};

@@ -20,8 +20,8 @@
 namespace olp::studio {
 
 struct Studio::Live {
-  explicit Live(const Cell& cell) : world(cell) {}
-  collision::CollisionWorld world;
+  explicit Live(const Cell& cell) : model(cell) {}
+  collision::CollisionModel model;
 };
 
 namespace {
@@ -103,8 +103,10 @@ State Studio::cellState() const {
 
 std::vector<std::pair<std::string, Pose>> Studio::bodyPoses() const {
   std::vector<std::pair<std::string, Pose>> out;
-  for (const collision::Body& b : live_->world.bodies())
-    if (b.kind != collision::BodyKind::Floor) out.emplace_back(b.name, b.X_SG);
+  const collision::CollisionModel& w = live_->model;
+  const collision::BodyPoses X = w.poses(cellState());
+  for (int i = 0; i < w.size(); ++i)
+    if (w.body(i).kind != collision::BodyKind::Floor) out.emplace_back(w.body(i).name, X[static_cast<size_t>(i)]);
   return out;
 }
 
@@ -113,8 +115,8 @@ std::vector<std::pair<std::string, Pose>> Studio::bodyPoses() const {
 // passes the smallest distance found: the minimum over the whole cell without measuring every
 // pair.
 void Studio::measure() {
-  collision::CollisionWorld& w = live_->world;
-  w.update(cellState());
+  const collision::CollisionModel& w = live_->model;
+  const collision::BodyPoses X = w.poses(cellState());
   std::vector<int> movers, others;
   for (int i = 0; i < w.size(); ++i) {
     const collision::Body& b = w.body(i);
@@ -133,7 +135,8 @@ void Studio::measure() {
   };
   std::vector<Candidate> pairs;
   std::vector<Eigen::AlignedBox3d> box(static_cast<size_t>(w.size()));
-  for (int i = 0; i < w.size(); ++i) box[static_cast<size_t>(i)] = w.bounds(i);
+  for (int i = 0; i < w.size(); ++i)
+    box[static_cast<size_t>(i)] = collision::bodyBounds(w.body(i), X[static_cast<size_t>(i)]);
   for (int a : movers)
     for (int b : others)
       pairs.push_back({boxGap(box[static_cast<size_t>(a)], box[static_cast<size_t>(b)]), a, b});
@@ -144,7 +147,7 @@ void Studio::measure() {
     // Overlapping boxes (bound 0) may hide a deeper penetration than the deepest found yet.
     if (best.valid && c.bound > 0 && c.bound >= best.distance) break;
     const int lo = std::min(c.a, c.b), hi = std::max(c.a, c.b);
-    const collision::DistanceResult d = w.distance({.pair = {lo, hi}, .signed_distance = true});
+    const collision::DistanceResult d = w.distance({lo, hi}, X);
     if (best.valid && d.distance >= best.distance) continue;
     best.valid = true;
     best.distance = d.distance;

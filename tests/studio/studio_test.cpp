@@ -121,8 +121,8 @@ TEST(Studio, JogsMoveTheToolByWhatWasAsked) {
 
 // The reference: every pair of a robot link or held object with any other body, measured.
 Clearance everyPair(const Studio& s) {
-  collision::CollisionWorld w(s.cell());
-  w.update(s.cellState());
+  const collision::CollisionModel w(s.cell());
+  const collision::BodyPoses X = w.poses(s.cellState());
   Clearance best;
   for (int a = 0; a < w.size(); ++a)
     for (int b = 0; b < w.size(); ++b) {
@@ -134,7 +134,7 @@ Clearance everyPair(const Studio& s) {
       const auto& bb = w.body(b);
       if (!mover(a) || mover(b)) continue;
       if (bb.kind == collision::BodyKind::RobotLink && bb.robot == 0) continue;  // its base
-      const double d = w.distance({.pair = {std::min(a, b), std::max(a, b)}}).distance;
+      const double d = w.distance({std::min(a, b), std::max(a, b)}, X).distance;
       if (!best.valid || d < best.distance) {
         best.valid = true;
         best.distance = d;
