@@ -74,6 +74,7 @@ set(OLP_HOSTILE_CASES
   output_through_symlink
   output_into_device
   output_into_pipe
+  output_to_dev_stdout
   output_missing_folder
   stdout_full
   html_to_stdout

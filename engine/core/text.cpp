@@ -297,6 +297,7 @@ struct Pending {
   fs::path target;   ///< where it lands
   fs::path tmp;      ///< the temporary file beside it; empty for a device or pipe
   int fd = -1;       ///< the open device or pipe
+  bool truncate = false;  ///< it is a regular file after all (/dev/stdout > file)
   std::string_view content;
 };
 
@@ -320,16 +321,27 @@ void writeFilesAtomically(const std::vector<OutputFile>& outputs) {
       Pending p;
       p.name = o.path.string();
       p.content = o.content;
-      p.target = linkTarget(o.path);
       struct stat st {};
-      const bool exists = ::stat(p.target.c_str(), &st) == 0;
+      const bool exists = ::stat(o.path.c_str(), &st) == 0;  // through links
       if (exists && S_ISDIR(st.st_mode))
         throw InputError(p.name, 0, "cannot write the file: it is a folder");
-      if (exists && !S_ISREG(st.st_mode)) {
-        p.fd = ::open(p.target.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+      // Devices and pipes, and what /dev/stdout or /proc/self/fd/N stand for, are written
+      // straight into: they cannot be replaced.
+      if (exists && (!S_ISREG(st.st_mode) || p.name.starts_with("/dev/") ||
+                     p.name.starts_with("/proc/"))) {
+        p.fd = ::open(o.path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+        p.truncate = S_ISREG(st.st_mode);  // emptied when written, not before
         if (p.fd < 0) throw InputError(p.name, 0, fmt::format("cannot write the file ({})", why(errno)));
         pending.push_back(std::move(p));
         continue;
+      }
+      if (exists) {
+        // A regular file, perhaps through links: replaced where it really is.
+        std::error_code ec;
+        p.target = fs::canonical(o.path, ec);
+        if (ec) p.target = linkTarget(o.path);
+      } else {
+        p.target = linkTarget(o.path);  // a new file, or where a dangling link points
       }
       const fs::path dir = p.target.has_parent_path() ? p.target.parent_path() : fs::path(".");
       p.tmp = dir / fmt::format(".{}.tmp{}.{}", p.target.filename().string(), ::getpid(),
@@ -351,7 +363,7 @@ void writeFilesAtomically(const std::vector<OutputFile>& outputs) {
     // Devices and pipes first (they can still fail: /dev/full), then the renames.
     for (Pending& p : pending) {
       if (p.fd < 0) continue;
-      const bool ok = writeAll(p.fd, p.content);
+      const bool ok = (!p.truncate || ::ftruncate(p.fd, 0) == 0) && writeAll(p.fd, p.content);
       const int err = errno;
       const int fd = p.fd;
       p.fd = -1;

@@ -129,6 +129,7 @@ class ByuReader {
         fail(line, fmt::format("the parts cover polygons 1..{}, the header says {} polygons",
                                range[1], npolygons_));
       part_last_.push_back(range[1]);
+      part_lines_.push_back(line);
       if (p < nparts_) next_first = range[1] + 1;  // range[1] < npolygons_: no overflow
     }
     // The remaining lines hold the vertices and the connectivity.
@@ -208,7 +209,8 @@ class ByuReader {
     size_t first = 0;
     // One map for all the parts, reset where a part used it: many parts cost no more than one.
     std::vector<int> map(vertices_.size(), -1);
-    for (long last : part_last_) {
+    for (size_t part = 0; part < part_last_.size(); ++part) {
+      const long last = part_last_[part];
       // Each part gets the vertices it uses, in the file's order.
       std::vector<int> used;
       for (size_t p = first; p < static_cast<size_t>(last); ++p)
@@ -228,6 +230,16 @@ class ByuReader {
         for (size_t k = 1; k + 1 < poly.size(); ++k)
           m.triangles.emplace_back(map[poly[0]], map[poly[k]], map[poly[k + 1]]);
       }
+      // A part without area has no surface to measure or to settle (and the writer could
+      // not write its repeated vertices back as a file of at least 3).
+      const bool area = std::any_of(m.triangles.begin(), m.triangles.end(), [&](const auto& t) {
+        return (m.vertices[t[1]] - m.vertices[t[0]])
+                   .cross(m.vertices[t[2]] - m.vertices[t[0]])
+                   .squaredNorm() > 0;
+      });
+      if (!area)
+        fail(part_lines_[part],
+             fmt::format("part {}: its polygons have no area (each is degenerate)", part + 1));
       out.parts.push_back(std::move(m));
       out.names.emplace_back();
       for (int i : used) map[i] = -1;
@@ -240,6 +252,7 @@ class ByuReader {
   Lines lines_;
   long nparts_ = 0, nvertices_ = 0, npolygons_ = 0, nedges_ = 0;
   std::vector<long> part_last_;
+  std::vector<int> part_lines_;
   std::vector<Token> rest_;
   size_t next_ = 0;
   std::vector<Vec3> vertices_;

@@ -73,6 +73,13 @@ case $case_name in
     [ -p "$tmp/fifo" ] || fail "the pipe was replaced by a file"
     [ "$(head -n 1 "$tmp/from-pipe")" = "t,j1,j2,j3,j4,j5,j6,grip" ] || fail "pipe got: $(head -n 2 "$tmp/from-pipe")"
     ;;
+  output_to_dev_stdout)
+    "$olp" export "$cell" "$prog" --dialect movemaster --no-physics -o /dev/stdout 2>"$tmp/err" | cat >"$tmp/out"
+    grep -q '^PD 1,' "$tmp/out" || fail "nothing came through /dev/stdout: $(cat "$tmp/err")"
+    "$olp" export "$cell" "$prog" --dialect movemaster --no-physics -o /dev/stdout >"$tmp/file" 2>"$tmp/err" \
+      || fail "into a file through /dev/stdout: $(cat "$tmp/err")"
+    grep -q '^PD 1,' "$tmp/file" || fail "nothing in the file behind /dev/stdout"
+    ;;
   output_missing_folder)
     run export "$cell" "$prog" --dialect movemaster --no-physics -o "$tmp/no/such/p.txt"
     expect 2 "olp: $tmp/no/such/p.txt: cannot write the file (No such file or directory)"

@@ -240,6 +240,12 @@ INSTANTIATE_TEST_SUITE_P(
                    "last_polygon) after the header, the file ends after 1"},
         BrokenFile{"far_vertex", "1 4 4 12\n1 4\n0 0 0  1 0 0  0 1e200 0  0 0 1\n" + kPolys,
                    "bad.byu:3: vertex 3: expected a coordinate within -1e6..1e6, got 1e200"},
+        // Found by the fuzzer: a part of repeated vertices read, and its own text did not.
+        BrokenFile{"part_without_area",
+                   "2 6 2 6\n1 1\n2 2\n0 0 0 1 0 0 0 1 0\n5 5 5 6 5 5 5 6 5\n2 2 -2\n5 5 -5\n",
+                   "bad.byu:2: part 1: its polygons have no area (each is degenerate)"},
+        BrokenFile{"collinear_part", "1 3 1 3\n1 1\n0 0 0 1 0 0 2 0 0\n1 2 -3\n",
+                   "bad.byu:2: part 1: its polygons have no area (each is degenerate)"},
         BrokenFile{"edges_disagree", "1 4 4 10\n1 4\n" + kVerts + kPolys,
                    "bad.byu:7: the connectivity list has 12 entries, the header says 10 edges"}),
     [](const ::testing::TestParamInfo<BrokenFile>& info) { return std::string(info.param.what); });
