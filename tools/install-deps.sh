@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
   libassimp-dev libbullet-dev libfcl-dev libccd-dev
   libwebsocketpp-dev libasio-dev
+  # the studio's browser test: node drives Debian's chromium
+  nodejs chromium
   # the fuzz preset: clang with libFuzzer and the sanitizers' runtimes (docs/testing.md)
   clang libclang-rt-14-dev
 )
