@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian packages olp builds with, where they are missing. Runs apt-get as root
-# (or through sudo); does nothing when everything is there.
+# Installs the Debian packages olp builds with, where they are missing, then the 3D viewer's
+# Node packages (web/package-lock.json) with npm ci. Runs apt-get as root (or through sudo);
+# does nothing when everything is there.
 set -euo pipefail
 
 packages=(
@@ -8,7 +9,12 @@ packages=(
   libeigen3-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
   libassimp-dev libbullet-dev libfcl-dev libccd-dev
+  chromium
 )
+# Node.js and npm from Debian unless some node and npm are there already (another packaging
+# of Node conflicts with Debian's npm).
+command -v node >/dev/null || packages+=(nodejs)
+command -v npm >/dev/null || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -16,15 +22,23 @@ for p in "${packages[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages are installed"
-  exit 0
+else
+  echo "install-deps: installing ${missing[*]}"
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "install-deps: need root or sudo to install" >&2; exit 1; }
+    sudo="sudo"
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-echo "install-deps: installing ${missing[*]}"
-sudo=""
-if [ "$(id -u)" -ne 0 ]; then
-  command -v sudo >/dev/null || { echo "install-deps: need root or sudo to install" >&2; exit 1; }
-  sudo="sudo"
+# The viewer's packages, exactly as the lockfile gives them; again only when they changed.
+web="$(dirname "$0")/../web"
+stamp="$web/node_modules/.installed-package-lock.json"
+if ! cmp -s "$web/package-lock.json" "$stamp" 2>/dev/null; then
+  echo "install-deps: npm ci in web/"
+  (cd "$web" && npm ci --no-audit --no-fund)
+  cp "$web/package-lock.json" "$stamp"
 fi
-export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
