@@ -36,10 +36,13 @@ list(APPEND OLP_TEST_SOURCES report/html_test.cpp report/report_test.cpp)
 # engine/physics: settling after release.
 list(APPEND OLP_TEST_SOURCES physics/physics_test.cpp)
 
+# engine/scene: the 3D view's scene document against the engine's poses.
+list(APPEND OLP_TEST_SOURCES scene/scene_test.cpp)
+
 add_executable(olp_tests ${OLP_TEST_SOURCES})
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(olp_tests PRIVATE olp::robots olp::io olp::collision
-                      olp::collision_bullet_reference olp::vet olp::report_html GTest::gtest_main
+                      olp::collision_bullet_reference olp::vet olp::report_html olp::scene GTest::gtest_main
                       olp_warnings)
 gtest_discover_tests(olp_tests DISCOVERY_TIMEOUT 60)
 
@@ -71,4 +74,42 @@ add_test(NAME scenes.regress
 
 if(OLP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+# The 3D report in a browser (web/test/browser_test.mjs): headless Chromium with software
+# WebGL opens pages that `olp` writes and checks them through the view's test hook against
+# the engine's poses (olp_engine_poses). Screenshots go to build/browser/.
+add_executable(olp_engine_poses scene/engine_poses.cpp)
+target_link_libraries(olp_engine_poses PRIVATE olp::robots olp::io olp::path olp::physics
+                      nlohmann_json::nlohmann_json olp_warnings)
+find_program(OLP_CHROMIUM NAMES chromium chromium-browser)
+if(NOT OLP_CHROMIUM OR NOT EXISTS ${PROJECT_SOURCE_DIR}/web/node_modules/puppeteer-core/package.json)
+  if(DEFINED ENV{CI})
+    message(FATAL_ERROR "the browser tests need chromium and web/node_modules (puppeteer-core): "
+                        "run tools/install-deps.sh")
+  endif()
+  message(WARNING "chromium or puppeteer-core missing: the browser tests are left out "
+                  "(tools/install-deps.sh installs them)")
+else()
+  # name, cell, program, and --path for a page of `olp path` instead of `olp vet`.
+  set(OLP_BROWSER_CASES
+    "pallet|pallet/pallet.olp|pallet/pallet.pts|--max-bytes,2000000"
+    "fixture_collision|faults/fixture-collision/fixture-collision.olp|faults/fixture-collision/fixture-collision.pts|"
+    "crush|faults/crush/crush.olp|faults/crush/crush.pts|"
+    "pick_place_path|pick-place/pick-place.olp|pick-place/pick-place.pts|--path")
+  foreach(c ${OLP_BROWSER_CASES})
+    string(REPLACE "|" ";" parts "${c}")
+    list(GET parts 0 name)
+    list(GET parts 1 cell)
+    list(GET parts 2 program)
+    list(SUBLIST parts 3 -1 extra)
+    string(REPLACE "," ";" extra "${extra}")
+    add_test(NAME browser.${name}
+             COMMAND ${OLP_NODE} ${PROJECT_SOURCE_DIR}/web/test/browser_test.mjs
+                     --olp $<TARGET_FILE:olp> --poses $<TARGET_FILE:olp_engine_poses>
+                     --chromium ${OLP_CHROMIUM} --out ${CMAKE_BINARY_DIR}/browser --name ${name}
+                     --cell ${PROJECT_SOURCE_DIR}/scenes/${cell}
+                     --program ${PROJECT_SOURCE_DIR}/scenes/${program} ${extra})
+    set_tests_properties(browser.${name} PROPERTIES TIMEOUT 120 LABELS browser)
+  endforeach()
 endif()

@@ -67,4 +67,10 @@ std::string joinFixed(const JointVector& v, int decimals);
 
 nlohmann::json poseJson(const Pose& X);
 
+/// The scene document of the 3D view for the program in the cell (view.cpp): with the vet
+/// report's findings, and the released parts where physics settled them, when `report` is
+/// given.
+nlohmann::json sceneFor(const Cell& cell, const Program& prog, const Report* report,
+                        const std::string& cell_name, const std::string& program_name);
+
 }  // namespace olp::cli

@@ -9,13 +9,14 @@
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
 #include "engine/path/path.hpp"
+#include "engine/scene/viewer_assets.hpp"
 #include "tools/common.hpp"
 
 namespace olp::cli {
 
 Command addPath(CLI::App& parent) {
   struct Opts {
-    std::string cell, program, csv;
+    std::string cell, program, csv, html;
     double fps = 30;
     bool json = false;
   };
@@ -28,6 +29,9 @@ Command addPath(CLI::App& parent) {
   app->add_option("--fps", o->fps, "frames per second of the --csv output (default 30)");
   app->add_option("--csv", o->csv, "write the sampled path to FILE ('-': standard output)");
   app->add_flag("--json", o->json, "machine-readable output on standard output");
+  app->add_option("--html", o->html,
+                  "write a self-contained HTML page with a 3D view that plays the path (WebGL) "
+                  "to FILE; the path is not vetted");
   return {app, [o]() {
             if (!(o->fps > 0 && o->fps <= 10000))
               throw InputError(fmt::format("--fps: expected a rate in (0, 10000], got {}", o->fps));
@@ -55,6 +59,11 @@ Command addPath(CLI::App& parent) {
               writeOutput(o->csv, text);
               if (o->csv == "-") return kOk;
             }
+
+            if (!o->html.empty())
+              writeFileAtomically(o->html,
+                                  scene::pathPage(sceneFor(cell, prog, nullptr, o->cell, o->program),
+                                                  "olp path: " + o->program + " in " + o->cell));
 
             if (o->json) {
               nlohmann::json j;

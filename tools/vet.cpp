@@ -10,6 +10,7 @@
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
 #include "engine/report/html.hpp"
+#include "engine/scene/viewer_assets.hpp"
 #include "engine/vet/vet.hpp"
 #include "tools/common.hpp"
 
@@ -72,15 +73,17 @@ Command addVet(CLI::App& parent) {
   addVetOptions(*app, o->vet);
   app->add_option("--json", o->json, "write the JSON report to FILE ('-': standard output)");
   app->add_option("--html", o->html,
-                  "write the report with its clearance chart and views of the cell to FILE "
-                  "(one self-contained HTML page)");
+                  "write the report to FILE as one self-contained HTML page: a 3D view that "
+                  "plays the program (WebGL), the clearance chart and flat views of the cell");
   return {app, [o]() {
             const Report r = runVet(o->cell, o->program, o->vet);
             if (!o->json.empty()) writeOutput(o->json, reportJson(r));
             if (!o->html.empty()) {
               const Cell cell = loadCellFile(o->cell);
               const Program prog = loadProgramFor(o->program, cell);
-              writeFileAtomically(o->html, reportHtml(r, cell, prog));
+              HtmlSettings hs;
+              hs.view = scene::viewerSection(sceneFor(cell, prog, &r, o->cell, o->program));
+              writeFileAtomically(o->html, reportHtml(r, cell, prog, hs));
             }
             if (o->json != "-") std::cout << reportText(r);
             return vetExit(r, o->vet.strict);

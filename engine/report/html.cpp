@@ -649,8 +649,8 @@ h2 { font-size: 1.15em; margin-top: 1.6em; border-bottom: 1px solid #ccc; }
 .files { color: #555; margin-top: 0; }
 .verdict { display: inline-block; font-size: 1.3em; font-weight: bold; padding: 0.2em 0.8em;
   border-radius: 4px; color: #fff; }
-.verdict.pass { background: #2a8a4a; } .verdict.warn { background: #c98a00; }
-.verdict.fail { background: #c0283c; }
+.verdict.pass { background: #1e7b3c; color: #fff; } .verdict.warn { background: #c98a00; color: #222; }
+.verdict.fail { background: #c0283c; color: #fff; }
 table { border-collapse: collapse; font-size: 0.9em; }
 th, td { border: 1px solid #ccc; padding: 0.25em 0.5em; text-align: left; vertical-align: top; }
 th { background: #f0f0f0; }
@@ -748,6 +748,7 @@ std::string reportHtml(const Report& r, const Cell& cell, const Program& program
       "({3} fail, {4} warn)</p>\n",
       esc(verdict), r.findings.size(), r.findings.size() == 1 ? "" : "s", fails,
       r.findings.size() - fails);
+  o += settings.view;
 
   o += "<h2>Findings</h2>\n" + findingsTable(r);
   o += "<h2>Minimum clearance over time</h2>\n";

@@ -1,0 +1,368 @@
+#include "engine/scene/scene.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <stdexcept>
+
+#include "engine/geometry/mesh.hpp"
+#include "engine/robot/kinematics.hpp"
+
+namespace olp::scene {
+namespace {
+
+using nlohmann::json;
+
+json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+// A pose as the 7 numbers the timeline holds: x y z (mm), then the unit quaternion
+// qx qy qz qw of its rotation.
+std::array<double, 7> poseNumbers(const Pose& X) {
+  const Eigen::Quaterniond q(X.rotation());
+  const Vec3 p = X.translation();
+  return {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()};
+}
+
+// The shape of a body in its own frame (a primitive's frame is the centre of its bottom face,
+// z up): primitives by their parameters, meshes as base64 float32 vertices and uint32
+// triangles.
+json shapeJson(const Shape& s) {
+  switch (s.kind) {
+    case Shape::Kind::Box:
+      return {{"type", "box"}, {"size", vec(s.box)}};
+    case Shape::Kind::Cylinder:
+      return {{"type", "cylinder"}, {"radius", s.radius}, {"height", s.height}};
+    case Shape::Kind::Sphere:
+      return {{"type", "sphere"}, {"radius", s.radius}};
+    case Shape::Kind::Mesh:
+      break;
+  }
+  const TriangleMesh m = shapeMesh(s);
+  std::vector<float> v;
+  v.reserve(m.vertices.size() * 3);
+  for (const Vec3& p : m.vertices)
+    for (int k = 0; k < 3; ++k) v.push_back(static_cast<float>(p[k]));
+  std::vector<uint32_t> tri;
+  tri.reserve(m.triangles.size() * 3);
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) tri.push_back(static_cast<uint32_t>(t[k]));
+  return {{"type", "mesh"},
+          {"vertex_count", m.vertices.size()},
+          {"triangle_count", m.triangles.size()},
+          {"vertices", base64(v.data(), v.size() * sizeof(float))},
+          {"triangles", base64(tri.data(), tri.size() * sizeof(uint32_t))}};
+}
+
+json drawJson(const std::optional<DrawAttributes>& d) {
+  if (!d) return {{"mode", "flat"}, {"material", nullptr}};
+  return {{"mode", d->mode}, {"material", d->material > 0 ? json(d->material) : json(nullptr)}};
+}
+
+// A distance for JSON: infinity (no pair within reach) is null.
+json distanceJson(double d) { return std::isfinite(d) ? json(d) : json(nullptr); }
+
+// Where every body is at one moment: robot link pieces by forward kinematics with the
+// gripper's opening, objects where the motion has them.
+struct BodyRef {
+  int robot = -1, link = -1, object = -1;
+};
+
+Pose bodyPose(const Cell& cell, const BodyRef& b, const State& st) {
+  if (b.robot >= 0) {
+    const RobotState& rs = st.robots[static_cast<size_t>(b.robot)];
+    return geometryPose(
+        cell.robots[static_cast<size_t>(b.robot)].model.links[static_cast<size_t>(b.link)],
+        rs.frames, rs.grip);
+  }
+  return st.X_SO[static_cast<size_t>(b.object)];
+}
+
+json cameraJson(const Camera& c) {
+  // The eye as GL's polarview places it (thesis appendix A): the view transform is
+  // T(0, 0, -distance) Rz(-twist) Rx(-incidence) Rz(-azimuth) about the look-at point, so the
+  // eye and the view's up direction are Rz(azimuth) Rx(incidence) Rz(twist) applied to
+  // (0, 0, distance) and to (0, 1, 0).
+  const Eigen::Matrix3d R =
+      (Eigen::AngleAxisd(deg2rad(c.azimuth), Vec3::UnitZ()) *
+       Eigen::AngleAxisd(deg2rad(c.incidence), Vec3::UnitX()) *
+       Eigen::AngleAxisd(deg2rad(c.twist), Vec3::UnitZ()))
+          .toRotationMatrix();
+  const Vec3 eye = c.lookat + R * Vec3(0, 0, c.distance);
+  const Vec3 up = R * Vec3::UnitY();
+  return {{"index", c.index},       {"fovy", c.fovy},         {"aspect", c.aspect},
+          {"near", c.clip_near},    {"far", c.clip_far},      {"eye", vec(eye)},
+          {"target", vec(c.lookat)}, {"up", vec(up)},
+          {"polar", {c.distance, c.azimuth, c.incidence, c.twist}}};
+}
+
+json findingJson(const Finding& f) {
+  json points = json::array();
+  for (const Vec3& p : f.points) points.push_back(vec(p));
+  return {{"kind", f.kind},
+          {"severity", f.severity == Severity::Fail ? "fail" : "warn"},
+          {"segment", f.segment},
+          {"point", f.point},
+          {"bodies", f.bodies},
+          {"t_start", f.t_start},
+          {"t_worst", f.t_worst},
+          {"t_end", f.t_end},
+          {"distance", f.distance ? json(*f.distance) : json(nullptr)},
+          {"points", points},
+          {"message", f.message}};
+}
+
+}  // namespace
+
+std::vector<double> frameTimes(double cycle_time, double fps, std::vector<double> extra) {
+  if (!(fps > 0)) throw std::invalid_argument("scene: fps must be positive");
+  const double T = std::max(0.0, cycle_time);
+  std::vector<double> ts;
+  const auto n = static_cast<long>(std::floor(T * fps + 1e-9));
+  ts.reserve(static_cast<size_t>(n) + 2 + extra.size());
+  for (long k = 0; k <= n; ++k) ts.push_back(static_cast<double>(k) / fps);
+  ts.push_back(T);
+  for (double t : extra)
+    if (std::isfinite(t)) ts.push_back(std::clamp(t, 0.0, T));
+  std::sort(ts.begin(), ts.end());
+  std::vector<double> out;
+  for (double t : ts)
+    if (out.empty() || t - out.back() >= 1e-6) out.push_back(t);
+  return out;
+}
+
+json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o) {
+  const Path& path = motion.path();
+  const double T = path.cycleTime();
+  json doc;
+  doc["format"] = "olp-scene";
+  doc["version"] = 1;
+  doc["units"] = "mm";
+  doc["cell_file"] = o.cell_name;
+  doc["program_file"] = o.program_name;
+  doc["background"] = cell.bgcolor ? vec(*cell.bgcolor) : json(nullptr);
+
+  json materials = json::array();
+  for (const Material& m : cell.materials)
+    materials.push_back({{"index", m.index},
+                         {"ambient", vec(m.ambient)},
+                         {"diffuse", vec(m.diffuse)},
+                         {"specular", vec(m.specular)},
+                         {"shininess", m.shininess}});
+  doc["materials"] = materials;
+  json cameras = json::array();
+  for (const Camera& c : cell.cameras) cameras.push_back(cameraJson(c));
+  doc["cameras"] = cameras;
+  json lights = json::array();
+  for (const Light& l : cell.lights)
+    lights.push_back({{"index", l.index},
+                      {"on", l.on},
+                      {"color", vec(l.color)},
+                      {"ambient", vec(l.ambient)},
+                      {"position", {l.position[0], l.position[1], l.position[2], l.position[3]}}});
+  doc["lights"] = lights;
+
+  // The bodies, in the collision world's order and with its names: each robot's link pieces,
+  // the objects, the floor.
+  json bodies = json::array();
+  std::vector<BodyRef> refs;
+  for (size_t r = 0; r < cell.robots.size(); ++r) {
+    const RobotModel& m = cell.robots[r].model;
+    for (size_t k = 0; k < m.links.size(); ++k) {
+      const LinkGeometry& g = m.links[k];
+      json b = {{"name", m.bodyName(g)},
+                {"kind", g.slide != 0 ? "finger" : "link"},
+                {"robot", r + 1},
+                {"fixed", g.frame == 0},
+                {"shape", shapeJson(g.shape)}};
+      b.update(drawJson(k < cell.robot_draw.size() ? std::optional(cell.robot_draw[k])
+                                                   : std::nullopt));
+      bodies.push_back(b);
+      refs.push_back({static_cast<int>(r), static_cast<int>(k), -1});
+    }
+  }
+  for (size_t i = 0; i < cell.objects.size(); ++i) {
+    const Object& ob = cell.objects[i];
+    json b = {{"name", ob.name},
+              {"kind", "object"},
+              {"fixed", ob.physics.fixed},
+              {"shape", shapeJson(ob.shape)}};
+    b.update(drawJson(ob.draw));
+    bodies.push_back(b);
+    refs.push_back({-1, -1, static_cast<int>(i)});
+  }
+
+  // The frames: at the rate asked for, plus the moments that must be seen exactly.
+  std::vector<double> extra;
+  if (o.report)
+    for (const Finding& f : o.report->findings) extra.push_back(f.t_worst);
+  for (const Hold& h : motion.holds()) extra.insert(extra.end(), {h.t_grasp, h.t_release});
+  const std::vector<double> times = frameTimes(T, o.fps, extra);
+
+  std::vector<std::vector<std::array<double, 7>>> poses(refs.size());
+  std::vector<float> tool;
+  tool.reserve(times.size() * 3);
+  for (size_t f = 0; f < times.size(); ++f) {
+    const State st = motion.stateAt(times[f]);
+    for (size_t i = 0; i < refs.size(); ++i)
+      poses[i].push_back(poseNumbers(bodyPose(cell, refs[i], st)));
+    const Vec3 tp = st.robots.empty() ? Vec3(Vec3::Zero()) : Vec3(st.robots[0].frames.X_ST.translation());
+    for (int k = 0; k < 3; ++k) tool.push_back(static_cast<float>(tp[k]));
+  }
+  // A body that moves gets a track of the frames from the last one where it still stands as at
+  // the start to the first one from which it stays as at the end: a part that the hand carries
+  // for a few seconds of a long cycle keeps a few seconds of poses.
+  json tracks = json::array();
+  for (size_t i = 0; i < refs.size(); ++i) {
+    const auto& p = poses[i];
+    bodies[i]["pose"] = p.front();
+    size_t first = 0, last = p.size() - 1;
+    while (first < last && p[first + 1] == p.front()) ++first;
+    while (last > first && p[last - 1] == p.back()) --last;
+    if (first == last) continue;  // never moves
+    std::vector<float> v;
+    v.reserve((last - first + 1) * 7);
+    for (size_t f = first; f <= last; ++f)
+      for (double x : p[f]) v.push_back(static_cast<float>(x));
+    bodies[i]["track"] = tracks.size();
+    tracks.push_back({{"body", i},
+                      {"first", first},
+                      {"count", last - first + 1},
+                      {"poses", base64(v.data(), v.size() * sizeof(float))}});
+  }
+  if (cell.floor_z)
+    bodies.push_back({{"name", "floor"},
+                      {"kind", "floor"},
+                      {"fixed", true},
+                      {"shape", {{"type", "plane"}}},
+                      {"mode", "flat"},
+                      {"material", nullptr},
+                      {"pose", {0.0, 0.0, *cell.floor_z, 0.0, 0.0, 0.0, 1.0}}});
+  doc["bodies"] = bodies;
+
+  json timeline;
+  timeline["duration"] = T;
+  timeline["fps"] = o.fps;
+  timeline["frames"] = times.size();
+  timeline["times"] = times;
+  timeline["pose_encoding"] =
+      "base64 float32 little-endian, x y z qx qy qz qw per frame from frame `first` on";
+  timeline["tracks"] = tracks;
+  timeline["tool"] = base64(tool.data(), tool.size() * sizeof(float));
+  doc["timeline"] = timeline;
+
+  // The program: its points where the tool is when it arrives, and its segments.
+  json points = json::array();
+  const Program& prog = motion.program();
+  for (int k = 0; k < path.pointCount(); ++k) {
+    const double t = path.arrivalTime(k);
+    const ProgramPoint& p = prog.points[static_cast<size_t>(k)];
+    points.push_back({{"number", p.number},
+                      {"via", p.via},
+                      {"t", t},
+                      {"position", vec(motion.toolPose(t).translation())}});
+  }
+  json segments = json::array();
+  for (const PathSegment& s : path.segments())
+    segments.push_back({{"index", s.index},
+                        {"from_point", s.from_point},
+                        {"to_point", s.to_point},
+                        {"t_start", s.t_start},
+                        {"t_end", s.t_end()}});
+  json holds = json::array();
+  for (const Hold& h : motion.holds())
+    holds.push_back({{"object", cell.objects[static_cast<size_t>(h.object)].name},
+                     {"t_grasp", h.t_grasp},
+                     {"t_release", std::isfinite(h.t_release) ? json(h.t_release) : json(nullptr)}});
+  doc["program"] = {{"points", points}, {"segments", segments}, {"holds", holds}};
+
+  if (o.report) {
+    const Report& r = *o.report;
+    json findings = json::array();
+    for (const Finding& f : r.findings) findings.push_back(findingJson(f));
+    json grasps = json::array();
+    for (const GraspOutcome& g : r.grasps)
+      grasps.push_back({{"point", g.point}, {"object", g.object}, {"ok", g.ok}});
+    json placements = json::array();
+    for (const PlacementOutcome& p : r.placements)
+      placements.push_back({{"point", p.point}, {"object", p.object}, {"ok", p.ok},
+                            {"drift", p.drift}, {"tilt", p.tilt}});
+    doc["report"] = {{"verdict", r.verdict()},       {"clearance", r.clearance},
+                     {"tolerance", r.tolerance},     {"physics", r.physics},
+                     {"findings", findings},         {"grasps", grasps},
+                     {"placements", placements}};
+  } else {
+    doc["report"] = nullptr;
+  }
+
+  if (o.curve && !o.curve->empty()) {
+    json t = json::array(), d = json::array(), pair = json::array(), pairs = json::array();
+    std::map<std::array<std::string, 2>, int> index;
+    for (const CurvePoint& c : *o.curve) {
+      t.push_back(c.t);
+      d.push_back(distanceJson(c.distance));
+      if (c.bodies[0].empty()) {
+        pair.push_back(-1);
+        continue;
+      }
+      auto [it, added] = index.emplace(c.bodies, static_cast<int>(index.size()));
+      if (added) pairs.push_back(c.bodies);
+      pair.push_back(it->second);
+    }
+    doc["curve"] = {{"t", t}, {"distance", d}, {"pairs", pairs}, {"pair", pair}};
+  } else {
+    doc["curve"] = nullptr;
+  }
+  return doc;
+}
+
+std::string base64(const void* bytes, size_t size) {
+  static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* p = static_cast<const unsigned char*>(bytes);
+  std::string out;
+  out.reserve((size + 2) / 3 * 4);
+  for (size_t i = 0; i < size; i += 3) {
+    const unsigned v = (unsigned(p[i]) << 16) | (i + 1 < size ? unsigned(p[i + 1]) << 8 : 0u) |
+                       (i + 2 < size ? unsigned(p[i + 2]) : 0u);
+    out += kDigits[(v >> 18) & 63];
+    out += kDigits[(v >> 12) & 63];
+    out += i + 1 < size ? kDigits[(v >> 6) & 63] : '=';
+    out += i + 2 < size ? kDigits[v & 63] : '=';
+  }
+  return out;
+}
+
+std::vector<unsigned char> unbase64(const std::string& text) {
+  auto digit = [](char c) -> int {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    if (c == '+') return 62;
+    if (c == '/') return 63;
+    return -1;
+  };
+  if (text.size() % 4 != 0) throw std::invalid_argument("base64: length not a multiple of 4");
+  std::vector<unsigned char> out;
+  for (size_t i = 0; i < text.size(); i += 4) {
+    int d[4];
+    int pad = 0;
+    for (int k = 0; k < 4; ++k) {
+      const char c = text[i + static_cast<size_t>(k)];
+      if (c == '=' && i + 4 == text.size() && k >= 2) {
+        d[k] = 0, ++pad;
+        continue;
+      }
+      if (pad > 0 || (d[k] = digit(c)) < 0) throw std::invalid_argument("base64: bad character");
+    }
+    const unsigned v = (unsigned(d[0]) << 18) | (unsigned(d[1]) << 12) | (unsigned(d[2]) << 6) |
+                       unsigned(d[3]);
+    out.push_back(static_cast<unsigned char>(v >> 16));
+    if (pad < 2) out.push_back(static_cast<unsigned char>((v >> 8) & 255));
+    if (pad < 1) out.push_back(static_cast<unsigned char>(v & 255));
+  }
+  return out;
+}
+
+}  // namespace olp::scene

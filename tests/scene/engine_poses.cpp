@@ -1,0 +1,71 @@
+// olp_engine_poses CELL PROGRAM [--physics] T...: the engine's pose of every body at each
+// time T, as JSON, for the browser tests to compare with what the 3D view draws. Robot link
+// pieces by forward kinematics of the timed path's joints (Path::q, Path::grip), objects as
+// Motion places them (after settling when --physics is given, as `olp vet` does).
+//   {"bodies": [names], "poses": [{"t": T, "pose": {name: [16 numbers, row-major]}}]}
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/core/error.hpp"
+#include "engine/io/olp_file.hpp"
+#include "engine/io/pts_file.hpp"
+#include "engine/path/motion.hpp"
+#include "engine/physics/physics.hpp"
+#include "engine/robot/kinematics.hpp"
+#include "robots/robots.hpp"
+
+int main(int argc, char** argv) {
+  using namespace olp;
+  if (argc < 4) {
+    std::cerr << "usage: olp_engine_poses CELL PROGRAM [--physics] T...\n";
+    return 2;
+  }
+  try {
+    const Cell cell = loadCell(argv[1], [](const std::string& name, const std::string& dir) {
+      return robots::loadModel(name, {std::filesystem::path(dir)});
+    });
+    Program prog = loadProgram(argv[2]);
+    checkProgramForCell(prog, cell);
+    const RobotInstance& r = cell.robots.at(0);
+    const Path path = Path::build(r.model, prog);
+    Motion motion(cell, prog, path);
+    std::vector<double> times;
+    for (int i = 3; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--physics") physics::simulate(motion, cell.checks.settle_mm, cell.checks.settle_deg);
+      else times.push_back(std::stod(a));
+    }
+    auto rows = [](const Pose& X) {
+      std::vector<double> m;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) m.push_back(X.matrix()(i, j));
+      return m;
+    };
+    nlohmann::json out;
+    out["bodies"] = nlohmann::json::array();
+    for (const LinkGeometry& g : r.model.links) out["bodies"].push_back(r.model.bodyName(g));
+    for (const Object& o : cell.objects) out["bodies"].push_back(o.name);
+    if (cell.floor_z) out["bodies"].push_back("floor");
+    out["poses"] = nlohmann::json::array();
+    for (double t : times) {
+      const FkFrames fk = forwardKinematics(r.model, path.q(t), r.X_SB, r.X_WT);
+      nlohmann::json pose;
+      for (const LinkGeometry& g : r.model.links)
+        pose[r.model.bodyName(g)] = rows(geometryPose(g, fk, path.grip(t)));
+      for (size_t i = 0; i < cell.objects.size(); ++i)
+        pose[cell.objects[i].name] = rows(motion.objectPose(static_cast<int>(i), t));
+      out["poses"].push_back({{"t", t}, {"pose", pose}});
+    }
+    std::cout << out.dump() << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "olp_engine_poses: " << e.what() << "\n";
+    return 2;
+  }
+}
