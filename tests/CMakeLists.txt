@@ -25,7 +25,7 @@ list(APPEND OLP_TEST_SOURCES collision/distance_test.cpp collision/world_test.cp
 list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/motion_test.cpp robots/rvm1_dialects_test.cpp)
 
 # engine/vet: the continuous check against dense sampling.
-list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp)
+list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp)
 
 # Scene expectations (engine/report/expect).
 list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
@@ -39,10 +39,17 @@ list(APPEND OLP_TEST_SOURCES physics/physics_test.cpp)
 # engine/scene: the 3D view's scene document against the engine's poses.
 list(APPEND OLP_TEST_SOURCES scene/scene_test.cpp)
 
+# engine/studio: teaching by hand, without a server.
+list(APPEND OLP_TEST_SOURCES studio/studio_test.cpp studio/commands_test.cpp)
+
 add_executable(olp_tests ${OLP_TEST_SOURCES})
+# The studio's tests open the bundled scenes.
+set_source_files_properties(studio/studio_test.cpp studio/commands_test.cpp PROPERTIES
+                            COMPILE_DEFINITIONS OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(olp_tests PRIVATE olp::robots olp::io olp::collision
-                      olp::collision_bullet_reference olp::vet olp::report_html olp::scene GTest::gtest_main
+                      olp::collision_bullet_reference olp::vet olp::report_html olp::scene
+                      olp::studio GTest::gtest_main
                       olp_warnings)
 gtest_discover_tests(olp_tests DISCOVERY_TIMEOUT 60)
 

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -12,6 +13,7 @@
 #include "engine/path/program.hpp"
 #include "engine/report/report.hpp"
 #include "engine/robot/robot_model.hpp"
+#include "engine/vet/trace.hpp"
 
 namespace olp::cli {
 
@@ -43,6 +45,14 @@ struct VetOptions {
 void addVetOptions(CLI::App& app, VetOptions& o);
 /// Reads the cell and program and vets them.
 Report runVet(const std::string& cell_path, const std::string& program_path, const VetOptions& o);
+/// The same, keeping the cell, the program and the vet's trace (which refers to both).
+struct VetRun {
+  Cell cell;
+  Program program;
+  std::optional<vet::VetResult> result;
+};
+std::unique_ptr<VetRun> runVetTraced(const std::string& cell_path, const std::string& program_path,
+                                     const VetOptions& o);
 /// 0 for a pass (or warnings without strict), 1 otherwise.
 int vetExit(const Report& r, bool strict);
 
@@ -67,10 +77,11 @@ std::string joinFixed(const JointVector& v, int decimals);
 
 nlohmann::json poseJson(const Pose& X);
 
-/// The scene document of the 3D view for the program in the cell (view.cpp): with the vet
-/// report's findings, and the released parts where physics settled them, when `report` is
-/// given.
-nlohmann::json sceneFor(const Cell& cell, const Program& prog, const Report* report,
-                        const std::string& cell_name, const std::string& program_name);
+/// The scene document of the 3D view (view.cpp): of a vet run (its findings and clearance
+/// curve, the released parts where physics settled them), or of the program's timed path.
+nlohmann::json sceneFor(const VetRun& run, const std::string& cell_name,
+                        const std::string& program_name);
+nlohmann::json sceneFor(const Cell& cell, const Program& prog, const std::string& cell_name,
+                        const std::string& program_name);
 
 }  // namespace olp::cli

@@ -62,7 +62,7 @@ Command addPath(CLI::App& parent) {
 
             if (!o->html.empty())
               writeFileAtomically(o->html,
-                                  scene::pathPage(sceneFor(cell, prog, nullptr, o->cell, o->program),
+                                  scene::pathPage(sceneFor(cell, prog, o->cell, o->program),
                                                   "olp path: " + o->program + " in " + o->cell));
 
             if (o->json) {

@@ -11,6 +11,7 @@
 #include "engine/core/text.hpp"
 #include "engine/report/html.hpp"
 #include "engine/scene/viewer_assets.hpp"
+#include "engine/vet/trace.hpp"
 #include "engine/vet/vet.hpp"
 #include "tools/common.hpp"
 
@@ -25,10 +26,14 @@ void addVetOptions(CLI::App& app, VetOptions& o) {
                "disturbed checks; same as CHECKS physics off)");
 }
 
-Report runVet(const std::string& cell_path, const std::string& program_path, const VetOptions& o) {
-  const Cell cell = loadCellFile(cell_path);
+std::unique_ptr<VetRun> runVetTraced(const std::string& cell_path, const std::string& program_path,
+                                     const VetOptions& o) {
+  auto run = std::make_unique<VetRun>();
+  run->cell = loadCellFile(cell_path);
+  const Cell& cell = run->cell;
   if (cell.robots.empty()) throw InputError(cell_path, 0, "the cell has no robot");
-  const Program prog = loadProgramFor(program_path, cell);
+  run->program = loadProgramFor(program_path, cell);
+  const Program& prog = run->program;
   vet::VetSettings s;
   s.checks = cell.checks;
   if (o.clearance) {
@@ -47,9 +52,13 @@ Report runVet(const std::string& cell_path, const std::string& program_path, con
       fmt::print(stderr, "\r\033[Kvetting: {} {:.1f} / {:.1f} s", stage, t, T);
       std::fflush(stderr);
     };
-  Report r = vet::vetProgram(cell, prog, s, cell_path, program_path);
+  run->result.emplace(vet::vetProgramTraced(cell, prog, s, cell_path, program_path));
   if (tty) fmt::print(stderr, "\r\033[K");
-  return r;
+  return run;
+}
+
+Report runVet(const std::string& cell_path, const std::string& program_path, const VetOptions& o) {
+  return runVetTraced(cell_path, program_path, o)->result->report;
 }
 
 int vetExit(const Report& r, bool strict) {
@@ -76,14 +85,13 @@ Command addVet(CLI::App& parent) {
                   "write the report to FILE as one self-contained HTML page: a 3D view that "
                   "plays the program (WebGL), the clearance chart and flat views of the cell");
   return {app, [o]() {
-            const Report r = runVet(o->cell, o->program, o->vet);
+            const std::unique_ptr<VetRun> run = runVetTraced(o->cell, o->program, o->vet);
+            const Report& r = run->result->report;
             if (!o->json.empty()) writeOutput(o->json, reportJson(r));
             if (!o->html.empty()) {
-              const Cell cell = loadCellFile(o->cell);
-              const Program prog = loadProgramFor(o->program, cell);
               HtmlSettings hs;
-              hs.view = scene::viewerSection(sceneFor(cell, prog, &r, o->cell, o->program));
-              writeFileAtomically(o->html, reportHtml(r, cell, prog, hs));
+              hs.view = scene::viewerSection(sceneFor(*run, o->cell, o->program));
+              writeFileAtomically(o->html, reportHtml(r, run->cell, run->program, hs));
             }
             if (o->json != "-") std::cout << reportText(r);
             return vetExit(r, o->vet.strict);

@@ -34,4 +34,4 @@ set_source_files_properties(${OLP_VIEWER_CPP} PROPERTIES COMPILE_OPTIONS -Wno-ov
 
 olp_library(olp_scene olp::scene
   SOURCES scene.cpp viewer_assets.cpp ${OLP_VIEWER_CPP}
-  DEPS olp::path olp::report olp::report_html nlohmann_json::nlohmann_json)
+  DEPS olp::path olp::report olp::report_html olp::vet nlohmann_json::nlohmann_json)

@@ -61,9 +61,6 @@ json drawJson(const std::optional<DrawAttributes>& d) {
   return {{"mode", d->mode}, {"material", d->material > 0 ? json(d->material) : json(nullptr)}};
 }
 
-// A distance for JSON: infinity (no pair within reach) is null.
-json distanceJson(double d) { return std::isfinite(d) ? json(d) : json(nullptr); }
-
 // Where every body is at one moment: robot link pieces by forward kinematics with the
 // gripper's opening, objects where the motion has them.
 struct BodyRef {
@@ -298,17 +295,33 @@ json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o
   }
 
   if (o.curve && !o.curve->empty()) {
+    // Thinned for the scrubber: per stretch of time the smallest distance; a stretch the
+    // curve skips (no pair within reach) stays a gap.
+    const std::vector<vet::CurveSample>& c = *o.curve;
+    const int n = std::max(1, o.curve_samples);
+    std::vector<size_t> keep;
+    long bucket = -1;
+    for (size_t i = 0; i < c.size(); ++i) {
+      const long b = T > 0 ? std::min<long>(n - 1, static_cast<long>(c[i].t / T * n)) : 0;
+      if (b != bucket || keep.empty()) {
+        keep.push_back(i);
+        bucket = b;
+      } else if (c[i].distance < c[keep.back()].distance) {
+        keep.back() = i;
+      }
+    }
     json t = json::array(), d = json::array(), pair = json::array(), pairs = json::array();
     std::map<std::array<std::string, 2>, int> index;
-    for (const CurvePoint& c : *o.curve) {
-      t.push_back(c.t);
-      d.push_back(distanceJson(c.distance));
-      if (c.bodies[0].empty()) {
+    for (size_t i : keep) {
+      t.push_back(std::round(c[i].t * 1e6) / 1e6);
+      d.push_back(std::isfinite(c[i].distance) ? json(std::round(c[i].distance * 1e4) / 1e4)
+                                                : json(nullptr));
+      if (c[i].bodies[0].empty()) {
         pair.push_back(-1);
         continue;
       }
-      auto [it, added] = index.emplace(c.bodies, static_cast<int>(index.size()));
-      if (added) pairs.push_back(c.bodies);
+      auto [it, added] = index.emplace(c[i].bodies, static_cast<int>(index.size()));
+      if (added) pairs.push_back(c[i].bodies);
       pair.push_back(it->second);
     }
     doc["curve"] = {{"t", t}, {"distance", d}, {"pairs", pairs}, {"pair", pair}};

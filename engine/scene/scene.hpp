@@ -14,17 +14,9 @@
 #include "engine/cell/cell.hpp"
 #include "engine/path/motion.hpp"
 #include "engine/report/report.hpp"
+#include "engine/vet/trace.hpp"
 
 namespace olp::scene {
-
-/// One moment of the clearance curve: the smallest distance the check counts, and its pair.
-/// (The vet trace's CurveSample; taken here by value so that the scene does not depend on
-/// the vet.)
-struct CurvePoint {
-  double t = 0;
-  double distance = 0;  ///< mm; infinity: no pair was within reach
-  std::array<std::string, 2> bodies;
-};
 
 struct SceneOptions {
   /// Frames a second of the timeline (at least 30 for smooth playback); every finding's
@@ -32,14 +24,17 @@ struct SceneOptions {
   double fps = 30;
   /// The vet report whose findings, verdict and settings the view shows; null: a path alone.
   const Report* report = nullptr;
-  /// The clearance curve under the scrubber; null or empty: none.
-  const std::vector<CurvePoint>* curve = nullptr;
+  /// The clearance curve under the scrubber (the vet trace's); null or empty: none.
+  const std::vector<vet::CurveSample>* curve = nullptr;
+  /// The curve is thinned to about this many samples: of each run of samples in one of as
+  /// many equal stretches of time, the one with the smallest distance.
+  int curve_samples = 2000;
   std::string cell_name, program_name;  ///< as the page names them
 };
 
 /// The scene document of `motion` (in `cell`; the motion's cell) over its whole cycle.
-/// Motion::stateAt gives every pose, so a motion whose rest poses physics has set shows the
-/// released parts where they settled. Throws InputError for a mesh file that cannot be read.
+/// Motion::stateAt gives every pose, so a motion whose rest poses physics has set (the vet
+/// trace's) shows the released parts where they settled. Throws InputError for a mesh file that cannot be read.
 nlohmann::json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& options);
 
 /// The frame times of the timeline: 0, 1/fps, 2/fps ... the cycle time, plus `extra`

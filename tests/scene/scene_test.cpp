@@ -224,7 +224,7 @@ TEST(SceneDocument, FindingsWorstMomentsAreFramesAndTheCurveIsKept) {
   f.distance = 2.5;
   f.points = {Vec3(1, 2, 3), Vec3(4, 5, 6)};
   r.findings.push_back(f);
-  const std::vector<scene::CurvePoint> curve = {
+  const std::vector<vet::CurveSample> curve = {
       {0.0, 40.0, {"rvm1.hand", "wedge"}}, {1.0, std::numeric_limits<double>::infinity(), {}},
       {1.2, 2.5, {"rvm1.hand", "wedge"}}, {1.4, 3.0, {"block", "wedge"}}};
   scene::SceneOptions o;
