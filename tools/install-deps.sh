@@ -9,6 +9,9 @@ packages=(
   libeigen3-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
   libassimp-dev libbullet-dev libfcl-dev libccd-dev
+  # the fuzz preset: clang with libFuzzer and the sanitizers' runtimes (docs/testing.md)
+  clang libclang-rt-14-dev
+  # the browser tests of the 3D report
   chromium
 )
 # Node.js and npm from Debian unless some node and npm are there already (another packaging

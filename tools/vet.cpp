@@ -31,14 +31,15 @@ std::unique_ptr<VetRun> runVetTraced(const std::string& cell_path, const std::st
   auto run = std::make_unique<VetRun>();
   run->cell = loadCellFile(cell_path);
   const Cell& cell = run->cell;
-  if (cell.robots.empty()) throw InputError(cell_path, 0, "the cell has no robot");
+  requireRobot(cell);
   run->program = loadProgramFor(program_path, cell);
   const Program& prog = run->program;
   vet::VetSettings s;
   s.checks = cell.checks;
   if (o.clearance) {
-    if (!(*o.clearance >= 0))
-      throw InputError(fmt::format("--clearance: expected a distance >= 0, got {}", *o.clearance));
+    if (!(*o.clearance >= 0 && *o.clearance <= kMaxMagnitude))  // the cell's own range
+      throw InputError(
+          fmt::format("--clearance: expected a distance in 0..1e6 mm, got {}", *o.clearance));
     s.checks.clearance = *o.clearance;
   }
   if (o.no_physics) s.checks.physics = false;
@@ -83,17 +84,21 @@ Command addVet(CLI::App& parent) {
   app->add_option("--json", o->json, "write the JSON report to FILE ('-': standard output)");
   app->add_option("--html", o->html,
                   "write the report to FILE as one self-contained HTML page: a 3D view that "
-                  "plays the program (WebGL), the clearance chart and flat views of the cell");
+                  "plays the program (WebGL), the clearance chart and flat views of the cell "
+                  "('-': standard output)");
   return {app, [o]() {
             const std::unique_ptr<VetRun> run = runVetTraced(o->cell, o->program, o->vet);
             const Report& r = run->result->report;
-            if (!o->json.empty()) writeOutput(o->json, reportJson(r));
+            std::string html;
             if (!o->html.empty()) {
               HtmlSettings hs;
               hs.view = scene::viewerSection(sceneFor(*run, o->cell, o->program));
-              writeFileAtomically(o->html, reportHtml(r, run->cell, run->program, hs));
+              html = reportHtml(r, run->cell, run->program, hs);
             }
-            if (o->json != "-") std::cout << reportText(r);
+            // All the outputs or none of them.
+            writeOutputs({{o->json, o->json.empty() ? std::string() : reportJson(r)},
+                          {o->html, html}});
+            if (o->json != "-" && o->html != "-") std::cout << reportText(r);
             return vetExit(r, o->vet.strict);
           }};
 }
