@@ -43,16 +43,10 @@ struct VetOptions {
   bool no_physics = false;  ///< --no-physics: no settling after release
 };
 void addVetOptions(CLI::App& app, VetOptions& o);
-/// Reads the cell and program and vets them.
-Report runVet(const std::string& cell_path, const std::string& program_path, const VetOptions& o);
-/// The same, keeping the cell, the program and the vet's trace (which refers to both).
-struct VetRun {
-  Cell cell;
-  Program program;
-  std::optional<vet::VetResult> result;
-};
-std::unique_ptr<VetRun> runVetTraced(const std::string& cell_path, const std::string& program_path,
-                                     const VetOptions& o);
+/// Vets a program read from `program_path` in the cell read from `cell_path` (the names
+/// the report gives them), with the options applied to the cell's CHECKS.
+vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& cell_path,
+                      const std::string& program_path, const VetOptions& o);
 /// 0 for a pass (or warnings without strict), 1 otherwise.
 int vetExit(const Report& r, bool strict);
 
@@ -89,7 +83,7 @@ nlohmann::json poseJson(const Pose& X);
 
 /// The scene document of the 3D view (view.cpp): of a vet run (its findings and clearance
 /// curve, the released parts where physics settled them), or of the program's timed path.
-nlohmann::json sceneFor(const VetRun& run, const std::string& cell_name,
+nlohmann::json sceneFor(const Cell& cell, const vet::VetResult& vet, const std::string& cell_name,
                         const std::string& program_name);
 nlohmann::json sceneFor(const Cell& cell, const Program& prog, const std::string& cell_name,
                         const std::string& program_name);

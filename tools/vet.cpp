@@ -11,7 +11,6 @@
 #include "engine/core/text.hpp"
 #include "engine/report/html.hpp"
 #include "engine/scene/viewer_assets.hpp"
-#include "engine/vet/trace.hpp"
 #include "engine/vet/vet.hpp"
 #include "tools/common.hpp"
 
@@ -26,14 +25,9 @@ void addVetOptions(CLI::App& app, VetOptions& o) {
                "disturbed checks; same as CHECKS physics off)");
 }
 
-std::unique_ptr<VetRun> runVetTraced(const std::string& cell_path, const std::string& program_path,
-                                     const VetOptions& o) {
-  auto run = std::make_unique<VetRun>();
-  run->cell = loadCellFile(cell_path);
-  const Cell& cell = run->cell;
+vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& cell_path,
+                      const std::string& program_path, const VetOptions& o) {
   requireRobot(cell);
-  run->program = loadProgramFor(program_path, cell);
-  const Program& prog = run->program;
   vet::VetSettings s;
   s.checks = cell.checks;
   if (o.clearance) {
@@ -53,19 +47,27 @@ std::unique_ptr<VetRun> runVetTraced(const std::string& cell_path, const std::st
       fmt::print(stderr, "\r\033[Kvetting: {} {:.1f} / {:.1f} s", stage, t, T);
       std::fflush(stderr);
     };
-  run->result.emplace(vet::vetProgramTraced(cell, prog, s, cell_path, program_path));
+  vet::VetResult r = vet::vetProgramTraced(cell, prog, s, cell_path, program_path);
   if (tty) fmt::print(stderr, "\r\033[K");
-  return run;
-}
-
-Report runVet(const std::string& cell_path, const std::string& program_path, const VetOptions& o) {
-  return runVetTraced(cell_path, program_path, o)->result->report;
+  return r;
 }
 
 int vetExit(const Report& r, bool strict) {
   if (r.hasFailures() || (strict && r.hasWarnings())) return kNegative;
   return kOk;
 }
+
+namespace {
+
+// The page: the report with the 3D view of the same run at its top.
+std::string pageHtml(const Cell& cell, const vet::VetResult& v, const std::string& cell_name,
+                 const std::string& program_name) {
+  HtmlSettings hs;
+  hs.view = scene::viewerSection(sceneFor(cell, v, cell_name, program_name));
+  return reportHtml(v.report, v.trace, hs);
+}
+
+}  // namespace
 
 Command addVet(CLI::App& parent) {
   struct Opts {
@@ -87,17 +89,15 @@ Command addVet(CLI::App& parent) {
                   "plays the program (WebGL), the clearance chart and flat views of the cell "
                   "('-': standard output)");
   return {app, [o]() {
-            const std::unique_ptr<VetRun> run = runVetTraced(o->cell, o->program, o->vet);
-            const Report& r = run->result->report;
-            std::string html;
-            if (!o->html.empty()) {
-              HtmlSettings hs;
-              hs.view = scene::viewerSection(sceneFor(*run, o->cell, o->program));
-              html = reportHtml(r, run->cell, run->program, hs);
-            }
+            if (o->json == "-" && o->html == "-")
+              throw InputError("--json - and --html - cannot both write to standard output");
+            const Cell cell = loadCellFile(o->cell);
+            const Program prog = loadProgramFor(o->program, cell);
+            const vet::VetResult v = runVet(cell, prog, o->cell, o->program, o->vet);
+            const Report& r = v.report;
             // All the outputs or none of them.
             writeOutputs({{o->json, o->json.empty() ? std::string() : reportJson(r)},
-                          {o->html, html}});
+                          {o->html, o->html.empty() ? std::string() : pageHtml(cell, v, o->cell, o->program)}});
             if (o->json != "-" && o->html != "-") std::cout << reportText(r);
             return vetExit(r, o->vet.strict);
           }};

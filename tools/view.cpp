@@ -7,14 +7,14 @@
 
 namespace olp::cli {
 
-nlohmann::json sceneFor(const VetRun& run, const std::string& cell_name,
+nlohmann::json sceneFor(const Cell& cell, const vet::VetResult& vet, const std::string& cell_name,
                         const std::string& program_name) {
   scene::SceneOptions o;
-  o.report = &run.result->report;
-  o.curve = &run.result->trace.curve;
+  o.report = &vet.report;
+  o.curve = &vet.trace.curve;
   o.cell_name = cell_name;
   o.program_name = program_name;
-  return scene::sceneDocument(run.cell, run.result->trace.motion, o);
+  return scene::sceneDocument(cell, vet.trace.motion, o);
 }
 
 nlohmann::json sceneFor(const Cell& cell, const Program& prog, const std::string& cell_name,
