@@ -3,13 +3,13 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
-#include <memory>
 #include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "engine/cell/cell.hpp"
+#include "engine/path/path.hpp"
 #include "engine/path/program.hpp"
 #include "engine/report/report.hpp"
 #include "engine/robot/robot_model.hpp"
@@ -35,6 +35,7 @@ Command addPath(CLI::App& app);
 Command addExport(CLI::App& app);
 Command addVet(CLI::App& app);
 Command addRegress(CLI::App& app);
+Command addStudio(CLI::App& app);
 
 /// The vetting options `vet` and `export` share.
 struct VetOptions {
@@ -81,11 +82,10 @@ std::string joinFixed(const JointVector& v, int decimals);
 
 nlohmann::json poseJson(const Pose& X);
 
-/// The scene document of the 3D view (view.cpp): of a vet run (its findings and clearance
-/// curve, the released parts where physics settled them), or of the program's timed path.
-nlohmann::json sceneFor(const Cell& cell, const vet::VetResult& vet, const std::string& cell_name,
-                        const std::string& program_name);
-nlohmann::json sceneFor(const Cell& cell, const Program& prog, const std::string& cell_name,
-                        const std::string& program_name);
+/// What limits a segment: its limiting joint's name, "gripper", or "" (nothing moves).
+std::string segmentLimit(const PathSegment& s, const RobotModel& m);
+/// The timed path as `olp path --json` writes it.
+nlohmann::json pathJson(const Path& path, const Program& prog, const RobotModel& m,
+                        const std::string& cell_name, const std::string& program_name);
 
 }  // namespace olp::cli

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
   libassimp-dev libbullet-dev libfcl-dev libccd-dev
+  libwebsocketpp-dev libasio-dev
   # the fuzz preset: clang with libFuzzer and the sanitizers' runtimes (docs/testing.md)
   clang libclang-rt-14-dev
   # the browser tests of the 3D report

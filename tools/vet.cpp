@@ -13,6 +13,7 @@
 #include "engine/scene/viewer_assets.hpp"
 #include "engine/vet/vet.hpp"
 #include "tools/common.hpp"
+#include "tools/view.hpp"
 
 namespace olp::cli {
 

@@ -3,7 +3,7 @@
 #include "engine/path/motion.hpp"
 #include "engine/path/path.hpp"
 #include "engine/scene/scene.hpp"
-#include "tools/common.hpp"
+#include "tools/view.hpp"
 
 namespace olp::cli {
 
