@@ -7,7 +7,7 @@ target_link_libraries(olp_cli_common PUBLIC olp::robots olp::io olp::path olp::r
 add_subdirectory(studio)
 
 add_executable(olp main.cpp fk.cpp ik.cpp info.cpp path.cpp export.cpp vet.cpp regress.cpp
-               studio.cpp)
+               studio.cpp view.cpp)
 target_compile_definitions(olp PRIVATE OLP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(olp PRIVATE olp_cli_common olp_studio_api olp::robots olp::io olp::vet
-                      olp::report_html CLI11::CLI11 nlohmann_json::nlohmann_json olp_warnings)
+                      olp::report_html olp::scene CLI11::CLI11 nlohmann_json::nlohmann_json olp_warnings)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/collision/model.hpp"
+#include "engine/collision/world.hpp"
 #include "engine/path/motion.hpp"
 #include "engine/vet/bounds.hpp"
 
