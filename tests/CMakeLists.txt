@@ -114,12 +114,12 @@ add_test(NAME scenes.regress
 # The studio's page in Debian's chromium, driven over the DevTools protocol by node (no npm
 # package): teach the pick-and-place by hand, vet, save, two tabs in step.
 find_program(OLP_NODE node)
-find_program(OLP_CHROMIUM chromium)
+find_program(OLP_CHROMIUM NAMES chromium chromium-browser)
 if(OLP_NODE AND OLP_CHROMIUM)
   add_test(NAME studio.browser
            COMMAND ${OLP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/studio/browser_test.mjs
                    $<TARGET_FILE:olp> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(studio.browser PROPERTIES TIMEOUT 180)
+  set_tests_properties(studio.browser PROPERTIES TIMEOUT 180 ENVIRONMENT OLP_CHROMIUM=${OLP_CHROMIUM})
 else()
   message(WARNING "node or chromium not found: the studio's browser test is not run")
 endif()

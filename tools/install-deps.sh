@@ -10,11 +10,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
   libassimp-dev libbullet-dev libfcl-dev libccd-dev
   libwebsocketpp-dev libasio-dev
-  # the studio's browser test: node drives Debian's chromium
-  nodejs chromium
   # the fuzz preset: clang with libFuzzer and the sanitizers' runtimes (docs/testing.md)
   clang libclang-rt-14-dev
-  # the browser tests of the 3D report
+  # the browser tests of the 3D report and of the studio
   chromium
 )
 # Node.js and npm from Debian unless some node and npm are there already (another packaging

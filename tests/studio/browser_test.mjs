@@ -36,7 +36,7 @@ const url = await new Promise((resolve) => {
 });
 
 // -- the browser, over the DevTools protocol on fds 3 and 4 --
-const browser = spawn("chromium", ["--headless", "--no-sandbox", "--disable-gpu", "--remote-debugging-pipe",
+const browser = spawn(process.env.OLP_CHROMIUM || "chromium", ["--headless", "--no-sandbox", "--disable-gpu", "--remote-debugging-pipe",
   "--user-data-dir=" + path.join(tmp, "profile"), "--window-size=1400,900", "about:blank"],
   { stdio: ["ignore", "ignore", "ignore", "pipe", "pipe"] });
 children.push(browser);
