@@ -131,6 +131,9 @@ try {
   await page.mouse.move(5, 5);
 
   await page.screenshot({ path: path.join(args.out, `${args.name}.png`) });
+  // The view alone, with the verdict above it (the README's picture of the pallet report).
+  const top = await page.evaluate(() => document.getElementById('olp-view').getBoundingClientRect().bottom + 90);
+  await page.screenshot({ path: path.join(args.out, `${args.name}-view.png`), clip: { x: 16, y: 96, width: 1120, height: Math.min(top, 990) - 96 } });
 
   const findings = (doc.report && doc.report.findings) || [];
   for (let i = 0; i < findings.length; ++i) {
