@@ -9,13 +9,15 @@
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
 #include "engine/path/path.hpp"
+#include "engine/scene/viewer_assets.hpp"
 #include "tools/common.hpp"
+#include "tools/view.hpp"
 
 namespace olp::cli {
 
 Command addPath(CLI::App& parent) {
   struct Opts {
-    std::string cell, program, csv;
+    std::string cell, program, csv, html;
     double fps = 30;
     bool json = false;
   };
@@ -28,6 +30,9 @@ Command addPath(CLI::App& parent) {
   app->add_option("--fps", o->fps, "frames per second of the --csv output (default 30)");
   app->add_option("--csv", o->csv, "write the sampled path to FILE ('-': standard output)");
   app->add_flag("--json", o->json, "machine-readable output on standard output");
+  app->add_option("--html", o->html,
+                  "write a self-contained HTML page with a 3D view that plays the path (WebGL) "
+                  "to FILE; the path is not vetted");
   return {app, [o]() {
             if (!(o->fps > 0 && o->fps <= 10000))
               throw InputError(fmt::format("--fps: expected a rate in (0, 10000], got {}", o->fps));
@@ -36,10 +41,7 @@ Command addPath(CLI::App& parent) {
             const Program prog = loadProgramFor(o->program, cell);
             const RobotModel& m = cell.robots.front().model;
             const Path path = Path::build(m, prog);
-            auto limit = [&](const PathSegment& s) -> std::string {
-              if (s.limiting_joint >= 0) return m.joints[static_cast<size_t>(s.limiting_joint)].name;
-              return s.limited_by == "gripper" ? "gripper" : "";
-            };
+            auto limit = [&](const PathSegment& s) { return segmentLimit(s, m); };
 
             if (!o->csv.empty()) {
               std::string text = "t,j1,j2,j3,j4,j5,j6,grip\n";
@@ -63,30 +65,13 @@ Command addPath(CLI::App& parent) {
               if (o->csv == "-") return kOk;
             }
 
+            if (!o->html.empty())
+              writeFileAtomically(o->html,
+                                  scene::pathPage(sceneFor(cell, prog, o->cell, o->program),
+                                                  "olp path: " + o->program + " in " + o->cell));
+
             if (o->json) {
-              nlohmann::json j;
-              j["cell"] = o->cell;
-              j["program"] = o->program;
-              j["robot"] = m.name;
-              j["cycle_time"] = path.cycleTime();
-              j["segments"] = nlohmann::json::array();
-              for (const auto& s : path.segments()) {
-                const std::string lim = limit(s);
-                j["segments"].push_back({{"index", s.index},
-                                         {"from_point", s.from_point},
-                                         {"to_point", s.to_point},
-                                         {"via_points", s.via_points},
-                                         {"t_start", s.t_start},
-                                         {"t_end", s.t_end()},
-                                         {"duration", s.duration},
-                                         {"limiting_joint", lim.empty() ? nlohmann::json() : nlohmann::json(lim)},
-                                         {"limited_by", s.limited_by.empty() ? nlohmann::json() : nlohmann::json(s.limited_by)}});
-              }
-              j["points"] = nlohmann::json::array();
-              for (int k = 0; k < path.pointCount(); ++k)
-                j["points"].push_back({{"point", prog.points[static_cast<size_t>(k)].number},
-                                       {"t_arrive", path.arrivalTime(k)}});
-              std::cout << j.dump(2) << "\n";
+              std::cout << pathJson(path, prog, m, o->cell, o->program).dump(2) << "\n";
               return kOk;
             }
             fmt::print("cell: {}\nprogram: {} ({} points, {} segments)\nrobot: {}\n", o->cell,

@@ -600,6 +600,7 @@ std::string reportHtml(const Report& r, const vet::Trace& trace, const HtmlSetti
       "({3} fail, {4} warn)</p>\n",
       esc(verdict), r.findings.size(), r.findings.size() == 1 ? "" : "s", fails,
       r.findings.size() - fails);
+  o += settings.view;
 
   o += "<h2>Findings</h2>\n" + findingsTable(r);
   o += "<h2>Minimum clearance over time</h2>\n";
