@@ -28,6 +28,11 @@ std::string lower(std::string_view s) {
                    fmt::format("model {} has no {} (IK '{}' is not one olp knows)", m.name, what,
                                m.ik));
 }
+// The model with the code the library has for it.
+RobotModel withCode(RobotModel m) {
+  if (m.ik == "rvm1") m.cartesian = rvm1::cartesianKinematics();
+  return m;
+}
 }  // namespace
 
 std::vector<std::string> builtinModelNames() {
@@ -41,18 +46,18 @@ RobotModel loadModel(std::string_view name_or_path,
                      const std::vector<std::filesystem::path>& search_dirs) {
   namespace fs = std::filesystem;
   const std::string arg(name_or_path);
-  if (arg.size() > 6 && arg.ends_with(".robot")) return loadRobotModel(arg);
+  if (arg.size() > 6 && arg.ends_with(".robot")) return withCode(loadRobotModel(arg));
   const std::string name = lower(arg);
   for (const fs::path& dir : search_dirs) {
     const fs::path p = dir / (name + ".robot");
     std::error_code ec;
-    if (fs::is_regular_file(p, ec)) return loadRobotModel(p.string());
+    if (fs::is_regular_file(p, ec)) return withCode(loadRobotModel(p.string()));
   }
   for (int i = 0; i < detail::kBuiltinModelCount; ++i) {
     if (detail::kBuiltinModels[i].first == name) {
       const std::string display = fmt::format("robots/{0}/{0}.robot", name);
-      return parseRobotModel(detail::kBuiltinModels[i].second, display,
-                             fmt::format("robots/{}", name));
+      return withCode(parseRobotModel(detail::kBuiltinModels[i].second, display,
+                                      fmt::format("robots/{}", name)));
     }
   }
   std::string known;

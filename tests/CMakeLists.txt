@@ -22,7 +22,8 @@ list(APPEND OLP_TEST_SOURCES geometry/mesh_test.cpp io/olp_file_test.cpp io/pts_
 list(APPEND OLP_TEST_SOURCES collision/distance_test.cpp collision/world_test.cpp)
 
 # engine/path and the RV-M1's device code: splines, timing, held objects, dialects.
-list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/motion_test.cpp robots/rvm1_dialects_test.cpp)
+list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/line_test.cpp path/motion_test.cpp
+     robots/rvm1_dialects_test.cpp)
 
 # engine/vet: the continuous check against dense sampling.
 list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp)

@@ -21,8 +21,10 @@ Command addPath(CLI::App& parent) {
   };
   auto o = std::make_shared<Opts>();
   CLI::App* app = parent.add_subcommand(
-      "path", "The timed path: per segment its points, duration and limiting joint, and the cycle "
-              "time; --csv writes one row per frame: t,j1..j6,grip");
+      "path", "The timed path: per segment its points, duration, move (J, or L with its k "
+              "intermediate positions), the tool's largest distance from the straight line "
+              "between the segment's ends, and the limiting joint; the cycle time; --csv writes "
+              "one row per frame: t,j1..j6,grip");
   app->add_option("CELL", o->cell, "the workcell (.olp)")->required();
   app->add_option("PROGRAM", o->program, "the program (.pts)")->required();
   app->add_option("--fps", o->fps, "frames per second of the --csv output (default 30)");
@@ -35,7 +37,7 @@ Command addPath(CLI::App& parent) {
             if (cell.robots.empty()) throw InputError(o->cell, 0, "the cell has no robot");
             const Program prog = loadProgramFor(o->program, cell);
             const RobotModel& m = cell.robots.front().model;
-            const Path path = Path::build(m, prog);
+            const Path path = Path::build(cell.robots.front(), prog);
             auto limit = [&](const PathSegment& s) -> std::string {
               if (s.limiting_joint >= 0) return m.joints[static_cast<size_t>(s.limiting_joint)].name;
               return s.limited_by == "gripper" ? "gripper" : "";
@@ -72,6 +74,9 @@ Command addPath(CLI::App& parent) {
                                          {"t_start", s.t_start},
                                          {"t_end", s.t_end()},
                                          {"duration", s.duration},
+                                         {"move", s.line ? "L" : "J"},
+                                         {"line_steps", s.line ? nlohmann::json(s.line_steps) : nlohmann::json()},
+                                         {"tool_deviation", s.tool_deviation},
                                          {"limiting_joint", lim.empty() ? nlohmann::json() : nlohmann::json(lim)},
                                          {"limited_by", s.limited_by.empty() ? nlohmann::json() : nlohmann::json(s.limited_by)}});
               }
@@ -84,14 +89,16 @@ Command addPath(CLI::App& parent) {
             }
             fmt::print("cell: {}\nprogram: {} ({} points, {} segments)\nrobot: {}\n", o->cell,
                        o->program, prog.points.size(), path.segments().size(), m.name);
-            fmt::print("{:>7}  {:<12} {:>9} {:>9}  {}\n", "segment", "points", "start s",
-                       "length s", "limited by");
+            fmt::print("{:>7}  {:<12} {:>9} {:>9}  {:<7} {:>11}  {}\n", "segment", "points",
+                       "start s", "length s", "move", "off line mm", "limited by");
             for (const auto& s : path.segments()) {
               std::string pts = fmt::format("{} -> {}", s.from_point, s.to_point);
               if (!s.via_points.empty()) pts += fmt::format(" ({} via)", s.via_points.size());
               const std::string lim = limit(s);
-              fmt::print("{:>7}  {:<12} {:>9} {:>9}  {}\n", s.index, pts, formatFixed(s.t_start, 3),
-                         formatFixed(s.duration, 3),
+              const std::string move = s.line ? fmt::format("L k {}", s.line_steps) : "J";
+              fmt::print("{:>7}  {:<12} {:>9} {:>9}  {:<7} {:>11}  {}\n", s.index, pts,
+                         formatFixed(s.t_start, 3), formatFixed(s.duration, 3), move,
+                         formatFixed(s.tool_deviation, 2),
                          lim.empty() ? std::string("(no motion)")
                          : s.limited_by == "gripper" ? lim
                                                      : fmt::format("{} ({})", lim, s.limited_by));

@@ -15,7 +15,8 @@
 namespace olp {
 namespace {
 
-constexpr std::string_view kPointLayout = "pt seg via speed accel j1 j2 j3 j4 j5 j6 grip [J|L]";
+constexpr std::string_view kPointLayout =
+    "pt seg via speed accel j1 j2 j3 j4 j5 j6 grip [J|L [k]]";
 
 long anyInteger(const Record& r, size_t i, std::string_view what) {
   return r.integer(i, what, LONG_MIN, LONG_MAX);
@@ -32,7 +33,7 @@ int level(const Record& r, size_t i, std::string_view what, int lo, int hi,
 
 ProgramPoint readPoint(const Record& r, int expected_number, const ProgramPoint* previous,
                        int last_stop_segment) {
-  r.expectFields(12, 13, kPointLayout);
+  r.expectFields(12, 14, kPointLayout);
   ProgramPoint p;
   const long number = anyInteger(r, 0, "point number");
   if (number != expected_number)
@@ -72,10 +73,19 @@ ProgramPoint readPoint(const Record& r, int expected_number, const ProgramPoint*
   for (size_t j = 0; j < 6; ++j) p.joints[j] = r.number(5 + j, kJoint[j]);
   p.grip = r.number(11, "grip");
   if (p.grip < 0) r.fail(fmt::format("grip: the opening must not be negative, got {}", r[11]));
-  if (r.size() == 13) {
+  if (r.size() >= 13) {
     if (r[12] != "J" && r[12] != "L")
       r.fail(fmt::format("interpolation: expected J or L, got '{}'", r[12]));
     p.interp = r[12][0];
+  }
+  if (r.size() == 14) {
+    if (!p.isLine())
+      r.fail(fmt::format("k: intermediate positions are for straight-line (L) points only, got "
+                         "'{}' after J",
+                         r[13]));
+    p.line_steps = level(r, 13, "k", 1, ProgramPoint::kMaxLineSteps,
+                         fmt::format("the number of intermediate positions 1..{}",
+                                     ProgramPoint::kMaxLineSteps));
   }
   return p;
 }
@@ -90,6 +100,8 @@ void readPoints(const Section& s, const SectionFile& f, Program& prog) {
     if (p.isStop()) last_stop_segment = p.segment;
     prog.points.push_back(p);
     prog.lines.push_back(r.line);
+    if (const std::string why = lineMoveProblem(prog, prog.points.size() - 1); !why.empty())
+      r.fail(why);
   }
   if (!prog.points.back().isStop())
     s.records.back().fail(
@@ -206,6 +218,9 @@ std::string writeProgram(const Program& program) {
   std::vector<std::vector<std::string>> rows;
   rows.push_back(
       {"# pt", "seg", "via", "speed", "accel", "j1", "j2", "j3", "j4", "j5", "j6", "grip"});
+  const bool lines = std::any_of(program.points.begin(), program.points.end(),
+                                 [](const ProgramPoint& p) { return p.isLine(); });
+  if (lines) rows.front().insert(rows.front().end(), {"J|L", "k"});
   for (const ProgramPoint& p : program.points) {
     std::vector<std::string> row = {std::to_string(p.number), std::to_string(p.segment),
                                     std::to_string(p.via), value(p.speed),
@@ -213,6 +228,7 @@ std::string writeProgram(const Program& program) {
     for (double q : p.joints) row.push_back(value(q));
     row.push_back(value(p.grip));
     if (p.interp != 'J') row.emplace_back(1, p.interp);
+    if (p.isLine() && p.line_steps > 0) row.push_back(std::to_string(p.line_steps));
     rows.push_back(std::move(row));
   }
   std::string out = "JOINT ANGLES\n" + table(rows);

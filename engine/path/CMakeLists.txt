@@ -1,3 +1,3 @@
 olp_library(olp_path olp::path
-  SOURCES path.cpp motion.cpp
+  SOURCES path.cpp line.cpp motion.cpp
   DEPS olp::robot olp::cell)

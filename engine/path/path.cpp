@@ -7,6 +7,9 @@
 #include <cmath>
 
 #include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
+#include "engine/path/line.hpp"
+#include "engine/robot/kinematics.hpp"
 
 namespace olp {
 
@@ -70,12 +73,32 @@ Cubic unitCubic(double theta0, double thetaf, double v0, double vf) {
 
 }  // namespace
 
-Path Path::build(const RobotModel& m, const Program& p) {
+std::vector<std::vector<Cubic>> viaSpline(const std::vector<JointVector>& q) {
+  std::vector<std::vector<Cubic>> out;
+  const size_t n = q.size();
+  for (size_t k = 0; k + 1 < n; ++k) {
+    std::vector<Cubic> piece;
+    for (int j = 0; j < q[k].size(); ++j) {
+      auto vel = [&](size_t i) -> double {
+        if (i == 0 || i + 1 == n) return 0.0;
+        return (q[i + 1][j] - q[i - 1][j]) / 2.0;
+      };
+      piece.push_back(unitCubic(q[k][j], q[k + 1][j], vel(k), vel(k + 1)));
+    }
+    out.push_back(std::move(piece));
+  }
+  return out;
+}
+
+Path Path::build(const RobotInstance& r, const Program& p) { return build(r.model, p, r.X_WT); }
+
+Path Path::build(const RobotModel& m, const Program& p, const Pose& X_WT) {
   Path path;
   path.dof_ = m.dof();
   const size_t n = p.points.size();
   for (size_t i = 0; i < n; ++i) {
     const ProgramPoint& pt = p.points[i];
+    if (const std::string why = lineMoveProblem(p, i); !why.empty()) fail(p, i, why);
     JointVector q(m.dof());
     for (int j = 0; j < 6; ++j) {
       if (j < m.dof())
@@ -90,6 +113,10 @@ Path Path::build(const RobotModel& m, const Program& p) {
   }
   path.arrival_.assign(n, 0.0);
   if (n == 0) return path;
+  const Pose X_fix = m.X_WT.inverse() * X_WT;
+  auto toolPoint = [&](const JointVector& q) -> Vec3 {
+    return (toolPose(m, q) * X_fix).translation();
+  };
 
   double t = 0;
   size_t start = 0;  // index of the segment's S/E start point
@@ -113,24 +140,45 @@ Path Path::build(const RobotModel& m, const Program& p) {
                                p.points[v].number, path.point_grip_[v], s.grip_from));
     }
 
+    // The configurations the pieces run through: the segment's points, or for a straight
+    // line its start, its k intermediate positions and its end.
+    std::vector<JointVector> through(path.point_q_.begin() + static_cast<long>(start),
+                                     path.point_q_.begin() + static_cast<long>(end) + 1);
+    const ProgramPoint& last = p.points[end];
+    if (last.isLine()) {
+      if (!m.cartesian)
+        fail(p, end, fmt::format("point {}: a straight-line move needs the inverse kinematics "
+                                 "of robot {}, which olp does not have (IK '{}')",
+                                 last.number, m.name, m.ik));
+      const LinePlan plan = planLine(m, X_WT, path.point_q_[start], path.point_q_[end],
+                                     last.line_steps);
+      if (plan.refusal)
+        fail(p, end, fmt::format("point {}: the straight line from point {} {} at {} % of its "
+                                 "length ({})",
+                                 last.number, s.from_point, plan.refusal->reason,
+                                 formatFixed(100.0 * plan.refusal->fraction, 1),
+                                 plan.refusal->detail));
+      through = plan.move.q;
+      s.line = true;
+      s.line_steps = plan.move.steps;
+    }
+
     // Pieces on the unit interval: zero velocity at the S/E ends, the average of the two
-    // adjacent pieces' mean velocities at via points.
-    const size_t pieces = end - start;
+    // adjacent pieces' mean velocities at via points and intermediate positions.
+    const std::vector<std::vector<Cubic>> cubics = viaSpline(through);
+    const size_t pieces = cubics.size();
     bool moves = false;
-    for (size_t k = start; k < end; ++k) moves = moves || path.point_q_[k + 1] != path.point_q_[k];
+    for (size_t k = 0; k + 1 < through.size(); ++k) moves = moves || through[k + 1] != through[k];
     for (size_t k = 0; k < pieces; ++k) {
       PathPiece piece;
-      piece.to_point = static_cast<int>(start + k + 1);
-      const size_t a = start + k, b = a + 1;
-      for (int j = 0; j < m.dof(); ++j) {
-        auto vel = [&](size_t i) -> double {
-          if (i == start || i == end) return 0.0;
-          return (path.point_q_[i + 1][j] - path.point_q_[i - 1][j]) / 2.0;
-        };
-        piece.joints.push_back(unitCubic(path.point_q_[a][j], path.point_q_[b][j], vel(a), vel(b)));
-      }
+      piece.to_point = static_cast<int>(s.line ? end : start + k + 1);
+      piece.line_step = s.line && k + 1 < pieces ? static_cast<int>(k + 1) : 0;
+      piece.joints = cubics[k];
       s.pieces.push_back(std::move(piece));
     }
+    s.tool_deviation =
+        toolDeviation(m, X_WT, cubics, toolPoint(through.front()), toolPoint(through.back()))
+            .distance;
 
     // The smallest h that keeps every joint within its speed and acceleration limits; the
     // limits of the move to point k come from point k's speed level and acceleration flag.
@@ -156,8 +204,12 @@ Path Path::build(const RobotModel& m, const Program& p) {
     s.duration = std::max(s.motion_time, s.grip_time);
     if (s.grip_time > s.motion_time) s.limited_by = "gripper", s.limiting_joint = -1;
 
-    for (size_t k = 0; k < pieces; ++k)
-      path.arrival_[start + k + 1] = t + (k + 1 == pieces ? s.duration : h * static_cast<double>(k + 1));
+    for (size_t k = 0; k < pieces; ++k) {
+      const PathPiece& piece = s.pieces[k];
+      if (piece.line_step != 0) continue;
+      path.arrival_[static_cast<size_t>(piece.to_point)] =
+          t + (k + 1 == pieces ? s.duration : h * static_cast<double>(k + 1));
+    }
     t += s.duration;
     path.segments_.push_back(std::move(s));
     start = end;
@@ -250,6 +302,9 @@ std::vector<double> Path::breakpoints() const {
   for (double a : arrival_) t.push_back(a);
   for (const PathSegment& s : segments_) {
     t.push_back(s.t_start);
+    if (s.motion_time > 0)
+      for (size_t k = 1; k < s.pieces.size(); ++k)
+        t.push_back(s.t_start + s.piece_time * static_cast<double>(k));
     t.push_back(s.t_start + s.motion_time);
     if (s.grip_time > 0) t.push_back(s.t_start + s.grip_time);
   }
@@ -270,6 +325,12 @@ double Path::grip(double t) const {
   if (s->grip_time <= 0) return s->grip_to;
   const double f = std::min(local / s->grip_time, 1.0);
   return s->grip_from + f * (s->grip_to - s->grip_from);
+}
+
+Program withLineSteps(Program p, const Path& path) {
+  for (const PathSegment& s : path.segments())
+    if (s.line) p.points[static_cast<size_t>(s.to_point - 1)].line_steps = s.line_steps;
+  return p;
 }
 
 }  // namespace olp

@@ -3,12 +3,15 @@
 //
 // A segment k runs from S/E point k to S/E point k+1 through its m via points as m + 1 cubic
 // pieces of equal duration h. Each piece is stored on the unit interval (tau in [0, 1]) so that
-// velocities scale as 1/h and accelerations as 1/h^2, which gives h in closed form.
+// velocities scale as 1/h and accelerations as 1/h^2, which gives h in closed form. A
+// straight-line move (an L point, line.hpp) is a segment whose pieces run through the line's
+// k intermediate positions as through via points.
 
 #include <array>
 #include <string>
 #include <vector>
 
+#include "engine/cell/cell.hpp"
 #include "engine/path/program.hpp"
 #include "engine/robot/robot_model.hpp"
 
@@ -28,9 +31,17 @@ struct Cubic {
 };
 
 struct PathPiece {
-  int to_point = 0;  ///< index (0-based) of the point this piece ends at
+  int to_point = 0;  ///< index (0-based) of the point this piece ends at or, within a line,
+                     ///< runs toward (its speed and acceleration time the piece)
+  int line_step = 0;  ///< within a line: i = 1..k when the piece ends at the i-th intermediate
+                      ///< position; 0 when it ends at `to_point`
   std::vector<Cubic> joints;  ///< one per joint
 };
+
+/// The pieces on the unit interval through configurations q[0..n] (n pieces): at rest at
+/// both ends, and at q[i] inside the velocity (q[i+1] - q[i-1]) / 2 per piece, the average of
+/// the two adjacent pieces' mean velocities (the via rule).
+std::vector<std::vector<Cubic>> viaSpline(const std::vector<JointVector>& q);
 
 struct PathSegment {
   int index = 0;       ///< k: from S/E point k to S/E point k + 1 (the k-th S/E point)
@@ -45,6 +56,11 @@ struct PathSegment {
   double grip_from = 0, grip_to = 0;
   int limiting_joint = -1;  ///< the joint that sets h (-1: none moves)
   std::string limited_by;   ///< "speed", "acceleration", "gripper" or "" (nothing moves)
+  bool line = false;        ///< a straight-line move (its end point is an L point)
+  int line_steps = 0;       ///< a line's k: its intermediate positions (k + 1 pieces)
+  /// mm: the tool point's largest distance from the straight line between the tool points at
+  /// the segment's ends (for a line, the deviation k was chosen by).
+  double tool_deviation = 0;
   std::vector<PathPiece> pieces;
 
   double t_end() const { return t_start + duration; }
@@ -53,10 +69,14 @@ struct PathSegment {
 /// The timed path of one robot through a program.
 class Path {
  public:
-  /// Builds and times the path. Throws InputError (naming the program file and line) for
-  /// values the robot cannot take: a non-zero value for a joint it lacks, a via point that
-  /// changes the gripper opening.
-  static Path build(const RobotModel& m, const Program& p);
+  /// Builds and times the path of robot `r` (its model and its tool). Throws InputError
+  /// (naming the program file and line) for values the robot cannot take: a non-zero value
+  /// for a joint it lacks, a via point that changes the gripper opening, a straight line that
+  /// cannot be run (line.hpp; the message names the point and the fraction of the line).
+  static Path build(const RobotInstance& r, const Program& p);
+  /// The same for a model with tool X_WT (default: the model's own).
+  static Path build(const RobotModel& m, const Program& p, const Pose& X_WT);
+  static Path build(const RobotModel& m, const Program& p) { return build(m, p, m.X_WT); }
 
   int dof() const { return dof_; }
   double cycleTime() const { return cycle_time_; }
@@ -77,7 +97,8 @@ class Path {
   /// Total variation of the gripper opening over [t0, t1] (mm).
   double gripVariation(double t0, double t1) const;
   /// The moments where a piece of the path begins or ends (every point's arrival, every
-  /// segment's start and the end of its motion), sorted, from 0 to the cycle time.
+  /// segment's start, the ends of its pieces, the end of its motion), sorted, from 0 to the
+  /// cycle time.
   std::vector<double> breakpoints() const;
 
   /// When the robot arrives at point `index` (0-based).
@@ -101,5 +122,9 @@ class Path {
   std::vector<JointVector> point_q_;
   std::vector<double> point_grip_;
 };
+
+/// The program with each straight-line point's k as the path chose it (what a program is saved
+/// with, so that the controller is told the k that was vetted).
+Program withLineSteps(Program p, const Path& path);
 
 }  // namespace olp

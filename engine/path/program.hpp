@@ -15,9 +15,18 @@ struct ProgramPoint {
   bool accel_high = true;  ///< acceleration flag 1 (H) or 0 (L) of the move to this point
   std::array<double, 6> joints{};  ///< j1..j6 (joints a robot lacks are 0)
   double grip = 0;  ///< gripper opening, mm
-  char interp = 'J';  ///< J: joint interpolation; L: straight line (reserved)
+  char interp = 'J';  ///< J: joint interpolation; L: a straight line of the tool point from
+                      ///< the point before (paths.md)
+  /// For an L point, the number k of intermediate positions the controller is told
+  /// (1 .. kMaxLineSteps); 0: olp chooses the smallest that keeps the tool within
+  /// kLineTolerance of the line.
+  int line_steps = 0;
+
+  static constexpr int kMaxLineSteps = 255;
+  static constexpr double kLineTolerance = 0.5;  ///< mm
 
   bool isStop() const { return via == 0; }
+  bool isLine() const { return interp == 'L'; }
 };
 
 struct Program {
@@ -31,5 +40,31 @@ struct Program {
   /// The line each OBJECT STATUS record stood on, parallel to `held` (0 when built in code).
   std::vector<int> held_lines;
 };
+
+/// Why the point at `index` (0-based) cannot be reached by a straight-line move, or "" when
+/// it can: a line runs from one start/end point to the next, with no via point on either end.
+/// The points file's reader and the path both hold programs to it; a program editor marks a
+/// point as a line by setting its `interp` to 'L' (and `line_steps` to 0 or its own k) where
+/// this is empty.
+inline std::string lineMoveProblem(const Program& p, size_t index) {
+  const ProgramPoint& pt = p.points[index];
+  const std::string name = "point " + std::to_string(pt.number);
+  if (pt.line_steps < 0 || pt.line_steps > ProgramPoint::kMaxLineSteps)
+    return name + ": k (intermediate positions of a line) must be 1.." +
+           std::to_string(ProgramPoint::kMaxLineSteps) + ", got " + std::to_string(pt.line_steps);
+  if (!pt.isLine()) {
+    if (pt.line_steps != 0)
+      return name + ": k (intermediate positions) is for straight-line (L) points only";
+    return "";
+  }
+  if (index == 0) return name + ": a straight-line move (L) needs a point before it to start from";
+  if (!pt.isStop())
+    return name + ": a straight-line move (L) must end at a start/end point (via 0), got via " +
+           std::to_string(pt.via);
+  if (!p.points[index - 1].isStop())
+    return name + ": a straight-line move (L) must start at a start/end point, but point " +
+           std::to_string(p.points[index - 1].number) + " before it is a via point";
+  return "";
+}
 
 }  // namespace olp

@@ -724,7 +724,7 @@ std::string htmlEscape(std::string_view s) {
 std::string reportHtml(const Report& r, const Cell& cell, const Program& program,
                        const HtmlSettings& settings) {
   if (cell.robots.empty()) throw InputError(r.cell, 0, "the cell has no robot");
-  const Motion motion(cell, program, Path::build(cell.robots[0].model, program));
+  const Motion motion(cell, program, Path::build(cell.robots[0], program));
   CollisionWorld world(cell);
   const Samples s = sample(r, cell, motion, world, settings.samples);
 

@@ -52,6 +52,7 @@ std::string reportJson(const Report& r) {
     js["min_clearance"] = s.min_clearance ? json(r4(*s.min_clearance)) : json();
     js["closest"] = s.min_clearance ? json(s.closest) : json::array();
     js["limiting_joint"] = s.limiting_joint.empty() ? json() : json(s.limiting_joint);
+    js["tool_deviation"] = r4(s.tool_deviation);
     j["segments"].push_back(js);
   }
   j["findings"] = json::array();
@@ -96,12 +97,12 @@ std::string reportText(const Report& r) {
                      formatNumber(r.grasp_tolerance), r.physics ? "on" : "off");
   out += fmt::format("cycle time: {} s, {} segments\n", formatFixed(r.cycle_time, 3),
                      r.segments.size());
-  out += fmt::format("{:>7}  {:<10} {:>9} {:>9}  {:>13}  {}\n", "segment", "points", "start s",
-                     "end s", "clearance mm", "closest");
+  out += fmt::format("{:>7}  {:<10} {:>9} {:>9}  {:>11}  {:>13}  {}\n", "segment", "points",
+                     "start s", "end s", "off line mm", "clearance mm", "closest");
   for (const auto& s : r.segments) {
-    out += fmt::format("{:>7}  {:<10} {:>9} {:>9}  {:>13}  {}\n", s.index,
+    out += fmt::format("{:>7}  {:<10} {:>9} {:>9}  {:>11}  {:>13}  {}\n", s.index,
                        fmt::format("{} -> {}", s.from_point, s.to_point), formatFixed(s.t_start, 3),
-                       formatFixed(s.t_end, 3),
+                       formatFixed(s.t_end, 3), formatFixed(s.tool_deviation, 2),
                        s.min_clearance ? formatFixed(*s.min_clearance, 2) : std::string("-"),
                        s.min_clearance ? s.closest[0] + " / " + s.closest[1] : std::string());
   }

@@ -33,6 +33,9 @@ struct SegmentSummary {
   std::optional<double> min_clearance;  ///< the closest unexpected pair within reach, mm
   std::array<std::string, 2> closest;
   std::string limiting_joint;  ///< a joint's name, "gripper" or ""
+  /// mm: the tool point's largest distance from the straight line between its positions at
+  /// the segment's ends (small for a straight-line move; large where one would help).
+  double tool_deviation = 0;
 };
 
 struct GraspOutcome {

@@ -4,6 +4,7 @@
 // link geometry. Immutable while a program runs; everything that varies lives in a state.
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,8 @@ struct LinkGeometry {
   double slide = 0;  ///< +1 / -1 for the two fingers, 0 for rigid links
 };
 
+class CartesianKinematics;  // engine/robot/cartesian.hpp
+
 struct RobotModel {
   std::string name;  ///< as cells reference it, e.g. "RVM1"
   std::string source;  ///< the file it was read from (for messages)
@@ -59,6 +62,9 @@ struct RobotModel {
   std::string ik;                 ///< name of the model's closed-form inverse kinematics
   std::vector<std::string> dialects;
   std::vector<LinkGeometry> links;
+  /// The model's inverse kinematics for straight-line moves, attached by the robot library
+  /// (robots/) when it loads a model whose `IK` it knows; null otherwise.
+  std::shared_ptr<const CartesianKinematics> cartesian;
 
   int dof() const { return static_cast<int>(joints.size()); }
   /// True when every joint is within its range (with `tol` slack, deg or mm).

@@ -14,7 +14,7 @@ DenseResult denseCheck(const Cell& cell, const Program& program, const VetSettin
   s.validate();
   const RobotInstance& robot = cell.robots.front();
   const RobotModel& m = robot.model;
-  const Motion motion(cell, program, Path::build(m, program));
+  const Motion motion(cell, program, Path::build(robot, program));
   const Path& path = motion.path();
   collision::CollisionWorld world(cell, broadphase);
   const MotionBounds mb(m);

@@ -82,7 +82,7 @@ class Vetter {
         s_(s),
         robot_(cell.robots.front()),
         m_(robot_.model),
-        motion_(cell, program, Path::build(robot_.model, program)),
+        motion_(cell, program, Path::build(robot_, program)),
         path_(motion_.path()),
         world_(cell, s.broadphase),
         bounds_(robot_.model) {
@@ -717,6 +717,7 @@ class Vetter {
       ss.to_point = s.to_point;
       ss.t_start = s.t_start;
       ss.t_end = s.t_end();
+      ss.tool_deviation = s.tool_deviation;
       ss.limiting_joint = s.limiting_joint >= 0 ? m_.joints[static_cast<size_t>(s.limiting_joint)].name
                           : s.limited_by == "gripper" ? "gripper"
                                                       : "";

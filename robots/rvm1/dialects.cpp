@@ -3,8 +3,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
+#include "engine/path/path.hpp"
 #include "robots/rvm1/rvm1.hpp"
 
 namespace olp::rvm1 {
@@ -39,6 +42,13 @@ std::vector<std::string> commands(const RobotInstance& robot, const Program& p,
                               formatFixed(c.y, 1), formatFixed(c.z, 1), formatFixed(c.pitch, 1),
                               formatFixed(c.roll, 1)));
   }
+  // A straight-line point is told the k that its path, the one vetted, runs through.
+  std::vector<int> steps(p.points.size(), 0);
+  if (std::any_of(p.points.begin(), p.points.end(), [](const ProgramPoint& pt) { return pt.isLine(); })) {
+    const Path path = Path::build(robot, p);
+    for (const PathSegment& s : path.segments())
+      if (s.line) steps[static_cast<size_t>(s.to_point - 1)] = s.line_steps;
+  }
   int speed = -1;
   bool high = false;
   for (const ProgramPoint& pt : p.points) {
@@ -46,7 +56,11 @@ std::vector<std::string> commands(const RobotInstance& robot, const Program& p,
       speed = pt.speed, high = pt.accel_high;
       out.push_back(fmt::format("SP {}, {}", speed, high ? "H" : "L"));
     }
-    out.push_back(fmt::format("MO {}, {}", pt.number, pt.grip >= m.gripper.open_at ? "O" : "C"));
+    const char* hand = pt.grip >= m.gripper.open_at ? "O" : "C";
+    if (pt.isLine())
+      out.push_back(fmt::format("MS {}, {}, {}", pt.number, steps[static_cast<size_t>(pt.number - 1)], hand));
+    else
+      out.push_back(fmt::format("MO {}, {}", pt.number, hand));
   }
   return out;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/core/error.hpp"
+#include "engine/robot/cartesian.hpp"
 #include "engine/robot/kinematics.hpp"
 #include "robots/rvm1/rvm1.hpp"
 
@@ -120,6 +121,54 @@ Pose toolPoseFromController(const RobotModel& m, const robots::ControllerPositio
   X.linear() = wristRotation(m, t1, c.pitch + 90.0, -c.roll) * X_WT.linear();
   X.translation() = p;
   return X;
+}
+
+namespace {
+
+// The tool position of a straight-line move: pitch = theta2 + theta3 + theta4 - 90 and
+// roll = -theta5 as controllerPosition has them, but in {0} and not wrapped.
+class Rvm1Cartesian final : public CartesianKinematics {
+ public:
+  ToolPosition position(const RobotModel& m, const JointVector& q, const Pose& X_WT) const override {
+    checkStructure(m);
+    double th[5];
+    for (int i = 0; i < 5; ++i) th[i] = q[i] + m.joints[i].theta_offset;
+    ToolPosition c;
+    c.p_0T = (toolPose(m, q) * (m.X_WT.inverse() * X_WT)).translation();
+    c.pitch = th[1] + th[2] + th[3] - 90.0;
+    c.roll = -th[4];
+    return c;
+  }
+
+  BranchSolutions solve(const RobotModel& m, const ToolPosition& c, const Pose& X_WT,
+                        const JointVector& near) const override {
+    checkStructure(m);
+    // The arm's plane holds the waist axis and the tool point: the waist points toward the
+    // tool point or away from it (the tool folded back over the waist), whichever is nearer
+    // the waist the motion comes from; on the axis it stays where it was.
+    const Vec3& p = c.p_0T;
+    const double w_near = near[0] + m.joints[0].theta_offset;
+    double w = w_near;
+    if (std::hypot(p.x(), p.y()) > 1e-9) {
+      const double a = rad2deg(std::atan2(p.y(), p.x()));
+      w = std::abs(wrapDeg(a - w_near)) <= 90.0 ? a : a + 180.0;
+    }
+    Pose X_0T = Pose::Identity();
+    X_0T.linear() = wristRotation(m, w, c.pitch + 90.0, -c.roll) * X_WT.linear();
+    X_0T.translation() = p;
+    const robots::IkResult ik = solveIk(m, X_0T, X_WT, near[0]);
+    BranchSolutions out;
+    out.unreachable = ik.unreachable;
+    for (const robots::IkSolution& s : ik.solutions) out.solutions.push_back({s.q, s.branch});
+    return out;
+  }
+};
+
+}  // namespace
+
+std::shared_ptr<const CartesianKinematics> cartesianKinematics() {
+  static const auto k = std::make_shared<const Rvm1Cartesian>();
+  return k;
 }
 
 }  // namespace olp::rvm1

@@ -2,6 +2,9 @@
 // The RV-M1's own code: closed-form inverse kinematics (thesis Eqs. 3.15 - 3.19) and the
 // controller's X Y Z P R coordinates (rvm1.md).
 
+#include <memory>
+
+#include "engine/robot/cartesian.hpp"
 #include "robots/robots.hpp"
 
 namespace olp::rvm1 {
@@ -13,6 +16,9 @@ namespace olp::rvm1 {
 robots::IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT,
                          double theta1_hint);
 
+/// The RV-M1's kinematics for straight-line moves (engine/robot/cartesian.hpp).
+std::shared_ptr<const CartesianKinematics> cartesianKinematics();
+
 /// PD values: tool point in the controller frame, pitch = theta2 + theta3 + theta4 - 90,
 /// roll = -theta5 (deg, wrapped into (-180, 180]).
 robots::ControllerPosition controllerPosition(const RobotModel& m, const JointVector& q,
@@ -23,7 +29,8 @@ Pose toolPoseFromController(const RobotModel& m, const robots::ControllerPositio
                             const Pose& X_WT);
 
 /// Device code in `dialect` ("rvm1-basic" or "movemaster"): one PD per point, then SP where
-/// speed or acceleration changes and one MO per point. Refuses (InputError) more than 629
+/// speed or acceleration changes and one MO per point (MS n, k for a straight-line point, with
+/// the k its path runs through). Refuses (InputError) more than 629
 /// points, and via points unless `o.vias_as_stops`.
 std::string writeDialect(const RobotInstance& robot, const Program& p, const std::string& dialect,
                          const robots::ExportOptions& o);

@@ -30,14 +30,17 @@ OBJECT STATUS
   2   2   0   0 0 0
 )";
 
-// S/E points 1, 4, 6 with via points between: segment k runs from S/E point k to k+1.
+// S/E points 1, 4, 6, 7, 8 with via points between: segment k runs from S/E point k to k+1;
+// points 7 and 8 are straight-line moves, 8 with its own k.
 constexpr const char* kWithVias = R"(JOINT ANGLES
 1 1 0 9 1   0 0 0 90 0 0  0
 2 1 1 5 0  10.25 1 2 3 4 5  12.5
-3 1 2 5 0  20 1 2 3 4 5  12.5 L
+3 1 2 5 0  20 1 2 3 4 5  12.5
 4 2 0 3 1  30 -1.125 2 3 4 5  60 J
 5 2 1 0 1  40 0 0 0 0 0.1  0
 6 3 0 9 1  50 0 0 0 0 0  0
+7 4 0 9 1  50 10 0 0 0 0  0 L
+8 5 0 9 1  50 10 -10 0 0 0  0 L 12
 OBJECT STATUS
 1 1 0  0 1
 2 1 1  0 1
@@ -45,6 +48,8 @@ OBJECT STATUS
 4 2 0  1 0
 5 2 1  1 0
 6 3 0  0 0
+7 4 0  0 0
+8 5 0  0 0
 )";
 
 TEST(PointsFile, ReadsTheExampleOfTheFormat) {
@@ -69,12 +74,17 @@ TEST(PointsFile, ReadsTheExampleOfTheFormat) {
 
 TEST(PointsFile, ViaPointsCarryTheirSegment) {
   const Program p = parseProgram(kWithVias, "vias.pts");
-  ASSERT_EQ(p.points.size(), 6u);
+  ASSERT_EQ(p.points.size(), 8u);
   EXPECT_EQ(p.points[1].segment, 1);
   EXPECT_EQ(p.points[1].via, 1);
   EXPECT_FALSE(p.points[1].accel_high);
   EXPECT_EQ(p.points[2].via, 2);
-  EXPECT_EQ(p.points[2].interp, 'L');
+  EXPECT_EQ(p.points[2].interp, 'J');
+  EXPECT_EQ(p.points[3].interp, 'J');
+  EXPECT_EQ(p.points[6].interp, 'L');
+  EXPECT_TRUE(p.points[6].isLine());
+  EXPECT_EQ(p.points[6].line_steps, 0);  // olp chooses
+  EXPECT_EQ(p.points[7].line_steps, 12);
   EXPECT_EQ(p.points[3].segment, 2);
   EXPECT_TRUE(p.points[3].isStop());
   EXPECT_EQ(p.points[4].speed, 0);
@@ -96,6 +106,7 @@ void expectSameProgram(const Program& a, const Program& b) {
     EXPECT_EQ(x.joints, y.joints);
     EXPECT_EQ(x.grip, y.grip);
     EXPECT_EQ(x.interp, y.interp);
+    EXPECT_EQ(x.line_steps, y.line_steps);
   }
   EXPECT_EQ(a.held, b.held);
 }
@@ -132,6 +143,21 @@ TEST(PointsFile, WritesTheColumnsOfTheFormat) {
             "# pt  seg  via   flag per object (1 = held from this point on)\n"
             "   1    1    0   0 0 0\n"
             "   2    2    0   0 0 0\n");
+}
+
+TEST(PointsFile, WritesStraightLinesWithTheirK) {
+  Program p = parseProgram(kTwoBlocks, "p.pts");
+  p.points[1].interp = 'L';
+  const std::string head =
+            "JOINT ANGLES\n"
+            "# pt  seg  via  speed  accel     j1    j2     j3    j4   j5   j6  grip  J|L  k\n"
+            "   1    1    0    9.0    1.0    0.0   0.0    0.0  90.0  0.0  0.0   0.0\n"
+            "   2    2    0    9.0    1.0  -60.0  20.0  -60.0  40.0  0.0  0.0  60.0    L\n";
+  EXPECT_EQ(writeProgram(p).substr(0, head.size()), head);
+  p.points[1].line_steps = 7;
+  const std::string t = writeProgram(p);
+  EXPECT_NE(t.find("60.0    L  7\n"), std::string::npos) << t;
+  EXPECT_EQ(parseProgram(t, "p.pts").points[1].line_steps, 7);
 }
 
 TEST(PointsFile, LoadsAFile) {
@@ -200,11 +226,33 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenProgram{"duplicate_section", kTwo + kJa + pt(1, 1, 0),
                       "bad.pts:4: duplicate section JOINT ANGLES"},
         BrokenProgram{"too_few_fields", kJa + "1 1 0 9 1 0 0 0 0 0 0\n",
-                      "bad.pts:2: JOINT ANGLES: expected 12 to 13 fields (pt seg via speed accel "
-                      "j1 j2 j3 j4 j5 j6 grip [J|L]), got 11"},
-        BrokenProgram{"too_many_fields", kJa + "1 1 0 9 1 0 0 0 0 0 0 0 J x\n",
-                      "bad.pts:2: JOINT ANGLES: expected 12 to 13 fields (pt seg via speed accel "
-                      "j1 j2 j3 j4 j5 j6 grip [J|L]), got 14"},
+                      "bad.pts:2: JOINT ANGLES: expected 12 to 14 fields (pt seg via speed accel "
+                      "j1 j2 j3 j4 j5 j6 grip [J|L [k]]), got 11"},
+        BrokenProgram{"too_many_fields", kJa + "1 1 0 9 1 0 0 0 0 0 0 0 L 4 x\n",
+                      "bad.pts:2: JOINT ANGLES: expected 12 to 14 fields (pt seg via speed accel "
+                      "j1 j2 j3 j4 j5 j6 grip [J|L [k]]), got 15"},
+        BrokenProgram{"line_k_zero", kJa + pt(1, 1, 0) + "2 2 0 9 1 0 0 0 0 0 0 0 L 0\n",
+                      "bad.pts:3: JOINT ANGLES: k: expected the number of intermediate positions "
+                      "1..255, got '0'"},
+        BrokenProgram{"line_k_256", kJa + pt(1, 1, 0) + "2 2 0 9 1 0 0 0 0 0 0 0 L 256\n",
+                      "bad.pts:3: JOINT ANGLES: k: expected the number of intermediate positions "
+                      "1..255, got '256'"},
+        BrokenProgram{"line_k_fraction", kJa + pt(1, 1, 0) + "2 2 0 9 1 0 0 0 0 0 0 0 L 2.5\n",
+                      "bad.pts:3: JOINT ANGLES: k: expected the number of intermediate positions "
+                      "1..255, got '2.5'"},
+        BrokenProgram{"line_k_after_j", kJa + pt(1, 1, 0) + "2 2 0 9 1 0 0 0 0 0 0 0 J 4\n",
+                      "bad.pts:3: JOINT ANGLES: k: intermediate positions are for straight-line "
+                      "(L) points only, got '4' after J"},
+        BrokenProgram{"line_first_point", kJa + "1 1 0 9 1 0 0 0 0 0 0 0 L\n",
+                      "bad.pts:2: JOINT ANGLES: point 1: a straight-line move (L) needs a point "
+                      "before it to start from"},
+        BrokenProgram{"line_to_via", kJa + pt(1, 1, 0) + "2 1 1 9 1 0 0 0 0 0 0 0 L\n" + pt(3, 2, 0),
+                      "bad.pts:3: JOINT ANGLES: point 2: a straight-line move (L) must end at a "
+                      "start/end point (via 0), got via 1"},
+        BrokenProgram{"line_from_via",
+                      kJa + pt(1, 1, 0) + pt(2, 1, 1) + "3 2 0 9 1 0 0 0 0 0 0 0 L\n",
+                      "bad.pts:4: JOINT ANGLES: point 3: a straight-line move (L) must start at a "
+                      "start/end point, but point 2 before it is a via point"},
         BrokenProgram{"point_numbers_skip", kJa + pt(1, 1, 0) + pt(3, 2, 0),
                       "bad.pts:3: JOINT ANGLES: expected point 2 next, got 3"},
         BrokenProgram{"point_numbers_start", kJa + pt(0, 1, 0),

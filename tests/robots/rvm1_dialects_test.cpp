@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include "engine/core/error.hpp"
+#include "engine/path/path.hpp"
 #include "robots/robots.hpp"
 #include "support/support.hpp"
 
@@ -78,6 +81,39 @@ TEST(Rvm1Dialects, BasicProgramWrapsTheSameCommands) {
       "PRINT #1, \"MO 4, C\"\n"
       "END\n";
   EXPECT_EQ(text, expected);
+}
+
+TEST(Rvm1Dialects, StraightLinePointsAreMovedWithMsAndTheirK) {
+  // Point 5: 60 mm straight down from point 4, pitch and roll kept, k chosen by olp; point 6
+  // straight back up with its own k.
+  const RobotInstance r = robot();
+  Program p = handWorked();
+  JointVector q4(5);
+  q4 << 0, 30, -30, 60, 0;
+  const Pose target = robots::toolPoseFromController(r.model, {0, 531.5, 275.5, -30, 0}, r.X_WT);
+  const robots::IkResult ik = robots::solveIk(r.model, target, r.X_WT, &q4);
+  const robots::IkSolution* s = ik.nearestInRange(q4);
+  ASSERT_NE(s, nullptr);
+  p.points.push_back(pt(5, {s->q[0], s->q[1], s->q[2], s->q[3], s->q[4], 0}, 0, 2, false));
+  p.points.back().interp = 'L';
+  p.points.push_back(pt(6, {0, 30, -30, 60, 0, 0}, 0, 2, false));
+  p.points.back().interp = 'L';
+  p.points.back().line_steps = 5;
+  const Path path = Path::build(r, p);
+  const int k = path.segments()[3].line_steps;
+  ASSERT_GE(k, 1);
+  EXPECT_EQ(path.segments()[4].line_steps, 5);
+  const std::string mm = robots::exportProgram(r, p, "movemaster");
+  EXPECT_NE(mm.find("PD 5, 0.0, 531.5, 275.5, -30.0, 0.0\r\n"), std::string::npos) << mm;
+  EXPECT_NE(mm.find(fmt::format("MO 4, C\r\nMS 5, {}, C\r\nMS 6, 5, C\r\n", k)),
+            std::string::npos)
+      << mm;
+  const std::string basic = robots::exportProgram(r, p, "rvm1-basic");
+  EXPECT_NE(basic.find(fmt::format("PRINT #1, \"MO 4, C\"\nPRINT #1, \"MS 5, {}, C\"\n"
+                                   "PRINT #1, \"MS 6, 5, C\"\nEND\n",
+                                   k)),
+            std::string::npos)
+      << basic;
 }
 
 TEST(Rvm1Dialects, AProgramOf630PointsIsRefused) {
