@@ -26,7 +26,8 @@ list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/line_test.cpp path/motion_t
      robots/rvm1_dialects_test.cpp)
 
 # engine/vet: the continuous check against dense sampling.
-list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp)
+list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp
+  vet/mesh_vet_test.cpp)
 
 # Scene expectations (engine/report/expect).
 list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
@@ -37,10 +38,16 @@ list(APPEND OLP_TEST_SOURCES report/html_test.cpp report/report_test.cpp)
 # engine/physics: settling after release.
 list(APPEND OLP_TEST_SOURCES physics/physics_test.cpp)
 
+# engine/studio: teaching by hand, without a server.
+list(APPEND OLP_TEST_SOURCES studio/studio_test.cpp studio/commands_test.cpp)
+
 add_executable(olp_tests ${OLP_TEST_SOURCES})
+# The studio's tests open the bundled scenes.
+set_source_files_properties(studio/studio_test.cpp studio/commands_test.cpp PROPERTIES
+                            COMPILE_DEFINITIONS OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(olp_tests PRIVATE olp::robots olp::io olp::collision
-                      olp::collision_bullet_reference olp::vet olp::report_html GTest::gtest_main
+                      olp::collision_bullet_reference olp::vet olp::report_html olp::studio GTest::gtest_main
                       olp_warnings)
 gtest_discover_tests(olp_tests DISCOVERY_TIMEOUT 60)
 
@@ -57,10 +64,39 @@ set(OLP_CLI_CASES
   path_csv
   export_dialects
   vet_exit_codes
+  vet_html_stdout
 )
 foreach(case ${OLP_CLI_CASES})
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:olp> ${case})
+endforeach()
+
+# Bad input and hostile use of the command (cli/hostile_test.sh), one ctest test a case.
+set(OLP_HOSTILE_CASES
+  output_keeps_mode
+  output_through_symlink
+  output_into_device
+  output_into_pipe
+  output_missing_folder
+  stdout_full
+  html_to_stdout
+  outputs_all_or_none
+  clearance_not_finite
+  unknown_subcommand
+  folder_as_cell
+  relative_robot_path
+  subnormal_numbers
+  far_coordinates
+  ik_fk_huge
+  path_huge_joints
+  path_csv_bounded
+  cell_without_robot
+  byu_index_out_of_range
+  vet_deterministic
+)
+foreach(case ${OLP_HOSTILE_CASES})
+  add_test(NAME cli.hostile.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_test.sh $<TARGET_FILE:olp> ${case})
 endforeach()
 
 # The bundled scenes against their expect.json, and `olp regress` itself on copies of two.

@@ -24,15 +24,15 @@ void addVetOptions(CLI::App& app, VetOptions& o) {
                "disturbed checks; same as CHECKS physics off)");
 }
 
-Report runVet(const std::string& cell_path, const std::string& program_path, const VetOptions& o) {
-  const Cell cell = loadCellFile(cell_path);
-  if (cell.robots.empty()) throw InputError(cell_path, 0, "the cell has no robot");
-  const Program prog = loadProgramFor(program_path, cell);
+vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& cell_path,
+                      const std::string& program_path, const VetOptions& o) {
+  requireRobot(cell);
   vet::VetSettings s;
   s.checks = cell.checks;
   if (o.clearance) {
-    if (!(*o.clearance >= 0))
-      throw InputError(fmt::format("--clearance: expected a distance >= 0, got {}", *o.clearance));
+    if (!(*o.clearance >= 0 && *o.clearance <= kMaxMagnitude))  // the cell's own range
+      throw InputError(
+          fmt::format("--clearance: expected a distance in 0..1e6 mm, got {}", *o.clearance));
     s.checks.clearance = *o.clearance;
   }
   if (o.no_physics) s.checks.physics = false;
@@ -46,7 +46,7 @@ Report runVet(const std::string& cell_path, const std::string& program_path, con
       fmt::print(stderr, "\r\033[Kvetting: {} {:.1f} / {:.1f} s", stage, t, T);
       std::fflush(stderr);
     };
-  Report r = vet::vetProgram(cell, prog, s, cell_path, program_path);
+  vet::VetResult r = vet::vetProgramTraced(cell, prog, s, cell_path, program_path);
   if (tty) fmt::print(stderr, "\r\033[K");
   return r;
 }
@@ -73,16 +73,18 @@ Command addVet(CLI::App& parent) {
   app->add_option("--json", o->json, "write the JSON report to FILE ('-': standard output)");
   app->add_option("--html", o->html,
                   "write the report with its clearance chart and views of the cell to FILE "
-                  "(one self-contained HTML page)");
+                  "(one self-contained HTML page; '-': standard output)");
   return {app, [o]() {
-            const Report r = runVet(o->cell, o->program, o->vet);
-            if (!o->json.empty()) writeOutput(o->json, reportJson(r));
-            if (!o->html.empty()) {
-              const Cell cell = loadCellFile(o->cell);
-              const Program prog = loadProgramFor(o->program, cell);
-              writeFileAtomically(o->html, reportHtml(r, cell, prog));
-            }
-            if (o->json != "-") std::cout << reportText(r);
+            if (o->json == "-" && o->html == "-")
+              throw InputError("--json - and --html - cannot both write to standard output");
+            const Cell cell = loadCellFile(o->cell);
+            const Program prog = loadProgramFor(o->program, cell);
+            const vet::VetResult v = runVet(cell, prog, o->cell, o->program, o->vet);
+            const Report& r = v.report;
+            // All the outputs or none of them.
+            writeOutputs({{o->json, o->json.empty() ? std::string() : reportJson(r)},
+                          {o->html, o->html.empty() ? std::string() : reportHtml(r, v.trace)}});
+            if (o->json != "-" && o->html != "-") std::cout << reportText(r);
             return vetExit(r, o->vet.strict);
           }};
 }
