@@ -249,6 +249,38 @@ TEST(SceneDocument, FindingsWorstMomentsAreFramesAndTheCurveIsKept) {
   EXPECT_EQ(doc["curve"]["pairs"][1], json({"block", "wedge"}));
 }
 
+TEST(SceneDocument, TheCurveIsThinnedKeepingEachStretchsMinimum) {
+  Fixture fx;
+  const Motion motion = fx.motion();
+  const double T = motion.path().cycleTime();
+  // 10000 samples of a curve with one sharp dip, thinned to 100.
+  std::vector<vet::CurveSample> curve;
+  const int n = 10000, dip = 6543;
+  for (int i = 0; i < n; ++i)
+    curve.push_back({T * i / n, i == dip ? -3.0 : 20.0 + std::sin(i * 0.01), {"rvm1.hand", "wedge"}});
+  scene::SceneOptions o;
+  o.curve = &curve;
+  o.curve_samples = 100;
+  const json doc = scene::sceneDocument(fx.cell, motion, o);
+  const std::vector<double> d = doc["curve"]["distance"];
+  EXPECT_LE(d.size(), 101u);
+  EXPECT_GE(d.size(), 99u);
+  EXPECT_EQ(*std::min_element(d.begin(), d.end()), -3.0);
+  const std::vector<double> t = doc["curve"]["t"];
+  EXPECT_NEAR(t[static_cast<size_t>(std::min_element(d.begin(), d.end()) - d.begin())],
+              T * dip / n, 1e-6);
+  // Each kept sample is the smallest of its stretch.
+  // (Its stretch from the sample it was, not from its rounded time, which may round across.)
+  for (size_t k = 0; k < t.size(); ++k) {
+    const long i = std::lround(t[k] / T * n);
+    const auto b = static_cast<long>(curve[static_cast<size_t>(i)].t / T * 100);
+    for (const auto& c : curve)
+      if (static_cast<long>(c.t / T * 100) == b) {
+        EXPECT_LE(d[k], c.distance + 1e-4);
+      }
+  }
+}
+
 TEST(SceneDocument, BodiesCarryShapesMaterialsAndModes) {
   Fixture fx;
   const json doc = scene::sceneDocument(fx.cell, fx.motion(), {});

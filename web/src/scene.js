@@ -108,9 +108,15 @@ export class Body {
     this.material.needsUpdate = true;
   }
 
+  // Highlighted bodies are drawn red and see-through, so that where two of them meet (one
+  // inside the other, in a collision) shows.
   setHighlight(on) {
     this.highlighted = on;
     if (!this.mesh) return;
+    this.material.transparent = on;
+    this.material.opacity = on ? 0.55 : 1;
+    this.material.depthWrite = !on;
+    this.material.needsUpdate = true;
     this.material.color.set(on ? HIGHLIGHT : this.baseColour);
     this.material.emissive.set(on ? 0x4a0010 : 0x000000);
     this.lineMaterial.color.set(on ? HIGHLIGHT : this.baseColour.clone().multiplyScalar(0.6));
