@@ -12,7 +12,7 @@ packages=(
   libwebsocketpp-dev libasio-dev
   # the fuzz preset: clang with libFuzzer and the sanitizers' runtimes (docs/testing.md)
   clang libclang-rt-14-dev
-  # the browser tests of the 3D report
+  # the browser tests of the 3D report and of the studio
   chromium
 )
 # Node.js and npm from Debian unless some node and npm are there already (another packaging
