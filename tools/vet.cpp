@@ -10,8 +10,10 @@
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
 #include "engine/report/html.hpp"
+#include "engine/scene/viewer_assets.hpp"
 #include "engine/vet/vet.hpp"
 #include "tools/common.hpp"
+#include "tools/view.hpp"
 
 namespace olp::cli {
 
@@ -56,6 +58,18 @@ int vetExit(const Report& r, bool strict) {
   return kOk;
 }
 
+namespace {
+
+// The page: the report with the 3D view of the same run at its top.
+std::string pageHtml(const Cell& cell, const vet::VetResult& v, const std::string& cell_name,
+                 const std::string& program_name) {
+  HtmlSettings hs;
+  hs.view = scene::viewerSection(sceneFor(cell, v, cell_name, program_name));
+  return reportHtml(v.report, v.trace, hs);
+}
+
+}  // namespace
+
 Command addVet(CLI::App& parent) {
   struct Opts {
     std::string cell, program, json, html;
@@ -72,8 +86,9 @@ Command addVet(CLI::App& parent) {
   addVetOptions(*app, o->vet);
   app->add_option("--json", o->json, "write the JSON report to FILE ('-': standard output)");
   app->add_option("--html", o->html,
-                  "write the report with its clearance chart and views of the cell to FILE "
-                  "(one self-contained HTML page; '-': standard output)");
+                  "write the report to FILE as one self-contained HTML page: a 3D view that "
+                  "plays the program (WebGL), the clearance chart and flat views of the cell "
+                  "('-': standard output)");
   return {app, [o]() {
             if (o->json == "-" && o->html == "-")
               throw InputError("--json - and --html - cannot both write to standard output");
@@ -83,7 +98,7 @@ Command addVet(CLI::App& parent) {
             const Report& r = v.report;
             // All the outputs or none of them.
             writeOutputs({{o->json, o->json.empty() ? std::string() : reportJson(r)},
-                          {o->html, o->html.empty() ? std::string() : reportHtml(r, v.trace)}});
+                          {o->html, o->html.empty() ? std::string() : pageHtml(cell, v, o->cell, o->program)}});
             if (o->json != "-" && o->html != "-") std::cout << reportText(r);
             return vetExit(r, o->vet.strict);
           }};
