@@ -19,7 +19,7 @@ nlohmann::json sceneFor(const Cell& cell, const vet::VetResult& vet, const std::
 
 nlohmann::json sceneFor(const Cell& cell, const Program& prog, const std::string& cell_name,
                         const std::string& program_name) {
-  const Motion motion(cell, prog, Path::build(cell.robots.at(0).model, prog));
+  const Motion motion(cell, prog, Path::build(cell.robots.at(0), prog));
   scene::SceneOptions o;
   o.cell_name = cell_name;
   o.program_name = program_name;
