@@ -51,13 +51,15 @@ def square_roll(x, y, yaw=0.0):
 class Program:
     def __init__(self, n_objects):
         self.n = n_objects
-        self.points = []  # (seg, via, speed, accel, joints, grip, flags)
+        self.points = []  # (seg, via, speed, accel, joints, grip, flags, line)
         self.held = [0] * n_objects
         self.q = None
 
-    def move(self, x, y, z, pitch, roll, grip, speed=7, accel=1, via=False):
+    def move(self, x, y, z, pitch, roll, grip, speed=7, accel=1, via=False, line=False):
+        """A point at a controller position; `line`: reached along a straight line of the
+        tool point (an L point, its k chosen by olp)."""
         self.q = solve(x, y, z, pitch, roll, self.q)
-        self._add(self.q, grip, speed, accel, via)
+        self._add(self.q, grip, speed, accel, via, line)
 
     def grip(self, opening, hold=None, release=None):
         """Opens or closes the hand in place; `hold`/`release` are object numbers (1-based)."""
@@ -67,14 +69,14 @@ class Program:
             self.held[release - 1] = 0
         self._add(self.q, opening, self.points[-1][2], self.points[-1][3], False)
 
-    def _add(self, q, grip, speed, accel, via):
+    def _add(self, q, grip, speed, accel, via, line=False):
         stops = sum(1 for p in self.points if p[1] == 0)
         if via:
             last_via = self.points[-1][1] if self.points else 0
             seg, v = stops, last_via + 1
         else:
             seg, v = stops + 1, 0
-        self.points.append((seg, v, speed, accel, list(q), grip, list(self.held)))
+        self.points.append((seg, v, speed, accel, list(q), grip, list(self.held), line))
 
     def write(self, path, title):
         lines = [f"# POINTS FILE: {os.path.basename(path)}", f"# {title}",
@@ -82,12 +84,13 @@ class Program:
                  "JOINT ANGLES",
                  "# pt seg via speed accel       j1          j2          j3          j4"
                  "          j5     j6   grip"]
-        for i, (seg, via, speed, accel, q, grip, _) in enumerate(self.points, 1):
+        for i, (seg, via, speed, accel, q, grip, _, line) in enumerate(self.points, 1):
             js = " ".join(f"{v:11.6f}" for v in list(q) + [0.0] * (6 - len(q)))
-            lines.append(f"{i:4d} {seg:3d} {via:3d} {speed:5d} {accel:5d} {js} {grip:6.1f}")
+            lines.append(f"{i:4d} {seg:3d} {via:3d} {speed:5d} {accel:5d} {js} {grip:6.1f}"
+                         + ("  L" if line else ""))
         lines.append("OBJECT STATUS")
         lines.append("# pt seg via  flag per object")
-        for i, (seg, via, _, _, _, _, flags) in enumerate(self.points, 1):
+        for i, (seg, via, _, _, _, _, flags, _) in enumerate(self.points, 1):
             lines.append(f"{i:4d} {seg:3d} {via:3d}   " + " ".join(str(f) for f in flags))
         with open(path, "w") as f:
             f.write("\n".join(lines) + "\n")
