@@ -77,6 +77,9 @@ nlohmann::json pathJson(const Path& path, const Program& prog, const RobotModel&
                              {"t_start", s.t_start},
                              {"t_end", s.t_end()},
                              {"duration", s.duration},
+                             {"move", s.line ? "L" : "J"},
+                             {"line_steps", s.line ? nlohmann::json(s.line_steps) : nlohmann::json()},
+                             {"tool_deviation", s.tool_deviation},
                              {"limiting_joint", lim.empty() ? nlohmann::json() : nlohmann::json(lim)},
                              {"limited_by", s.limited_by.empty() ? nlohmann::json() : nlohmann::json(s.limited_by)}});
   }

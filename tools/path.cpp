@@ -23,8 +23,10 @@ Command addPath(CLI::App& parent) {
   };
   auto o = std::make_shared<Opts>();
   CLI::App* app = parent.add_subcommand(
-      "path", "The timed path: per segment its points, duration and limiting joint, and the cycle "
-              "time; --csv writes one row per frame: t,j1..j6,grip");
+      "path", "The timed path: per segment its points, duration, move (J, or L with its k "
+              "intermediate positions), the tool's largest distance from the straight line "
+              "between the segment's ends, and the limiting joint; the cycle time; --csv writes "
+              "one row per frame: t,j1..j6,grip");
   app->add_option("CELL", o->cell, "the workcell (.olp)")->required();
   app->add_option("PROGRAM", o->program, "the program (.pts)")->required();
   app->add_option("--fps", o->fps, "frames per second of the --csv output (default 30)");
@@ -40,7 +42,7 @@ Command addPath(CLI::App& parent) {
             requireRobot(cell);
             const Program prog = loadProgramFor(o->program, cell);
             const RobotModel& m = cell.robots.front().model;
-            const Path path = Path::build(m, prog);
+            const Path path = Path::build(cell.robots.front(), prog);
             auto limit = [&](const PathSegment& s) { return segmentLimit(s, m); };
 
             if (!o->csv.empty()) {
@@ -76,14 +78,16 @@ Command addPath(CLI::App& parent) {
             }
             fmt::print("cell: {}\nprogram: {} ({} points, {} segments)\nrobot: {}\n", o->cell,
                        o->program, prog.points.size(), path.segments().size(), m.name);
-            fmt::print("{:>7}  {:<12} {:>9} {:>9}  {}\n", "segment", "points", "start s",
-                       "length s", "limited by");
+            fmt::print("{:>7}  {:<12} {:>9} {:>9}  {:<7} {:>11}  {}\n", "segment", "points",
+                       "start s", "length s", "move", "off line mm", "limited by");
             for (const auto& s : path.segments()) {
               std::string pts = fmt::format("{} -> {}", s.from_point, s.to_point);
               if (!s.via_points.empty()) pts += fmt::format(" ({} via)", s.via_points.size());
               const std::string lim = limit(s);
-              fmt::print("{:>7}  {:<12} {:>9} {:>9}  {}\n", s.index, pts, formatFixed(s.t_start, 3),
-                         formatFixed(s.duration, 3),
+              const std::string move = s.line ? fmt::format("L k {}", s.line_steps) : "J";
+              fmt::print("{:>7}  {:<12} {:>9} {:>9}  {:<7} {:>11}  {}\n", s.index, pts,
+                         formatFixed(s.t_start, 3), formatFixed(s.duration, 3), move,
+                         formatFixed(s.tool_deviation, 2),
                          lim.empty() ? std::string("(no motion)")
                          : s.limited_by == "gripper" ? lim
                                                      : fmt::format("{} ({})", lim, s.limited_by));

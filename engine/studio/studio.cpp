@@ -441,7 +441,7 @@ Path Studio::computePath() const {
     throw InputError(name, 0,
                      fmt::format("the last point {} is a via point; a program ends at a start/end point",
                                  program_.points.back().number));
-  return Path::build(robot().model, program_);
+  return Path::build(robot(), program_);
 }
 
 Report Studio::vet(std::optional<double> clearance, bool physics) const {

@@ -40,7 +40,7 @@ DenseResult denseCheck(const Cell& cell, const Program& program, const VetSettin
   s.validate();
   const RobotInstance& robot = cell.robots.front();
   const RobotModel& m = robot.model;
-  const Motion motion(cell, program, Path::build(m, program));
+  const Motion motion(cell, program, Path::build(robot, program));
   const Path& path = motion.path();
   const collision::CollisionModel model(cell);
   collision::CollisionWorld world(model);
