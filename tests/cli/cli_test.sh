@@ -1,25 +1,8 @@
 #!/usr/bin/env bash
 # The `olp` command as a user runs it. Usage: cli_test.sh OLP CASE
 set -u
-olp=$1
 case_name=$2
-root=$(cd "$(dirname "$0")/../.." && pwd)
-cell=$root/scenes/pick-place/pick-place.olp
-prog=$root/scenes/pick-place/pick-place.pts
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# Runs olp, keeping stdout, stderr and the exit status in $out, $err, $rc.
-run() {
-  local e
-  e=$(mktemp)
-  out=$("$olp" "$@" 2>"$e")
-  rc=$?
-  err=$(cat "$e")
-  rm -f "$e"
-}
+source "$(dirname "$0")/common.sh"
 
 # JSON of `olp ik --json` on stdin -> the first in-range solution's joints, comma-separated.
 first_in_range_joints() {

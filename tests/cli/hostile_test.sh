@@ -3,26 +3,9 @@
 # links and full disks, files that are folders, numbers far out of range, unknown words.
 # Each case checks the exit status and the message by its text. Usage: hostile_test.sh OLP CASE
 set -u
-olp=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")  # cases change the working folder
 case_name=$2
-root=$(cd "$(dirname "$0")/../.." && pwd)
-scene=$root/scenes/pick-place
-cell=$scene/pick-place.olp
-prog=$scene/pick-place.pts
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "$0")/common.sh"
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# Runs olp, keeping stdout, stderr and the exit status in $out, $err, $rc.
-run() {
-  local e
-  e=$(mktemp)
-  out=$("$olp" "$@" 2>"$e")
-  rc=$?
-  err=$(cat "$e")
-  rm -f "$e"
-}
 expect() {  # expect RC MESSAGE: the exit status and the whole of standard error
   [ "$rc" -eq "$1" ] || fail "exit $rc, expected $1: $err"
   [ "$err" = "$2" ] || fail "message: '$err', expected '$2'"
