@@ -30,7 +30,7 @@ list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/line_test.cpp path/motion_t
 
 # engine/vet: the continuous check against dense sampling.
 list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp
-  vet/mesh_vet_test.cpp)
+  vet/mesh_vet_test.cpp vet/parallel_sweep_test.cpp)
 
 # Scene expectations (engine/report/expect).
 list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
@@ -48,8 +48,9 @@ list(APPEND OLP_TEST_SOURCES scene/scene_test.cpp)
 list(APPEND OLP_TEST_SOURCES studio/studio_test.cpp studio/commands_test.cpp studio/server_test.cpp)
 
 add_executable(olp_tests ${OLP_TEST_SOURCES})
-# The studio's tests open the bundled scenes.
-set_source_files_properties(studio/studio_test.cpp studio/commands_test.cpp studio/server_test.cpp PROPERTIES
+# The studio's tests and the parallel sweep's open the bundled scenes.
+set_source_files_properties(studio/studio_test.cpp studio/commands_test.cpp studio/server_test.cpp
+                            vet/parallel_sweep_test.cpp PROPERTIES
                             COMPILE_DEFINITIONS OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(olp_tests PRIVATE olp::robots olp::io olp::collision

@@ -42,6 +42,7 @@ struct VetOptions {
   std::optional<double> clearance;
   bool strict = false;
   bool no_physics = false;  ///< --no-physics: no settling after release
+  unsigned jobs = 0;        ///< --jobs: threads that sweep a window's pairs (0: the cores)
 };
 void addVetOptions(CLI::App& app, VetOptions& o);
 /// Vets a program read from `program_path` in the cell read from `cell_path` (the names

@@ -86,7 +86,9 @@ Outcome runScene(const Scene& s) {
   try {
     const Cell cell = loadCellFile(s.cell);
     const Program prog = loadProgramFor(s.program, cell);
-    o.report = runVet(cell, prog, s.cell, s.program, VetOptions{}).report;
+    VetOptions vo;
+    vo.jobs = 1;  // the scenes run in parallel, each on one thread
+    o.report = runVet(cell, prog, s.cell, s.program, vo).report;
     o.loaded = true;
     o.verdict = o.report.verdict();
     o.findings = o.report.findings.size();

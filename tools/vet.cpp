@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 #include <cstdio>
 #include <memory>
+#include <thread>
 #include <unistd.h>
 
 #include "engine/core/error.hpp"
@@ -24,6 +26,10 @@ void addVetOptions(CLI::App& app, VetOptions& o) {
   app.add_flag("--no-physics", o.no_physics,
                "skip settling released parts under gravity (no placement_drift, dropped or "
                "disturbed checks; same as CHECKS physics off)");
+  app.add_option("--jobs", o.jobs,
+                 "threads that sweep the pairs of each stretch of the path at once (default: the "
+                 "number of cores); the report is the same for any number")
+      ->check(CLI::Range(1u, 256u));
 }
 
 vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& cell_path,
@@ -38,6 +44,7 @@ vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& 
     s.checks.clearance = *o.clearance;
   }
   if (o.no_physics) s.checks.physics = false;
+  s.jobs = static_cast<int>(o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency()));
   // Progress on a terminal only: "physics 12.3 / 60.8 s", rewritten in place.
   const bool tty = isatty(STDERR_FILENO);
   if (tty)

@@ -1,3 +1,3 @@
 olp_library(olp_vet olp::vet
-  SOURCES bounds.cpp sweep.cpp vet.cpp
+  SOURCES bounds.cpp sweep.cpp vet.cpp workers.cpp
   DEPS olp::path olp::collision olp::physics olp::report)

@@ -19,6 +19,7 @@
 #include "engine/physics/physics.hpp"
 #include "engine/vet/bounds.hpp"
 #include "engine/vet/sweep.hpp"
+#include "engine/vet/workers.hpp"
 
 namespace olp::vet {
 
@@ -47,6 +48,7 @@ void VetSettings::validate() const {
   if (!(horizon >= 0)) throw InputError("horizon must not be negative");
   if (!(accuracy_fraction > 0 && accuracy_fraction < 1))
     throw InputError("accuracy fraction must lie in (0, 1)");
+  if (!(jobs >= 1 && jobs <= 256)) throw InputError("jobs must lie in 1..256");
 }
 
 namespace {
@@ -433,21 +435,24 @@ class Vetter {
 
   // --- the sweep ----------------------------------------------------------------------------
 
-  const FkFrames& framesAt(double t) const {
-    if (t != fk_t_) {
-      fk_t_ = t;
-      forwardKinematics(m_, path_.q(t), robot_.X_SB, robot_.X_WT, fk_);
+  // The robot's frames at time t, cached per worker thread (a pair's samples come in runs
+  // at the same t for both of its bodies).
+  const FkFrames& framesAt(double t, int worker) const {
+    FkCache& c = fk_[static_cast<size_t>(worker)];
+    if (t != c.t) {
+      c.t = t;
+      forwardKinematics(m_, path_.q(t), robot_.X_SB, robot_.X_WT, c.frames);
     }
-    return fk_;
+    return c.frames;
   }
 
   // Body i's geometry frame at time t within the current window.
-  Pose poseAt(int i, double t) const {
+  Pose poseAt(int i, double t, int worker) const {
     const Body& b = model_.body(i);
-    if (isMovingLink(i)) return geometryPose(link(i), framesAt(t), path_.grip(t));
+    if (isMovingLink(i)) return geometryPose(link(i), framesAt(t, worker), path_.grip(t));
     if (b.kind == BodyKind::Object) {
       const int h = held_in_window_[static_cast<size_t>(b.object)];
-      if (h >= 0) return framesAt(t).X_ST * motion_.holds()[static_cast<size_t>(h)].X_TO;
+      if (h >= 0) return framesAt(t, worker).X_ST * motion_.holds()[static_cast<size_t>(h)].X_TO;
     }
     return window_X_[static_cast<size_t>(i)];
   }
@@ -465,10 +470,20 @@ class Vetter {
     return Attachment{};
   }
 
+  // The sweep goes window by window: the path's breakpoints (a hold starts or ends only at
+  // one), each split in halves while some body may travel more than kWindowTravel within it,
+  // so that the boxes grown by that travel stay close to the path and far clutter is never
+  // proposed. Within a window the pairs are swept on the workers; each pair's result depends
+  // on the pair alone and the results are read in the broadphase's order, so the report does
+  // not depend on the number of workers.
+  static constexpr double kWindowTravel = 50.0;      ///< mm a body may travel in one window
+  static constexpr double kMinWindow = 1e-3;         ///< s: no window is split shorter
+
   void sweep() {
     const std::vector<double> bps = path_.breakpoints();
     const Attachment still;
-    const double reach = s_.checks.clearance + s_.horizon;
+    Workers workers(s_.jobs);
+    fk_.assign(static_cast<size_t>(workers.size()), FkCache{});
     for (size_t w = 1; w < bps.size(); ++w) {
       const double wa = bps[w - 1], wb = bps[w];
       if (wb - wa <= 1e-12) continue;
@@ -479,77 +494,112 @@ class Vetter {
         const Hold& h = motion_.holds()[hi];
         if (tm >= h.t_grasp && tm < h.t_release) held_in_window_[static_cast<size_t>(h.object)] = static_cast<int>(hi);
       }
-      window_X_ = model_.poses(motion_.stateAt(wa));
-      const collision::BodyPoses& X = window_X_;
       std::vector<Attachment> att(static_cast<size_t>(model_.size()));
-      std::vector<double> moved(static_cast<size_t>(model_.size()), 0.0);
-      double max_moved = 0;
+      std::vector<int> moving;
       for (int i = 0; i < model_.size(); ++i) {
         att[static_cast<size_t>(i)] = attachmentOf(i);
-        moved[static_cast<size_t>(i)] = bounds_.pairBound(path_, att[static_cast<size_t>(i)], still, wa, wb);
-        max_moved = std::max(max_moved, moved[static_cast<size_t>(i)]);
+        if (att[static_cast<size_t>(i)].frame > 0) moving.push_back(i);
       }
-      struct Swept {
-        BodyPair pair;
-        PairClass cls;
-        SweepRequest req;
-        SweepResult res;
-      };
-      std::vector<Swept> swept;
-      for (const BodyPair& p : world_.candidatePairs(X, reach + 2 * max_moved)) {
-        if (moved[static_cast<size_t>(p.a)] <= 0 && moved[static_cast<size_t>(p.b)] <= 0) continue;
-        // Boxes grown by each body's own motion bound.
-        Eigen::AlignedBox3d ba = collision::bodyBounds(model_.body(p.a), X[static_cast<size_t>(p.a)]);
-        Eigen::AlignedBox3d bb = collision::bodyBounds(model_.body(p.b), X[static_cast<size_t>(p.b)]);
-        ba.min().array() -= moved[static_cast<size_t>(p.a)];
-        ba.max().array() += moved[static_cast<size_t>(p.a)];
-        bb.min().array() -= moved[static_cast<size_t>(p.b)];
-        bb.max().array() += moved[static_cast<size_t>(p.b)];
-        if (ba.exteriorDistance(bb) > reach) continue;
-        const PairClass cls = classify(p.a, p.b, tm);
-        if (cls == PairClass::Skip) continue;
-        Swept sw{p, cls, {}, {}};
-        sw.req.t0 = wa;
-        sw.req.t1 = wb;
-        sw.req.threshold = cls == PairClass::Expected ? 0.0 : s_.checks.clearance;
-        sw.req.accuracy = accuracy_;
-        if (auto it = tracks_.find(p); it != tracks_.end() && !it->second.samples.empty())
-          sw.req.start = it->second.samples.back();
-        sw.res = sweepPair(sw.req, distanceOf(p), boundOf(p, att));
-        swept.push_back(std::move(sw));
-        ++pairs_swept_;
-      }
-      // The window's smallest clearance, accurate: every pair refined against it.
-      double target = std::numeric_limits<double>::infinity();
-      for (const Swept& sw : swept)
-        if (sw.cls == PairClass::Normal)
-          for (const PairSample& smp : sw.res.samples) target = std::min(target, smp.d);
-      // A clearance that is no finding is reported to the tolerance (growing above the
-      // clearance), a finding to the finer sweep accuracy.
-      const double slack = target < s_.checks.clearance
-                               ? accuracy_
-                               : s_.checks.tolerance + 0.1 * (target - s_.checks.clearance);
-      for (Swept& sw : swept) {
-        if (sw.cls == PairClass::Normal && std::isfinite(target))
-          refineToTarget(sw.res, sw.req, distanceOf(sw.pair), boundOf(sw.pair, att), target, slack);
-        queries_ += sw.res.queries;
-        Track& tr = tracks_[sw.pair];
-        for (const PairSample& smp : sw.res.samples) {
-          if (!tr.samples.empty() && smp.t <= tr.samples.back().t) continue;
-          tr.samples.push_back(smp);
-          tr.thresholds.push_back(sw.req.threshold);
-          tr.expected.push_back(sw.cls == PairClass::Expected);
+      // The travel bound of every body over [a, b] (0 for what does not move with the robot).
+      auto travel = [&](double a, double b, std::vector<double>& moved) {
+        moved.assign(static_cast<size_t>(model_.size()), 0.0);
+        double most = 0;
+        for (int i : moving) {
+          moved[static_cast<size_t>(i)] = bounds_.pairBound(path_, att[static_cast<size_t>(i)], still, a, b);
+          most = std::max(most, moved[static_cast<size_t>(i)]);
         }
+        return most;
+      };
+      std::vector<double> moved;
+      std::vector<std::pair<double, double>> todo = {{wa, wb}};
+      while (!todo.empty()) {
+        const auto [a, b] = todo.back();
+        todo.pop_back();
+        const double most = travel(a, b, moved);
+        if (most > kWindowTravel && b - a > kMinWindow) {
+          const double m = 0.5 * (a + b);
+          todo.push_back({m, b});
+          todo.push_back({a, m});  // earlier half first
+          continue;
+        }
+        sweepWindow(a, b, tm, att, moved, most, workers);
       }
-      addToCurve(swept);
     }
+  }
+
+  struct Swept {
+    BodyPair pair;
+    PairClass cls;
+    SweepRequest req;
+    SweepResult res;
+  };
+
+  void sweepWindow(double wa, double wb, double tm, const std::vector<Attachment>& att,
+                   const std::vector<double>& moved, double max_moved, Workers& workers) {
+    const double reach = s_.checks.clearance + s_.horizon;
+    window_X_ = model_.poses(motion_.stateAt(wa));
+    const collision::BodyPoses& X = window_X_;
+    std::vector<Swept> swept;
+    for (const BodyPair& p : world_.candidatePairs(X, reach + 2 * max_moved)) {
+      if (moved[static_cast<size_t>(p.a)] <= 0 && moved[static_cast<size_t>(p.b)] <= 0) continue;
+      // Boxes grown by each body's own motion bound.
+      Eigen::AlignedBox3d ba = collision::bodyBounds(model_.body(p.a), X[static_cast<size_t>(p.a)]);
+      Eigen::AlignedBox3d bb = collision::bodyBounds(model_.body(p.b), X[static_cast<size_t>(p.b)]);
+      ba.min().array() -= moved[static_cast<size_t>(p.a)];
+      ba.max().array() += moved[static_cast<size_t>(p.a)];
+      bb.min().array() -= moved[static_cast<size_t>(p.b)];
+      bb.max().array() += moved[static_cast<size_t>(p.b)];
+      if (ba.exteriorDistance(bb) > reach) continue;
+      const PairClass cls = classify(p.a, p.b, tm);
+      if (cls == PairClass::Skip) continue;
+      Swept sw{p, cls, {}, {}};
+      sw.req.t0 = wa;
+      sw.req.t1 = wb;
+      sw.req.threshold = cls == PairClass::Expected ? 0.0 : s_.checks.clearance;
+      sw.req.accuracy = accuracy_;
+      if (auto it = tracks_.find(p); it != tracks_.end() && !it->second.samples.empty())
+        sw.req.start = it->second.samples.back();
+      swept.push_back(std::move(sw));
+      ++pairs_swept_;
+    }
+    workers.run(swept.size(), [&](size_t k, int worker) {
+      Swept& sw = swept[k];
+      sw.res = sweepPair(sw.req, distanceOf(sw.pair, worker), boundOf(sw.pair, att));
+    });
+    // The window's smallest clearance, accurate: every pair refined against it.
+    double target = std::numeric_limits<double>::infinity();
+    for (const Swept& sw : swept)
+      if (sw.cls == PairClass::Normal)
+        for (const PairSample& smp : sw.res.samples) target = std::min(target, smp.d);
+    // A clearance that is no finding is reported to the tolerance (growing above the
+    // clearance), a finding to the finer sweep accuracy.
+    const double slack = target < s_.checks.clearance
+                             ? accuracy_
+                             : s_.checks.tolerance + 0.1 * (target - s_.checks.clearance);
+    if (std::isfinite(target))
+      workers.run(swept.size(), [&](size_t k, int worker) {
+        Swept& sw = swept[k];
+        if (sw.cls == PairClass::Normal)
+          refineToTarget(sw.res, sw.req, distanceOf(sw.pair, worker), boundOf(sw.pair, att), target,
+                         slack);
+      });
+    for (Swept& sw : swept) {
+      queries_ += sw.res.queries;
+      Track& tr = tracks_[sw.pair];
+      for (const PairSample& smp : sw.res.samples) {
+        if (!tr.samples.empty() && smp.t <= tr.samples.back().t) continue;
+        tr.samples.push_back(smp);
+        tr.thresholds.push_back(sw.req.threshold);
+        tr.expected.push_back(sw.cls == PairClass::Expected);
+      }
+    }
+    addToCurve(swept);
   }
 
   // The window's part of the clearance curve: at every moment some counted pair was sampled,
   // the smallest distance among the pairs the check counts there. A pair of normal proximity
   // counts throughout (linear between its samples); a pair of expected proximity only at its
   // samples that penetrate beyond the collision depth, as the events count it.
-  template <class Swept>
   void addToCurve(const std::vector<Swept>& swept) {
     std::vector<double> ts;
     for (const Swept& sw : swept)
@@ -586,10 +636,11 @@ class Vetter {
     }
   }
 
-  DistanceAt distanceOf(const BodyPair& p) const {
-    return [this, p](double t) {
-      const collision::DistanceResult d = collision::distance(
-          model_.body(p.a).geometry, poseAt(p.a, t), model_.body(p.b).geometry, poseAt(p.b, t), true);
+  DistanceAt distanceOf(const BodyPair& p, int worker) const {
+    return [this, p, worker](double t) {
+      const collision::DistanceResult d =
+          collision::distance(model_.body(p.a).geometry, poseAt(p.a, t, worker),
+                              model_.body(p.b).geometry, poseAt(p.b, t, worker), true);
       return PairSample{t, d.distance, d.p_A, d.p_B};
     };
   }
@@ -823,8 +874,11 @@ class Vetter {
   std::map<BodyPair, Track> tracks_;
   std::vector<CurveSample> curve_;
   long queries_ = 0, pairs_swept_ = 0;
-  mutable double fk_t_ = std::numeric_limits<double>::quiet_NaN();
-  mutable FkFrames fk_;
+  struct FkCache {
+    double t = std::numeric_limits<double>::quiet_NaN();
+    FkFrames frames;
+  };
+  mutable std::vector<FkCache> fk_;  ///< one per worker
 };
 
 }  // namespace
