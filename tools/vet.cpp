@@ -1,4 +1,4 @@
-// olp vet: will this path hit anything, come too close, miss a grasp? (vetting.md)
+// olp vet: will this path hit anything, come too close, miss a grasp? (docs/vetting.md)
 
 #include <fmt/format.h>
 

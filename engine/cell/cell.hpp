@@ -1,5 +1,5 @@
 #pragma once
-// The workcell model (formats.md, `.olp`): robots at their base poses, objects with names,
+// The workcell model (docs/formats.md, `.olp`): robots at their base poses, objects with names,
 // geometry and physics settings, cameras, lights, materials, the vetting settings. Immutable
 // while a program runs; what varies with time is in State (state.hpp).
 
@@ -75,7 +75,7 @@ struct Object {
   std::optional<DrawAttributes> draw;
 };
 
-/// `CHECKS`: the vetting settings with their defaults (vetting.md).
+/// `CHECKS`: the vetting settings with their defaults (docs/vetting.md).
 struct CheckSettings {
   double clearance = 5.0;        ///< mm: closer than this is a near miss
   double tolerance = 0.1;        ///< mm: the continuous check's accuracy

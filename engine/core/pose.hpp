@@ -17,7 +17,7 @@ constexpr double rad2deg(double rad) { return rad * 180.0 / kPi; }
 /// Wraps an angle in degrees into (-180, 180].
 double wrapDeg(double deg);
 
-/// The `rz ry rx` triple of formats.md: R = Rz(rz) * Ry(ry) * Rx(rx), degrees.
+/// The `rz ry rx` triple of docs/formats.md: R = Rz(rz) * Ry(ry) * Rx(rx), degrees.
 struct Rzyx {
   double rz = 0, ry = 0, rx = 0;
 };

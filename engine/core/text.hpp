@@ -1,5 +1,5 @@
 #pragma once
-// The grammar shared by the keyword-section files (.olp, .pts, .robot; formats.md): comments,
+// The grammar shared by the keyword-section files (.olp, .pts, .robot; docs/formats.md): comments,
 // section headers of upper-case words, records of white-space separated fields, numbers in
 // the C locale. Readers of the formats build on this and report errors with file and line.
 

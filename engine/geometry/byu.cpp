@@ -1,4 +1,4 @@
-// The Movie.BYU polygon format (formats.md): a header `nparts nvertices npolygons nedges`,
+// The Movie.BYU polygon format (docs/formats.md): a header `nparts nvertices npolygons nedges`,
 // one `first_polygon last_polygon` line per part, the vertices as x y z triples (any number
 // per line), then the connectivity list of 1-based indices with each polygon's last index
 // negative.

@@ -1,5 +1,5 @@
 #pragma once
-// Triangle meshes: the BYU polygon format of formats.md, the formats assimp reads, the
+// Triangle meshes: the BYU polygon format of docs/formats.md, the formats assimp reads, the
 // triangulated primitives, and the volume and bounds of a shape. Lengths in mm; a shape's
 // frame is at the centre of its bottom face, z up.
 

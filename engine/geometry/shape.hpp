@@ -1,6 +1,6 @@
 #pragma once
 // Shapes as the file formats name them. Primitives have their frame at the centre of their
-// bottom face, z up (formats.md); a mesh is a reference to a file and optionally one part.
+// bottom face, z up (docs/formats.md); a mesh is a reference to a file and optionally one part.
 
 #include <string>
 

@@ -1,4 +1,4 @@
-// The `.olp` format of formats.md.
+// The `.olp` format of docs/formats.md.
 
 #include "engine/io/olp_file.hpp"
 
@@ -26,7 +26,7 @@ constexpr int kMaxCameras = 6;
 constexpr int kMaxLights = 8;
 constexpr std::string_view kDrawModes[] = {"flat", "smooth", "wire", "box"};
 
-// The sections of a cell (formats.md); CAMERA and LIGHT take an index.
+// The sections of a cell (docs/formats.md); CAMERA and LIGHT take an index.
 const std::vector<std::string_view> kSections = {
     "CAMERA",          "LIGHT",           "MATERIALS",         "BGCOLOR",
     "ROBOT MODELS",    "ROBOT GEOMETRY",  "OBJECT GEOMETRY",   "ROBOT POSITIONS",

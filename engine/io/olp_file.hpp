@@ -1,5 +1,5 @@
 #pragma once
-// The workcell status file `.olp` of formats.md: cameras, lights, materials, the robots and
+// The workcell status file `.olp` of docs/formats.md: cameras, lights, materials, the robots and
 // where they stand, the objects with their geometry, poses, names and physics, the floor and
 // the vetting settings.
 
@@ -25,7 +25,7 @@ Cell parseCell(std::string_view text, const std::string& display_name, const std
 /// Reads and parses a `.olp` file; paths in it are relative to its folder.
 Cell loadCell(const std::string& path, const ModelLoader& load_model);
 
-/// The `.olp` text of a cell, in the section order of formats.md, with mesh paths relative to
+/// The `.olp` text of a cell, in the section order of docs/formats.md, with mesh paths relative to
 /// `cell.base_dir`; parseCell reads it back to the same cell.
 /// Throws std::invalid_argument for a cell no file can hold (a name or path with white space).
 std::string writeCell(const Cell& cell);

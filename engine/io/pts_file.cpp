@@ -1,4 +1,4 @@
-// The `.pts` format of formats.md.
+// The `.pts` format of docs/formats.md.
 
 #include "engine/io/pts_file.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// The points file `.pts` of formats.md: JOINT ANGLES (the robot's points) and OBJECT STATUS
+// The points file `.pts` of docs/formats.md: JOINT ANGLES (the robot's points) and OBJECT STATUS
 // (which objects the hand holds at each point).
 
 #include <string>
@@ -11,7 +11,7 @@
 namespace olp {
 
 /// Parses a `.pts` file's text; `display_name` is the file name messages use. Checks the point,
-/// segment and via numbering of formats.md (S/E point k carries segment k, the via points
+/// segment and via numbering of docs/formats.md (S/E point k carries segment k, the via points
 /// after it carry k and count 1, 2, ...). Throws InputError with file and line.
 Program parseProgram(std::string_view text, const std::string& display_name);
 /// Reads and parses a `.pts` file.

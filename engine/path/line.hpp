@@ -1,5 +1,5 @@
 #pragma once
-// Straight-line moves as the controller runs them (paths.md): k intermediate positions on the
+// Straight-line moves as the controller runs them (docs/paths.md): k intermediate positions on the
 // line of the tool point (position, pitch and roll interpolated linearly), the joints at each
 // by the model's inverse kinematics, joint-space cubic pieces through them. Also the measure
 // every segment reports: how far the tool point strays from the straight line between the

@@ -1,6 +1,6 @@
 #pragma once
 // The cell in motion: the path of the cell's first robot plus the objects the hand carries
-// (paths.md, thesis Eqs. 4.1 - 4.2). Gives the State at any moment.
+// (docs/paths.md, thesis Eqs. 4.1 - 4.2). Gives the State at any moment.
 
 #include <limits>
 #include <optional>

@@ -54,7 +54,7 @@ double Cubic::maxCurvature() const {
 namespace {
 
 // The piece from theta0 to thetaf with end velocities v0, vf on the unit interval (Eqs. 3.27 -
-// 3.30 with tf = 1; velocities in units per piece). Eq. 3.30 as printed (and paths.md after
+// 3.30 with tf = 1; velocities in units per piece). Eq. 3.30 as printed (and docs/paths.md after
 // it) has (vf - v0) in a3; the cubic that meets its four conditions has (vf + v0), as in
 // Craig: with (vf - v0) a piece that starts moving misses its end point by 2 v0.
 Cubic unitCubic(double theta0, double thetaf, double v0, double vf) {

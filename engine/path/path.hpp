@@ -1,5 +1,5 @@
 #pragma once
-// Joint-space cubic-spline paths and their timing (paths.md; thesis Eqs. 3.20 - 3.33).
+// Joint-space cubic-spline paths and their timing (docs/paths.md; thesis Eqs. 3.20 - 3.33).
 //
 // A segment k runs from S/E point k to S/E point k+1 through its m via points as m + 1 cubic
 // pieces of equal duration h. Each piece is stored on the unit interval (tau in [0, 1]) so that

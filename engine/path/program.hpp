@@ -1,5 +1,5 @@
 #pragma once
-// The program (formats.md, `.pts`): the robot's points and which objects the hand holds.
+// The program (docs/formats.md, `.pts`): the robot's points and which objects the hand holds.
 
 #include <array>
 #include <string>
@@ -16,7 +16,7 @@ struct ProgramPoint {
   std::array<double, 6> joints{};  ///< j1..j6 (joints a robot lacks are 0)
   double grip = 0;  ///< gripper opening, mm
   char interp = 'J';  ///< J: joint interpolation; L: a straight line of the tool point from
-                      ///< the point before (paths.md)
+                      ///< the point before (docs/paths.md)
   /// For an L point, the number k of intermediate positions the controller is told
   /// (1 .. kMaxLineSteps); 0: olp chooses the smallest that keeps the tool within
   /// kLineTolerance of the line.

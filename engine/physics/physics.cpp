@@ -313,7 +313,7 @@ class World {
 };
 
 // The start of the last segment before point k in which the joints move, and the end of the
-// first one after it (the grasp's approach and the release's retreat, as vetting.md has them).
+// first one after it (the grasp's approach and the release's retreat, as docs/vetting.md has them).
 double approachStart(const Path& path, int k) {
   const double t = path.arrivalTime(k);
   double start = t;

@@ -1,5 +1,5 @@
 #pragma once
-// Settling after release (vetting.md, Physics): the cell in Bullet's dynamics world under
+// Settling after release (docs/vetting.md, Physics): the cell in Bullet's dynamics world under
 // gravity. Fixed objects and the floor are static bodies, free objects dynamic (mass and
 // friction from OBJECT PHYSICS), robot 1's links kinematic bodies driven along the path, so
 // that they push what they meet. Fixed time step, no wall time: a run repeats bit for bit.

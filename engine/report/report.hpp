@@ -1,5 +1,5 @@
 #pragma once
-// The vet report of vetting.md: findings, per-segment clearance, grasps, placements; as
+// The vet report of docs/vetting.md: findings, per-segment clearance, grasps, placements; as
 // JSON (format "olp-vet-report", version 1) and as text for people.
 
 #include <array>
@@ -83,7 +83,7 @@ struct Report {
   bool hasWarnings() const;
 };
 
-/// The JSON report of vetting.md, as text (two-space indentation).
+/// The JSON report of docs/vetting.md, as text (two-space indentation).
 std::string reportJson(const Report& r);
 /// The report for people.
 std::string reportText(const Report& r);

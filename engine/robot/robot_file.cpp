@@ -1,4 +1,4 @@
-// The `.robot` format of formats.md.
+// The `.robot` format of docs/formats.md.
 
 #include <fmt/format.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// A robot model as its `.robot` file describes it (formats.md): the kinematic chain in Craig's
+// A robot model as its `.robot` file describes it (docs/formats.md): the kinematic chain in Craig's
 // modified Denavit-Hartenberg form, ranges and speeds, tool, gripper, controller frame, and
 // link geometry. Immutable while a program runs; everything that varies lives in a state.
 

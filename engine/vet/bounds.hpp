@@ -1,8 +1,9 @@
 #pragma once
-// Motion bounds for the continuous check (vetting.md, "The guarantee"): over a time interval,
-// no point of a body moves, relative to another body, farther than the sum over the joints
-// between them of (total variation of the joint) x (the largest distance from that joint's
-// axis to any point of the moving body), plus the fingers' slide.
+// Motion bounds for the continuous check (docs/vetting.md, "The continuous check and its
+// guarantee"): over a time interval, no point of a body moves, relative to another body,
+// farther than the sum over the joints between them of (total variation of the joint) x (the
+// largest distance from that joint's axis to any point of the moving body), plus the fingers'
+// slide.
 
 #include <Eigen/Geometry>
 #include <vector>

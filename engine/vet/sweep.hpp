@@ -5,8 +5,8 @@
 // the bodies move relative to each other within it, no distance inside can be below
 //     LB = min(d(a), d(b), (d(a) + d(b) - B(a, b)) / 2)
 // (d(t) >= d(a) - B(a, t) and d(t) >= d(b) - B(t, b), and B is additive over sub-intervals).
-// An interval is split at its midpoint until its LB proves what the report needs; bound.md
-// beside this file derives the guarantee.
+// An interval is split at its midpoint until its LB proves what the report needs;
+// docs/vetting.md ("The continuous check and its guarantee") derives the guarantee.
 
 #include <functional>
 #include <limits>

@@ -1,5 +1,5 @@
 #pragma once
-// Vetting a program before download (vetting.md): the continuous collision and clearance
+// Vetting a program before download (docs/vetting.md): the continuous collision and clearance
 // check along the whole path, joint ranges along the spline, reachability of the points,
 // grasps, and the report.
 

@@ -1,4 +1,4 @@
-// The RV-M1's device-code dialects (rvm1.md): rvm1-basic (the thesis' GW-BASIC program that
+// The RV-M1's device-code dialects (docs/rvm1.md): rvm1-basic (the thesis' GW-BASIC program that
 // drives the controller over RS-232) and movemaster (the bare command stream).
 
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 #pragma once
 // The RV-M1's own code: closed-form inverse kinematics (thesis Eqs. 3.15 - 3.19) and the
-// controller's X Y Z P R coordinates (rvm1.md).
+// controller's X Y Z P R coordinates (docs/rvm1.md).
 
 #include <memory>
 

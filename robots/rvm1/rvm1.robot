@@ -1,5 +1,5 @@
 # Mitsubishi RV-M1 (Movemaster EX): the thesis' frame assignment (Craig's modified D-H),
-# the manufacturer's ranges and top speeds, the HM-01 hand. See spec rvm1.md.
+# the manufacturer's ranges and top speeds, the HM-01 hand. See docs/rvm1.md.
 ROBOT NAME
 RVM1
 

@@ -182,7 +182,7 @@ TEST(LineMove, AJointMoveReportsHowFarItStraysFromTheLine) {
 
 TEST(LineMove, TotalVariationAndTheMotionBoundCoverTheSubPieces) {
   // The continuous check bounds how far a body moves over a window by the joints' total
-  // variation (engine/vet/bound.md); over the sub-pieces of a line it must hold as over any
+  // variation (docs/vetting.md); over the sub-pieces of a line it must hold as over any
   // piece: never below what dense sampling sees, and tight.
   const RobotModel& m = rvm1();
   const JointVector a = solve(kLines[1].from), b = solve(kLines[1].to, &a);

@@ -148,7 +148,7 @@ TEST(VetGuarantee, NeverAboveDenseSamplingAndFindsEveryCollision) {
     std::vector<double> seg_dense;
     const auto dense = denseSample(cell, prog, 1e-3, clearance, tol, &seg_dense);
     // Each segment's smallest clearance: never above what dense sampling finds in it by more
-    // than the report's accuracy (the tolerance, growing above the clearance; bound.md).
+    // than the report's accuracy (the tolerance, growing above the clearance; docs/vetting.md).
     for (const SegmentSummary& ss : r.segments) {
       const double dm = seg_dense[static_cast<size_t>(ss.index - 1)];
       if (!(dm < clearance + s.horizon)) continue;
