@@ -12,5 +12,5 @@ configure_file(builtin_models.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_models.
 
 olp_library(olp_robots olp::robots
   SOURCES robots.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp
-          rvm1/ik.cpp rvm1/dialects.cpp jog.cpp
+          rvm1/ik.cpp rvm1/pd.cpp rvm1/dialects.cpp jog.cpp
   DEPS olp::robot olp::path)

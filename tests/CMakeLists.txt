@@ -15,6 +15,7 @@ set(OLP_TEST_SOURCES
   robots/jog_test.cpp
   robots/robots_test.cpp
   robots/rvm1_ik_test.cpp
+  robots/rvm1_pd_test.cpp
 )
 
 # engine/geometry and engine/io: meshes, the .olp and .pts files.
@@ -30,7 +31,7 @@ list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/line_test.cpp path/motion_t
 
 # engine/vet: the continuous check against dense sampling.
 list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp
-  vet/mesh_vet_test.cpp)
+  vet/mesh_vet_test.cpp vet/controller_test.cpp)
 
 # Scene expectations (engine/report/expect).
 list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
@@ -70,6 +71,7 @@ set(OLP_CLI_CASES
   info_pick_place
   path_csv
   export_dialects
+  export_pd_ambiguous
   vet_exit_codes
   studio_serves_and_stops
   vet_html_stdout

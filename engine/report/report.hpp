@@ -15,7 +15,7 @@ enum class Severity { Warn, Fail };
 
 struct Finding {
   std::string kind;  ///< collision, near_miss, self_collision, joint_limit, unreachable,
-                     ///< missed_grasp, grasp_crush, open_grasp, release_closed,
+                     ///< pd_ambiguous, missed_grasp, grasp_crush, open_grasp, release_closed,
                      ///< placement_drift, dropped, disturbed
   Severity severity = Severity::Fail;
   int segment = 0;   ///< the segment of t_worst (0: before any motion)

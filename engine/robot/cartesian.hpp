@@ -43,6 +43,15 @@ class CartesianKinematics {
   /// it settles what the position leaves open (the waist on its axis, a tool point behind it).
   virtual BranchSolutions solve(const RobotModel& m, const ToolPosition& c, const Pose& X_WT,
                                 const JointVector& near) const = 0;
+  /// Why the controller, turning the position it is given for joints q (its own coordinates,
+  /// as the device code writes them) back into joints, would take another configuration than
+  /// q; "" when it takes q's. A model whose controller reads its positions unambiguously keeps
+  /// the default.
+  virtual std::string controllerAmbiguity(const RobotModel& m, const JointVector& q,
+                                          const Pose& X_WT) const {
+    (void)m, (void)q, (void)X_WT;
+    return {};
+  }
 };
 
 }  // namespace olp

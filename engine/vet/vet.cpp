@@ -18,6 +18,7 @@
 #include "engine/robot/kinematics.hpp"
 #include "engine/physics/physics.hpp"
 #include "engine/vet/bounds.hpp"
+#include "engine/vet/controller.hpp"
 #include "engine/vet/sweep.hpp"
 
 namespace olp::vet {
@@ -111,6 +112,7 @@ class Vetter {
     // Before the rest: settled poses move later grasps, and the sweep sees the real stacks.
     if (s_.checks.physics) settle(r);
     checkPoints(r);
+    for (Finding& f : controllerFindings(robot_, program_, path_)) r.findings.push_back(std::move(f));
     checkJointLimits(r);
     holdSpans();
     sweep();

@@ -162,6 +162,11 @@ class Rvm1Cartesian final : public CartesianKinematics {
     for (const robots::IkSolution& s : ik.solutions) out.solutions.push_back({s.q, s.branch});
     return out;
   }
+
+  std::string controllerAmbiguity(const RobotModel& m, const JointVector& q,
+                                  const Pose& X_WT) const override {
+    return pdAmbiguity(m, q, X_WT);
+  }
 };
 
 }  // namespace

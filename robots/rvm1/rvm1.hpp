@@ -24,6 +24,17 @@ std::shared_ptr<const CartesianKinematics> cartesianKinematics();
 robots::ControllerPosition controllerPosition(const RobotModel& m, const JointVector& q,
                                               const Pose& X_WT);
 
+/// How far (mm) the controller stands from the waist axis when it reads the PD values
+/// of q: the tool point closer than this leaves its waist undetermined.
+constexpr double kPdAxisDistance = 1.0;
+
+/// Why the controller would read the PD values of q (one decimal, as the dialects write them)
+/// as another configuration than q, or "" when it reads them as q: it turns the waist toward
+/// the tool point, so a tool point behind the waist axis (the arm raised and the hand tilted
+/// back over it) turns it 180 degrees from q's, and one within kPdAxisDistance of the axis
+/// leaves it undetermined (docs/rvm1.md).
+std::string pdAmbiguity(const RobotModel& m, const JointVector& q, const Pose& X_WT);
+
 /// The tool pose of PD values; the waist points at the tool point.
 Pose toolPoseFromController(const RobotModel& m, const robots::ControllerPosition& p,
                             const Pose& X_WT);
