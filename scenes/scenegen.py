@@ -111,9 +111,11 @@ class Cell:
 
     def __init__(self, title):
         self.title = title
-        self.objects = []  # (name, shape, fixed, (x, y, z), yaw, material)
+        self.objects = []  # (name, shape, fixed, (x, y, z), yaw); shape None: a part of a bare PATH
+        self.bare = {}  # object number -> the bare PATH record that defines it and those after it
         self.floor = "0"
         self.checks = ["clearance 5", "tolerance 0.1", "grasp_tolerance 1"]
+        self.robot_geometry = None  # a mesh file with one part per link (ROBOT GEOMETRY)
 
     def box(self, name, lx, ly, lz, x, y, z, yaw=0.0, fixed=True):
         """A box with its frame at the centre of its bottom face; returns its 1-based number."""
@@ -121,6 +123,20 @@ class Cell:
 
     def cylinder(self, name, r, h, x, y, z, fixed=True):
         return self._add(name, f"cylinder {r:g} {h:g}", fixed, (x, y, z), 0.0)
+
+    def mesh(self, name, path, x, y, z, yaw=0.0, fixed=True, part=None):
+        """An object that is a mesh file (relative to the cell), or one part of it."""
+        return self._add(name, path if part is None else f"{path} {part}", fixed, (x, y, z), yaw)
+
+    def parts(self, path, names, fixed=False):
+        """RS's own form: a bare PATH record that makes every part of the file an object,
+        numbered on, at the identity pose (the parts' vertices are where they stand).
+        Returns the first object's number."""
+        first = len(self.objects) + 1
+        self.bare[first] = path
+        for name in names:
+            self._add(name, None, fixed, None, 0.0)
+        return first
 
     def _add(self, name, shape, fixed, p, yaw):
         self.objects.append((name, shape, fixed, p, yaw))
@@ -135,9 +151,15 @@ class Cell:
                "lookat 0.0 250.0 100.0",
                "LIGHT 1", "on", ".8 .8 .8  .1 .1 .1  1. 1. 1. 0.",
                "MATERIALS", "1 .1 .1 .1  .6 .6 .6  .5 .5 .5  10", "2 .1 .1 .1  .8 .6 .3  .5 .5 .5  10",
-               "ROBOT MODELS", "1 RVM1", "ROBOT POSITIONS", "1 BS 0.0 0.0 0.0 90.0 0.0 0.0",
-               "OBJECT GEOMETRY"]
-        out += [f"{i} {o[1]}" for i, o in enumerate(self.objects, 1)]
+               "ROBOT MODELS", "1 RVM1"]
+        if self.robot_geometry:
+            out += ["ROBOT GEOMETRY", f"1 {self.robot_geometry}"]
+        out += ["ROBOT POSITIONS", "1 BS 0.0 0.0 0.0 90.0 0.0 0.0", "OBJECT GEOMETRY"]
+        for i, o in enumerate(self.objects, 1):
+            if o[1] is not None:
+                out.append(f"{i} {o[1]}")
+            elif i in self.bare:
+                out.append(self.bare[i])
         out.append("OBJECT NAMES")
         out += [f"{i} {o[0]}" for i, o in enumerate(self.objects, 1)]
         out.append("OBJECT PHYSICS")
@@ -145,7 +167,7 @@ class Cell:
                 for i, o in enumerate(self.objects, 1)]
         out.append("OBJECT POSITIONS")
         out += [f"{i} {o[3][0]:g} {o[3][1]:g} {o[3][2]:g} {o[4]:g} 0 0"
-                for i, o in enumerate(self.objects, 1)]
+                for i, o in enumerate(self.objects, 1) if o[3] is not None]
         out.append("OBJECT ATTRIBUTES")
         out += [f"{i} flat {1 if o[2] else 2}" for i, o in enumerate(self.objects, 1)]
         out += ["FLOOR", self.floor, "CHECKS"] + self.checks

@@ -151,7 +151,7 @@ PY
     run export "$scene/pd-ambiguous.olp" "$scene/pd-ambiguous.pts" --dialect movemaster -o "$tmp/pd.txt"
     [ "$rc" -eq 1 ] || fail "exit $rc, expected 1: $err"
     [ ! -e "$tmp/pd.txt" ] || fail "a program the controller would misread was written"
-    grep -q '^olp: FAIL pd_ambiguous: point 2: the tool point lies 155.0 mm behind the waist axis; the controller turns the waist toward it' <<<"$err" \
+    grep -q '^olp: FAIL pd_ambiguous: point 2: the tool point lies 155.1 mm behind the waist axis; the controller turns the waist toward it' <<<"$err" \
       || fail "no message for point 2: $err"
     grep -q '^olp: FAIL pd_ambiguous: point 3: the tool point lies 0.6 mm from the waist axis' <<<"$err" \
       || fail "no message for point 3: $err"

@@ -25,11 +25,13 @@ std::string ambiguity(const JointVector& q) {
 }
 
 TEST(Rvm1Pd, HandTiltedBackOverTheWaistAxisIsReadWithTheWaistTurnedHalfATurn) {
-  // theta4 = 150: 179 cos(150 deg) = -155.0 mm, behind the axis; pitch 90 + 150 - 90 = 150.
+  // theta4 = 150: 179 cos(150 deg) = -155.02 mm, behind the axis; pitch 90 + 150 - 90 = 150.
+  // With the waist at 30 the PD values are written X 77.5, Y -134.3: 155.07 mm from the axis.
   const std::string why = ambiguity(joints(30, 90, 0, 150, 0));
-  EXPECT_NE(why.find("the tool point lies 155.0 mm behind the waist axis"), std::string::npos)
+  EXPECT_NE(why.find("the tool point lies 155.1 mm behind the waist axis"), std::string::npos)
       << why;
-  EXPECT_NE(why.find("reads the PD values "), std::string::npos) << why;
+  EXPECT_NE(why.find("reads the PD values 77.5, -134.3, 799.5, 150.0, 0.0"), std::string::npos)
+      << why;
   EXPECT_NE(why.find(", 150.0, 0.0 as waist -150.0 deg, not the point's 30.0 deg"),
             std::string::npos)
       << why;

@@ -15,8 +15,8 @@ namespace olp {
 namespace {
 
 // From the fixture's start over the table, up to the arm raised with the hand tilted back over
-// the waist axis (theta4 150: 155 mm behind it), to the tool straight up within 1 mm of it,
-// and back to the start.
+// the waist axis (theta4 150: 155.1 mm behind it as the PD values are written), to the tool
+// straight up within 1 mm of it, and back to the start.
 constexpr const char* kProgram = R"(JOINT ANGLES
   1  1  0  7  1    0.0  37.563866  -88.036519   50.472653  0.0  0.0  60.0
   2  2  0  7  1   30.0  90.0         0.0       150.0       0.0  0.0  60.0
@@ -43,7 +43,7 @@ TEST(VetController, PointsTheControllerReadsOtherwiseAreFindingsAtTheirPoints) {
   // segment that leaves it.
   EXPECT_EQ(pd[0]->t_worst, r.segments[0].t_end);
   EXPECT_EQ(pd[0]->segment, 2);
-  EXPECT_EQ(pd[0]->message.rfind("point 2: the tool point lies 155.0 mm behind the waist axis", 0),
+  EXPECT_EQ(pd[0]->message.rfind("point 2: the tool point lies 155.1 mm behind the waist axis", 0),
             0u)
       << pd[0]->message;
   EXPECT_EQ(pd[1]->point, 3);
