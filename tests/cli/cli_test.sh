@@ -130,8 +130,8 @@ PY
   export_pd_ambiguous)
     # The hand tilted back over the waist axis (point 2) and the tool on it (point 3): the
     # controller would read their PD values as other configurations. Refused unless --force.
-    scene=$root/scenes/faults/pd-ambiguous
-    run export "$scene/pd-ambiguous.olp" "$scene/pd-ambiguous.pts" --dialect movemaster -o "$tmp/pd.txt"
+    pd=$root/scenes/faults/pd-ambiguous
+    run export "$pd/pd-ambiguous.olp" "$pd/pd-ambiguous.pts" --dialect movemaster -o "$tmp/pd.txt"
     [ "$rc" -eq 1 ] || fail "exit $rc, expected 1: $err"
     [ ! -e "$tmp/pd.txt" ] || fail "a program the controller would misread was written"
     grep -q '^olp: FAIL pd_ambiguous: point 2: the tool point lies 155.1 mm behind the waist axis; the controller turns the waist toward it' <<<"$err" \
@@ -140,7 +140,7 @@ PY
       || fail "no message for point 3: $err"
     grep -q 'pd_ambiguous: point [14]' <<<"$err" && fail "a point read as it is was flagged: $err"
     grep -q '^olp: vetting says fail: nothing written (--force writes anyway)' <<<"$err" || fail "no refusal: $err"
-    run export "$scene/pd-ambiguous.olp" "$scene/pd-ambiguous.pts" --dialect movemaster -o "$tmp/pd.txt" --force
+    run export "$pd/pd-ambiguous.olp" "$pd/pd-ambiguous.pts" --dialect movemaster -o "$tmp/pd.txt" --force
     [ "$rc" -eq 0 ] || fail "--force: exit $rc: $err"
     [ "$(grep -c '^PD ' "$tmp/pd.txt")" -eq 4 ] || fail "--force: not one PD per point: $(cat "$tmp/pd.txt")"
     ;;
