@@ -1,6 +1,6 @@
 """A CAD part as a user brings it: a hexagonal nut blank (30 mm across the flats, 30 high) in
 an ASCII STL file, in its own frame (the centre of its bottom face). The hand closes on two
-flats, carries the part over a 40 mm wall and sets it down on the far side, where it settles."""
+flats, carries the part over a 60 mm wall and sets it down on the far side, where it settles."""
 
 import math
 import os
@@ -23,7 +23,7 @@ PICK, PLACE = (-150.0, 250.0), (150.0, 250.0)
 ABOVE = 80.0
 c = scenegen.Cell("an STL part carried over a wall")
 c.box("table", 600, 500, 20, 0.0, 200.0, -20.0)
-c.box("wall", 20, 200, 40, 0.0, 250.0, 0.0)
+c.box("wall", 20, 200, 60, 0.0, 250.0, 0.0)
 part = c.mesh("nut", "part.stl", PICK[0], PICK[1], 0.0, fixed=False)
 c.floor = "-20"
 c.write(os.path.join(HERE, "stl-part.olp"))
