@@ -184,12 +184,13 @@ Run 'olp --help' for usage."
     expect 2 "olp: $c:$(line_of '^4 m.byu' "$c"): OBJECT GEOMETRY: mesh file 'm.byu': $tmp/m.byu:4: expected 6148914691236517206 vertices (3 numbers each), the file ends after 12 numbers"
     ;;
   vet_deterministic)
-    # The same report byte for byte on every run, less the timings.
+    # The same report byte for byte on every run, less the timings, on one, two or three
+    # sweep threads.
     for scene_dir in pick-place pallet physics/pyramid; do
       c=$(ls "$root/scenes/$scene_dir"/*.olp)
       p=$(ls "$root/scenes/$scene_dir"/*.pts)
       for k in 1 2 3; do
-        "$olp" vet "$c" "$p" --json "$tmp/r$k.json" --html "$tmp/r$k.html" >"$tmp/r$k.txt" 2>&1
+        "$olp" vet "$c" "$p" --jobs "$k" --json "$tmp/r$k.json" --html "$tmp/r$k.html" >"$tmp/r$k.txt" 2>&1
         sed -i -E 's/"elapsed_ms": [0-9.e+-]+/"elapsed_ms": T/' "$tmp/r$k.json"
         sed -i -E 's/, [0-9.]+ ms\)$/, T ms)/' "$tmp/r$k.txt"
         sed -i -E 's/[0-9.]+ ms/T ms/g' "$tmp/r$k.html"
