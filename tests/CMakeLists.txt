@@ -48,8 +48,9 @@ list(APPEND OLP_TEST_SOURCES scene/scene_test.cpp)
 list(APPEND OLP_TEST_SOURCES studio/studio_test.cpp studio/commands_test.cpp studio/server_test.cpp)
 
 add_executable(olp_tests ${OLP_TEST_SOURCES})
-# The studio's tests open the bundled scenes.
-set_source_files_properties(studio/studio_test.cpp studio/commands_test.cpp studio/server_test.cpp PROPERTIES
+# The studio's and the physics tests open the bundled scenes.
+set_source_files_properties(studio/studio_test.cpp studio/commands_test.cpp studio/server_test.cpp
+                            physics/physics_test.cpp PROPERTIES
                             COMPILE_DEFINITIONS OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(olp_tests PRIVATE olp::robots olp::io olp::collision

@@ -81,6 +81,7 @@ struct CheckSettings {
   double tolerance = 0.1;        ///< mm: the continuous check's accuracy
   double grasp_tolerance = 1.0;  ///< mm
   double settle_mm = 2.0, settle_deg = 5.0;
+  double tip_deg = 15.0;         ///< deg: a part that ends tilted more than this has tipped over
   bool physics = true;
   std::vector<std::pair<std::string, std::string>> allow;  ///< body-name patterns, `*` wildcard
 };

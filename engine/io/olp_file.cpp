@@ -595,6 +595,11 @@ class CellReader {
         r.expectFields(3, "settle MM DEG");
         c.settle_mm = nonNegative(r, 1, "settle MM");
         c.settle_deg = nonNegative(r, 2, "settle DEG");
+      } else if (key == "tip") {
+        r.expectFields(2, "tip DEG");
+        c.tip_deg = r.bounded(1, "tip");
+        if (!(c.tip_deg > 0 && c.tip_deg <= 180))
+          r.fail(fmt::format("tip: expected degrees in (0, 180], got {}", r[1]));
       } else if (key == "physics") {
         r.expectFields(2, "physics on|off");
         if (r[1] != "on" && r[1] != "off")
@@ -606,8 +611,8 @@ class CellReader {
         continue;  // any number of pairs
       } else {
         r.fail(
-            fmt::format("expected clearance, tolerance, grasp_tolerance, settle, physics or "
-                        "allow, got '{}'",
+            fmt::format("expected clearance, tolerance, grasp_tolerance, settle, tip, physics "
+                        "or allow, got '{}'",
                         key));
       }
       seen.add(r, key, fmt::format("'{}'", key));
@@ -842,6 +847,7 @@ class CellWriter {
     line(fmt::format("tolerance {}", num(c.tolerance)));
     line(fmt::format("grasp_tolerance {}", num(c.grasp_tolerance)));
     line(fmt::format("settle {} {}", num(c.settle_mm), num(c.settle_deg)));
+    line(fmt::format("tip {}", num(c.tip_deg)));
     line(fmt::format("physics {}", c.physics ? "on" : "off"));
     for (const auto& [a, b] : c.allow)
       line(fmt::format("allow {} {}", word(a, "allow pattern"), word(b, "allow pattern")));

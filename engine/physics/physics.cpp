@@ -130,7 +130,8 @@ class World {
       info.m_friction = mu;
       info.m_restitution = 0;
       it->body = std::make_unique<btRigidBody>(info);
-      it->body->setUserIndex(o.physics.fixed ? kStaticTag : o.index - 1);
+      // Tagged by its position in the cell, as every other part of the engine counts objects.
+      it->body->setUserIndex(o.physics.fixed ? kStaticTag : static_cast<int>(objects_.size()));
       if (o.physics.fixed) add(*it, kStatic, kStaticMask);
       objects_.push_back(std::move(it));
     }
@@ -175,11 +176,6 @@ class World {
   }
 
   int objectCount() const { return static_cast<int>(objects_.size()); }
-  bool isDynamic(int i) const {
-    const Item& it = *objects_[static_cast<size_t>(i)];
-    return it.in_world && !it.body->isStaticOrKinematicObject();
-  }
-
   Pose pose(int i) const {
     const Item& it = *objects_[static_cast<size_t>(i)];
     return fromBt(it.body->getWorldTransform()) * Eigen::Translation3d(-it.c);
@@ -211,14 +207,100 @@ class World {
     add(it, kKinematic, kKinematicMask);
   }
 
-  // Where a kinematic object is at the end of the next step.
-  void moveObject(int i, const Pose& X_SO) {
+  // Frozen: a static body where it lies, `X_SO`; it takes no part in the dynamics (it does not
+  // creep, it costs nothing) until it is made dynamic again.
+  void makeStatic(int i, const Pose& X_SO) {
     Item& it = *objects_[static_cast<size_t>(i)];
+    remove(it);
+    it.body->setCollisionFlags(it.body->getCollisionFlags() & ~btCollisionObject::CF_KINEMATIC_OBJECT);
+    it.body->setMassProps(0, btVector3(0, 0, 0));
+    it.body->setLinearVelocity(btVector3(0, 0, 0));
+    it.body->setAngularVelocity(btVector3(0, 0, 0));
+    place(it, X_SO);
+    add(it, kStatic, kStaticMask);
+  }
+
+  // Object i's bounding box in {S} (Bullet's units).
+  void objectBox(int i, btVector3& lo, btVector3& hi) const {
+    const Item& it = *objects_[static_cast<size_t>(i)];
+    it.shape->getAabb(it.body->getWorldTransform(), lo, hi);
+  }
+  // Object i's bounding box, were it at X_SO.
+  void objectBoxAt(int i, const Pose& X_SO, btVector3& lo, btVector3& hi) const {
+    const Item& it = *objects_[static_cast<size_t>(i)];
+    it.shape->getAabb(toBt(X_SO * Eigen::Translation3d(it.c)), lo, hi);
+  }
+  // The boxes of robot 1's links in state st, appended, and whether each is the hand's.
+  void robotBoxes(const Cell& cell, const State& st, std::vector<std::pair<btVector3, btVector3>>& out,
+                  std::vector<bool>* is_hand = nullptr) const {
+    const RobotModel& m = cell.robots.front().model;
+    for (const auto& [l, it] : links_) {
+      btVector3 lo, hi;
+      const Pose X = geometryPose(m.links[static_cast<size_t>(l)], st.robots[0].frames, st.robots[0].grip) *
+                     Eigen::Translation3d(it->c);
+      it->shape->getAabb(toBt(X), lo, hi);
+      out.emplace_back(lo, hi);
+      if (is_hand) is_hand->push_back(std::find(hand_.begin(), hand_.end(), it) != hand_.end());
+    }
+  }
+  bool hasRobot() const { return !links_.empty(); }
+
+  btVector3 velocity(int i) const { return objects_[static_cast<size_t>(i)]->body->getLinearVelocity(); }
+  bool moving(int i, double v, double w) const {
+    const btRigidBody& b = *objects_[static_cast<size_t>(i)]->body;
+    return b.getLinearVelocity().length() >= v || b.getAngularVelocity().length() >= w;
+  }
+
+  // Moves dynamic object i out of what it penetrates among the static bodies (the floor, the
+  // fixed objects, frozen parts), along the contact normals: a body at rest sinks into its
+  // support by the solver's slop, and a rest pose that is taken as a grasp must not.
+  void projectOut(int i) {
+    Item& it = *objects_[static_cast<size_t>(i)];
+    const btCollisionObject* self = it.body.get();
+    it.body->activate(true);  // a sleeping body's contacts with static ones are not refreshed
+    for (int iter = 0; iter < 8; ++iter) {
+      world_.performDiscreteCollisionDetection();
+      btVector3 c(0, 0, 0);
+      const int n = dispatcher_.getNumManifolds();
+      for (int k = 0; k < n; ++k) {
+        const btPersistentManifold* pm = dispatcher_.getManifoldByIndexInternal(k);
+        const btCollisionObject* a = pm->getBody0();
+        const btCollisionObject* b = pm->getBody1();
+        if (a != self && b != self) continue;
+        const btCollisionObject* other = a == self ? b : a;
+        if (!other->getBroadphaseHandle() ||
+            other->getBroadphaseHandle()->m_collisionFilterGroup != kStatic)
+          continue;
+        for (int p = 0; p < pm->getNumContacts(); ++p) {
+          const btManifoldPoint& cp = pm->getContactPoint(p);
+          if (cp.getDistance() >= 0) continue;
+          // The normal points from body 1 towards body 0.
+          const btVector3 dir = a == self ? cp.m_normalWorldOnB : -cp.m_normalWorldOnB;
+          const btScalar need = -cp.getDistance() - c.dot(dir);
+          if (need > 0) c += dir * need;
+        }
+      }
+      if (c.length() < 1e-10) break;  // m: 1e-7 mm
+      btTransform T = it.body->getWorldTransform();
+      T.setOrigin(T.getOrigin() + c);
+      it.body->setWorldTransform(T);
+      it.body->setInterpolationWorldTransform(T);
+      it.state->setWorldTransform(T);
+    }
+  }
+
+  // Where a kinematic object is at the end of the next step; `jump`: put it there now (after a
+  // span not simulated).
+  void moveObject(int i, const Pose& X_SO, bool jump = false) {
+    Item& it = *objects_[static_cast<size_t>(i)];
+    if (jump) place(it, X_SO);
     it.state->setWorldTransform(toBt(X_SO * Eigen::Translation3d(it.c)));
   }
 
   // Robot 1's links at the end of the next step; other robots stand where they stand.
-  void moveRobot(const Cell& cell, const State& st) {
+  // `jump`: put them there now (after a span not simulated).
+  void moveRobot(const Cell& cell, const State& st, bool jump = false) {
+    if (jump) placed_ = false;
     size_t k = 0;
     for (size_t r = 0; r < cell.robots.size(); ++r) {
       const RobotModel& m = cell.robots[r].model;
@@ -258,17 +340,6 @@ class World {
         return false;
     }
     return true;
-  }
-
-  // Puts every dynamic object to sleep: it stays put until something moving touches it.
-  // (A stack left awake creeps under the solver's small errors; asleep it stands.)
-  void sleepAll() {
-    for (auto& it : objects_) {
-      if (!it->in_world || it->body->isStaticOrKinematicObject()) continue;
-      it->body->setLinearVelocity(btVector3(0, 0, 0));
-      it->body->setAngularVelocity(btVector3(0, 0, 0));
-      it->body->setActivationState(ISLAND_SLEEPING);
-    }
   }
 
   // For each object, what moving bodies touch it now: object indexes, kRobotTag for the robot.
@@ -366,25 +437,57 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     return a.t != b.t ? a.t < b.t : a.kind < b.kind;
   });
 
+  // Each free object is frozen (a static body where it lies: at rest, nothing moving near),
+  // awake (dynamic), or held (kinematic, carried by the hand). The world is stepped only while
+  // something is awake; a frozen part wakes when a moving body's box, grown by how far it can
+  // go within the next tick and by a margin, comes near it.
+  enum class Mode { Fixed, Frozen, Awake, Held };
   const State st0 = motion.stateAt(0);
   std::vector<Pose> ref(static_cast<size_t>(n));
-  std::vector<bool> held(static_cast<size_t>(n), false), flagged(static_cast<size_t>(n), false),
-      ignoring(static_cast<size_t>(n), false);
+  std::vector<Mode> mode(static_cast<size_t>(n), Mode::Fixed);
+  std::vector<bool> flagged(static_cast<size_t>(n), false), ignoring(static_cast<size_t>(n), false),
+      near(static_cast<size_t>(n), false);
   std::vector<std::set<int>> touched(static_cast<size_t>(n));
+  std::vector<std::pair<btVector3, btVector3>> frozen_box(static_cast<size_t>(n));
+  int awake = 0;
   for (int i = 0; i < n; ++i) {
-    ref[static_cast<size_t>(i)] = st0.X_SO[static_cast<size_t>(i)];
-    if (cell.objects[static_cast<size_t>(i)].physics.fixed) continue;
-    w.makeDynamic(i, st0.X_SO[static_cast<size_t>(i)]);
+    const size_t u = static_cast<size_t>(i);
+    ref[u] = st0.X_SO[u];
+    if (cell.objects[u].physics.fixed) continue;
+    // At the start every free part settles where the cell puts it (a part put in the air falls).
+    w.makeDynamic(i, st0.X_SO[u]);
+    mode[u] = Mode::Awake;
+    ++awake;
   }
   if (s.robot) w.moveRobot(cell, st0);
+
+  auto freeze = [&](int i, const Pose& X) {
+    const size_t u = static_cast<size_t>(i);
+    w.makeStatic(i, X);
+    w.objectBox(i, frozen_box[u].first, frozen_box[u].second);
+    mode[u] = Mode::Frozen;
+    --awake;
+  };
+  auto wake = [&](int i) {
+    const size_t u = static_cast<size_t>(i);
+    w.makeDynamic(i, w.pose(i));
+    mode[u] = Mode::Awake;
+    ++awake;
+  };
 
   struct Active {
     Settled r;
     double quiet = 0;
   };
   std::vector<Active> active;
+  auto settling = [&](int i) {
+    for (const Active& a : active)
+      if (a.r.object == i) return true;
+    return false;
+  };
   auto finish = [&](Active& a, double t, bool rested) {
     Settled& r = a.r;
+    if (rested) w.projectOut(r.object);
     r.t_rest = t;
     r.rested = rested;
     r.X_rest = w.pose(r.object);
@@ -398,11 +501,89 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     out.settled.push_back(r);
   };
 
+  // Wakes the frozen parts near what moves in [t0, t1]: robot 1's links and the held parts
+  // (their boxes at both ends, grown by the margin), and the awake parts that still move
+  // (grown by how far they can go in the tick). The hand does not count for a part it passes
+  // through then (grasp approach, release retreat), nor a held part for itself. `near` marks
+  // the parts the robot or a held part comes near: they stay awake until it has gone.
+  const int tick_steps = std::max(1, static_cast<int>(std::lround(s.tick / dt)));
+  const double margin = s.wake_margin * kM;
+  struct Mover {
+    btVector3 lo, hi;
+    int object;  // the part it is, or -1 for a robot link
+    bool hand;
+    bool robot;  // the robot or what it holds
+  };
+  std::vector<Mover> movers;
+  State st_a = st0;
+  auto wakeNear = [&](double t0, double t1) {
+    const State st_b = motion.stateAt(t1);
+    movers.clear();
+    if (s.robot && w.hasRobot()) {
+      std::vector<std::pair<btVector3, btVector3>> a, b;
+      std::vector<bool> hand;
+      w.robotBoxes(cell, st_a, a, &hand);
+      w.robotBoxes(cell, st_b, b);
+      for (size_t k = 0; k < a.size(); ++k) {
+        Mover m{a[k].first, a[k].second, -1, hand[k], true};
+        m.lo.setMin(b[k].first);
+        m.hi.setMax(b[k].second);
+        movers.push_back(m);
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      const size_t u = static_cast<size_t>(i);
+      if (!st_a.held[u] && !st_b.held[u] && mode[u] != Mode::Held) continue;
+      Mover m{{}, {}, i, false, true};
+      btVector3 lo2, hi2;
+      w.objectBoxAt(i, st_a.X_SO[u], m.lo, m.hi);
+      w.objectBoxAt(i, st_b.X_SO[u], lo2, hi2);
+      m.lo.setMin(lo2);
+      m.hi.setMax(hi2);
+      movers.push_back(m);
+    }
+    const double tick = t1 - t0;
+    for (int i = 0; i < n; ++i) {
+      const size_t u = static_cast<size_t>(i);
+      if (mode[u] != Mode::Awake || (!settling(i) && !w.moving(i, v_rest, w_rest))) continue;
+      Mover m{{}, {}, i, false, false};
+      w.objectBox(i, m.lo, m.hi);
+      const double reach = w.velocity(i).length() * tick + 0.5 * 9.81 * tick * tick;
+      m.lo -= btVector3(reach, reach, reach);
+      m.hi += btVector3(reach, reach, reach);
+      movers.push_back(m);
+    }
+    for (int i = 0; i < n; ++i) {
+      const size_t u = static_cast<size_t>(i);
+      near[u] = false;
+      if (mode[u] != Mode::Frozen && mode[u] != Mode::Awake) continue;
+      btVector3 lo, hi;
+      if (mode[u] == Mode::Frozen) lo = frozen_box[u].first, hi = frozen_box[u].second;
+      else w.objectBox(i, lo, hi);
+      bool passed = false;  // the hand passes through it within the tick
+      for (const Span& sp : ignore) passed = passed || (sp.object == i && sp.t0 <= t1 && sp.t1 >= t0);
+      for (const Mover& m : movers) {
+        if (m.object == i || (m.hand && passed)) continue;
+        bool apart = false;
+        for (int d = 0; d < 3; ++d) apart = apart || m.lo[d] - margin > hi[d] || m.hi[d] + margin < lo[d];
+        if (apart) continue;
+        if (m.robot) near[u] = true;
+        if (mode[u] == Mode::Frozen) wake(i);
+      }
+    }
+    st_a = st_b;
+  };
+
   size_t e = 0;
   double quiet_all = 0;
+  bool stale = true;  // the kinematic bodies lag behind: the last step simulated was not the last
   for (long k = 0;; ++k) {
+    const double t_now = static_cast<double>(k) * dt;
     const double t_next = static_cast<double>(k + 1) * dt;
     if (t_next > T && e == events.size() && active.empty()) break;
+    if (s.progress && k % 480 == 0) s.progress(std::min(t_now, T), T);
+    if (k % tick_steps == 0)
+      wakeNear(std::min(t_now, T), std::min(static_cast<double>(k + tick_steps) * dt, T));
     while (e < events.size() && events[e].t <= t_next) {
       const Event& ev = events[e++];
       const Hold& hd = motion.holds()[static_cast<size_t>(ev.hold)];
@@ -414,8 +595,9 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
             active.erase(active.begin() + static_cast<long>(a));
             break;
           }
+        if (mode[i] == Mode::Awake) --awake;
         w.makeKinematic(hd.object);
-        held[i] = true;
+        mode[i] = Mode::Held;
       } else {
         Active a;
         a.r.hold = ev.hold;
@@ -424,43 +606,41 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
         a.r.X_release = motion.objectPose(hd.object, ev.t);
         w.makeDynamic(hd.object, a.r.X_release);
         ignoring[i] = false;
-        held[i] = false;
+        mode[i] = Mode::Awake;
+        ++awake;
         active.push_back(a);
       }
     }
+    if (awake == 0) {
+      // Nothing can move: no step. The robot and what it holds are put where they are when
+      // stepping starts again.
+      stale = true;
+      continue;
+    }
     const double tc = std::min(t_next, T);
+    const double t0 = std::min(t_now, T);
     for (int i = 0; i < n; ++i) {
       const size_t u = static_cast<size_t>(i);
       bool on = false;
       for (const Span& sp : ignore) on = on || (sp.object == i && tc >= sp.t0 && tc <= sp.t1);
       if (s.robot && on != ignoring[u]) w.ignoreHand(i, on), ignoring[u] = on;
-      if (held[u]) w.moveObject(i, motion.objectPose(i, tc));
-    }
-    if (s.robot) w.moveRobot(cell, motion.stateAt(tc));
-    w.step(dt);
-    ++out.steps;
-    if (s.progress && out.steps % 480 == 0) s.progress(tc, T);
-    w.touching(touched);
-
-    const bool still = w.quiet(v_rest, w_rest);
-    quiet_all = still ? quiet_all + dt : 0;
-    if (quiet_all >= s.rest_time - 1e-12) w.sleepAll(), quiet_all = 0;
-    for (size_t a = 0; a < active.size();) {
-      active[a].quiet = still ? active[a].quiet + dt : 0;
-      const bool rested = active[a].quiet >= s.rest_time - 1e-12;
-      if (rested || t_next - active[a].r.t_release >= s.max_settle - 1e-12) {
-        finish(active[a], t_next, rested);
-        active.erase(active.begin() + static_cast<long>(a));
-      } else {
-        ++a;
+      if (mode[u] == Mode::Held) {
+        if (stale) w.moveObject(i, motion.objectPose(i, t0), true);
+        w.moveObject(i, motion.objectPose(i, tc));
       }
     }
+    if (s.robot) {
+      if (stale) w.moveRobot(cell, motion.stateAt(t0), true);
+      w.moveRobot(cell, motion.stateAt(tc));
+    }
+    stale = false;
+    w.step(dt);
+    ++out.steps;
+    w.touching(touched);
+
     for (int i = 0; i < n; ++i) {
       const size_t u = static_cast<size_t>(i);
-      if (held[u] || flagged[u] || !w.isDynamic(i)) continue;
-      bool settling = false;
-      for (const Active& a : active) settling = settling || a.r.object == i;
-      if (settling) continue;
+      if (mode[u] != Mode::Awake || flagged[u] || settling(i)) continue;
       const Pose X = w.pose(i);
       const double drift = (X.translation() - ref[u].translation()).norm();
       const double tilt = tiltBetween(ref[u], X);
@@ -476,7 +656,45 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       }
     }
     for (int i = 0; i < n; ++i)
-      if (held[static_cast<size_t>(i)]) touched[static_cast<size_t>(i)].clear();
+      if (mode[static_cast<size_t>(i)] == Mode::Held) touched[static_cast<size_t>(i)].clear();
+
+    const bool still = w.quiet(v_rest, w_rest);
+    quiet_all = still ? quiet_all + dt : 0;
+    std::vector<Active> done;
+    for (size_t a = 0; a < active.size();) {
+      active[a].quiet = still ? active[a].quiet + dt : 0;
+      const bool rested = active[a].quiet >= s.rest_time - 1e-12;
+      if (rested || t_next - active[a].r.t_release >= s.max_settle - 1e-12) {
+        done.push_back(active[a]);
+        active.erase(active.begin() + static_cast<long>(a));
+      } else {
+        ++a;
+      }
+    }
+    const bool at_rest = quiet_all >= s.rest_time - 1e-12 && active.empty();
+    if (at_rest) {
+      // Everything at rest: what nothing moving is near freezes where it lies, a part that was
+      // not disturbed back at its reference pose (where the motion has it).
+      quiet_all = 0;
+      for (int i = 0; i < n; ++i) {
+        const size_t u = static_cast<size_t>(i);
+        if (mode[u] == Mode::Awake && !near[u] && !std::any_of(done.begin(), done.end(), [&](const Active& a) {
+              return a.r.object == i;
+            }))
+          freeze(i, flagged[u] ? w.pose(i) : ref[u]);
+      }
+    }
+    // The parts that came to rest, lowest first: each is moved out of what it rests on (frozen
+    // by now) and, unless the robot is still near, frozen in turn.
+    std::stable_sort(done.begin(), done.end(), [&](const Active& a, const Active& b) {
+      return w.pose(a.r.object).translation().z() < w.pose(b.r.object).translation().z();
+    });
+    for (Active& a : done) {
+      const bool rested = a.quiet >= s.rest_time - 1e-12;
+      finish(a, t_next, rested);
+      const size_t u = static_cast<size_t>(a.r.object);
+      if (rested && at_rest && !near[u]) freeze(a.r.object, a.r.X_rest);
+    }
   }
   return out;
 }

@@ -3,6 +3,9 @@
 // gravity. Fixed objects and the floor are static bodies, free objects dynamic (mass and
 // friction from OBJECT PHYSICS), robot 1's links kinematic bodies driven along the path, so
 // that they push what they meet. Fixed time step, no wall time: a run repeats bit for bit.
+// Only what can move is simulated: a part at rest that nothing moving comes near is frozen
+// where it lies (a static body: it neither creeps nor costs a step), and spans in which
+// nothing is awake are not stepped at all.
 // Lengths in mm and poses in {S} at this interface.
 
 #include <functional>
@@ -20,6 +23,9 @@ struct PhysicsSettings {
   double rest_spin = 2.0;    ///< deg/s: ... turning slower than this ...
   double rest_time = 0.1;    ///< s: ... for this long
   bool robot = true;         ///< robot 1's links take part as kinematic bodies
+  /// s: parts at rest are woken for what moves near them within the next tick of this length
+  double tick = 1.0 / 30;
+  double wake_margin = 2.0;  ///< mm: how near a moving body's box wakes a part at rest
   /// Called now and then with the simulated time and the cycle time (s), for progress.
   std::function<void(double t, double cycle)> progress;
 };
@@ -49,14 +55,17 @@ struct Disturbance {
 struct Outcome {
   std::vector<Settled> settled;  ///< in release order
   std::vector<Disturbance> disturbances;
-  long steps = 0;
+  long steps = 0;  ///< the steps simulated (spans where nothing can move take none)
 };
 
 /// Runs the whole cycle (and up to max_settle beyond it) and, at the end of each settle,
 /// moves the released object's pose in `motion` to where it came to rest
-/// (Motion::setRestPose), so that later grasps take it from there. An object moves beyond
-/// `settle_mm` / `settle_deg` to count as disturbed. Throws InputError for geometry it cannot
-/// use.
+/// (Motion::setRestPose), so that later grasps take it from there. A rest pose is moved out of
+/// what the part rests on along the contact normals (the solver leaves resting bodies a
+/// little inside their support). A part woken at rest that was not disturbed is frozen again
+/// at its reference pose (its rest pose, or where the cell put it), where the motion has it.
+/// An object moves beyond `settle_mm` / `settle_deg` to count as disturbed. Throws InputError
+/// for geometry it cannot use.
 Outcome simulate(Motion& motion, double settle_mm, double settle_deg,
                  const PhysicsSettings& settings = {});
 

@@ -44,6 +44,8 @@ void VetSettings::validate() const {
   if (!(checks.clearance >= 0)) throw InputError("clearance must not be negative");
   if (!(checks.tolerance > 0)) throw InputError("tolerance must be positive");
   if (!(checks.grasp_tolerance >= 0)) throw InputError("grasp_tolerance must not be negative");
+  if (!(checks.tip_deg > 0 && checks.tip_deg <= 180))
+    throw InputError("tip must lie in (0, 180] degrees");
   if (!(horizon >= 0)) throw InputError("horizon must not be negative");
   if (!(accuracy_fraction > 0 && accuracy_fraction < 1))
     throw InputError("accuracy fraction must lie in (0, 1)");
@@ -223,7 +225,8 @@ class Vetter {
       const bool below_floor =
           cell_.floor_z && st.X_rest.translation().z() < *cell_.floor_z - s_.checks.settle_mm;
       const bool fell = st.drop > 0.5 * height;
-      const bool tipped = st.tilt > 45.0;
+      // Tipped over: it ends tilted beyond CHECKS tip (a brick leaning from an edge).
+      const bool tipped = st.tilt > s_.checks.tip_deg;
       const bool drifted = st.drift > s_.checks.settle_mm || st.tilt > s_.checks.settle_deg;
       p.ok = !(below_floor || fell || tipped || drifted);
       r.placements.push_back(p);
@@ -240,7 +243,8 @@ class Vetter {
         f.kind = "dropped";
         f.message = fmt::format("{} released at point {} {} ({})", ob.name, p.point,
                                 below_floor ? "ends below the floor"
-                                : tipped    ? "tips over"
+                                : tipped    ? fmt::format("tips over, beyond tip {} deg",
+                                                          formatNumber(s_.checks.tip_deg))
                                             : fmt::format("falls off its support, {} mm down",
                                                           formatFixed(st.drop, 1)),
                                 moved);

@@ -26,26 +26,26 @@ def place_brick(p, pick, place, obj, grasp_z, place_z, closed, opening=60.0, abo
         p.move(x, y, z + above, -90.0, roll, grip, speed=3, accel=0)
 
 
-def brick_on_support(here, name, title, offset_x, lift):
-    """The one-brick scene: a 60 x 30 x 20 mm brick carried from the table onto a 40 mm support
-    block, set down `offset_x` mm off the block's centre and let go `lift` mm above it; writes
-    `name`.olp and `name`.pts into `here`."""
+def brick_on_support(here, name, title, offset_x, lift, support_h=40.0):
+    """The one-brick scene: a 60 x 30 x 20 mm brick carried from the table onto a 40 x 40 mm
+    support block `support_h` mm tall, set down `offset_x` mm off the block's centre and let go
+    `lift` mm above it; writes `name`.olp and `name`.pts into `here`."""
     import os
     import scenegen
 
     L, W, H = 60.0, 30.0, 20.0
-    S = 40.0  # the support block: S x S x S
+    S = 40.0  # the support block: S x S x support_h
     PX, PY = 130.0, 280.0
     pick = (-250.0, 220.0)
     c = scenegen.Cell("physics: " + title)
     c.box("table", 700, 500, 20, 0.0, 250.0, -20.0)
-    c.box("support", S, S, S, PX, PY, 0.0)
+    c.box("support", S, S, support_h, PX, PY, 0.0)
     brick = c.box("brick", L, W, H, *pick, 0.0, fixed=False)
     c.floor = "-20"
     c.write(os.path.join(here, name + ".olp"))
 
     p = scenegen.Program(n_objects=len(c.objects))
     p.move(0.0, 300.0, 150.0, -90.0, 0.0, 60.0)
-    place_brick(p, pick, (PX + offset_x, PY), brick, H / 2, S + lift + H / 2, W)
+    place_brick(p, pick, (PX + offset_x, PY), brick, H / 2, support_h + lift + H / 2, W)
     p.move(0.0, 300.0, 150.0, -90.0, 0.0, 60.0)
     p.write(os.path.join(here, name + ".pts"), title + " (RV-M1)")

@@ -115,11 +115,15 @@ olp::vet::VetSettings settings(const Scene& s) {
 }
 
 // The whole check (physics as the argument says), with the sweep's distance queries and the
-// pairs it proposed (a pair counted once per window or piece it is swept over).
-void BM_VetContinuous(benchmark::State& state, const std::string& name, bool physics) {
+// pairs it proposed (a pair counted once per window or piece it is swept over). `step_all`:
+// every free part counts as near a moving body all the time, so none is ever frozen and the
+// world is stepped over the whole cycle (what physics cost before parts at rest were frozen).
+void BM_VetContinuous(benchmark::State& state, const std::string& name, bool physics,
+                      bool step_all = false) {
   const Scene& s = scene(name);
   auto v = settings(s);
   v.checks.physics = physics;
+  if (step_all) v.physics.wake_margin = 1e9;
   olp::Report r;
   for (auto _ : state) {
     r = olp::vet::vetProgram(s.cell, s.program, v, name, name);
@@ -186,6 +190,8 @@ BENCHMARK_CAPTURE(BM_VetContinuous, blocks_nophysics, std::string("pick-place"),
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetContinuous, blocks_physics, std::string("pick-place"), true)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetContinuous, blocks_physics_step_all, std::string("pick-place"), true, true)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetFrames30, blocks, std::string("pick-place"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetDenseSampling, pick_place, std::string("pick-place"))
@@ -195,6 +201,9 @@ BENCHMARK_CAPTURE(BM_VetContinuous, pallet_nophysics, std::string("pallet"), fal
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetContinuous, pallet_physics, std::string("pallet"), true)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetContinuous, pallet_physics_step_all, std::string("pallet"), true, true)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_VetFrames30, pallet, std::string("pallet"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetContinuous, pallet_x4_nophysics, std::string("pallet-x4"), false)

@@ -122,6 +122,7 @@ clearance 3
 tolerance 0.05
 grasp_tolerance 2
 settle 1 4
+tip 20
 physics off
 allow tiny.base floor
 allow can* table
@@ -240,6 +241,7 @@ void expectSameCell(const Cell& a, const Cell& b) {
   EXPECT_EQ(a.checks.grasp_tolerance, b.checks.grasp_tolerance);
   EXPECT_EQ(a.checks.settle_mm, b.checks.settle_mm);
   EXPECT_EQ(a.checks.settle_deg, b.checks.settle_deg);
+  EXPECT_EQ(a.checks.tip_deg, b.checks.tip_deg);
   EXPECT_EQ(a.checks.physics, b.checks.physics);
   EXPECT_EQ(a.checks.allow, b.checks.allow);
 }
@@ -340,6 +342,7 @@ TEST_F(CellFile, ReadsEverySection) {
   EXPECT_EQ(c.checks.grasp_tolerance, 2);
   EXPECT_EQ(c.checks.settle_mm, 1);
   EXPECT_EQ(c.checks.settle_deg, 4);
+  EXPECT_EQ(c.checks.tip_deg, 20);
   EXPECT_FALSE(c.checks.physics);
   ASSERT_EQ(c.checks.allow.size(), 2u);
   EXPECT_EQ(c.checks.allow[1], std::make_pair(std::string("can*"), std::string("table")));
@@ -363,6 +366,7 @@ TEST_F(CellFile, DefaultsOfAnEmptyCell) {
   EXPECT_EQ(c.checks.grasp_tolerance, 1.0);
   EXPECT_EQ(c.checks.settle_mm, 2.0);
   EXPECT_EQ(c.checks.settle_deg, 5.0);
+  EXPECT_EQ(c.checks.tip_deg, 15.0);
   EXPECT_TRUE(c.checks.physics);
   const Cell off = parse("FLOOR\noff\nBGCOLOR\n");
   EXPECT_FALSE(off.floor_z);
@@ -710,7 +714,19 @@ INSTANTIATE_TEST_SUITE_P(
                    "bad.olp:3: FLOOR: expected one record (Z or off)"},
         BrokenCell{"checks_keyword", "CHECKS\nmargin 3\n",
                    "bad.olp:2: CHECKS: expected clearance, tolerance, grasp_tolerance, settle, "
-                   "physics or allow, got 'margin'"},
+                   "tip, physics or allow, got 'margin'"},
+        BrokenCell{"checks_tip_fields", "CHECKS\ntip\n",
+                   "bad.olp:2: CHECKS: expected 2 fields (tip DEG), got 1"},
+        BrokenCell{"checks_tip_not_number", "CHECKS\nclearance 5\ntip steep\n",
+                   "bad.olp:3: CHECKS: tip: expected a number, got 'steep'"},
+        BrokenCell{"checks_tip_zero", "CHECKS\ntip 0\n",
+                   "bad.olp:2: CHECKS: tip: expected degrees in (0, 180], got 0"},
+        BrokenCell{"checks_tip_negative", "CHECKS\ntip -5\n",
+                   "bad.olp:2: CHECKS: tip: expected degrees in (0, 180], got -5"},
+        BrokenCell{"checks_tip_beyond_half_turn", "CHECKS\ntip 200\n",
+                   "bad.olp:2: CHECKS: tip: expected degrees in (0, 180], got 200"},
+        BrokenCell{"checks_tip_duplicate", "CHECKS\ntip 10\ntip 20\n",
+                   "bad.olp:3: CHECKS: duplicate 'tip' (first on line 2)"},
         BrokenCell{"checks_settle_fields", "CHECKS\nsettle 2\n",
                    "bad.olp:2: CHECKS: expected 3 fields (settle MM DEG), got 2"},
         BrokenCell{"checks_physics", "CHECKS\nphysics maybe\n",

@@ -5,7 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <filesystem>
+
+#include "engine/io/olp_file.hpp"
+#include "engine/io/pts_file.hpp"
+#include "support/support.hpp"
 
 namespace olp::physics {
 namespace {
@@ -75,6 +81,77 @@ TEST(Physics, TallStackOfPlatesStands) {
   const std::vector<Pose> X = settleObjects(c, X0, s);
   for (size_t i = 1; i < X.size(); ++i)
     EXPECT_LT((X[i].translation() - X0[i].translation()).norm(), 0.5) << i;
+}
+
+std::string sceneFile(const std::string& scene, const std::string& ext) {
+  const std::string base = scene.substr(scene.find_last_of('/') + 1);
+  return std::string(OLP_SOURCE_DIR) + "/scenes/" + scene + "/" + base + ext;
+}
+
+Cell sceneCell(const std::string& scene) {
+  return loadCell(sceneFile(scene, ".olp"), [](const std::string& model, const std::string& dir) {
+    return robots::loadModel(model, {std::filesystem::path(dir)});
+  });
+}
+
+TEST(Physics, ObjectsAreTaggedByTheirPlaceInTheCell) {
+  // scenes/physics/sweep built in code, with the default object index: the forearm pushes the
+  // free box off its place, and the push is the robot's, not the box's own.
+  Cell c;
+  c.robots.push_back(test::rvm1Robot());
+  Object table, b;
+  table.name = "table";
+  table.shape = Shape::makeBox(700, 500, 20);
+  table.X_SO = at(0, 250, -20);
+  table.physics.fixed = true;
+  b.name = "box";
+  b.shape = Shape::makeBox(40, 40, 100);
+  b.X_SO = at(0, 240, 0);
+  b.physics.friction = 0.5;
+  c.objects = {table, b};
+  c.floor_z = -20;
+  const Program p = loadProgram(sceneFile("physics/sweep", ".pts"));
+  Motion m(c, p, Path::build(c.robots[0].model, p));
+  const Outcome o = simulate(m, 2, 5);
+  ASSERT_EQ(o.disturbances.size(), 1u);
+  EXPECT_EQ(o.disturbances[0].object, 1);
+  EXPECT_EQ(o.disturbances[0].by, std::vector<int>{-1});
+}
+
+TEST(Physics, RestPosesDoNotSinkIntoTheirSupport) {
+  // The pallet task: each plate comes to rest on the pallet's top (z = 10 mm), where the next
+  // grasp takes it; the solver leaves resting bodies a little inside their support.
+  const Cell c = sceneCell("pallet");
+  const Program p = loadProgram(sceneFile("pallet", ".pts"));
+  Motion m(c, p, Path::build(c.robots[0].model, p));
+  const Outcome o = simulate(m, 2, 5);
+  ASSERT_EQ(o.settled.size(), 12u);
+  for (const Settled& st : o.settled) {
+    EXPECT_TRUE(st.rested) << st.object;
+    EXPECT_GT(st.X_rest.translation().z(), 10.0 - 1e-3) << st.object;
+    EXPECT_LT(st.X_rest.translation().z(), 10.0 + 1e-3) << st.object;
+  }
+  EXPECT_TRUE(o.disturbances.empty());
+}
+
+TEST(Physics, PartsAtRestFarFromWhatMovesCostNoSteps) {
+  // The pallet task: 61 s of motion; the world is stepped only around the grasps and releases.
+  const Cell c = sceneCell("pallet");
+  const Program p = loadProgram(sceneFile("pallet", ".pts"));
+  Motion m(c, p, Path::build(c.robots[0].model, p));
+  const PhysicsSettings s;
+  const Outcome o = simulate(m, 2, 5, s);
+  const double all = m.path().cycleTime() / s.step;
+  EXPECT_LT(static_cast<double>(o.steps), 0.3 * all) << o.steps << " of " << all;
+  // And the same run again gives the same poses, bit for bit.
+  Motion m2(c, p, Path::build(c.robots[0].model, p));
+  const Outcome o2 = simulate(m2, 2, 5, s);
+  ASSERT_EQ(o.settled.size(), o2.settled.size());
+  EXPECT_EQ(o.steps, o2.steps);
+  for (size_t i = 0; i < o.settled.size(); ++i)
+    EXPECT_EQ(std::memcmp(o.settled[i].X_rest.matrix().data(), o2.settled[i].X_rest.matrix().data(),
+                          sizeof(double) * 16),
+              0);
 }
 
 }  // namespace
