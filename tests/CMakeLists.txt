@@ -123,7 +123,8 @@ if(OLP_NODE AND OLP_CHROMIUM)
   add_test(NAME studio.browser
            COMMAND ${OLP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/studio/browser_test.mjs
                    $<TARGET_FILE:olp> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(studio.browser PROPERTIES TIMEOUT 180 ENVIRONMENT OLP_CHROMIUM=${OLP_CHROMIUM})
+  set_tests_properties(studio.browser PROPERTIES TIMEOUT 180 LABELS browser
+                       ENVIRONMENT OLP_CHROMIUM=${OLP_CHROMIUM})
 else()
   message(WARNING "node or chromium not found: the studio's browser test is not run")
 endif()
@@ -168,4 +169,12 @@ else()
                      --program ${PROJECT_SOURCE_DIR}/scenes/${program} ${extra})
     set_tests_properties(browser.${name} PROPERTIES TIMEOUT 120 LABELS browser)
   endforeach()
+  # The studio's 3D view over a real server: jogging, playback, findings, two tabs, measuring,
+  # the workspace map (web/test/studio_test.mjs).
+  add_test(NAME browser.studio_view
+           COMMAND ${OLP_NODE} ${PROJECT_SOURCE_DIR}/web/test/studio_test.mjs
+                   --olp $<TARGET_FILE:olp> --poses $<TARGET_FILE:olp_engine_poses>
+                   --chromium ${OLP_CHROMIUM} --out ${CMAKE_BINARY_DIR}/browser
+                   --scenes ${PROJECT_SOURCE_DIR}/scenes)
+  set_tests_properties(browser.studio_view PROPERTIES TIMEOUT 300 LABELS browser)
 endif()

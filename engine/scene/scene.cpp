@@ -130,9 +130,11 @@ std::vector<double> frameTimes(double cycle_time, double fps, std::vector<double
   return out;
 }
 
-json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o) {
-  const Path& path = motion.path();
-  const double T = path.cycleTime();
+namespace {
+
+// What every document starts with: the files, the background, the materials, cameras and
+// lights of the cell.
+json cellHeader(const Cell& cell, const SceneOptions& o) {
   json doc;
   doc["format"] = "olp-scene";
   doc["version"] = 1;
@@ -160,11 +162,13 @@ json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o
                       {"ambient", vec(l.ambient)},
                       {"position", {l.position[0], l.position[1], l.position[2], l.position[3]}}});
   doc["lights"] = lights;
+  return doc;
+}
 
-  // The bodies, in the collision world's order and with its names: each robot's link pieces,
-  // the objects, the floor.
+// The bodies, in the collision world's order and with its names: each robot's link pieces,
+// the objects (the floor comes after them, floorJson). Their poses are set by the caller.
+json bodiesJson(const Cell& cell, std::vector<BodyRef>& refs) {
   json bodies = json::array();
-  std::vector<BodyRef> refs;
   for (size_t r = 0; r < cell.robots.size(); ++r) {
     const RobotModel& m = cell.robots[r].model;
     for (size_t k = 0; k < m.links.size(); ++k) {
@@ -190,6 +194,54 @@ json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o
     bodies.push_back(b);
     refs.push_back({-1, -1, static_cast<int>(i)});
   }
+  return bodies;
+}
+
+void addFloor(const Cell& cell, json& bodies) {
+  if (cell.floor_z)
+    bodies.push_back({{"name", "floor"},
+                      {"kind", "floor"},
+                      {"fixed", true},
+                      {"shape", {{"type", "plane"}}},
+                      {"mode", "flat"},
+                      {"material", nullptr},
+                      {"pose", {0.0, 0.0, *cell.floor_z, 0.0, 0.0, 0.0, 1.0}}});
+}
+
+}  // namespace
+
+json stateDocument(const Cell& cell, const State& st, const SceneOptions& o) {
+  json doc = cellHeader(cell, o);
+  std::vector<BodyRef> refs;
+  json bodies = bodiesJson(cell, refs);
+  for (size_t i = 0; i < refs.size(); ++i) bodies[i]["pose"] = poseNumbers(bodyPose(cell, refs[i], st));
+  addFloor(cell, bodies);
+  doc["bodies"] = bodies;
+  const Vec3 tp = st.robots.empty() ? Vec3(Vec3::Zero()) : Vec3(st.robots[0].frames.X_ST.translation());
+  const std::array<float, 3> tool = {static_cast<float>(tp.x()), static_cast<float>(tp.y()),
+                                     static_cast<float>(tp.z())};
+  json timeline;
+  timeline["duration"] = 0.0;
+  timeline["fps"] = o.fps;
+  timeline["frames"] = 1;
+  timeline["times"] = {0.0};
+  timeline["pose_encoding"] =
+      "base64 float32 little-endian, x y z qx qy qz qw per frame from frame `first` on";
+  timeline["tracks"] = json::array();
+  timeline["tool"] = base64(tool.data(), sizeof tool);
+  doc["timeline"] = timeline;
+  doc["program"] = {{"points", json::array()}, {"segments", json::array()}, {"holds", json::array()}};
+  doc["report"] = nullptr;
+  doc["curve"] = nullptr;
+  return doc;
+}
+
+json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o) {
+  const Path& path = motion.path();
+  const double T = path.cycleTime();
+  json doc = cellHeader(cell, o);
+  std::vector<BodyRef> refs;
+  json bodies = bodiesJson(cell, refs);
 
   // The frames: at the rate asked for, plus the moments that must be seen exactly.
   std::vector<double> extra;
@@ -229,14 +281,7 @@ json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o
                       {"count", last - first + 1},
                       {"poses", base64(v.data(), v.size() * sizeof(float))}});
   }
-  if (cell.floor_z)
-    bodies.push_back({{"name", "floor"},
-                      {"kind", "floor"},
-                      {"fixed", true},
-                      {"shape", {{"type", "plane"}}},
-                      {"mode", "flat"},
-                      {"material", nullptr},
-                      {"pose", {0.0, 0.0, *cell.floor_z, 0.0, 0.0, 0.0, 1.0}}});
+  addFloor(cell, bodies);
   doc["bodies"] = bodies;
 
   json timeline;

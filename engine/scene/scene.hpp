@@ -37,6 +37,11 @@ struct SceneOptions {
 /// trace's) shows the released parts where they settled. Throws InputError for a mesh file that cannot be read.
 nlohmann::json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& options);
 
+/// The scene document of the cell at one moment, `state` (robot joints and gripper, objects
+/// where they stand): the bodies posed there, a timeline of that one frame (duration 0), no
+/// program, findings or curve. The studio draws the cell from it and moves the bodies live.
+nlohmann::json stateDocument(const Cell& cell, const State& state, const SceneOptions& options);
+
 /// The frame times of the timeline: 0, 1/fps, 2/fps ... the cycle time, plus `extra`
 /// moments (clamped into the cycle), sorted, without duplicates (closer than 1 us).
 std::vector<double> frameTimes(double cycle_time, double fps, std::vector<double> extra);

@@ -382,6 +382,7 @@ std::string CommandWindow::help() {
 
 void CommandWindow::record(std::string line, const Reply& r) {
   log_.push_back({std::move(line), r.ok, r.text});
+  ++logged_;
   if (log_.size() > 500) log_.erase(log_.begin());
 }
 
@@ -486,7 +487,9 @@ Reply CommandWindow::perform(const Command& c) {
     }
     case Op::Vet: {
       Reply r;
-      r.report = s.vet(c.values.empty() ? std::nullopt : std::optional<double>(c.values[0]));
+      vet::VetResult v = s.vetTraced(c.values.empty() ? std::nullopt : std::optional<double>(c.values[0]));
+      r.report = std::move(v.report);
+      r.trace = std::move(v.trace);
       r.text = reportText(*r.report);
       return r;
     }

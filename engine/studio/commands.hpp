@@ -4,6 +4,7 @@
 // is parsed strictly into a Command; a button of the page builds the same Command, so that the
 // window logs each press as the line that does it. `help` lists the language.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,6 +14,7 @@
 #include "engine/path/path.hpp"
 #include "engine/report/report.hpp"
 #include "engine/studio/studio.hpp"
+#include "engine/vet/trace.hpp"
 
 namespace olp::studio {
 
@@ -75,6 +77,8 @@ struct Reply {
   std::string text;                 ///< what the window prints
   std::optional<Path> path;         ///< compute
   std::optional<Report> report;     ///< vet, export
+  std::optional<vet::Trace> trace;  ///< vet: the motion as it ran and the clearance curve
+                                    ///< (refers to the studio's cell and program)
   std::optional<std::string> code;  ///< export: the device code
   std::string written;              ///< save: the file written
 };
@@ -97,6 +101,8 @@ class CommandWindow {
   Reply execute(const Command& c);
   /// The lines run so far (the most recent 500).
   const std::vector<LogEntry>& log() const { return log_; }
+  /// How many lines have been logged since the window opened (log() keeps the latest).
+  std::size_t logged() const { return logged_; }
   /// The language, one command a line.
   static std::string help();
 
@@ -105,6 +111,7 @@ class CommandWindow {
   void record(std::string line, const Reply& r);
   Studio* studio_;
   std::vector<LogEntry> log_;
+  std::size_t logged_ = 0;
 };
 
 }  // namespace olp::studio

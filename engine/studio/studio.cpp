@@ -314,6 +314,7 @@ Result Studio::insertPoint(int index, bool via) {
   renumber();
   state_.current = index;
   state_.program_dirty = true;
+  ++revision_;
   return {};
 }
 
@@ -335,6 +336,7 @@ Result Studio::replacePoint(int index) {
   if (!program_.held.empty()) program_.held[static_cast<size_t>(index)] = heldHere();
   state_.current = index;
   state_.program_dirty = true;
+  ++revision_;
   return {};
 }
 
@@ -348,6 +350,7 @@ Result Studio::deletePoint(int index) {
   const int n = static_cast<int>(program_.points.size());
   state_.current = std::min(index, n - 1);
   state_.program_dirty = true;
+  ++revision_;
   return {};
 }
 
@@ -367,6 +370,7 @@ Result Studio::movePoint(int index, int step) {
   renumber();
   state_.current = to;
   state_.program_dirty = true;
+  ++revision_;
   return {};
 }
 
@@ -405,6 +409,7 @@ Result Studio::setPointSpeed(int index, int speed) {
   if (speed < 0 || speed > 9) return Result::refuse(fmt::format("speed: expected a level 0..9, got {}", speed));
   program_.points[static_cast<size_t>(index)].speed = speed;
   state_.program_dirty = true;
+  ++revision_;
   return {};
 }
 
@@ -412,6 +417,7 @@ Result Studio::setPointAccel(int index, bool high) {
   if (Result r = checkIndex(index); !r) return r;
   program_.points[static_cast<size_t>(index)].accel_high = high;
   state_.program_dirty = true;
+  ++revision_;
   return {};
 }
 
@@ -429,6 +435,7 @@ Result Studio::setPointHold(int index, const std::vector<std::string>& names) {
     program_.held.assign(program_.points.size(), std::vector<bool>(cell_.objects.size(), false));
   program_.held[static_cast<size_t>(index)] = flags;
   state_.program_dirty = true;
+  ++revision_;
   return {};
 }
 
@@ -445,6 +452,10 @@ Path Studio::computePath() const {
 }
 
 Report Studio::vet(std::optional<double> clearance, bool physics) const {
+  return vetTraced(clearance, physics).report;
+}
+
+vet::VetResult Studio::vetTraced(std::optional<double> clearance, bool physics) const {
   (void)computePath();  // refuses a program that cannot run, with the reason
   vet::VetSettings s;
   s.checks = cell_.checks;
@@ -454,8 +465,8 @@ Report Studio::vet(std::optional<double> clearance, bool physics) const {
     s.checks.clearance = *clearance;
   }
   if (!physics) s.checks.physics = false;
-  return vet::vetProgram(cell_, program_, s, cell_.path.empty() ? "cell" : cell_.path,
-                         program_.path.empty() ? "program" : program_.path);
+  return vet::vetProgramTraced(cell_, program_, s, cell_.path.empty() ? "cell" : cell_.path,
+                               program_.path.empty() ? "program" : program_.path);
 }
 
 Studio::ExportResult Studio::exportCode(const std::string& dialect, bool force, bool strict) const {
@@ -484,6 +495,56 @@ Studio::ExportResult Studio::exportCode(const std::string& dialect, bool force, 
   return out;
 }
 
+WorkspaceMap Studio::workspaceMap(double step) const {
+  WorkspaceMap map;
+  const RobotInstance& r = robot();
+  const RobotModel& m = r.model;
+  // Drawn on the floor only under a base that stands upright.
+  if (r.X_SB.linear().col(2).z() < 1 - 1e-9 || !(step > 0)) return map;
+  const robots::ControllerPosition here = controller();
+  const double dir = std::atan2(here.y, here.x);
+  auto at = [&](double radius) {
+    robots::ControllerPosition c = here;
+    c.x = radius * std::cos(dir);
+    c.y = radius * std::sin(dir);
+    return c;
+  };
+  auto reachable = [&](double radius) {
+    const Pose X_0T = robots::toolPoseFromController(m, at(radius), r.X_WT);
+    return robots::solveIk(m, X_0T, r.X_WT, &state_.q).anyInRange();
+  };
+  // Where reachability changes between a and b (reachable(a) != reachable(b)).
+  auto edge = [&](double a, double b) {
+    const bool ra = reachable(a);
+    while (b - a > 0.005) {
+      const double mid = 0.5 * (a + b);
+      (reachable(mid) == ra ? a : b) = mid;
+    }
+    return 0.5 * (a + b);
+  };
+  constexpr double kFarthest = 2000;  // mm: beyond any arm this studio teaches
+  bool inside = reachable(0);
+  double from = 0;
+  for (double radius = step; radius <= kFarthest + 1e-9; radius += step) {
+    if (reachable(radius) == inside) continue;
+    const double e = edge(radius - step, radius);
+    if (inside) map.intervals.push_back({from, e});
+    else from = e;
+    inside = !inside;
+  }
+  if (inside) map.intervals.push_back({from, kFarthest});
+  const Pose X_ST0 = r.X_SB * robots::toolPoseFromController(m, at(0), r.X_WT);
+  map.valid = true;
+  map.centre = X_ST0.translation();
+  map.z = map.centre.z();
+  map.pitch = here.pitch;
+  const Vec3 x_B = r.X_SB.linear().col(0);
+  const double yaw = rad2deg(std::atan2(x_B.y(), x_B.x()));
+  map.theta_from = yaw + m.joints.front().min;
+  map.theta_to = yaw + m.joints.front().max;
+  return map;
+}
+
 // -- Objects ------------------------------------------------------------------------------
 
 Result Studio::setObjectPose(int object, const Pose& X_SO) {
@@ -495,6 +556,7 @@ Result Studio::setObjectPose(int object, const Pose& X_SO) {
   cell_.objects[i].X_SO = X_SO;
   state_.X_SO[i] = X_SO;
   state_.cell_dirty = true;
+  ++revision_;
   measure();
   return {};
 }
@@ -515,6 +577,7 @@ Result Studio::setObjectFixed(int object, bool fixed) {
   cell_.objects[i].physics.fixed = fixed;
   live_ = std::make_unique<Live>(cell_);  // which bodies are static changed
   state_.cell_dirty = true;
+  ++revision_;
   measure();
   return {};
 }
@@ -531,6 +594,7 @@ Result Studio::setObjectName(int object, const std::string& name) {
   cell_.objects[static_cast<size_t>(object)].name = name;
   live_ = std::make_unique<Live>(cell_);  // bodies carry the names
   state_.cell_dirty = true;
+  ++revision_;
   measure();
   return {};
 }
@@ -548,6 +612,7 @@ Result Studio::saveProgram(const std::string& path) {
   }
   program_.path = path;
   state_.program_dirty = false;
+  ++revision_;
   return {};
 }
 
@@ -560,6 +625,7 @@ Result Studio::saveCell(const std::string& path) {
   }
   cell_.path = path;
   state_.cell_dirty = false;
+  ++revision_;
   return {};
 }
 

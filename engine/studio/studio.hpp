@@ -7,6 +7,7 @@
 // holds to everything else in the cell. No web types; the server is a thin adapter over this.
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include "engine/path/path.hpp"
 #include "engine/path/program.hpp"
 #include "engine/report/report.hpp"
+#include "engine/vet/trace.hpp"
 #include "robots/robots.hpp"
 
 namespace olp::studio {
@@ -40,6 +42,20 @@ struct Clearance {
   double distance = 0; ///< mm; negative: they interpenetrate by that much
   std::array<std::string, 2> bodies;  ///< the robot's (or held object's) body first
   Vec3 p_A = Vec3::Zero(), p_B = Vec3::Zero();  ///< the nearest points in {S}
+};
+
+/// Where the tool point can go at one height (the users' fifth comment): the arm's reach
+/// at the current tool height and pitch, as the annuli (radial intervals about the waist axis)
+/// swept over the waist's range.
+struct WorkspaceMap {
+  bool valid = false;   ///< false: the base does not stand upright, so no floor map
+  double z = 0;         ///< the tool height in {S}, mm
+  double pitch = 0;     ///< the pitch it was taken at, deg
+  Vec3 centre = Vec3::Zero();  ///< the waist axis at that height, in {S}
+  /// The reachable distances from the waist axis, [r0, r1] mm each, ascending.
+  std::vector<std::array<double, 2>> intervals;
+  /// The waist's range as directions in {S} (deg about z from {S}'s x axis), from..to.
+  double theta_from = 0, theta_to = 0;
 };
 
 /// RS's current-point display `point:segment via`; all 0 before the first point.
@@ -76,6 +92,9 @@ class Studio {
   const RobotInstance& robot() const { return cell_.robots.front(); }
   const StudioState& state() const { return state_; }
   bool dirty() const { return state_.program_dirty || state_.cell_dirty; }
+  /// Counts the changes to the model (the program's points and files, the cell's objects):
+  /// equal counts, the same program and cell. Moves of the robot leave it.
+  std::uint64_t revision() const { return revision_; }
 
   /// The tool frame in {S} and the controller's position of the current joints.
   Pose toolPose() const;
@@ -136,6 +155,9 @@ class Studio {
   Path computePath() const;
   /// Vets the program as `olp vet` does (the cell's CHECKS, a clearance override).
   Report vet(std::optional<double> clearance = std::nullopt, bool physics = true) const;
+  /// The same, with what the pictures need (the motion as it ran, the clearance curve). The
+  /// trace refers to this studio's cell and program: use it before the next change.
+  vet::VetResult vetTraced(std::optional<double> clearance = std::nullopt, bool physics = true) const;
   struct ExportResult {
     bool ok = false;
     std::string code;     ///< the device code, when ok
@@ -145,6 +167,12 @@ class Studio {
   /// The device code in `dialect`, refused when vetting fails (or warns, with `strict`) unless
   /// `force`, as `olp export` does.
   ExportResult exportCode(const std::string& dialect, bool force, bool strict = false) const;
+
+  /// The workspace map at the current tool height and pitch: the reach measured by the
+  /// inverse kinematics (in range) every `step` mm out from the waist axis, edges refined to
+  /// 0.01 mm. The RV-M1's reach does not depend on its waist angle, so the annuli hold over
+  /// the waist's whole range.
+  WorkspaceMap workspaceMap(double step = 2.0) const;
 
   // -- The objects subsystem -------------------------------------------------------------
 
@@ -178,6 +206,7 @@ class Studio {
   Program program_;
   StudioState state_;
   Clearance clearance_;
+  std::uint64_t revision_ = 0;
   struct Live;
   std::unique_ptr<Live> live_;  ///< the collision world, kept at the live state
 };

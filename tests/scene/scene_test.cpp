@@ -184,6 +184,40 @@ TEST(SceneDocument, EveryPoseAtEveryFrameIsTheEngines) {
   expectFramesMatch(fx.cell, motion, doc);
 }
 
+// The studio's document of one moment: the same bodies as a path's document, each posed as
+// the engine has it at that moment, one frame, nothing to play.
+TEST(SceneDocument, AStateDocumentPosesEveryBodyAsTheEngineDoes) {
+  const Fixture f;
+  const Motion m = f.motion();
+  const double t = 0.6 * m.path().cycleTime();  // the block in the hand
+  const json doc = scene::stateDocument(f.cell, m.stateAt(t), {});
+  const json full = scene::sceneDocument(f.cell, m, {});
+  EXPECT_EQ(doc["format"], "olp-scene");
+  ASSERT_EQ(doc["bodies"].size(), full["bodies"].size());
+  for (size_t i = 0; i < doc["bodies"].size(); ++i) {
+    const json& b = doc["bodies"][i];
+    EXPECT_EQ(b["name"], full["bodies"][i]["name"]);
+    EXPECT_EQ(b["shape"], full["bodies"][i]["shape"]);
+    EXPECT_FALSE(b.contains("track"));
+    if (b["kind"] == "floor") continue;
+    const std::vector<double> p = b["pose"];
+    Pose X = Pose::Identity();
+    X.translation() = Vec3(p[0], p[1], p[2]);
+    X.linear() = Eigen::Quaterniond(p[6], p[3], p[4], p[5]).toRotationMatrix();
+    EXPECT_TRUE(test::posesNear(X, enginePose(f.cell, m, b, t), 1e-9, 1e-9)) << b["name"];
+  }
+  EXPECT_EQ(doc["timeline"]["times"], json::array({0.0}));
+  EXPECT_EQ(doc["timeline"]["duration"], 0.0);
+  EXPECT_TRUE(doc["timeline"]["tracks"].empty());
+  const std::vector<float> tool = floats(doc["timeline"]["tool"]);
+  ASSERT_EQ(tool.size(), 3u);
+  const Vec3 p_ST = m.toolPose(t).translation();
+  EXPECT_NEAR(tool[0], p_ST.x(), 1e-3);
+  EXPECT_NEAR(tool[2], p_ST.z(), 1e-3);
+  EXPECT_TRUE(doc["report"].is_null());
+  EXPECT_TRUE(doc["program"]["points"].empty());
+}
+
 TEST(SceneDocument, AReleasedPartLiesWherePhysicsSettledIt) {
   Fixture fx;
   Motion motion = fx.motion();

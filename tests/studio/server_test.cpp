@@ -8,6 +8,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -29,7 +30,7 @@ int connectTo(std::uint16_t port) {
   a.sin_family = AF_INET;
   a.sin_port = htons(port);
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  timeval tv{5, 0};
+  timeval tv{30, 0};  // a vet of the pick-and-place on a busy machine
   setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
     ::close(fd);
@@ -265,6 +266,72 @@ TEST_F(Server, EveryChangeReachesEveryOpenPage) {
   EXPECT_EQ(m["program"]["points"][26]["speed"], 4);
   const json mb = json::parse(b.message());
   EXPECT_EQ(mb["program"]["points"].size(), 27u);
+}
+
+// A jog tells the pages the state and its log line, not the program; an edit of the program
+// sends the whole snapshot.
+TEST_F(Server, AJogPushesTheStateAloneAndAnEditTheSnapshot) {
+  Socket ws;
+  ASSERT_TRUE(ws.open(port_, "secret"));
+  ASSERT_EQ(json::parse(ws.message())["type"], "snapshot");
+  ASSERT_EQ(request(port_, "POST", "/api/jog", R"({"frame":"world","axis":"z","delta":-5})").status, 200);
+  const json m = json::parse(ws.message());
+  EXPECT_EQ(m["type"], "state");
+  EXPECT_FALSE(m.contains("program"));
+  ASSERT_EQ(m["log"].size(), 1u);
+  EXPECT_EQ(m["log"][0]["line"], "jog world z -5");
+  EXPECT_EQ(m["state"], json::parse(request(port_, "GET", "/api/state").body));
+  // Refused, it still says so in the log.
+  ASSERT_EQ(request(port_, "POST", "/api/joints", R"({"joints":[0,200,-90,50,0]})").status, 409);
+  const json refused = json::parse(ws.message());
+  EXPECT_EQ(refused["type"], "state");
+  ASSERT_EQ(refused["log"].size(), 1u);
+  EXPECT_FALSE(refused["log"][0]["ok"].get<bool>());
+  ASSERT_EQ(request(port_, "POST", "/api/points", R"({"action":"add"})").status, 200);
+  const json snap = json::parse(ws.message());
+  EXPECT_EQ(snap["type"], "snapshot");
+  EXPECT_EQ(snap["program"]["points"].size(), 27u);
+}
+
+// The page's 3D view: the viewer bundle (no token: it is code, as the page is), the scene of
+// the cell now, whose bodies are the state's, and the timelines of COMPUTE and VET.
+TEST_F(Server, TheViewGetsTheSceneAndThePathsTimelines) {
+  const Answer bundle = request(port_, "GET", "/viewer.js", "", "");
+  ASSERT_EQ(bundle.status, 200);
+  EXPECT_NE(bundle.body.find("OlpViewer"), std::string::npos);
+  EXPECT_EQ(request(port_, "GET", "/api/scene", "", "").status, 403);
+  const Answer sc = request(port_, "GET", "/api/scene");
+  ASSERT_EQ(sc.status, 200);
+  const json doc = json::parse(sc.body);
+  EXPECT_EQ(doc["format"], "olp-scene");
+  EXPECT_EQ(doc["timeline"]["duration"], 0.0);
+  const json state = json::parse(request(port_, "GET", "/api/state").body);
+  std::vector<std::string> drawn, posed;
+  for (const json& b : doc["bodies"])
+    if (b["kind"] != "floor") drawn.push_back(b["name"]);
+  for (auto it = state["poses"].begin(); it != state["poses"].end(); ++it) posed.push_back(it.key());
+  std::sort(drawn.begin(), drawn.end());
+  std::sort(posed.begin(), posed.end());
+  EXPECT_EQ(drawn, posed);
+
+  const Answer path = request(port_, "POST", "/api/path", "{}");
+  ASSERT_EQ(path.status, 200) << path.body;
+  const json p = json::parse(path.body);
+  EXPECT_DOUBLE_EQ(p["scene"]["timeline"]["duration"].get<double>(), p["path"]["cycle_time"].get<double>());
+  EXPECT_EQ(p["scene"]["program"]["points"].size(), 26u);
+  EXPECT_TRUE(p["scene"]["report"].is_null());
+
+  const Answer vet = request(port_, "POST", "/api/vet", "{}");
+  ASSERT_EQ(vet.status, 200) << vet.body;
+  const json v = json::parse(vet.body);
+  EXPECT_EQ(v["scene"]["report"]["verdict"], v["verdict"]);
+  EXPECT_EQ(v["scene"]["report"]["findings"].size(), v["report"]["findings"].size());
+
+  const Answer ws = request(port_, "GET", "/api/workspace");
+  ASSERT_EQ(ws.status, 200);
+  const json map = json::parse(ws.body);
+  EXPECT_TRUE(map["valid"].get<bool>());
+  EXPECT_FALSE(map["intervals"].empty());
 }
 
 }  // namespace

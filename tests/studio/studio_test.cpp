@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <random>
 
@@ -331,6 +332,68 @@ TEST(Studio, ExportRefusesAFailingProgramUnlessForced) {
   const auto ok = pass.exportCode("rvm1-basic", false);
   EXPECT_TRUE(ok.ok) << ok.message;
   EXPECT_EQ(ok.report.verdict(), "pass");
+}
+
+// The workspace map against the studio's own GO TO: inside every annulus the tool reaches the
+// current height and pitch, just outside an edge it does not, at the current waist angle and
+// at others within the waist's range.
+TEST(Studio, TheWorkspaceMapIsWhereGoToReaches) {
+  Studio s(loadSceneCell("pick-place"), loadProgram(scene("pick-place", ".pts")));
+  ASSERT_TRUE(s.jog(Frame::World, Axis::Z, 40, false));
+  const StudioState before = s.state();
+  const Clearance clearance = s.clearance();
+  const WorkspaceMap map = s.workspaceMap();
+  expectSameState(s, before, clearance);  // asking changes nothing
+  ASSERT_TRUE(map.valid);
+  ASSERT_FALSE(map.intervals.empty());
+  const robots::ControllerPosition here = s.controller();
+  EXPECT_DOUBLE_EQ(map.pitch, here.pitch);
+  EXPECT_NEAR(map.z, s.toolPose().translation().z(), 1e-6);
+  const double r_here = std::hypot(here.x, here.y);
+  bool covers_here = false;
+  for (const auto& [r0, r1] : map.intervals) {
+    EXPECT_LT(r0, r1);
+    covers_here = covers_here || (r0 <= r_here && r_here <= r1);
+  }
+  EXPECT_TRUE(covers_here) << "the tool's own radius " << r_here;
+  const double waist = std::atan2(here.y, here.x);
+  const RobotModel& m = s.robot().model;
+  // Whether GO TO reaches is whether an in-range solution exists, wherever the robot stands.
+  Studio probe(loadSceneCell("pick-place"), loadProgram(scene("pick-place", ".pts")));
+  for (double turn : {0.0, deg2rad(m.joints[0].min + 10) - waist, deg2rad(m.joints[0].max - 10) - waist}) {
+    auto reaches = [&](double r) {
+      robots::ControllerPosition c = here;
+      c.x = r * std::cos(waist + turn);
+      c.y = r * std::sin(waist + turn);
+      return probe.gotoController(c).ok;
+    };
+    for (const auto& [r0, r1] : map.intervals) {
+      EXPECT_TRUE(reaches(0.5 * (r0 + r1))) << "inside " << r0 << ".." << r1 << ", turned " << turn;
+      EXPECT_TRUE(reaches(r1 - 0.05)) << "just inside " << r1;
+      EXPECT_FALSE(reaches(r1 + 0.05)) << "just beyond " << r1;
+      if (r0 > 0.05) EXPECT_FALSE(reaches(r0 - 0.05)) << "just inside the hole " << r0;
+    }
+  }
+  // The waist's range, in {S}: the base's heading plus the joint's limits.
+  EXPECT_NEAR(map.theta_to - map.theta_from, m.joints[0].max - m.joints[0].min, 1e-9);
+}
+
+// Moves of the robot leave the model's revision; edits of the program or the cell count.
+TEST(Studio, TheRevisionCountsChangesToTheModelOnly) {
+  Studio s(loadSceneCell("pick-place"), Program{});
+  const auto r0 = s.revision();
+  ASSERT_TRUE(s.jog(Frame::World, Axis::Z, -10, false));
+  ASSERT_TRUE(s.setHeld(s.findObject("block_a"), true));
+  ASSERT_TRUE(s.setHeld(s.findObject("block_a"), false));
+  EXPECT_EQ(s.revision(), r0);
+  ASSERT_TRUE(s.addPoint(false));
+  EXPECT_GT(s.revision(), r0);
+  const auto r1 = s.revision();
+  ASSERT_TRUE(s.setPointSpeed(0, 3));
+  EXPECT_GT(s.revision(), r1);
+  const auto r2 = s.revision();
+  ASSERT_TRUE(s.setObjectName(s.findObject("block_a"), "block_z"));
+  EXPECT_GT(s.revision(), r2);
 }
 
 }  // namespace

@@ -2,12 +2,17 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include "engine/core/error.hpp"
 #include "engine/core/pose.hpp"
+#include "engine/path/motion.hpp"
 #include "engine/report/report.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/scene/viewer_assets.hpp"
 #include "tools/common.hpp"
 
 namespace olp::cli {
@@ -87,10 +92,15 @@ json poseRows(const Pose& X) {
 
 json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 
+std::string fileName(const std::string& path) {
+  return path.empty() ? std::string() : std::filesystem::path(path).filename().string();
+}
+
 }  // namespace
 
 StudioApi::StudioApi(studio::Studio& s, std::string token, std::function<void(const std::string&)> push)
-    : studio_(&s), window_(s), token_(std::move(token)), push_(std::move(push)) {}
+    : studio_(&s), window_(s), token_(std::move(token)), push_(std::move(push)),
+      pushed_revision_(s.revision()) {}
 
 json StudioApi::stateJson() const {
   const studio::Studio& s = *studio_;
@@ -172,6 +182,50 @@ std::string StudioApi::snapshot() const {
   return json{{"type", "snapshot"}, {"state", stateJson()}, {"program", programJson()}, {"log", log}}.dump();
 }
 
+std::string StudioApi::stateMessage() {
+  const auto& l = window_.log();
+  const std::size_t fresh = std::min(window_.logged() - pushed_log_, l.size());
+  json log = json::array();
+  for (size_t i = l.size() - fresh; i < l.size(); ++i)
+    log.push_back({{"line", l[i].line}, {"ok", l[i].ok}, {"text", l[i].text}});
+  pushed_log_ = window_.logged();
+  return json{{"type", "state"}, {"state", stateJson()}, {"log", log}}.dump();
+}
+
+void StudioApi::push() {
+  if (studio_->revision() != pushed_revision_) {
+    pushed_revision_ = studio_->revision();
+    pushed_log_ = window_.logged();
+    push_(snapshot());
+    return;
+  }
+  push_(stateMessage());
+}
+
+json StudioApi::sceneJson(const Motion* motion, const Report* report,
+                          const std::vector<vet::CurveSample>* curve) const {
+  const studio::Studio& s = *studio_;
+  scene::SceneOptions o;
+  o.report = report;
+  o.curve = curve;
+  o.cell_name = fileName(s.cell().path);
+  o.program_name = fileName(s.program().path);
+  if (!motion) return scene::stateDocument(s.cell(), s.cellState(), o);
+  return scene::sceneDocument(s.cell(), *motion, o);
+}
+
+json StudioApi::workspaceJson() const {
+  const studio::WorkspaceMap m = studio_->workspaceMap();
+  if (!m.valid) return {{"valid", false}};
+  return {{"valid", true},
+          {"z", m.z},
+          {"pitch", m.pitch},
+          {"centre", vec(m.centre)},
+          {"intervals", m.intervals},
+          {"theta", {m.theta_from, m.theta_to}},
+          {"floor", studio_->cell().floor_z ? json(*studio_->cell().floor_z) : json(0.0)}};
+}
+
 bool StudioApi::authorised(const web::HttpRequest& r) const {
   const std::string given = !r.header("X-Olp-Token").empty() ? r.header("X-Olp-Token") : r.query("token");
   if (given.size() != token_.size()) return false;
@@ -186,7 +240,7 @@ bool StudioApi::acceptSocket(const web::HttpRequest& r) const {
 
 web::HttpResponse StudioApi::act(const Cmd& c, bool program_answer) {
   const studio::Reply r = window_.execute(c);
-  push_(snapshot());
+  push();
   json body = {{"state", stateJson()}};
   if (program_answer) body["program"] = programJson();
   if (!r.ok) return error(409, r.text, body);
@@ -202,7 +256,7 @@ web::HttpResponse StudioApi::handle(const web::HttpRequest& r) {
   } catch (const json::exception& e) {
     return error(400, fmt::format("bad request: {}", e.what()));
   } catch (const InputError& e) {
-    push_(snapshot());
+    push();
     return error(409, e.what());
   }
 }
@@ -212,6 +266,10 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
   if (path == "/" || path == "/index.html") {
     if (r.method != "GET") return error(405, "GET only");
     return {200, "text/html; charset=utf-8", studioPage()};
+  }
+  if (path == "/viewer.js") {  // the 3D view, the same bundle the reports carry
+    if (r.method != "GET") return error(405, "GET only");
+    return {200, "text/javascript; charset=utf-8", std::string(scene::viewerBundle())};
   }
   if (path.rfind("/api/", 0) != 0) return error(404, "no such page: " + path);
   if (!authorised(r)) return error(403, "missing or wrong token (X-Olp-Token header or token parameter)");
@@ -233,6 +291,14 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
   if (path == "/api/log") {
     want(get);
     return {200, "application/json", snapshot()};
+  }
+  if (path == "/api/scene") {
+    want(get);
+    return answer(200, sceneJson(nullptr, nullptr, nullptr));
+  }
+  if (path == "/api/workspace") {
+    want(get);
+    return answer(200, workspaceJson());
   }
   want(post);
   const json body = parseBody(r);
@@ -356,7 +422,7 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
     if (c.op != Op::State) {
       const studio::Reply r = window_.execute(c);
       if (!r.ok) {
-        push_(snapshot());
+        push();
         return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
       }
     }
@@ -386,17 +452,19 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
       const studio::Reply r = window_.execute(h);
       if (!r.ok) return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
     }
-    push_(snapshot());
+    push();
     return answer(200, {{"state", stateJson()}, {"program", programJson()}});
   }
   if (path == "/api/path") {
     Cmd c;
     c.op = Op::Compute;
     const studio::Reply r = window_.execute(c);
-    push_(snapshot());
+    push();
     if (!r.ok) return error(409, r.text);
     const Program& p = s.program();
-    return answer(200, {{"path", pathJson(*r.path, p, s.robot().model, s.cell().path, p.path)}});
+    const Motion motion(s.cell(), p, *r.path);
+    return answer(200, {{"path", pathJson(*r.path, p, s.robot().model, s.cell().path, p.path)},
+                        {"scene", sceneJson(&motion, nullptr, nullptr)}});
   }
   if (path == "/api/vet") {
     Cmd c;
@@ -407,12 +475,13 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
     }
     const bool strict = flag(body, "strict", "vet");
     const studio::Reply r = window_.execute(c);
-    push_(snapshot());
+    push();
     if (!r.ok) return error(409, r.text);
     const bool passes = !(r.report->hasFailures() || (strict && r.report->hasWarnings()));
     return answer(200, {{"report", json::parse(reportJson(*r.report))},
                         {"verdict", r.report->verdict()},
-                        {"passes", passes}});
+                        {"passes", passes},
+                        {"scene", sceneJson(&r.trace->motion, &*r.report, &r.trace->curve)}});
   }
   if (path == "/api/export") {
     Cmd c;
@@ -420,7 +489,7 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
     c.name = text(body, "dialect", "export");
     c.flag = flag(body, "force", "export");
     const studio::Reply r = window_.execute(c);
-    push_(snapshot());
+    push();
     json out = json::object();
     if (r.report) out["report"] = json::parse(reportJson(*r.report));
     if (!r.ok) return error(409, r.text, out);
@@ -440,21 +509,28 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
       if (std::string(what) == "cell" && !any) break;  // a bare save writes the program
       const studio::Reply r = window_.execute(c);
       if (!r.ok) {
-        push_(snapshot());
+        push();
         return error(409, r.text, {{"written", written}});
       }
       written.push_back(r.written);
     }
-    push_(snapshot());
+    push();
     return answer(200, {{"written", written}, {"state", stateJson()}});
   }
   if (path == "/api/command") {
     const std::string line = text(body, "line", "command");
     if (line.size() > 2000) throw BadRequest("command: a line of at most 2000 characters");
     const studio::Reply r = window_.run(line);
-    push_(snapshot());
+    push();
     json out = {{"ok", r.ok}, {"output", r.text}, {"state", stateJson()}, {"program", programJson()}};
     if (r.report) out["report"] = json::parse(reportJson(*r.report));
+    // A path computed or vetted from the window plays in the view as the buttons' do.
+    if (r.path) {
+      const Motion motion(s.cell(), s.program(), *r.path);
+      out["scene"] = sceneJson(&motion, nullptr, nullptr);
+    } else if (r.trace) {
+      out["scene"] = sceneJson(&r.trace->motion, &*r.report, &r.trace->curve);
+    }
     return answer(200, out);
   }
   if (path == "/api/object") {

@@ -4,11 +4,16 @@
 // 400 and change nothing; refused actions are 409 with the reason. Each change is pushed to
 // every open page as a snapshot (state, program, log).
 
+#include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
+#include "engine/path/motion.hpp"
 #include "engine/studio/commands.hpp"
+#include "engine/vet/trace.hpp"
 #include "engine/studio/studio.hpp"
 #include "tools/studio/web_server.hpp"
 
@@ -22,11 +27,21 @@ class StudioApi {
   web::HttpResponse handle(const web::HttpRequest& request);
   /// Whether a websocket handshake may open: /ws with the token.
   bool acceptSocket(const web::HttpRequest& request) const;
-  /// What a page is sent when its socket opens and after every change.
+  /// What a page is sent when its socket opens, and after a change to the program or the cell:
+  /// `{type: "snapshot", state, program, log}`.
   std::string snapshot() const;
+  /// What pages are sent after a change of the live state alone (a jog, a slider):
+  /// `{type: "state", state, log}` with only the log's new lines.
+  std::string stateMessage();
 
   nlohmann::json stateJson() const;
   nlohmann::json programJson() const;
+  /// The scene document (docs/view.md) of the cell now (motion null), or of a motion with
+  /// its vet report and clearance curve.
+  nlohmann::json sceneJson(const Motion* motion, const Report* report,
+                           const std::vector<vet::CurveSample>* curve) const;
+  /// The workspace map at the tool's height (Studio::workspaceMap), for the floor.
+  nlohmann::json workspaceJson() const;
 
   /// The largest request body the server reads (bytes).
   static constexpr std::size_t kMaxBody = 64 * 1024;
@@ -36,11 +51,16 @@ class StudioApi {
   web::HttpResponse route(const web::HttpRequest& r);
   /// Runs a command a request built; 409 with `error` when refused.
   web::HttpResponse act(const studio::Command& c, bool program_answer);
+  /// Tells every page what changed: the snapshot when the program or the cell did, else the
+  /// state and the new log lines.
+  void push();
 
   studio::Studio* studio_;
   studio::CommandWindow window_;
   std::string token_;
   std::function<void(const std::string&)> push_;
+  std::uint64_t pushed_revision_ = 0;  ///< the studio's revision the pages have
+  std::size_t pushed_log_ = 0;         ///< the log lines the pages have
 };
 
 /// The studio's page (HTML, scripts inline).

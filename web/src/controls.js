@@ -83,7 +83,8 @@ export class Controls {
     this.findingItems = [];
     const r = doc.report;
     if (!r) {
-      this.panel.append(el('p', { class: 'olp-note' }, 'A timed path, not vetted: no findings.'));
+      const still = !(doc.timeline && doc.timeline.duration > 0);
+      this.panel.append(el('p', { class: 'olp-note' }, still ? 'The cell at one moment: no path to play.' : 'A timed path, not vetted: no findings.'));
       return;
     }
     const list = el('ol', { class: 'olp-finding-list' });

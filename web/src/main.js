@@ -1,10 +1,12 @@
-// The bundle's entry: the viewer's API as the global OlpViewer, and on a page that carries a
-// scene document (window.olpScene) and an element #olp-view, the view itself with the page's
-// glue: the report's tables link into the view, and the test hook window.olpView.
+// The bundle's entry: the viewer's API as the global OlpViewer (and the studio's view,
+// StudioView, for the studio's page), and on a page that carries a scene document
+// (window.olpScene) and an element #olp-view, the view itself with the page's glue: the
+// report's tables link into the view, and the test hook window.olpView.
 import { createView, View, RENDER_MODES } from './viewer.js';
 import { Timeline } from './timeline.js';
+import { StudioView } from './studio.js';
 
-export { createView, View, Timeline, RENDER_MODES };
+export { createView, View, Timeline, RENDER_MODES, StudioView };
 
 // Links the report's tables into the view: each finding's row seeks its worst moment, each
 // grasp its point, each placement the moment of release (where physics put the part).
@@ -59,14 +61,9 @@ function linkReport(view, doc) {
   }, 'placement');
 }
 
-function start() {
-  const doc = window.olpScene;
-  const container = document.getElementById('olp-view');
-  if (!doc || !container) return;
-  const view = createView(container, { controls: true, keys: 'page' });
-  view.load(doc);
-  // The test hook: what is drawn, read through the view.
-  window.olpView = {
+// The test hook of a page's view (window.olpView): what is drawn, read through the view.
+export function testHook(view) {
+  return {
     ready: view.ready.then(() => true),
     seek: (t) => view.seek(t),
     time: () => view.time(),
@@ -75,6 +72,15 @@ function start() {
     highlighted: () => view.highlighted(),
     view,
   };
+}
+
+function start() {
+  const doc = window.olpScene;
+  const container = document.getElementById('olp-view');
+  if (!doc || !container) return;
+  const view = createView(container, { controls: true, keys: 'page' });
+  view.load(doc);
+  window.olpView = testHook(view);
   linkReport(view, doc);
 }
 

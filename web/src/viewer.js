@@ -7,6 +7,8 @@
 //   await view.ready;                    // the first frame is drawn
 //   view.seek(1.25); view.play(); view.pause(); view.setSpeed(2);
 //   view.setPoses({ 'rvm1.hand': [x, y, z, qx, qy, qz, qw] or 16 row-major numbers });
+//                                        // live poses, drawn until the next seek or play
+//   view.overlay                         // a group drawn with every scene (the studio's marks)
 //   view.highlight(['rvm1.hand', 'pin']); view.selectFinding(0);
 //   view.setCamera(1); view.setRenderMode('wire');   // null: as the cell says
 //   view.on('pick', ({ name }) => ...);  // also 'hover', 'time', 'finding'
@@ -45,6 +47,8 @@ export class View {
     this.mode = null;
     this.highlightedNames = [];
     this.doc = null;
+    this.live = false;
+    this.overlay = new Group();
     container.classList.add('olp-view');
     this.stage = document.createElement('div');
     this.stage.className = 'olp-stage';
@@ -107,11 +111,16 @@ export class View {
   off(event, fn) { this.listeners.get(event)?.delete(fn); }
   emit(event, data) { for (const fn of this.listeners.get(event) || []) fn(data); }
 
-  load(doc) {
+  // `keepCamera`: a document of the same cell replacing the one shown (the studio's computed
+  // path), seen from where the camera is now.
+  load(doc, { keepCamera = false } = {}) {
     if (!doc || doc.format !== 'olp-scene' || doc.version !== 1)
       throw new Error('not an olp-scene document of version 1');
     this.doc = doc;
     if (!this.renderer) return;
+    const kept = keepCamera && this.scene
+      ? { position: this.camera.position.clone(), up: this.camera.up.clone(), target: this.orbit.target.clone(), fov: this.camera.fov, index: this.cameraIndex }
+      : null;
     this.scene = new Scene();
     this.scene.background = new Color(...(doc.background || [0.96, 0.96, 0.95]));
     this.root = new Group();
@@ -140,11 +149,24 @@ export class View {
     buildPath(doc, this.timeline.tool, this.root);
     this.markers = new Group();
     this.root.add(this.markers);
+    this.root.add(this.overlay);
     this.findings = (doc.report && doc.report.findings) || [];
+    this.selected = undefined;
     this.cameras = doc.cameras || [];
-    this.setCamera(this.cameras.length ? this.cameras[0].index : 0);
+    if (kept) {
+      this.camera.position.copy(kept.position);
+      this.camera.up.copy(kept.up);
+      this.camera.fov = kept.fov;
+      this.orbit.target.copy(kept.target);
+      this.camera.updateProjectionMatrix();
+      this.orbit.update();
+      this.cameraIndex = kept.index;
+    } else {
+      this.setCamera(this.cameras.length ? this.cameras[0].index : 0);
+    }
     this.highlightedNames = [];
     this.controls?.load(doc);
+    this.live = false;
     this.seek(0);
     return this;
   }
@@ -156,8 +178,14 @@ export class View {
   seek(t) {
     if (!this.timeline) return;
     this.t = Math.min(Math.max(Number(t) || 0, 0), this.timeline.duration);
+    // Leaving live poses: every body back on the timeline, the ones that never move too.
+    const wasLive = this.live;
+    this.live = false;
     for (const b of this.bodies) {
-      if (b.info.track === undefined) continue;
+      if (b.info.track === undefined) {
+        if (wasLive && b.info.kind !== 'floor') b.setPose(b.info.pose);
+        continue;
+      }
       const p = this.timeline.poseAt(b.index, this.t);
       if (p) b.setPose(p);
     }
@@ -169,6 +197,7 @@ export class View {
   play() {
     if (!this.timeline) return;
     if (this.t >= this.timeline.duration) this.seek(0);
+    else if (this.live) this.seek(this.t);
     this.playing = true;
     this.lastFrame = null;
     this.controls?.update();
@@ -180,8 +209,12 @@ export class View {
   speeds() { return SPEEDS; }
 
   // Live poses from elsewhere (the studio): { name: [x y z qx qy qz qw] or 16 row-major }.
+  // They stay drawn until the next seek or play puts the bodies back on the timeline.
   setPoses(poses) {
+    this.pause();
+    this.live = true;
     for (const [name, p] of Object.entries(poses)) this.byName.get(name)?.setPose(p);
+    this.controls?.update();
     this.render();
   }
 
@@ -304,7 +337,7 @@ export class View {
     if (!this.renderer || !this.scene) return;
     this.renderer.render(this.scene, this.camera);
     this.dirty = false;
-    this.badge.textContent = `t = ${this.t.toFixed(3)} s`;
+    this.badge.textContent = this.live ? 'live' : `t = ${this.t.toFixed(3)} s`;
     if (!this.firstFrame) {
       this.firstFrame = performance.now();
       this.resolveReady(this);
@@ -325,15 +358,19 @@ export class View {
   }
 
   // --- input ------------------------------------------------------------------------------
-  pick(e) {
+  // The nearest body under the pointer and the point hit on it ({S}, mm), or null.
+  hitAt(e) {
     if (!this.scene) return null;
     const r = this.renderer.domElement.getBoundingClientRect();
     this.pointer.set(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
     this.raycaster.setFromCamera(this.pointer, this.camera);
-    const meshes = this.bodies.filter((b) => b.mesh && b.info.kind !== 'floor').map((b) => b.mesh);
+    const meshes = this.bodies.filter((b) => b.mesh && b.info.kind !== 'floor' && b.mesh.visible).map((b) => b.mesh);
     const hit = this.raycaster.intersectObjects(meshes, false)[0];
-    return hit ? hit.object.userData.body : null;
+    if (!hit) return null;
+    const p = this.root.worldToLocal(hit.point.clone());
+    return { body: hit.object.userData.body, point: [p.x, p.y, p.z] };
   }
+  pick(e) { return this.hitAt(e)?.body ?? null; }
 
   onPointerMove(e) {
     const b = this.pick(e);
@@ -357,8 +394,8 @@ export class View {
   }
 
   onClick(e) {
-    const b = this.pick(e);
-    this.emit('pick', { name: b ? b.name : null, shift: e.shiftKey });
+    const h = this.hitAt(e);
+    this.emit('pick', { name: h ? h.body.name : null, point: h ? h.point : null, shift: e.shiftKey });
   }
 
   onKey(e) {
