@@ -371,7 +371,9 @@ TEST(Studio, TheWorkspaceMapIsWhereGoToReaches) {
       EXPECT_TRUE(reaches(0.5 * (r0 + r1))) << "inside " << r0 << ".." << r1 << ", turned " << turn;
       EXPECT_TRUE(reaches(r1 - 0.05)) << "just inside " << r1;
       EXPECT_FALSE(reaches(r1 + 0.05)) << "just beyond " << r1;
-      if (r0 > 0.05) EXPECT_FALSE(reaches(r0 - 0.05)) << "just inside the hole " << r0;
+      if (r0 > 0.05) {
+        EXPECT_FALSE(reaches(r0 - 0.05)) << "just inside the hole " << r0;
+      }
     }
   }
   // The waist's range, in {S}: the base's heading plus the joint's limits.
@@ -382,6 +384,7 @@ TEST(Studio, TheWorkspaceMapIsWhereGoToReaches) {
 TEST(Studio, TheRevisionCountsChangesToTheModelOnly) {
   Studio s(loadSceneCell("pick-place"), Program{});
   const auto r0 = s.revision();
+  ASSERT_TRUE(s.setJoint(1, 20));
   ASSERT_TRUE(s.jog(Frame::World, Axis::Z, -10, false));
   ASSERT_TRUE(s.setHeld(s.findObject("block_a"), true));
   ASSERT_TRUE(s.setHeld(s.findObject("block_a"), false));

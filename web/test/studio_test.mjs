@@ -84,6 +84,7 @@ try {
   const program = path.join(args.scenes, 'pick-place/pick-place.pts');
   const url = await studio(cell, program);
   const A = await open(url), B = await open(url);
+  await A.bringToFront();  // a tab in the background draws no animation frames
 
   // Every body of the cell, named as the engine names them.
   const reference = engine(cell, program, [0]);
@@ -172,6 +173,7 @@ try {
   const fcell = path.join(args.scenes, 'faults/fixture-collision/fixture-collision.olp');
   const fprog = path.join(args.scenes, 'faults/fixture-collision/fixture-collision.pts');
   const C = await open(await studio(fcell, fprog));
+  await C.bringToFront();
   await C.click('#vet');
   await C.waitForFunction(() => window.olpStudio.view.kind === 'vet', { timeout: 120000 });
   const findings = await C.evaluate(() => window.olpView.view.findings);
