@@ -69,7 +69,8 @@ async function open(url) {
   const page = await browser.newPage();
   await page.setViewport({ width: 1500, height: 1000 });
   page.on('pageerror', (e) => errors.push(String(e.message || e)));
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  // A refusal is a 409 answer, which the browser logs as a failed resource: that one is meant.
+  page.on('console', (m) => { if (m.type() === 'error' && !/status of 409/.test(m.text())) errors.push(m.text()); });
   await page.goto(url, { waitUntil: 'load' });
   await page.waitForFunction(() => window.olpView && window.olpStudio && window.olpStudio.snapshot(), { timeout: 30000 });
   await page.evaluate(() => window.olpView.ready);
