@@ -182,24 +182,25 @@ std::string StudioApi::snapshot() const {
   return json{{"type", "snapshot"}, {"state", stateJson()}, {"program", programJson()}, {"log", log}}.dump();
 }
 
-std::string StudioApi::stateMessage() {
+std::string StudioApi::stateMessage(const std::string* state) {
   const auto& l = window_.log();
   const std::size_t fresh = std::min(window_.logged() - pushed_log_, l.size());
   json log = json::array();
   for (size_t i = l.size() - fresh; i < l.size(); ++i)
     log.push_back({{"line", l[i].line}, {"ok", l[i].ok}, {"text", l[i].text}});
   pushed_log_ = window_.logged();
-  return json{{"type", "state"}, {"state", stateJson()}, {"log", log}}.dump();
+  return R"({"type":"state","state":)" + (state ? *state : stateJson().dump()) + R"(,"log":)" +
+         log.dump() + "}";
 }
 
-void StudioApi::push() {
+void StudioApi::push(const std::string* state) {
   if (studio_->revision() != pushed_revision_) {
     pushed_revision_ = studio_->revision();
     pushed_log_ = window_.logged();
     push_(snapshot());
     return;
   }
-  push_(stateMessage());
+  push_(stateMessage(state));
 }
 
 json StudioApi::sceneJson(const Motion* motion, const Report* report,
@@ -240,12 +241,14 @@ bool StudioApi::acceptSocket(const web::HttpRequest& r) const {
 
 web::HttpResponse StudioApi::act(const Cmd& c, bool program_answer) {
   const studio::Reply r = window_.execute(c);
-  push();
-  json body = {{"state", stateJson()}};
+  // The state is written once, for the answer and for the pages: a jog's whole cost.
+  const std::string state = stateJson().dump();
+  push(&state);
+  if (r.ok && !program_answer) return {200, "application/json", state};
+  json body = {{"state", json::parse(state)}};
   if (program_answer) body["program"] = programJson();
   if (!r.ok) return error(409, r.text, body);
-  if (program_answer) return answer(200, body);
-  return answer(200, body["state"]);
+  return answer(200, body);
 }
 
 web::HttpResponse StudioApi::handle(const web::HttpRequest& r) {

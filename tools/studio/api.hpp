@@ -31,8 +31,9 @@ class StudioApi {
   /// `{type: "snapshot", state, program, log}`.
   std::string snapshot() const;
   /// What pages are sent after a change of the live state alone (a jog, a slider):
-  /// `{type: "state", state, log}` with only the log's new lines.
-  std::string stateMessage();
+  /// `{type: "state", state, log}` with only the log's new lines; `state`: the state's JSON
+  /// text when the caller has it.
+  std::string stateMessage(const std::string* state = nullptr);
 
   nlohmann::json stateJson() const;
   nlohmann::json programJson() const;
@@ -52,8 +53,8 @@ class StudioApi {
   /// Runs a command a request built; 409 with `error` when refused.
   web::HttpResponse act(const studio::Command& c, bool program_answer);
   /// Tells every page what changed: the snapshot when the program or the cell did, else the
-  /// state and the new log lines.
-  void push();
+  /// state and the new log lines (`state`: its JSON text, when the caller has it).
+  void push(const std::string* state = nullptr);
 
   studio::Studio* studio_;
   studio::CommandWindow window_;
