@@ -26,6 +26,11 @@ export class StudioView {
     this.notice = document.createElement('div');
     this.notice.className = 'olp-notice';
     this.view.stage.appendChild(this.notice);
+    this.staleNote = document.createElement('div');
+    this.staleNote.className = 'olp-stale';
+    this.staleNote.textContent = 'the program changed: COMPUTE or VET again to play it';
+    this.view.stage.appendChild(this.staleNote);
+    this.stale = false;
     this.measuring = false;
     this.picks = [];
     this.listeners = { measure: [] };
@@ -54,6 +59,7 @@ export class StudioView {
     const first = !this.view.doc;
     this.view.load(doc, { keepCamera: !first });
     this.kind = kind;
+    this.setStale(false);
     if (kind === 'cell') {
       if (this.state) this.view.setPoses(this.state.poses);
     } else {
@@ -82,6 +88,13 @@ export class StudioView {
     if (moved || this.kind === 'cell') this.view.setPoses(state.poses);
     this.drawPair(state.clearance);
     if (this.mapOn) this.requestMap();
+  }
+
+  // The program or the cell changed after the path shown was computed: it is marked as old.
+  programChanged() { if (this.kind === 'path' || this.kind === 'vet') this.setStale(true); }
+  setStale(on) {
+    this.stale = on;
+    this.staleNote.style.display = on ? 'block' : 'none';
   }
 
   drawPair(c) {

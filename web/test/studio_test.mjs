@@ -128,6 +128,13 @@ try {
   const e3 = poseError(await drawnPoses(B, Object.keys(arm)), arm);
   check(e3.worst <= 1, `the second tab draws the arm where the first moved it${e3.worst > 1 ? ': ' + e3.at : ''}`);
 
+  // An edit of the program marks the path shown as old.
+  const before = await A.evaluate(() => window.olpStudio.view.stale);
+  await A.click('[data-points=add]');
+  await A.waitForFunction(() => window.olpStudio.snapshot().program.points.length === 27, { timeout: 10000 });
+  const stale = await A.evaluate(() => ({ on: window.olpStudio.view.stale, shown: getComputedStyle(document.querySelector('#view3d .olp-stale')).display !== 'none' }));
+  check(!before && stale.on && stale.shown, 'adding a point marks the computed path as old');
+
   // A refusal shows over the view.
   await A.evaluate(() => window.olpStudio.api('/api/joints', { joints: [0, 200, 0, 0, 0] }));
   const notice = await A.evaluate(() => { const n = document.querySelector('#view3d .olp-notice'); return { text: n.textContent, shown: getComputedStyle(n).display !== 'none' }; });
