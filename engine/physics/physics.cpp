@@ -10,6 +10,7 @@
 #include "engine/core/error.hpp"
 #include "engine/geometry/mesh.hpp"
 #include "engine/robot/kinematics.hpp"
+#include "engine/vet/expected.hpp"
 
 namespace olp::physics {
 
@@ -312,22 +313,6 @@ class World {
   bool placed_ = false;
 };
 
-// The start of the last segment before point k in which the joints move, and the end of the
-// first one after it (the grasp's approach and the release's retreat, as vetting.md has them).
-double approachStart(const Path& path, int k) {
-  const double t = path.arrivalTime(k);
-  double start = t;
-  for (const PathSegment& s : path.segments())
-    if (s.t_end() <= t + 1e-12 && s.motion_time > 0) start = s.t_start;
-  return start;
-}
-double retreatEnd(const Path& path, int k) {
-  const double t = path.arrivalTime(k);
-  for (const PathSegment& s : path.segments())
-    if (s.t_start >= t - 1e-12 && s.motion_time > 0) return s.t_end();
-  return path.cycleTime();
-}
-
 }  // namespace
 
 Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const PhysicsSettings& s) {
@@ -347,20 +332,18 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     int hold;
   };
   std::vector<Event> events;
-  struct Span {
-    double t0, t1;
+  // The hand passes through a free part it approaches or leaves (expected contact, one rule).
+  struct HandSpans {
+    vet::HoldSpans spans;
     int object;
   };
-  std::vector<Span> ignore;
+  std::vector<HandSpans> ignore;
   for (size_t h = 0; h < motion.holds().size(); ++h) {
     const Hold& hd = motion.holds()[h];
     if (cell.objects[static_cast<size_t>(hd.object)].physics.fixed) continue;
     events.push_back({hd.t_grasp, 0, static_cast<int>(h)});
-    ignore.push_back({approachStart(path, hd.grasp_point), hd.t_grasp, hd.object});
-    if (hd.release_point >= 0) {
-      events.push_back({hd.t_release, 1, static_cast<int>(h)});
-      ignore.push_back({hd.t_release, retreatEnd(path, hd.release_point), hd.object});
-    }
+    ignore.push_back({vet::holdSpans(path, hd), hd.object});
+    if (hd.release_point >= 0) events.push_back({hd.t_release, 1, static_cast<int>(h)});
   }
   std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
     return a.t != b.t ? a.t < b.t : a.kind < b.kind;
@@ -432,7 +415,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     for (int i = 0; i < n; ++i) {
       const size_t u = static_cast<size_t>(i);
       bool on = false;
-      for (const Span& sp : ignore) on = on || (sp.object == i && tc >= sp.t0 && tc <= sp.t1);
+      for (const HandSpans& sp : ignore) on = on || (sp.object == i && sp.spans.handOnFreePart(tc));
       if (s.robot && on != ignoring[u]) w.ignoreHand(i, on), ignoring[u] = on;
       if (held[u]) w.moveObject(i, motion.objectPose(i, tc));
     }

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <set>
+#include <optional>
 
 #include "engine/collision/world.hpp"
 #include "engine/core/error.hpp"
@@ -18,27 +18,10 @@
 #include "engine/robot/kinematics.hpp"
 #include "engine/physics/physics.hpp"
 #include "engine/vet/bounds.hpp"
+#include "engine/vet/expected.hpp"
 #include "engine/vet/sweep.hpp"
 
 namespace olp::vet {
-
-bool wildcardMatch(const std::string& pattern, const std::string& name) {
-  // Greedy match with backtracking to the last '*'.
-  size_t p = 0, n = 0, star = std::string::npos, mark = 0;
-  while (n < name.size()) {
-    if (p < pattern.size() && pattern[p] == name[n]) {
-      ++p, ++n;
-    } else if (p < pattern.size() && pattern[p] == '*') {
-      star = p++, mark = n;
-    } else if (star != std::string::npos) {
-      p = star + 1, n = ++mark;
-    } else {
-      return false;
-    }
-  }
-  while (p < pattern.size() && pattern[p] == '*') ++p;
-  return p == pattern.size();
-}
 
 void VetSettings::validate() const {
   if (!(checks.clearance >= 0)) throw InputError("clearance must not be negative");
@@ -58,18 +41,6 @@ using collision::Body;
 using collision::BodyKind;
 using collision::BodyPair;
 using collision::CollisionWorld;
-
-struct Span {
-  double t0 = 0, t1 = -1;
-  bool contains(double t) const { return t >= t0 && t <= t1; }
-};
-
-enum class PairClass { Skip, Expected, Normal };
-
-struct HoldSpans {
-  Span approach_grasp, held, retreat_grasp, approach_release, retreat_release;
-  std::vector<int> touching_at_grasp, touching_at_release;  // body indexes
-};
 
 // One pair's samples over the whole path, with the threshold each sample was taken under.
 struct Track {
@@ -110,9 +81,9 @@ class Vetter {
     classifyBodies();
     // Before the rest: settled poses move later grasps, and the sweep sees the real stacks.
     if (s_.checks.physics) settle(r);
+    expected_.emplace(motion_, model_, s_.checks);
     checkPoints(r);
     checkJointLimits(r);
-    holdSpans();
     sweep();
     collectEvents(r);
     checkGrasps(r);
@@ -159,41 +130,11 @@ class Vetter {
     for (int i = 0; i < model_.size(); ++i) {
       if (!isMovingLink(i)) continue;
       const LinkGeometry& g = link(i);
-      if (g.frame == LinkGeometry::kToolFrame) hand_.push_back(i);
-      if (g.slide != 0) fingers_.push_back(i);
       if (g.slide > 0) finger_left_ = i;
       if (g.slide < 0) finger_right_ = i;
       link_attach_[i] =
           bounds_.attach(g.frame, bounds_.linkRadius(g, model_.body(i).geometry.localBounds()), g.slide);
     }
-    // What each robot's base stands on: bodies touching its frame-0 links at the start.
-    const collision::BodyPoses X0 = model_.poses(motion_.stateAt(0));
-    for (int i = 0; i < model_.size(); ++i) {
-      const Body& b = model_.body(i);
-      if (b.kind != BodyKind::RobotLink || linkFrame(i) != 0) continue;
-      for (int j = 0; j < model_.size(); ++j) {
-        if (isRobotLink(j)) continue;
-        if (model_.distance(BodyPair{std::min(i, j), std::max(i, j)}, X0).distance <=
-            s_.checks.tolerance)
-          stands_on_.insert({std::min(i, j), std::max(i, j)});
-      }
-    }
-  }
-
-  bool adjacentLinks(int a, int b) const {
-    const Body& A = model_.body(a);
-    const Body& B = model_.body(b);
-    return A.robot == B.robot && std::abs(linkFrame(a) - linkFrame(b)) <= 1;
-  }
-
-  bool allowed(int a, int b) const {
-    const std::string& na = model_.body(a).name;
-    const std::string& nb = model_.body(b).name;
-    for (const auto& [p, q] : s_.checks.allow)
-      if ((wildcardMatch(p, na) && wildcardMatch(q, nb)) ||
-          (wildcardMatch(p, nb) && wildcardMatch(q, na)))
-        return true;
-    return false;
   }
 
   // --- physics -----------------------------------------------------------------------------
@@ -351,85 +292,7 @@ class Vetter {
     }
   }
 
-  // --- expected proximity -------------------------------------------------------------------
-
-  // The start of the last segment before point k in which the joints move, and the end of the
-  // first one after it.
-  double approachStart(int k) const {
-    const double t = path_.arrivalTime(k);
-    double start = t;
-    for (const PathSegment& s : path_.segments())
-      if (s.t_end() <= t + 1e-12 && s.motion_time > 0) start = s.t_start;
-    return start;
-  }
-  double retreatEnd(int k) const {
-    const double t = path_.arrivalTime(k);
-    for (const PathSegment& s : path_.segments())
-      if (s.t_start >= t - 1e-12 && s.motion_time > 0) return s.t_end();
-    return path_.cycleTime();
-  }
-
-  std::vector<int> touching(int object, double t) {
-    const collision::BodyPoses X = model_.poses(motion_.stateAt(t));
-    const int ob = objectBody(object);
-    std::vector<int> out;
-    for (int j = 0; j < model_.size(); ++j) {
-      if (j == ob || isRobotLink(j)) continue;
-      if (model_.distance(BodyPair{std::min(ob, j), std::max(ob, j)}, X).distance <=
-          s_.checks.grasp_tolerance)
-        out.push_back(j);
-    }
-    return out;
-  }
-
   int objectBody(int object) const { return model_.objectBody(object); }
-
-  void holdSpans() {
-    for (const Hold& h : motion_.holds()) {
-      HoldSpans sp;
-      const double tg = h.t_grasp;
-      sp.approach_grasp = {approachStart(h.grasp_point), tg};
-      sp.retreat_grasp = {tg, retreatEnd(h.grasp_point)};
-      sp.touching_at_grasp = touching(h.object, tg);
-      if (h.release_point >= 0) {
-        sp.held = {tg, h.t_release};
-        sp.approach_release = {approachStart(h.release_point), h.t_release};
-        sp.retreat_release = {h.t_release, retreatEnd(h.release_point)};
-        sp.touching_at_release = touching(h.object, h.t_release);
-      } else {
-        sp.held = {tg, path_.cycleTime()};
-      }
-      spans_.push_back(std::move(sp));
-    }
-  }
-
-  PairClass classify(int a, int b, double tm) const {
-    if (isRobotLink(a) && isRobotLink(b) && adjacentLinks(a, b)) return PairClass::Skip;
-    if (stands_on_.count({a, b})) return PairClass::Skip;
-    if (allowed(a, b)) return PairClass::Skip;
-    bool expected = false;
-    for (size_t hi = 0; hi < spans_.size(); ++hi) {
-      const Hold& h = motion_.holds()[hi];
-      const HoldSpans& sp = spans_[hi];
-      const int ob = objectBody(h.object);
-      if (a != ob && b != ob) continue;
-      const int other = a == ob ? b : a;
-      const bool is_finger = std::find(fingers_.begin(), fingers_.end(), other) != fingers_.end();
-      const bool is_hand = std::find(hand_.begin(), hand_.end(), other) != hand_.end();
-      // The fingers on the part they grasp are the grasp check's business.
-      if (is_finger && (sp.approach_grasp.contains(tm) || sp.held.contains(tm)))
-        return PairClass::Skip;
-      if (is_hand && (sp.approach_grasp.contains(tm) || sp.held.contains(tm) ||
-                      sp.retreat_release.contains(tm)))
-        expected = true;
-      auto in = [&](const std::vector<int>& v) {
-        return std::find(v.begin(), v.end(), other) != v.end();
-      };
-      if (sp.retreat_grasp.contains(tm) && in(sp.touching_at_grasp)) expected = true;
-      if (sp.approach_release.contains(tm) && in(sp.touching_at_release)) expected = true;
-    }
-    return expected ? PairClass::Expected : PairClass::Normal;
-  }
 
   // --- the sweep ----------------------------------------------------------------------------
 
@@ -491,7 +354,7 @@ class Vetter {
       }
       struct Swept {
         BodyPair pair;
-        PairClass cls;
+        Contact cls;
         SweepRequest req;
         SweepResult res;
       };
@@ -506,12 +369,12 @@ class Vetter {
         bb.min().array() -= moved[static_cast<size_t>(p.b)];
         bb.max().array() += moved[static_cast<size_t>(p.b)];
         if (ba.exteriorDistance(bb) > reach) continue;
-        const PairClass cls = classify(p.a, p.b, tm);
-        if (cls == PairClass::Skip) continue;
+        const Contact cls = expected_->over(p, wa, wb);
+        if (cls == Contact::Skip) continue;
         Swept sw{p, cls, {}, {}};
         sw.req.t0 = wa;
         sw.req.t1 = wb;
-        sw.req.threshold = cls == PairClass::Expected ? 0.0 : s_.checks.clearance;
+        sw.req.threshold = cls == Contact::Expected ? 0.0 : s_.checks.clearance;
         sw.req.accuracy = accuracy_;
         if (auto it = tracks_.find(p); it != tracks_.end() && !it->second.samples.empty())
           sw.req.start = it->second.samples.back();
@@ -522,7 +385,7 @@ class Vetter {
       // The window's smallest clearance, accurate: every pair refined against it.
       double target = std::numeric_limits<double>::infinity();
       for (const Swept& sw : swept)
-        if (sw.cls == PairClass::Normal)
+        if (sw.cls == Contact::Normal)
           for (const PairSample& smp : sw.res.samples) target = std::min(target, smp.d);
       // A clearance that is no finding is reported to the tolerance (growing above the
       // clearance), a finding to the finer sweep accuracy.
@@ -530,7 +393,7 @@ class Vetter {
                                ? accuracy_
                                : s_.checks.tolerance + 0.1 * (target - s_.checks.clearance);
       for (Swept& sw : swept) {
-        if (sw.cls == PairClass::Normal && std::isfinite(target))
+        if (sw.cls == Contact::Normal && std::isfinite(target))
           refineToTarget(sw.res, sw.req, distanceOf(sw.pair), boundOf(sw.pair, att), target, slack);
         queries_ += sw.res.queries;
         Track& tr = tracks_[sw.pair];
@@ -538,7 +401,7 @@ class Vetter {
           if (!tr.samples.empty() && smp.t <= tr.samples.back().t) continue;
           tr.samples.push_back(smp);
           tr.thresholds.push_back(sw.req.threshold);
-          tr.expected.push_back(sw.cls == PairClass::Expected);
+          tr.expected.push_back(sw.cls == Contact::Expected);
         }
       }
       addToCurve(swept);
@@ -554,7 +417,7 @@ class Vetter {
     std::vector<double> ts;
     for (const Swept& sw : swept)
       for (const PairSample& smp : sw.res.samples)
-        if (sw.cls == PairClass::Normal || smp.d < -collision_depth_) ts.push_back(smp.t);
+        if (sw.cls == Contact::Normal || smp.d < -collision_depth_) ts.push_back(smp.t);
     std::sort(ts.begin(), ts.end());
     ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
     for (double t : ts) {
@@ -565,7 +428,7 @@ class Vetter {
       for (const Swept& sw : swept) {
         const std::vector<PairSample>& v = sw.res.samples;
         double d = std::numeric_limits<double>::infinity();
-        if (sw.cls == PairClass::Normal) {
+        if (sw.cls == Contact::Normal) {
           const auto it = std::lower_bound(v.begin(), v.end(), t,
                                            [](const PairSample& a, double x) { return a.t < x; });
           if (it == v.end()) continue;
@@ -813,11 +676,9 @@ class Vetter {
   MotionBounds bounds_;
   double accuracy_ = 0, collision_depth_ = 0;
 
-  std::vector<int> hand_, fingers_;
   int finger_left_ = -1, finger_right_ = -1;
   std::map<int, Attachment> link_attach_;
-  std::set<std::pair<int, int>> stands_on_;
-  std::vector<HoldSpans> spans_;
+  std::optional<ExpectedContact> expected_;  ///< once physics has placed the released parts
   std::vector<int> held_in_window_;
   collision::BodyPoses window_X_;  ///< every body at the start of the window being swept
   std::map<BodyPair, Track> tracks_;

@@ -11,6 +11,7 @@
 
 #include "engine/collision/model.hpp"
 #include "engine/path/motion.hpp"
+#include "engine/vet/expected.hpp"
 #include "engine/vet/vet.hpp"
 #include "support/support.hpp"
 
@@ -86,8 +87,8 @@ struct Dense {
   std::vector<double> t_collide, t_near;  ///< sample times below -tolerance / clearance - tol
 };
 
-// Every pair with a moving body, sampled at a fixed step, skipping what the vetter skips for
-// a program without grasps: adjacent links, the base on what it stands on.
+// Every pair with a moving body, sampled at a fixed step, skipping the pairs expected contact
+// skips (for a program without grasps: adjacent links, the base on what it stands on).
 std::map<std::pair<std::string, std::string>, Dense> denseSample(const Cell& cell,
                                                                   const Program& prog,
                                                                   double step, double clearance,
@@ -95,12 +96,12 @@ std::map<std::pair<std::string, std::string>, Dense> denseSample(const Cell& cel
                                                                   std::vector<double>* seg_min) {
   const Motion motion(cell, prog, Path::build(cell.robots[0].model, prog));
   const collision::CollisionModel world(cell);
+  const vet::ExpectedContact expected(motion, world, cell.checks);
   const RobotModel& m = cell.robots[0].model;
-  auto frame = [&](int i) {
-    const int f = m.links[static_cast<size_t>(world.body(i).link)].frame;
-    return f == LinkGeometry::kToolFrame ? m.dof() + 1 : f;
+  auto moving = [&](int i) {
+    const collision::Body& b = world.body(i);
+    return b.kind == collision::BodyKind::RobotLink && m.links[static_cast<size_t>(b.link)].frame != 0;
   };
-  auto isLink = [&](int i) { return world.body(i).kind == collision::BodyKind::RobotLink; };
   std::map<std::pair<std::string, std::string>, Dense> out;
   const double T = motion.path().cycleTime();
   const int n = static_cast<int>(std::ceil(T / step));
@@ -111,14 +112,8 @@ std::map<std::pair<std::string, std::string>, Dense> denseSample(const Cell& cel
     const collision::BodyPoses X = world.poses(motion.stateAt(t));
     for (int a = 0; a < world.size(); ++a) {
       for (int b = a + 1; b < world.size(); ++b) {
-        const bool ma = isLink(a) && frame(a) > 0, mb = isLink(b) && frame(b) > 0;
-        if (!ma && !mb) continue;
-        if (isLink(a) && isLink(b) && std::abs(frame(a) - frame(b)) <= 1) continue;
-        if ((isLink(a) && frame(a) == 0) || (isLink(b) && frame(b) == 0)) {
-          // The base stands on the floor: that pair is skipped by the vetter.
-          const std::string& other = isLink(a) ? world.body(b).name : world.body(a).name;
-          if (other == "floor") continue;
-        }
+        if (!moving(a) && !moving(b)) continue;
+        if (expected.at(collision::BodyPair{a, b}, t) == vet::Contact::Skip) continue;
         const double d = world.distance(collision::BodyPair{a, b}, X).distance;
         Dense& e = out[{world.body(a).name, world.body(b).name}];
         if (d < e.min) e.min = d, e.t = t;
