@@ -28,8 +28,8 @@ list(APPEND OLP_TEST_SOURCES collision/distance_test.cpp collision/world_test.cp
 list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/line_test.cpp path/motion_test.cpp
      robots/rvm1_dialects_test.cpp)
 
-# engine/vet: the continuous check against dense sampling, expected contact.
-list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp vet/expected_test.cpp
+# engine/vet: the continuous check against dense sampling, expected contact, each stage.
+list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp vet/expected_test.cpp vet/stages_test.cpp
   vet/mesh_vet_test.cpp)
 
 # Scene expectations (engine/report/expect).

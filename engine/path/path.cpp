@@ -9,6 +9,7 @@
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
 #include "engine/path/line.hpp"
+#include "engine/path/turning_points.hpp"
 #include "engine/robot/kinematics.hpp"
 
 namespace olp {
@@ -22,13 +23,11 @@ double Cubic::maxSlope() const {
   return v;
 }
 
-double Cubic::variation(double a, double b) const {
-  // Split [a, b] at the zeros of the slope c1 + 2 c2 tau + 3 c3 tau^2.
-  double cuts[4] = {a, a, a, b};
-  int n = 1;
-  const double A = 3 * c3, B = 2 * c2, C = c1;
+TurningPoints stationaryPoints(const Cubic& c) {
+  TurningPoints out;
+  const double A = 3 * c.c3, B = 2 * c.c2, C = c.c1;
   auto add = [&](double r) {
-    if (r > a && r < b) cuts[n++] = r;
+    if (r > 0 && r < 1) out.tau[static_cast<size_t>(out.count++)] = r;
   };
   if (A != 0) {
     const double disc = B * B - 4 * A * C;
@@ -41,10 +40,18 @@ double Cubic::variation(double a, double b) const {
   } else if (B != 0) {
     add(-C / B);
   }
-  cuts[n++] = b;
-  double v = 0;
-  for (int i = 1; i < n; ++i) v += std::abs(value(cuts[i]) - value(cuts[i - 1]));
-  return v;
+  return out;
+}
+
+double Cubic::variation(double a, double b) const {
+  // Split [a, b] at the turning points inside it.
+  double v = 0, from = a;
+  for (double r : stationaryPoints(*this)) {
+    if (!(r > a && r < b)) continue;
+    v += std::abs(value(r) - value(from));
+    from = r;
+  }
+  return v + std::abs(value(b) - value(from));
 }
 
 double Cubic::maxCurvature() const {

@@ -4,6 +4,8 @@ olp_library(olp_expected olp::expected
   SOURCES expected.cpp
   DEPS olp::path olp::collision)
 
+# The vetter: a pipeline (vet.cpp) of stages over one context (stages.hpp), a file a stage.
 olp_library(olp_vet olp::vet
-  SOURCES bounds.cpp sweep.cpp vet.cpp
+  SOURCES bounds.cpp sweep.cpp vet.cpp context.cpp placements.cpp points.cpp sweep_path.cpp
+          events.cpp grasps.cpp
   DEPS olp::path olp::collision olp::physics olp::report olp::expected)

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "engine/core/error.hpp"
+#include "engine/path/turning_points.hpp"
 #include "support/support.hpp"
 
 namespace olp {
@@ -211,6 +212,34 @@ TEST(Path, ArrivalTimesAndPointLookup) {
 
 namespace olp {
 namespace {
+
+TEST(Path, CubicTurningPointsAreWhereDenseSamplingTurns) {
+  // Seeded random cubics: each sign change of the sampled slope lies within a step of one
+  // turning point, and there is one per sign change.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-50, 50);
+  const int n = 20000;
+  int turns = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Cubic c{u(rng), u(rng), u(rng), u(rng)};
+    std::vector<double> sampled;
+    for (int i = 1; i <= n; ++i) {
+      const double a = (i - 1.0) / n, b = static_cast<double>(i) / n;
+      if ((c.slope(a) < 0) != (c.slope(b) < 0)) sampled.push_back(0.5 * (a + b));
+    }
+    const TurningPoints tp = stationaryPoints(c);
+    ASSERT_EQ(tp.count, static_cast<int>(sampled.size())) << c.c0 << " " << c.c1 << " " << c.c2 << " " << c.c3;
+    for (int k = 0; k < tp.count; ++k) {
+      EXPECT_NEAR(tp.tau[static_cast<size_t>(k)], sampled[static_cast<size_t>(k)], 1.0 / n);
+      EXPECT_NEAR(c.slope(tp.tau[static_cast<size_t>(k)]), 0, 1e-9);
+    }
+    turns += tp.count;
+  }
+  EXPECT_GT(turns, 50);
+  EXPECT_EQ(stationaryPoints(Cubic{1, 2, 0, 0}).count, 0) << "a line never turns";
+  EXPECT_EQ(stationaryPoints(Cubic{1, 1, -1, 0}).count, 1) << "a parabola turns at 0.5";
+  EXPECT_DOUBLE_EQ(stationaryPoints(Cubic{1, 1, -1, 0}).tau[0], 0.5);
+}
 
 TEST(Path, TotalVariationMatchesDenseSampling) {
   // The motion bound of vetting.md rests on this: the summed |change| of a joint over an

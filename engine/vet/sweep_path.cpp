@@ -1,0 +1,246 @@
+// The sweep stage: every pair that can come near, window by window along the path, each on its
+// own clock (sweep.hpp), with expected contact asked once per pair and window.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/collision/world.hpp"
+#include "engine/robot/kinematics.hpp"
+#include "engine/vet/stages.hpp"
+
+namespace olp::vet {
+
+namespace {
+
+using collision::Body;
+using collision::BodyKind;
+using collision::BodyPair;
+
+/// s: windows shorter than this (breakpoints that coincide but for rounding) are not swept.
+constexpr double kShortestWindow = 1e-12;
+/// Above the clearance, a window's smallest clearance is reported to the tolerance plus this
+/// fraction of how far it lies above the clearance (bound.md, "accuracy above the clearance").
+constexpr double kSlackGrowth = 0.1;
+
+/// One pair swept over one window.
+struct Swept {
+  BodyPair pair;
+  Contact cls;
+  SweepRequest req;
+  SweepResult res;
+};
+
+class PathSweep {
+ public:
+  explicit PathSweep(const VetContext& ctx) : ctx_(ctx), world_(ctx.bodies) {}
+
+  SweepStage run() {
+    const Path& path = ctx_.path;
+    const std::vector<double> bps = path.breakpoints();
+    const std::vector<bool> skip = segmentsNotSwept();
+    const Attachment still;
+    const double reach = ctx_.checks.clearance + ctx_.settings.horizon;
+    const int n = ctx_.bodies.size();
+    for (size_t w = 1; w < bps.size(); ++w) {
+      const double wa = bps[w - 1], wb = bps[w];
+      if (wb - wa <= kShortestWindow) continue;
+      const double tm = 0.5 * (wa + wb);
+      if (const PathSegment* s = path.segmentAt(tm); s && skip[static_cast<size_t>(s - path.segments().data())])
+        continue;
+      if (ctx_.settings.progress) ctx_.settings.progress("sweep", wa, path.cycleTime());
+      held_in_window_.assign(ctx_.cell.objects.size(), -1);
+      for (size_t hi = 0; hi < ctx_.motion.holds().size(); ++hi) {
+        const Hold& h = ctx_.motion.holds()[hi];
+        if (tm >= h.t_grasp && tm < h.t_release)
+          held_in_window_[static_cast<size_t>(h.object)] = static_cast<int>(hi);
+      }
+      window_X_ = ctx_.bodies.poses(ctx_.motion.stateAt(wa));
+      const collision::BodyPoses& X = window_X_;
+      std::vector<Attachment> att(static_cast<size_t>(n));
+      std::vector<double> moved(static_cast<size_t>(n), 0.0);
+      double max_moved = 0;
+      for (int i = 0; i < n; ++i) {
+        att[static_cast<size_t>(i)] = attachmentOf(i);
+        moved[static_cast<size_t>(i)] =
+            ctx_.bounds.pairBound(path, att[static_cast<size_t>(i)], still, wa, wb);
+        max_moved = std::max(max_moved, moved[static_cast<size_t>(i)]);
+      }
+      std::vector<Swept> swept;
+      for (const BodyPair& p : world_.candidatePairs(X, reach + 2 * max_moved)) {
+        const double ma = moved[static_cast<size_t>(p.a)], mb = moved[static_cast<size_t>(p.b)];
+        if (ma <= 0 && mb <= 0) continue;
+        // Boxes grown by each body's own motion bound.
+        Eigen::AlignedBox3d ba = collision::bodyBounds(ctx_.bodies.body(p.a), X[static_cast<size_t>(p.a)]);
+        Eigen::AlignedBox3d bb = collision::bodyBounds(ctx_.bodies.body(p.b), X[static_cast<size_t>(p.b)]);
+        ba.min().array() -= ma;
+        ba.max().array() += ma;
+        bb.min().array() -= mb;
+        bb.max().array() += mb;
+        if (ba.exteriorDistance(bb) > reach) continue;
+        const Contact cls = ctx_.expected.over(p, wa, wb);
+        if (cls == Contact::Skip) continue;
+        Swept sw{p, cls, {}, {}};
+        sw.req.t0 = wa;
+        sw.req.t1 = wb;
+        sw.req.threshold = cls == Contact::Expected ? 0.0 : ctx_.checks.clearance;
+        sw.req.accuracy = ctx_.accuracy;
+        if (auto it = out_.tracks.find(p); it != out_.tracks.end() && !it->second.samples.empty())
+          sw.req.start = it->second.samples.back();
+        sw.res = sweepPair(sw.req, distanceOf(p), boundOf(p, att));
+        swept.push_back(std::move(sw));
+        ++out_.pairs_swept;
+      }
+      // The window's smallest clearance, accurate: every pair refined against it.
+      double target = std::numeric_limits<double>::infinity();
+      for (const Swept& sw : swept)
+        if (sw.cls == Contact::Normal)
+          for (const PairSample& smp : sw.res.samples) target = std::min(target, smp.d);
+      // A clearance that is no finding is reported to the tolerance (growing above the
+      // clearance), a finding to the finer sweep accuracy.
+      const double slack = target < ctx_.checks.clearance
+                               ? ctx_.accuracy
+                               : ctx_.checks.tolerance + kSlackGrowth * (target - ctx_.checks.clearance);
+      for (Swept& sw : swept) {
+        if (sw.cls == Contact::Normal && std::isfinite(target))
+          refineToTarget(sw.res, sw.req, distanceOf(sw.pair), boundOf(sw.pair, att), target, slack);
+        out_.queries += sw.res.queries;
+        Track& tr = out_.tracks[sw.pair];
+        for (const PairSample& smp : sw.res.samples) {
+          if (!tr.samples.empty() && smp.t <= tr.samples.back().t) continue;
+          tr.samples.push_back(smp);
+          tr.thresholds.push_back(sw.req.threshold);
+          tr.expected.push_back(sw.cls == Contact::Expected);
+        }
+      }
+      addToCurve(swept);
+    }
+    return std::move(out_);
+  }
+
+ private:
+  // Per segment (in Path::segments() order): whether it starts, passes or ends at a point
+  // whose joint values are out of their ranges.
+  std::vector<bool> segmentsNotSwept() const {
+    std::vector<bool> bad_number;
+    for (int k : unreachablePoints(ctx_)) {
+      const size_t n = static_cast<size_t>(ctx_.pointNumber(k));
+      if (bad_number.size() <= n) bad_number.resize(n + 1, false);
+      bad_number[n] = true;
+    }
+    auto bad = [&](int number) {
+      return number >= 0 && static_cast<size_t>(number) < bad_number.size() &&
+             bad_number[static_cast<size_t>(number)];
+    };
+    std::vector<bool> out;
+    for (const PathSegment& s : ctx_.path.segments())
+      out.push_back(bad(s.from_point) || bad(s.to_point) ||
+                    std::any_of(s.via_points.begin(), s.via_points.end(), bad));
+    return out;
+  }
+
+  const FkFrames& framesAt(double t) const {
+    if (t != fk_t_) {
+      fk_t_ = t;
+      forwardKinematics(ctx_.model, ctx_.path.q(t), ctx_.robot.X_SB, ctx_.robot.X_WT, fk_);
+    }
+    return fk_;
+  }
+
+  // Body i's geometry frame at time t within the current window.
+  Pose poseAt(int i, double t) const {
+    const Body& b = ctx_.bodies.body(i);
+    if (ctx_.isMovingLink(i)) return geometryPose(ctx_.bodies.link(i), framesAt(t), ctx_.path.grip(t));
+    if (b.kind == BodyKind::Object) {
+      const int h = held_in_window_[static_cast<size_t>(b.object)];
+      if (h >= 0) return framesAt(t).X_ST * ctx_.motion.holds()[static_cast<size_t>(h)].X_TO;
+    }
+    return window_X_[static_cast<size_t>(i)];
+  }
+
+  Attachment attachmentOf(int i) const {
+    if (ctx_.isMovingLink(i)) return ctx_.linkAttachment(i);
+    const Body& b = ctx_.bodies.body(i);
+    if (b.kind == BodyKind::Object) {
+      const int h = held_in_window_[static_cast<size_t>(b.object)];
+      if (h >= 0)
+        return ctx_.bounds.attach(
+            LinkGeometry::kToolFrame,
+            MotionBounds::heldRadius(b.geometry.localBounds(),
+                                     ctx_.motion.holds()[static_cast<size_t>(h)].X_TO));
+    }
+    return Attachment{};
+  }
+
+  DistanceAt distanceOf(const BodyPair& p) const {
+    return [this, p](double t) {
+      const collision::DistanceResult d =
+          collision::distance(ctx_.bodies.body(p.a).geometry, poseAt(p.a, t),
+                              ctx_.bodies.body(p.b).geometry, poseAt(p.b, t), true);
+      return PairSample{t, d.distance, d.p_A, d.p_B};
+    };
+  }
+
+  BoundOver boundOf(const BodyPair& p, const std::vector<Attachment>& att) const {
+    const Attachment A = att[static_cast<size_t>(p.a)], B = att[static_cast<size_t>(p.b)];
+    return [this, A, B](double t0, double t1) {
+      return ctx_.bounds.pairBound(ctx_.path, A, B, t0, t1);
+    };
+  }
+
+  // The window's part of the clearance curve: at every moment some counted pair was sampled,
+  // the smallest distance among the pairs the check counts there. A pair of normal proximity
+  // counts throughout (linear between its samples); a pair of expected proximity only at its
+  // samples that penetrate beyond the collision depth, as the events count it.
+  void addToCurve(const std::vector<Swept>& swept) {
+    std::vector<CurveSample>& curve = out_.curve;
+    std::vector<double> ts;
+    for (const Swept& sw : swept)
+      for (const PairSample& smp : sw.res.samples)
+        if (sw.cls == Contact::Normal || smp.d < -ctx_.collision_depth) ts.push_back(smp.t);
+    std::sort(ts.begin(), ts.end());
+    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+    for (double t : ts) {
+      if (!curve.empty() && t <= curve.back().t) continue;
+      CurveSample c;
+      c.t = t;
+      c.distance = std::numeric_limits<double>::infinity();
+      for (const Swept& sw : swept) {
+        const std::vector<PairSample>& v = sw.res.samples;
+        double d = std::numeric_limits<double>::infinity();
+        if (sw.cls == Contact::Normal) {
+          const auto it = std::lower_bound(v.begin(), v.end(), t,
+                                           [](const PairSample& a, double x) { return a.t < x; });
+          if (it == v.end()) continue;
+          if (it->t == t || it == v.begin()) {
+            d = it->d;
+          } else {
+            const PairSample& a = *(it - 1);
+            d = a.d + (it->d - a.d) * (t - a.t) / (it->t - a.t);
+          }
+        } else {
+          for (const PairSample& smp : v)
+            if (smp.t == t && smp.d < -ctx_.collision_depth) d = smp.d;
+        }
+        if (d < c.distance)
+          c.distance = d,
+          c.bodies = {ctx_.bodies.body(sw.pair.a).name, ctx_.bodies.body(sw.pair.b).name};
+      }
+      if (std::isfinite(c.distance)) curve.push_back(std::move(c));
+    }
+  }
+
+  const VetContext& ctx_;
+  collision::CollisionWorld world_;
+  SweepStage out_;
+  std::vector<int> held_in_window_;  ///< per object: the hold carrying it in the window, or -1
+  collision::BodyPoses window_X_;    ///< every body at the start of the window being swept
+  mutable double fk_t_ = std::numeric_limits<double>::quiet_NaN();
+  mutable FkFrames fk_;
+};
+
+}  // namespace
+
+SweepStage sweepPath(const VetContext& ctx) { return PathSweep(ctx).run(); }
+
+}  // namespace olp::vet
