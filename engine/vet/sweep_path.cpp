@@ -20,7 +20,8 @@ using collision::BodyPair;
 /// s: windows shorter than this (breakpoints that coincide but for rounding) are not swept.
 constexpr double kShortestWindow = 1e-12;
 /// Above the clearance, a window's smallest clearance is reported to the tolerance plus this
-/// fraction of how far it lies above the clearance (bound.md, "accuracy above the clearance").
+/// fraction of how far it lies above the clearance (docs/vetting.md, "The continuous check
+/// and its guarantee").
 constexpr double kSlackGrowth = 0.1;
 
 /// One pair swept over one window.

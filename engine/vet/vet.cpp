@@ -9,6 +9,7 @@
 #include "engine/core/error.hpp"
 #include "engine/path/motion.hpp"
 #include "engine/physics/physics.hpp"
+#include "engine/vet/controller.hpp"
 #include "engine/vet/expected.hpp"
 #include "engine/vet/stages.hpp"
 
@@ -67,6 +68,7 @@ VetResult vetProgramTraced(const Cell& cell, const Program& program, const VetSe
   r.placements = std::move(placed.placements);
   append(r.findings, std::move(placed.findings));
   append(r.findings, checkPoints(ctx));
+  append(r.findings, controllerFindings(robot, program, ctx.path));
   append(r.findings, checkJointRanges(ctx));
   SweepStage swept = sweepPath(ctx);
   append(r.findings, eventFindings(ctx, swept.tracks));
