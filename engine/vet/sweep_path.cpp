@@ -8,6 +8,7 @@
 #include "engine/collision/world.hpp"
 #include "engine/robot/kinematics.hpp"
 #include "engine/vet/stages.hpp"
+#include "engine/vet/workers.hpp"
 
 namespace olp::vet {
 
@@ -19,6 +20,12 @@ using collision::BodyPair;
 
 /// s: windows shorter than this (breakpoints that coincide but for rounding) are not swept.
 constexpr double kShortestWindow = 1e-12;
+/// mm a body may travel in one window: a window between two breakpoints is split in halves
+/// while some body may travel more, so that the boxes grown by that travel stay close to the
+/// path and far clutter is never proposed.
+constexpr double kWindowTravel = 50.0;
+/// s: no window is split shorter.
+constexpr double kMinWindow = 1e-3;
 /// Above the clearance, a window's smallest clearance is reported to the tolerance plus this
 /// fraction of how far it lies above the clearance (docs/vetting.md, "The continuous check
 /// and its guarantee").
@@ -41,8 +48,9 @@ class PathSweep {
     const std::vector<double> bps = path.breakpoints();
     const std::vector<bool> skip = segmentsNotSwept();
     const Attachment still;
-    const double reach = ctx_.checks.clearance + ctx_.settings.horizon;
     const int n = ctx_.bodies.size();
+    Workers workers(ctx_.settings.jobs);
+    fk_.assign(static_cast<size_t>(workers.size()), FkCache{});
     for (size_t w = 1; w < bps.size(); ++w) {
       const double wa = bps[w - 1], wb = bps[w];
       if (wb - wa <= kShortestWindow) continue;
@@ -56,70 +64,108 @@ class PathSweep {
         if (tm >= h.t_grasp && tm < h.t_release)
           held_in_window_[static_cast<size_t>(h.object)] = static_cast<int>(hi);
       }
-      window_X_ = ctx_.bodies.poses(ctx_.motion.stateAt(wa));
-      const collision::BodyPoses& X = window_X_;
       std::vector<Attachment> att(static_cast<size_t>(n));
-      std::vector<double> moved(static_cast<size_t>(n), 0.0);
-      double max_moved = 0;
+      std::vector<int> moving;
       for (int i = 0; i < n; ++i) {
         att[static_cast<size_t>(i)] = attachmentOf(i);
-        moved[static_cast<size_t>(i)] =
-            ctx_.bounds.pairBound(path, att[static_cast<size_t>(i)], still, wa, wb);
-        max_moved = std::max(max_moved, moved[static_cast<size_t>(i)]);
+        if (att[static_cast<size_t>(i)].frame > 0) moving.push_back(i);
       }
-      std::vector<Swept> swept;
-      for (const BodyPair& p : world_.candidatePairs(X, reach + 2 * max_moved)) {
-        const double ma = moved[static_cast<size_t>(p.a)], mb = moved[static_cast<size_t>(p.b)];
-        if (ma <= 0 && mb <= 0) continue;
-        // Boxes grown by each body's own motion bound.
-        Eigen::AlignedBox3d ba = collision::bodyBounds(ctx_.bodies.body(p.a), X[static_cast<size_t>(p.a)]);
-        Eigen::AlignedBox3d bb = collision::bodyBounds(ctx_.bodies.body(p.b), X[static_cast<size_t>(p.b)]);
-        ba.min().array() -= ma;
-        ba.max().array() += ma;
-        bb.min().array() -= mb;
-        bb.max().array() += mb;
-        if (ba.exteriorDistance(bb) > reach) continue;
-        const Contact cls = ctx_.expected.over(p, wa, wb);
-        if (cls == Contact::Skip) continue;
-        Swept sw{p, cls, {}, {}};
-        sw.req.t0 = wa;
-        sw.req.t1 = wb;
-        sw.req.threshold = cls == Contact::Expected ? 0.0 : ctx_.checks.clearance;
-        sw.req.accuracy = ctx_.accuracy;
-        if (auto it = out_.tracks.find(p); it != out_.tracks.end() && !it->second.samples.empty())
-          sw.req.start = it->second.samples.back();
-        sw.res = sweepPair(sw.req, distanceOf(p), boundOf(p, att));
-        swept.push_back(std::move(sw));
-        ++out_.pairs_swept;
-      }
-      // The window's smallest clearance, accurate: every pair refined against it.
-      double target = std::numeric_limits<double>::infinity();
-      for (const Swept& sw : swept)
-        if (sw.cls == Contact::Normal)
-          for (const PairSample& smp : sw.res.samples) target = std::min(target, smp.d);
-      // A clearance that is no finding is reported to the tolerance (growing above the
-      // clearance), a finding to the finer sweep accuracy.
-      const double slack = target < ctx_.checks.clearance
-                               ? ctx_.accuracy
-                               : ctx_.checks.tolerance + kSlackGrowth * (target - ctx_.checks.clearance);
-      for (Swept& sw : swept) {
-        if (sw.cls == Contact::Normal && std::isfinite(target))
-          refineToTarget(sw.res, sw.req, distanceOf(sw.pair), boundOf(sw.pair, att), target, slack);
-        out_.queries += sw.res.queries;
-        Track& tr = out_.tracks[sw.pair];
-        for (const PairSample& smp : sw.res.samples) {
-          if (!tr.samples.empty() && smp.t <= tr.samples.back().t) continue;
-          tr.samples.push_back(smp);
-          tr.thresholds.push_back(sw.req.threshold);
-          tr.expected.push_back(sw.cls == Contact::Expected);
+      // The travel bound of every body over [a, b] (0 for what does not move with the robot).
+      auto travel = [&](double a, double b, std::vector<double>& moved) {
+        moved.assign(static_cast<size_t>(n), 0.0);
+        double most = 0;
+        for (int i : moving) {
+          moved[static_cast<size_t>(i)] = ctx_.bounds.pairBound(path, att[static_cast<size_t>(i)], still, a, b);
+          most = std::max(most, moved[static_cast<size_t>(i)]);
         }
+        return most;
+      };
+      std::vector<double> moved;
+      std::vector<std::pair<double, double>> todo = {{wa, wb}};
+      while (!todo.empty()) {
+        const auto [a, b] = todo.back();
+        todo.pop_back();
+        const double most = travel(a, b, moved);
+        if (most > kWindowTravel && b - a > kMinWindow) {
+          const double m = 0.5 * (a + b);
+          todo.push_back({m, b});
+          todo.push_back({a, m});  // earlier half first
+          continue;
+        }
+        sweepWindow(a, b, tm, att, moved, most, workers);
       }
-      addToCurve(swept);
     }
     return std::move(out_);
   }
 
  private:
+  // One window: the pairs that can come within reach, each swept on a worker; each pair's
+  // result depends on the pair alone and the results are read in the broadphase's order, so
+  // the report does not depend on the number of workers. Expected contact is asked at `tm`,
+  // the middle of the breakpoints' window the window lies in.
+  void sweepWindow(double wa, double wb, double tm, const std::vector<Attachment>& att,
+                   const std::vector<double>& moved, double max_moved, Workers& workers) {
+    const double reach = ctx_.checks.clearance + ctx_.settings.horizon;
+    window_X_ = ctx_.bodies.poses(ctx_.motion.stateAt(wa));
+    const collision::BodyPoses& X = window_X_;
+    std::vector<Swept> swept;
+    for (const BodyPair& p : world_.candidatePairs(X, reach + 2 * max_moved)) {
+      const double ma = moved[static_cast<size_t>(p.a)], mb = moved[static_cast<size_t>(p.b)];
+      if (ma <= 0 && mb <= 0) continue;
+      // Boxes grown by each body's own motion bound.
+      Eigen::AlignedBox3d ba = collision::bodyBounds(ctx_.bodies.body(p.a), X[static_cast<size_t>(p.a)]);
+      Eigen::AlignedBox3d bb = collision::bodyBounds(ctx_.bodies.body(p.b), X[static_cast<size_t>(p.b)]);
+      ba.min().array() -= ma;
+      ba.max().array() += ma;
+      bb.min().array() -= mb;
+      bb.max().array() += mb;
+      if (ba.exteriorDistance(bb) > reach) continue;
+      const Contact cls = ctx_.expected.at(p, tm);
+      if (cls == Contact::Skip) continue;
+      Swept sw{p, cls, {}, {}};
+      sw.req.t0 = wa;
+      sw.req.t1 = wb;
+      sw.req.threshold = cls == Contact::Expected ? 0.0 : ctx_.checks.clearance;
+      sw.req.accuracy = ctx_.accuracy;
+      if (auto it = out_.tracks.find(p); it != out_.tracks.end() && !it->second.samples.empty())
+        sw.req.start = it->second.samples.back();
+      swept.push_back(std::move(sw));
+      ++out_.pairs_swept;
+    }
+    workers.run(swept.size(), [&](size_t k, int worker) {
+      Swept& sw = swept[k];
+      sw.res = sweepPair(sw.req, distanceOf(sw.pair, worker), boundOf(sw.pair, att));
+    });
+    // The window's smallest clearance, accurate: every pair refined against it.
+    double target = std::numeric_limits<double>::infinity();
+    for (const Swept& sw : swept)
+      if (sw.cls == Contact::Normal)
+        for (const PairSample& smp : sw.res.samples) target = std::min(target, smp.d);
+    // A clearance that is no finding is reported to the tolerance (growing above the
+    // clearance), a finding to the finer sweep accuracy.
+    const double slack = target < ctx_.checks.clearance
+                             ? ctx_.accuracy
+                             : ctx_.checks.tolerance + kSlackGrowth * (target - ctx_.checks.clearance);
+    if (std::isfinite(target))
+      workers.run(swept.size(), [&](size_t k, int worker) {
+        Swept& sw = swept[k];
+        if (sw.cls == Contact::Normal)
+          refineToTarget(sw.res, sw.req, distanceOf(sw.pair, worker), boundOf(sw.pair, att), target,
+                         slack);
+      });
+    for (Swept& sw : swept) {
+      out_.queries += sw.res.queries;
+      Track& tr = out_.tracks[sw.pair];
+      for (const PairSample& smp : sw.res.samples) {
+        if (!tr.samples.empty() && smp.t <= tr.samples.back().t) continue;
+        tr.samples.push_back(smp);
+        tr.thresholds.push_back(sw.req.threshold);
+        tr.expected.push_back(sw.cls == Contact::Expected);
+      }
+    }
+    addToCurve(swept);
+  }
+
   // Per segment (in Path::segments() order): whether it starts, passes or ends at a point
   // whose joint values are out of their ranges.
   std::vector<bool> segmentsNotSwept() const {
@@ -140,21 +186,24 @@ class PathSweep {
     return out;
   }
 
-  const FkFrames& framesAt(double t) const {
-    if (t != fk_t_) {
-      fk_t_ = t;
-      forwardKinematics(ctx_.model, ctx_.path.q(t), ctx_.robot.X_SB, ctx_.robot.X_WT, fk_);
+  // The robot's frames at time t, cached per worker thread (a pair's samples come in runs
+  // at the same t for both of its bodies).
+  const FkFrames& framesAt(double t, int worker) const {
+    FkCache& c = fk_[static_cast<size_t>(worker)];
+    if (t != c.t) {
+      c.t = t;
+      forwardKinematics(ctx_.model, ctx_.path.q(t), ctx_.robot.X_SB, ctx_.robot.X_WT, c.frames);
     }
-    return fk_;
+    return c.frames;
   }
 
   // Body i's geometry frame at time t within the current window.
-  Pose poseAt(int i, double t) const {
+  Pose poseAt(int i, double t, int worker) const {
     const Body& b = ctx_.bodies.body(i);
-    if (ctx_.isMovingLink(i)) return geometryPose(ctx_.bodies.link(i), framesAt(t), ctx_.path.grip(t));
+    if (ctx_.isMovingLink(i)) return geometryPose(ctx_.bodies.link(i), framesAt(t, worker), ctx_.path.grip(t));
     if (b.kind == BodyKind::Object) {
       const int h = held_in_window_[static_cast<size_t>(b.object)];
-      if (h >= 0) return framesAt(t).X_ST * ctx_.motion.holds()[static_cast<size_t>(h)].X_TO;
+      if (h >= 0) return framesAt(t, worker).X_ST * ctx_.motion.holds()[static_cast<size_t>(h)].X_TO;
     }
     return window_X_[static_cast<size_t>(i)];
   }
@@ -173,11 +222,11 @@ class PathSweep {
     return Attachment{};
   }
 
-  DistanceAt distanceOf(const BodyPair& p) const {
-    return [this, p](double t) {
+  DistanceAt distanceOf(const BodyPair& p, int worker) const {
+    return [this, p, worker](double t) {
       const collision::DistanceResult d =
-          collision::distance(ctx_.bodies.body(p.a).geometry, poseAt(p.a, t),
-                              ctx_.bodies.body(p.b).geometry, poseAt(p.b, t), true);
+          collision::distance(ctx_.bodies.body(p.a).geometry, poseAt(p.a, t, worker),
+                              ctx_.bodies.body(p.b).geometry, poseAt(p.b, t, worker), true);
       return PairSample{t, d.distance, d.p_A, d.p_B};
     };
   }
@@ -236,8 +285,11 @@ class PathSweep {
   SweepStage out_;
   std::vector<int> held_in_window_;  ///< per object: the hold carrying it in the window, or -1
   collision::BodyPoses window_X_;    ///< every body at the start of the window being swept
-  mutable double fk_t_ = std::numeric_limits<double>::quiet_NaN();
-  mutable FkFrames fk_;
+  struct FkCache {
+    double t = std::numeric_limits<double>::quiet_NaN();
+    FkFrames frames;
+  };
+  mutable std::vector<FkCache> fk_;  ///< one per worker
 };
 
 }  // namespace

@@ -22,6 +22,7 @@ void VetSettings::validate() const {
   if (!(horizon >= 0)) throw InputError("horizon must not be negative");
   if (!(accuracy_fraction > 0 && accuracy_fraction < 1))
     throw InputError("accuracy fraction must lie in (0, 1)");
+  if (!(jobs >= 1 && jobs <= 256)) throw InputError("jobs must lie in 1..256");
 }
 
 namespace {
