@@ -29,9 +29,10 @@ list(APPEND OLP_TEST_SOURCES collision/distance_test.cpp collision/world_test.cp
 list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/line_test.cpp path/motion_test.cpp
      robots/rvm1_dialects_test.cpp)
 
-# engine/vet: the continuous check against dense sampling.
-list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp
-  vet/mesh_vet_test.cpp vet/controller_test.cpp vet/parallel_sweep_test.cpp)
+# engine/vet: the continuous check against dense sampling, expected contact, each stage, the
+# controller's reading of the points, the sweep on several threads.
+list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp vet/expected_test.cpp
+  vet/stages_test.cpp vet/mesh_vet_test.cpp vet/controller_test.cpp vet/parallel_sweep_test.cpp)
 
 # Scene expectations (engine/report/expect).
 list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
