@@ -23,6 +23,18 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Bullet in double precision (workcell coordinates are in mm): the package's float64 build,
+# found by its config file wherever the system keeps it. Its config sets variables only, so
+# one interface target carries its headers and definitions to the two parts that use it.
+find_package(Bullet REQUIRED CONFIG CONFIGS BulletConfig-float64.cmake)
+add_library(olp_bullet INTERFACE)
+foreach(dir IN LISTS BULLET_INCLUDE_DIRS)
+  if(NOT IS_ABSOLUTE "${dir}")
+    set(dir "${BULLET_ROOT_DIR}/${dir}")
+  endif()
+  target_include_directories(olp_bullet SYSTEM INTERFACE "${dir}")
+endforeach()
+target_compile_definitions(olp_bullet INTERFACE ${BULLET_DEFINITIONS})
 # The studio's server: websocketpp and standalone asio, header-only (tools/studio).
 find_path(WEBSOCKETPP_INCLUDE_DIR websocketpp/server.hpp REQUIRED)
 find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
