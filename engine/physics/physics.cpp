@@ -544,7 +544,11 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       if (mode[u] == Mode::Frozen) lo = frozen_box[u].first, hi = frozen_box[u].second;
       else w.objectBox(i, lo, hi);
       bool passed = false;  // the hand passes through it within the tick
-      for (const Span& sp : ignore) passed = passed || (sp.object == i && sp.t0 <= t1 && sp.t1 >= t0);
+      for (const HandSpans& sp : ignore) {
+        if (sp.object != i) continue;
+        for (const vet::Span& h : {sp.spans.approach_grasp, sp.spans.retreat_release})
+          passed = passed || (h.t0 <= h.t1 && h.t0 <= t1 && h.t1 >= t0);
+      }
       for (const Mover& m : movers) {
         if (m.object == i || (m.hand && passed)) continue;
         bool apart = false;
