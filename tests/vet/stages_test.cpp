@@ -364,7 +364,8 @@ TEST(VetStages, PlacementsAgainstTheirSupportAndTheSettleThresholds) {
   // Half its 30 mm height down is off its support; 14 mm down is not, but below the floor is.
   EXPECT_EQ(p.findings[2].message,
             "block released at point 8 falls off its support, 20.0 mm down (drift 20.0 mm, tilt 1.0 deg)");
-  EXPECT_EQ(p.findings[3].message, "block released at point 8 tips over, beyond tip 15 deg (drift 10.0 mm, tilt 60.0 deg)");
+  EXPECT_EQ(p.findings[3].message,
+            "block released at point 8 tips over, beyond tip 15 deg (drift 10.0 mm, tilt 60.0 deg)");
   EXPECT_EQ(p.findings[4].message,
             "block released at point 8 ends below the floor (drift 30.0 mm, tilt 1.0 deg)");
   EXPECT_EQ(p.findings[2].severity, Severity::Fail);
