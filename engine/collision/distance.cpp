@@ -1,4 +1,5 @@
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
@@ -19,6 +20,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "engine/core/error.hpp"
@@ -32,6 +35,9 @@ struct Geometry::Impl {
   Eigen::AlignedBox3d local_bounds;              ///< in the geometry frame
   std::shared_ptr<fcl::CollisionGeometryd> fcl;  ///< empty for the half-space
   Pose X_GF = Pose::Identity();                  ///< FCL's centred frame in the geometry frame
+  /// A mesh that is the closed surface of a convex solid (a BYU block, an STL hexagon): its
+  /// penetration depth is measured as for a convex primitive, on its hull.
+  bool convex_mesh = false;
 };
 
 namespace {
@@ -42,12 +48,49 @@ using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
 constexpr double kFloorReach = 1e7;
 constexpr double kFloorDepth = 1e4;
 
+// Past this many vertex-plane tests a mesh is not examined for convexity (it is measured as
+// any mesh is); CAD parts of that size are seldom convex.
+constexpr double kMaxConvexityTests = 4e6;
+
+// Whether `mesh` is the closed surface of a convex solid: every edge shared by exactly two
+// triangles, and every vertex on one side of (or on) every triangle's plane.
+bool closedConvex(const TriangleMesh& mesh) {
+  const double n_tests = static_cast<double>(mesh.triangles.size()) *
+                         static_cast<double>(mesh.vertices.size());
+  if (mesh.triangles.size() < 4 || n_tests > kMaxConvexityTests) return false;
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+  for (const auto& [e, n] : edges)
+    if (n != 2) return false;
+  const double eps = 1e-6 * std::max(1.0, meshBounds(mesh).diagonal().norm());  // mm
+  for (const auto& t : mesh.triangles) {
+    const Vec3& a = mesh.vertices[static_cast<size_t>(t[0])];
+    const Vec3 n = (mesh.vertices[static_cast<size_t>(t[1])] - a)
+                       .cross(mesh.vertices[static_cast<size_t>(t[2])] - a);
+    if (n.norm() < 1e-12) return false;  // a degenerate triangle: leave it to the general case
+    const Vec3 u = n.normalized();
+    bool above = false, below = false;
+    for (const Vec3& v : mesh.vertices) {
+      const double d = u.dot(v - a);
+      above = above || d > eps;
+      below = below || d < -eps;
+    }
+    if (above && below) return false;
+  }
+  return true;
+}
+
 std::shared_ptr<const Geometry::Impl> makeMesh(const TriangleMesh& mesh) {
   if (mesh.empty()) throw InputError("collision: an empty mesh has no surface to measure");
   auto impl = std::make_shared<Geometry::Impl>();
   impl->kind = Geometry::Kind::Mesh;
   impl->mesh = mesh;
   impl->local_bounds = meshBounds(mesh);
+  impl->convex_mesh = closedConvex(mesh);
   auto bvh = std::make_shared<Bvh>();
   std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
   std::vector<fcl::Triangle> tris;
@@ -331,6 +374,56 @@ DistanceResult penetration(const Geometry& a, const fcl::Transform3d& tf_a, cons
   return r;
 }
 
+// A convex body for Bullet's GJK/EPA: a primitive, or a convex mesh's hull (margin 0).
+std::unique_ptr<btConvexShape> bulletConvex(const Geometry::Impl& g) {
+  if (g.kind != Geometry::Kind::Mesh) return bulletShape(g.shape);
+  auto hull = std::make_unique<btConvexHullShape>();
+  for (const Vec3& v : g.mesh.vertices) hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);
+  hull->recalcLocalAabb();
+  hull->setMargin(0);
+  return hull;
+}
+
+bool collides(const Geometry::Impl& ga, const fcl::Transform3d& tf_a, const Geometry::Impl& gb,
+              const fcl::Transform3d& tf_b) {
+  fcl::CollisionRequestd creq(1, false);
+  creq.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::CollisionResultd cres;
+  fcl::collide(ga.fcl.get(), tf_a, gb.fcl.get(), tf_b, creq, cres);
+  return cres.isCollision();
+}
+
+// The depth of two convex bodies in contact, at least one of them a convex mesh, from
+// Bullet's GJK/EPA on the mesh's hull; certified as for two primitives, by moving A out along
+// the normal by the depth (and a hair) and finding no contact left. Empty where EPA gives no
+// such answer.
+std::optional<DistanceResult> hullPenetration(const Geometry::Impl& ga, const fcl::Transform3d& tf_a,
+                                              const Geometry::Impl& gb,
+                                              const fcl::Transform3d& tf_b) {
+  auto sa = bulletConvex(ga), sb = bulletConvex(gb);
+  btVoronoiSimplexSolver simplex;
+  btGjkEpaPenetrationDepthSolver epa;
+  btGjkPairDetector gjk(sa.get(), sb.get(), &simplex, &epa);
+  btDiscreteCollisionDetectorInterface::ClosestPointInput in;
+  in.m_transformA = bulletTransform(tf_a);
+  in.m_transformB = bulletTransform(tf_b);
+  btPointCollector out;
+  gjk.getClosestPoints(in, out, nullptr);
+  if (!out.m_hasResult) return std::nullopt;
+  const Vec3 n(out.m_normalOnBInWorld.x(), out.m_normalOnBInWorld.y(), out.m_normalOnBInWorld.z());
+  if (!n.allFinite() || std::abs(n.norm() - 1) > 1e-6) return std::nullopt;
+  const Vec3 p_B(out.m_pointInWorld.x(), out.m_pointInWorld.y(), out.m_pointInWorld.z());
+  const double depth = std::max(0.0, -static_cast<double>(out.m_distance));
+  fcl::Transform3d moved = tf_a;
+  moved.translation() += (depth + 1e-6) * n;
+  if (collides(ga, moved, gb, tf_b)) return std::nullopt;
+  DistanceResult r;
+  r.distance = -depth;
+  r.p_B = p_B;
+  r.p_A = p_B - depth * n;
+  return r;
+}
+
 }  // namespace
 
 namespace {
@@ -464,6 +557,15 @@ DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, 
     fcl::CollisionResultd cres;
     fcl::collide(ga.fcl.get(), tf_a, gb.fcl.get(), tf_b, creq, cres);
     if (cres.isCollision()) {
+      // Two convex solids, one of them a convex mesh (blocks stacked face to face): the depth
+      // of their hulls, exact, where the triangle contacts give a meaningless one.
+      const bool a_hull = a.convex() || ga.convex_mesh, b_hull = b.convex() || gb.convex_mesh;
+      if (a_hull && b_hull) {
+        if (std::optional<DistanceResult> h = hullPenetration(ga, tf_a, gb, tf_b)) {
+          if (!signed_distance) h->distance = 0;
+          return *h;
+        }
+      }
       r.distance = 0;
       double depth = 0;
       // FCL 0.7's triangle contacts carry a depth of either sign (negative against a sphere)

@@ -30,7 +30,9 @@ class Geometry {
   static Geometry halfSpace();
 
   Kind kind() const;
-  /// Box, cylinder, sphere: exact signed distances and penetration depths.
+  /// Box, cylinder, sphere: exact signed distances and penetration depths. (A mesh that is the
+  /// closed surface of a convex solid gets exact depths too, from its hull, against another
+  /// convex body; it is still not `convex()`.)
   bool convex() const;
   /// The axis-aligned box in {S} that holds the geometry placed at X_SG (exact for
   /// primitives, the placed local box for meshes, a very large slab for the half-space).
@@ -61,7 +63,8 @@ struct DistanceResult {
   /// (for a mesh pair, both are the contact point).
   Vec3 p_A = Vec3::Zero(), p_B = Vec3::Zero();
   /// False for a pair with a mesh: there `distance` <= 0 means the surfaces cross, and its
-  /// depth is only FCL's contact estimate (it may be 0). A primitive wholly inside a closed
+  /// depth is only FCL's contact estimate (it may be 0). True again where both are convex
+  /// solids (a primitive or a closed convex mesh): their depth is measured on the hulls. A primitive wholly inside a closed
   /// mesh, crossing no triangle, reads as a positive distance to the surface.
   bool penetration_exact = true;
 };

@@ -368,9 +368,18 @@ TEST(CollisionDistance, BoxMeshMeasuresLikeTheBoxPrimitive) {
   EXPECT_EQ(checked, 60);
 }
 
+// Two 40 mm cubes 100 mm apart as one mesh: a closed surface, but not of a convex solid.
+TriangleMesh twoCubes() {
+  TriangleMesh m = primitiveMesh(Shape::makeBox(40, 40, 40));
+  const TriangleMesh other = m;
+  const int n = static_cast<int>(m.vertices.size());
+  for (const Vec3& v : other.vertices) m.vertices.push_back(v + Vec3(100, 0, 0));
+  for (const auto& t : other.triangles) m.triangles.push_back(t + Eigen::Vector3i(n, n, n));
+  return m;
+}
+
 TEST(CollisionDistance, MeshPenetrationIsNegativeButNotExact) {
-  const Shape box = Shape::makeBox(40, 40, 40);
-  const Geometry mesh = Geometry::fromMesh(primitiveMesh(box));
+  const Geometry mesh = Geometry::fromMesh(twoCubes());
   const Geometry sphere = Geometry::fromShape(Shape::makeSphere(10));
   // The sphere's centre 5 mm inside the box's top face.
   const DistanceResult r =
@@ -386,6 +395,47 @@ TEST(CollisionDistance, MeshPenetrationIsNegativeButNotExact) {
   EXPECT_EQ(distance(mesh, Pose::Identity(), sphere, Pose(Eigen::Translation3d(0, 0, 25)), false)
                 .distance,
             0.0);
+}
+
+// A closed convex mesh (a BYU block) in contact with another convex body is measured on its
+// hull, as the primitive is: blocks stacked face to face touch, they do not read as one block
+// deep inside the other.
+TEST(CollisionDistance, ConvexMeshesInContactMeasureLikeTheirPrimitives) {
+  const Shape cube = Shape::makeBox(30, 30, 30);
+  const Geometry prim = Geometry::fromShape(cube);
+  const Geometry mesh = Geometry::fromMesh(primitiveMesh(cube));
+  const auto at = [](double x, double y, double z) { return Pose(Eigen::Translation3d(x, y, z)); };
+  for (const double z : {30.0, 29.0, 25.5}) {
+    SCOPED_TRACE("the upper block's bottom at z = " + std::to_string(z));
+    const DistanceResult mm = distance(mesh, Pose::Identity(), mesh, at(3, -4, z));
+    const DistanceResult ref = distance(prim, Pose::Identity(), prim, at(3, -4, z));
+    EXPECT_NEAR(ref.distance, z - 30, 1e-6);
+    EXPECT_NEAR(mm.distance, z - 30, 1e-6);
+    EXPECT_TRUE(mm.penetration_exact);
+    EXPECT_NEAR(distance(mesh, Pose::Identity(), prim, at(3, -4, z)).distance, z - 30, 1e-6);
+    EXPECT_NEAR(distance(prim, Pose::Identity(), mesh, at(3, -4, z)).distance, z - 30, 1e-6);
+  }
+  // Random poses in contact: the mesh's depth is the primitive's, against boxes, cylinders,
+  // spheres and the other block as a mesh.
+  std::mt19937 rng(41);
+  int checked = 0;
+  for (int i = 0; i < 2000 && checked < 60; ++i) {
+    const Shape other = randomConvex(rng);
+    const Geometry g = Geometry::fromShape(other);
+    const Pose X_SA = randomPose(rng, 25), X_SB = randomPose(rng, 25);
+    const DistanceResult ref = distance(prim, X_SA, g, X_SB);
+    if (ref.distance >= 0 || !ref.penetration_exact) continue;
+    ++checked;
+    SCOPED_TRACE(other.describe() + " pair " + std::to_string(i));
+    const DistanceResult r = distance(mesh, X_SA, g, X_SB);
+    EXPECT_NEAR(r.distance, ref.distance, 1e-4);
+    EXPECT_TRUE(r.penetration_exact);
+    if (other.kind == Shape::Kind::Box) {
+      EXPECT_NEAR(distance(mesh, X_SA, Geometry::fromMesh(primitiveMesh(other)), X_SB).distance,
+                  ref.distance, 1e-4);
+    }
+  }
+  EXPECT_EQ(checked, 60);
 }
 
 TEST(CollisionDistance, BoundsHoldTheSurfaceTightly) {
