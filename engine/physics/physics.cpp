@@ -1,5 +1,6 @@
 #include "engine/physics/physics.hpp"
 
+#include <LinearMath/btConvexHullComputer.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
@@ -95,8 +96,24 @@ void makeShape(Item& it, const Shape& s, bool concave) {
         for (const auto& t : m.triangles) it.triangles->addTriangle(v(t[0]), v(t[1]), v(t[2]));
         it.shape = std::make_unique<btBvhTriangleMeshShape>(it.triangles.get(), true);
       } else {
+        // Bullet puts a hull's margin outside its points (a box's inside its size): the hull
+        // is shrunk by the margin first, so that the part keeps its size and rests on its
+        // faces, not a margin above them.
+        std::vector<double> coords;
+        coords.reserve(3 * m.vertices.size());
+        for (size_t i = 0; i < m.vertices.size(); ++i) {
+          const btVector3 p = v(static_cast<int>(i));
+          coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+        }
+        btConvexHullComputer shrunk;
+        const double by = shrunk.compute(coords.data(), 3 * sizeof(double),
+                                         static_cast<int>(m.vertices.size()), kMargin, 0.25);
         auto hull = std::make_unique<btConvexHullShape>();
-        for (size_t i = 0; i < m.vertices.size(); ++i) hull->addPoint(v(static_cast<int>(i)), false);
+        if (by > 0 && shrunk.vertices.size() >= 4) {
+          for (int i = 0; i < shrunk.vertices.size(); ++i) hull->addPoint(shrunk.vertices[i], false);
+        } else {  // too thin to shrink: the points as they are
+          for (size_t i = 0; i < m.vertices.size(); ++i) hull->addPoint(v(static_cast<int>(i)), false);
+        }
         hull->recalcLocalAabb();
         it.shape = std::move(hull);
       }

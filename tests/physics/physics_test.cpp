@@ -134,6 +134,25 @@ TEST(Physics, RestPosesDoNotSinkIntoTheirSupport) {
   EXPECT_TRUE(o.disturbances.empty());
 }
 
+TEST(Physics, MeshPartsRestOnTheirFacesNotAMarginAbove) {
+  // RS's own form: three blocks from one BYU file stacked into a tower. A moving mesh is its
+  // convex hull in Bullet, whose margin lies outside its points: unshrunk, each block rested
+  // 0.2 mm above the one below, and the next block set down on it collided with it.
+  const Cell c = sceneCell("meshes/rs-tower");
+  const Program p = loadProgram(sceneFile("meshes/rs-tower", ".pts"));
+  Motion m(c, p, Path::build(c.robots[0].model, p));
+  const Outcome o = simulate(m, 2, 5);
+  ASSERT_EQ(o.settled.size(), 3u);
+  for (size_t i = 0; i < o.settled.size(); ++i) {
+    const Settled& st = o.settled[i];
+    EXPECT_TRUE(st.rested) << i;
+    // The parts stand at the identity pose in the file: the i-th block ends 30 i mm up.
+    EXPECT_NEAR(st.X_rest.translation().z(), 30.0 * static_cast<double>(i), 0.01) << i;
+    EXPECT_LT(st.tilt, 0.01) << i;
+  }
+  EXPECT_TRUE(o.disturbances.empty());
+}
+
 TEST(Physics, PartsAtRestFarFromWhatMovesCostNoSteps) {
   // The pallet task: 61 s of motion; the world is stepped only around the grasps and releases.
   const Cell c = sceneCell("pallet");
