@@ -5,8 +5,9 @@
 import { createView, View, RENDER_MODES } from './viewer.js';
 import { Timeline } from './timeline.js';
 import { StudioView } from './studio.js';
+import { Gizmo } from './gizmo.js';
 
-export { createView, View, Timeline, RENDER_MODES, StudioView };
+export { createView, View, Timeline, RENDER_MODES, StudioView, Gizmo };
 
 // Links the report's tables into the view: each finding's row seeks its worst moment, each
 // grasp its point, each placement the moment of release (where physics put the part).

@@ -9,13 +9,17 @@
 //   sv.setState(state);                            // each state the server pushes
 //   sv.showScene(doc, 'path' | 'vet');             // a computed or vetted path: play it
 //   sv.setMeasuring(true); sv.setMap(true); sv.say('refused: ...', true);
+//   sv.setGizmo(true);                             // the handle that drags the tool (gizmo.js)
 import { Group } from 'three';
 import { createView } from './viewer.js';
+import { Gizmo } from './gizmo.js';
 import { CLEARANCE_COLOURS, clearanceClass, pointMark, segmentMark, workspaceMark } from './marks.js';
 
 export class StudioView {
-  constructor(container, { api, height = 460 } = {}) {
+  constructor(container, { api, height = 460, wristCompensation = () => false } = {}) {
     this.api = api;
+    this.wristCompensation = wristCompensation;
+    this.gizmo = null;       // made when first asked for (it needs the renderer)
     this.view = createView(container, { controls: true, height, keys: 'view' });
     this.kind = null;        // what the view holds: 'cell' (the cell now), 'path', 'vet'
     this.state = null;
@@ -87,6 +91,7 @@ export class StudioView {
     this.posesKey = key;
     if (moved || this.kind === 'cell') this.view.setPoses(state.poses);
     this.drawPair(state.clearance);
+    this.gizmo?.setState(state);
     if (this.mapOn) this.requestMap();
   }
 
@@ -110,6 +115,15 @@ export class StudioView {
     this.notice.textContent = text || '';
     this.notice.className = 'olp-notice' + (text ? (refused ? ' refused' : ' ok') : '');
     if (text && !refused) this.noticeTimer = setTimeout(() => this.say(''), 4000);
+  }
+
+  // --- the tool gizmo: drag the tool point in {S} ------------------------------------------
+  setGizmo(on) {
+    if (!this.view.renderer) return;
+    if (!this.gizmo && on) this.gizmo = new Gizmo(this.view, { api: this.api, wristCompensation: this.wristCompensation });
+    if (!this.gizmo) return;
+    this.gizmo.setState(this.state);
+    this.gizmo.setEnabled(on);
   }
 
   // --- measuring: two points clicked on bodies, their distance --------------------------

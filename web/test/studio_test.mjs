@@ -8,7 +8,8 @@
 // Checks: the view draws every body of the cell; jogging with the joint sliders moves the
 // drawn arm to the engine's pose of those joints; COMPUTE plays the path to its end, where
 // every body is drawn as the engine has it; a second tab follows; a refusal shows over the
-// view; measuring reads the distance of two clicked points; the workspace map is drawn as
+// view; the gizmo moves the tool through the engine and a drag out of reach is refused;
+// measuring reads the distance of two clicked points; the workspace map is drawn as
 // the engine gave it; VET of a failing scene marks its findings on the timeline, and clicking
 // one seeks its worst moment and highlights its bodies. Screenshots go to DIR.
 import { spawn, execFileSync } from 'node:child_process';
@@ -139,6 +140,36 @@ try {
   await A.evaluate(() => window.olpStudio.api('/api/joints', { joints: [0, 200, 0, 0, 0] }));
   const notice = await A.evaluate(() => { const n = document.querySelector('#view3d .olp-notice'); return { text: n.textContent, shown: getComputedStyle(n).display !== 'none' }; });
   check(notice.shown && notice.text.startsWith('joint 2 (shoulder) would leave its range'), `a refusal shows over the view ("${notice.text}")`);
+
+  // The gizmo: its handle stands at the tool point; a drag of it 20 mm along X is asked of
+  // the engine (world jogs), and the state the engine gives has the tool there.
+  await A.click('#gizmo');
+  const state = async () => (await A.evaluate(() => window.olpStudio.api('/api/state'))).body;
+  const tp = (s) => [s.tool_pose[3], s.tool_pose[7], s.tool_pose[11]];
+  const s0 = await state();
+  const g0 = await A.evaluate(() => { const g = window.olpStudio.view.gizmo; return { at: g.position(), shown: g.helper.visible }; });
+  check(g0.shown && Math.max(...g0.at.map((v, i) => Math.abs(v - tp(s0)[i]))) < 1e-9,
+    `the gizmo shows at the tool point (${tp(s0).map((v) => v.toFixed(2)).join(' ')})`);
+  const want = [tp(s0)[0] + 20, tp(s0)[1], tp(s0)[2]];
+  const drag = await A.evaluate((p) => window.olpStudio.view.gizmo.dragTo(p), want);
+  const s1 = await state();
+  const moved = Math.max(...tp(s1).map((v, i) => Math.abs(v - want[i])));
+  check(drag.ok && moved < 0.1, `a drag of the gizmo 20 mm along X puts the engine's tool there (off by ${moved.toExponential(2)} mm; x ${tp(s0)[0].toFixed(2)} -> ${tp(s1)[0].toFixed(2)})`);
+  await A.waitForFunction((x) => Math.abs(window.olpStudio.snapshot().state.tool_pose[3] - x) < 1e-9, { timeout: 10000 }, tp(s1)[0]);
+  const g1 = await A.evaluate(() => window.olpStudio.view.gizmo.position());
+  const handDrawn = await A.evaluate(() => window.olpView.pose('rvm1.hand'));
+  check(Math.max(...g1.map((v, i) => Math.abs(v - tp(s1)[i]))) < 1e-9 && Math.abs(handDrawn[3] - s1.poses['rvm1.hand'][3]) < 1e-6,
+    'after the drag the handle is on the new tool point and the drawn hand is where the engine put it');
+  // A drag far out of reach is refused: the joints stay, the refusal shows over the view and
+  // in the message bar, and the handle goes back to the tool.
+  const far = await A.evaluate((p) => window.olpStudio.view.gizmo.dragTo(p), [want[0] + 3000, want[1], want[2]]);
+  const shown = await A.evaluate(() => ({ view: document.querySelector('#view3d .olp-notice').textContent, bar: document.getElementById('message').textContent, refused: document.getElementById('message').className, at: window.olpStudio.view.gizmo.position() }));
+  const s2 = await state();
+  check(!far.ok && far.error.startsWith('out of the workspace') && JSON.stringify(s2.joints) === JSON.stringify(s1.joints),
+    `a drag of the gizmo out of reach is refused and the joints stay (${far.error})`);
+  check(shown.view === far.error && shown.bar === far.error && shown.refused === 'refused' && Math.max(...shown.at.map((v, i) => Math.abs(v - tp(s1)[i]))) < 1e-9,
+    'the gizmo\'s refusal shows over the view and in the message bar, and the handle snaps back to the tool');
+  await A.click('#gizmo');
 
   // Measuring: two clicks on the arm and the table.
   await A.click('#measure');
