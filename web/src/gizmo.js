@@ -83,6 +83,7 @@ export class Gizmo {
   async release() {
     if (this.busy || !this.state) return { ok: false, error: 'busy' };
     const target = this.position();
+    this.lastTarget = target;   // where the last drag ended (mm, {S})
     this.busy = true;
     let result = { ok: true, error: null };
     try {

@@ -8,7 +8,8 @@
 // Checks: the view draws every body of the cell; jogging with the joint sliders moves the
 // drawn arm to the engine's pose of those joints; COMPUTE plays the path to its end, where
 // every body is drawn as the engine has it; a second tab follows; a refusal shows over the
-// view; the gizmo moves the tool through the engine and a drag out of reach is refused;
+// view; the gizmo moves the tool through the engine, a drag out of reach is refused, and a
+// mouse drag on its arrow does not turn the camera;
 // measuring reads the distance of two clicked points; the workspace map is drawn as
 // the engine gave it; VET of a failing scene marks its findings on the timeline, and clicking
 // one seeks its worst moment and highlights its bodies. Screenshots go to DIR.
@@ -169,6 +170,38 @@ try {
     `a drag of the gizmo out of reach is refused and the joints stay (${far.error})`);
   check(shown.view === far.error && shown.bar === far.error && shown.refused === 'refused' && Math.max(...shown.at.map((v, i) => Math.abs(v - tp(s1)[i]))) < 1e-9,
     'the gizmo\'s refusal shows over the view and in the message bar, and the handle snaps back to the tool');
+  // The same with the mouse: a drag on the handle's X arrow moves the tool along X only, and
+  // the camera does not turn with it. (The arrow points to whichever side of X faces the
+  // camera, so the drag goes along the arrow as drawn, by 40 px.)
+  const arrow = await A.evaluate(() => {
+    const v = window.olpView.view, g = window.olpStudio.view.gizmo;
+    g.helper.updateMatrixWorld(true);
+    const x = g.controls._gizmo.picker.translate.children.find((o) => o.name === 'X');
+    const project = (p) => {
+      const q = p.clone().project(v.camera);
+      const r = v.renderer.domElement.getBoundingClientRect();
+      return [r.left + ((q.x + 1) / 2) * r.width, r.top + ((1 - q.y) / 2) * r.height];
+    };
+    x.geometry.computeBoundingBox();  // the arrow's picking shape, its transform baked in
+    const centre = x.geometry.boundingBox.getCenter(new (v.camera.position.constructor)()).applyMatrix4(x.matrixWorld);
+    const a = project(g.handle.position), b = project(centre);
+    return { at: b, dir: [b[0] - a[0], b[1] - a[1]], camera: v.camera.position.toArray(), target: v.orbit.target.toArray() };
+  });
+  const len = Math.hypot(...arrow.dir);
+  await A.mouse.move(arrow.at[0], arrow.at[1]);
+  await A.mouse.down();
+  for (let k = 1; k <= 10; ++k)
+    await A.mouse.move(arrow.at[0] + (arrow.dir[0] / len) * 4 * k, arrow.at[1] + (arrow.dir[1] / len) * 4 * k);
+  await A.mouse.up();
+  await A.waitForFunction(() => { const g = window.olpStudio.view.gizmo; return g.lastTarget && !g.busy; }, { timeout: 10000 });
+  const s3 = await state();
+  const mouse = await A.evaluate(() => ({ target: window.olpStudio.view.gizmo.lastTarget, camera: window.olpView.view.camera.position.toArray(), orbit: window.olpView.view.orbit.target.toArray() }));
+  const off = Math.max(...tp(s3).map((v, i) => Math.abs(v - mouse.target[i])));
+  const still = Math.max(...mouse.camera.map((v, i) => Math.abs(v - arrow.camera[i])), ...mouse.orbit.map((v, i) => Math.abs(v - arrow.target[i])));
+  check(Math.abs(tp(s3)[0] - tp(s1)[0]) > 1 && Math.abs(tp(s3)[1] - tp(s1)[1]) < 0.1 && Math.abs(tp(s3)[2] - tp(s1)[2]) < 0.1 && off < 0.1,
+    `a mouse drag on the gizmo's X arrow moves the engine's tool along X to where the handle was let go (x ${tp(s1)[0].toFixed(2)} -> ${tp(s3)[0].toFixed(2)}, off by ${off.toExponential(2)} mm)`);
+  check(still < 1e-9, `the camera does not turn while the gizmo is dragged (moved ${still.toExponential(2)} mm)`);
+  await A.screenshot({ path: path.join(args.out, 'studio-gizmo.png') });
   await A.click('#gizmo');
 
   // Measuring: two clicks on the arm and the table.
