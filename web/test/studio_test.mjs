@@ -8,7 +8,9 @@
 // Checks: the view draws every body of the cell; jogging with the joint sliders moves the
 // drawn arm to the engine's pose of those joints; COMPUTE plays the path to its end, where
 // every body is drawn as the engine has it; a second tab follows; a refusal shows over the
-// view; measuring reads the distance of two clicked points; the workspace map is drawn as
+// view; the gizmo moves the tool through the engine, a drag out of reach is refused, and a
+// mouse drag on its arrow does not turn the camera;
+// measuring reads the distance of two clicked points; the workspace map is drawn as
 // the engine gave it; VET of a failing scene marks its findings on the timeline, and clicking
 // one seeks its worst moment and highlights its bodies. Screenshots go to DIR.
 import { spawn, execFileSync } from 'node:child_process';
@@ -139,6 +141,68 @@ try {
   await A.evaluate(() => window.olpStudio.api('/api/joints', { joints: [0, 200, 0, 0, 0] }));
   const notice = await A.evaluate(() => { const n = document.querySelector('#view3d .olp-notice'); return { text: n.textContent, shown: getComputedStyle(n).display !== 'none' }; });
   check(notice.shown && notice.text.startsWith('joint 2 (shoulder) would leave its range'), `a refusal shows over the view ("${notice.text}")`);
+
+  // The gizmo: its handle stands at the tool point; a drag of it 20 mm along X is asked of
+  // the engine (world jogs), and the state the engine gives has the tool there.
+  await A.click('#gizmo');
+  const state = async () => (await A.evaluate(() => window.olpStudio.api('/api/state'))).body;
+  const tp = (s) => [s.tool_pose[3], s.tool_pose[7], s.tool_pose[11]];
+  const s0 = await state();
+  const g0 = await A.evaluate(() => { const g = window.olpStudio.view.gizmo; return { at: g.position(), shown: g.helper.visible }; });
+  check(g0.shown && Math.max(...g0.at.map((v, i) => Math.abs(v - tp(s0)[i]))) < 1e-9,
+    `the gizmo shows at the tool point (${tp(s0).map((v) => v.toFixed(2)).join(' ')})`);
+  const want = [tp(s0)[0] + 20, tp(s0)[1], tp(s0)[2]];
+  const drag = await A.evaluate((p) => window.olpStudio.view.gizmo.dragTo(p), want);
+  const s1 = await state();
+  const moved = Math.max(...tp(s1).map((v, i) => Math.abs(v - want[i])));
+  check(drag.ok && moved < 0.1, `a drag of the gizmo 20 mm along X puts the engine's tool there (off by ${moved.toExponential(2)} mm; x ${tp(s0)[0].toFixed(2)} -> ${tp(s1)[0].toFixed(2)})`);
+  await A.waitForFunction((x) => Math.abs(window.olpStudio.snapshot().state.tool_pose[3] - x) < 1e-9, { timeout: 10000 }, tp(s1)[0]);
+  const g1 = await A.evaluate(() => window.olpStudio.view.gizmo.position());
+  const handDrawn = await A.evaluate(() => window.olpView.pose('rvm1.hand'));
+  check(Math.max(...g1.map((v, i) => Math.abs(v - tp(s1)[i]))) < 1e-9 && Math.abs(handDrawn[3] - s1.poses['rvm1.hand'][3]) < 1e-6,
+    'after the drag the handle is on the new tool point and the drawn hand is where the engine put it');
+  // A drag far out of reach is refused: the joints stay, the refusal shows over the view and
+  // in the message bar, and the handle goes back to the tool.
+  const far = await A.evaluate((p) => window.olpStudio.view.gizmo.dragTo(p), [want[0] + 3000, want[1], want[2]]);
+  const shown = await A.evaluate(() => ({ view: document.querySelector('#view3d .olp-notice').textContent, bar: document.getElementById('message').textContent, refused: document.getElementById('message').className, at: window.olpStudio.view.gizmo.position() }));
+  const s2 = await state();
+  check(!far.ok && far.error.startsWith('out of the workspace') && JSON.stringify(s2.joints) === JSON.stringify(s1.joints),
+    `a drag of the gizmo out of reach is refused and the joints stay (${far.error})`);
+  check(shown.view === far.error && shown.bar === far.error && shown.refused === 'refused' && Math.max(...shown.at.map((v, i) => Math.abs(v - tp(s1)[i]))) < 1e-9,
+    'the gizmo\'s refusal shows over the view and in the message bar, and the handle snaps back to the tool');
+  // The same with the mouse: a drag on the handle's X arrow moves the tool along X only, and
+  // the camera does not turn with it. (The arrow points to whichever side of X faces the
+  // camera, so the drag goes along the arrow as drawn, by 40 px.)
+  const arrow = await A.evaluate(() => {
+    const v = window.olpView.view, g = window.olpStudio.view.gizmo;
+    g.helper.updateMatrixWorld(true);
+    const x = g.controls._gizmo.picker.translate.children.find((o) => o.name === 'X');
+    const project = (p) => {
+      const q = p.clone().project(v.camera);
+      const r = v.renderer.domElement.getBoundingClientRect();
+      return [r.left + ((q.x + 1) / 2) * r.width, r.top + ((1 - q.y) / 2) * r.height];
+    };
+    x.geometry.computeBoundingBox();  // the arrow's picking shape, its transform baked in
+    const centre = x.geometry.boundingBox.getCenter(new (v.camera.position.constructor)()).applyMatrix4(x.matrixWorld);
+    const a = project(g.handle.position), b = project(centre);
+    return { at: b, dir: [b[0] - a[0], b[1] - a[1]], camera: v.camera.position.toArray(), target: v.orbit.target.toArray() };
+  });
+  const len = Math.hypot(...arrow.dir);
+  await A.mouse.move(arrow.at[0], arrow.at[1]);
+  await A.mouse.down();
+  for (let k = 1; k <= 10; ++k)
+    await A.mouse.move(arrow.at[0] + (arrow.dir[0] / len) * 4 * k, arrow.at[1] + (arrow.dir[1] / len) * 4 * k);
+  await A.mouse.up();
+  await A.waitForFunction(() => { const g = window.olpStudio.view.gizmo; return g.lastTarget && !g.busy; }, { timeout: 10000 });
+  const s3 = await state();
+  const mouse = await A.evaluate(() => ({ target: window.olpStudio.view.gizmo.lastTarget, camera: window.olpView.view.camera.position.toArray(), orbit: window.olpView.view.orbit.target.toArray() }));
+  const off = Math.max(...tp(s3).map((v, i) => Math.abs(v - mouse.target[i])));
+  const still = Math.max(...mouse.camera.map((v, i) => Math.abs(v - arrow.camera[i])), ...mouse.orbit.map((v, i) => Math.abs(v - arrow.target[i])));
+  check(Math.abs(tp(s3)[0] - tp(s1)[0]) > 1 && Math.abs(tp(s3)[1] - tp(s1)[1]) < 0.1 && Math.abs(tp(s3)[2] - tp(s1)[2]) < 0.1 && off < 0.1,
+    `a mouse drag on the gizmo's X arrow moves the engine's tool along X to where the handle was let go (x ${tp(s1)[0].toFixed(2)} -> ${tp(s3)[0].toFixed(2)}, off by ${off.toExponential(2)} mm)`);
+  check(still < 1e-9, `the camera does not turn while the gizmo is dragged (moved ${still.toExponential(2)} mm)`);
+  await A.screenshot({ path: path.join(args.out, 'studio-gizmo.png') });
+  await A.click('#gizmo');
 
   // Measuring: two clicks on the arm and the table.
   await A.click('#measure');
