@@ -323,57 +323,6 @@ double unsignedDistance(const Geometry::Impl& ga, const fcl::Transform3d& tf_a,
   return result.min_distance;
 }
 
-// The depth and deepest points of two convex primitives that touch or interpenetrate.
-DistanceResult penetration(const Geometry& a, const fcl::Transform3d& tf_a, const Geometry& b,
-                           const fcl::Transform3d& tf_b, const Pose& X_SA, const Pose& X_SB) {
-  const Geometry::Impl& ga = a.impl();
-  const Geometry::Impl& gb = b.impl();
-  (void)X_SA;
-  (void)X_SB;
-  auto sa = bulletShape(ga.shape), sb = bulletShape(gb.shape);
-  btVoronoiSimplexSolver simplex;
-  btGjkEpaPenetrationDepthSolver epa;
-  btGjkPairDetector gjk(sa.get(), sb.get(), &simplex, &epa);
-  btDiscreteCollisionDetectorInterface::ClosestPointInput in;
-  in.m_transformA = bulletTransform(tf_a);
-  in.m_transformB = bulletTransform(tf_b);
-  btPointCollector out;
-  gjk.getClosestPoints(in, out, nullptr);
-
-  DistanceResult r;
-  if (out.m_hasResult) {
-    const Vec3 n(out.m_normalOnBInWorld.x(), out.m_normalOnBInWorld.y(), out.m_normalOnBInWorld.z());
-    const Vec3 p_B(out.m_pointInWorld.x(), out.m_pointInWorld.y(), out.m_pointInWorld.z());
-    const double depth = std::max(0.0, -static_cast<double>(out.m_distance));
-    // The certificate: A moved out along n by the depth (and a hair) no longer meets B.
-    fcl::Transform3d moved = tf_a;
-    moved.translation() += (depth + 1e-6) * n;
-    if (n.allFinite() && std::abs(n.norm() - 1) < 1e-6 && unsignedDistance(ga, moved, gb, tf_b) > 0) {
-      r.distance = -depth;
-      r.p_B = p_B;
-      r.p_A = p_B - depth * n;
-      return r;
-    }
-  }
-  // EPA did not converge to a depth that separates: FCL's collision test (MPR) gives an
-  // upper bound.
-  fcl::CollisionRequestd creq(8, true);
-  creq.gjk_solver_type = fcl::GST_LIBCCD;
-  fcl::CollisionResultd cres;
-  fcl::collide(ga.fcl.get(), tf_a, gb.fcl.get(), tf_b, creq, cres);
-  double depth = 0;
-  for (size_t i = 0; i < cres.numContacts(); ++i) {
-    const auto& ct = cres.getContact(i);
-    if (i == 0 || ct.penetration_depth > depth) {
-      depth = std::max(0.0, ct.penetration_depth);
-      r.p_A = ct.pos + 0.5 * depth * ct.normal;
-      r.p_B = ct.pos - 0.5 * depth * ct.normal;
-    }
-  }
-  r.distance = -depth;
-  return r;
-}
-
 // A convex body for Bullet's GJK/EPA: a primitive, or a convex mesh's hull (margin 0).
 std::unique_ptr<btConvexShape> bulletConvex(const Geometry::Impl& g) {
   if (g.kind != Geometry::Kind::Mesh) return bulletShape(g.shape);
@@ -393,13 +342,13 @@ bool collides(const Geometry::Impl& ga, const fcl::Transform3d& tf_a, const Geom
   return cres.isCollision();
 }
 
-// The depth of two convex bodies in contact, at least one of them a convex mesh, from
-// Bullet's GJK/EPA on the mesh's hull; certified as for two primitives, by moving A out along
-// the normal by the depth (and a hair) and finding no contact left. Empty where EPA gives no
-// such answer.
-std::optional<DistanceResult> hullPenetration(const Geometry::Impl& ga, const fcl::Transform3d& tf_a,
-                                              const Geometry::Impl& gb,
-                                              const fcl::Transform3d& tf_b) {
+// The depth and deepest points of two convex bodies (primitives, or closed convex meshes on
+// their hulls) that touch or interpenetrate, from Bullet's GJK/EPA, certified: A moved out along
+// the normal by the depth (and a hair) no longer meets B (for a mesh, FCL's collision test says
+// so; its distance is not defined while surfaces cross). Empty where EPA gives no such answer.
+std::optional<DistanceResult> certifiedEpaDepth(const Geometry::Impl& ga, const fcl::Transform3d& tf_a,
+                                                const Geometry::Impl& gb,
+                                                const fcl::Transform3d& tf_b) {
   auto sa = bulletConvex(ga), sb = bulletConvex(gb);
   btVoronoiSimplexSolver simplex;
   btGjkEpaPenetrationDepthSolver epa;
@@ -411,16 +360,42 @@ std::optional<DistanceResult> hullPenetration(const Geometry::Impl& ga, const fc
   gjk.getClosestPoints(in, out, nullptr);
   if (!out.m_hasResult) return std::nullopt;
   const Vec3 n(out.m_normalOnBInWorld.x(), out.m_normalOnBInWorld.y(), out.m_normalOnBInWorld.z());
-  if (!n.allFinite() || std::abs(n.norm() - 1) > 1e-6) return std::nullopt;
+  if (!n.allFinite() || std::abs(n.norm() - 1) >= 1e-6) return std::nullopt;
   const Vec3 p_B(out.m_pointInWorld.x(), out.m_pointInWorld.y(), out.m_pointInWorld.z());
   const double depth = std::max(0.0, -static_cast<double>(out.m_distance));
   fcl::Transform3d moved = tf_a;
   moved.translation() += (depth + 1e-6) * n;
-  if (collides(ga, moved, gb, tf_b)) return std::nullopt;
+  const bool mesh = ga.kind == Geometry::Kind::Mesh || gb.kind == Geometry::Kind::Mesh;
+  if (mesh ? collides(ga, moved, gb, tf_b) : !(unsignedDistance(ga, moved, gb, tf_b) > 0))
+    return std::nullopt;
   DistanceResult r;
   r.distance = -depth;
   r.p_B = p_B;
   r.p_A = p_B - depth * n;
+  return r;
+}
+
+// The depth and deepest points of two convex primitives that touch or interpenetrate.
+DistanceResult penetration(const Geometry::Impl& ga, const fcl::Transform3d& tf_a,
+                           const Geometry::Impl& gb, const fcl::Transform3d& tf_b) {
+  if (std::optional<DistanceResult> r = certifiedEpaDepth(ga, tf_a, gb, tf_b)) return *r;
+  DistanceResult r;
+  // EPA did not converge to a depth that separates: FCL's collision test (MPR) gives an
+  // upper bound.
+  fcl::CollisionRequestd creq(8, true);
+  creq.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::CollisionResultd cres;
+  fcl::collide(ga.fcl.get(), tf_a, gb.fcl.get(), tf_b, creq, cres);
+  double depth = 0;
+  for (size_t i = 0; i < cres.numContacts(); ++i) {
+    const auto& ct = cres.getContact(i);
+    if (i == 0 || ct.penetration_depth > depth) {
+      depth = std::max(0.0, ct.penetration_depth);
+      r.p_A = ct.pos + 0.5 * depth * ct.normal;
+      r.p_B = ct.pos - 0.5 * depth * ct.normal;
+    }
+  }
+  r.distance = -depth;
   return r;
 }
 
@@ -561,7 +536,7 @@ DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, 
       // of their hulls, exact, where the triangle contacts give a meaningless one.
       const bool a_hull = a.convex() || ga.convex_mesh, b_hull = b.convex() || gb.convex_mesh;
       if (a_hull && b_hull) {
-        if (std::optional<DistanceResult> h = hullPenetration(ga, tf_a, gb, tf_b)) {
+        if (std::optional<DistanceResult> h = certifiedEpaDepth(ga, tf_a, gb, tf_b)) {
           if (!signed_distance) h->distance = 0;
           return *h;
         }
@@ -594,7 +569,7 @@ DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, 
   // The depth comes from Bullet's GJK/EPA, checked: pushing A out along EPA's normal by its
   // depth must separate the pair; where it does not, FCL's MPR depth (an upper bound) stands.
   if (signed_distance && both_convex && result.min_distance <= 1e-9)
-    return penetration(a, tf_a, b, tf_b, X_SA, X_SB);
+    return penetration(ga, tf_a, gb, tf_b);
 
   r.distance = result.min_distance;
   r.p_A = result.nearest_points[0];
