@@ -7,28 +7,16 @@ the rows, so the open fingers stand 15 mm from the neighbours."""
 import os
 import sys
 
-SCENES = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, SCENES)
-sys.path.insert(0, os.path.join(SCENES, "physics"))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+import rsform  # noqa: E402  (also puts scenes/ and scenes/physics on the path)
 import bricks  # noqa: E402
-import meshgen  # noqa: E402
 import scenegen  # noqa: E402
+from rsform import ABOVE, CLOSED, GAP, OPEN, ROW, SIZE  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SIZE, GAP = 30.0, 10.0
-ROW = [(-200.0 + i * (SIZE + GAP), 250.0) for i in range(3)]
 PLACES = [(100.0 + i * (SIZE + GAP), 250.0) for i in range(3)]
-ABOVE = 80.0
-OPEN, CLOSED = 60.0, SIZE
 
-meshgen.write_byu(os.path.join(HERE, "blocks.byu"),
-                  [meshgen.box(SIZE, SIZE, SIZE, meshgen.pose(x, y, 0.0)) for x, y in ROW])
-
-c = scenegen.Cell("RS form: three blocks from a BYU file, every part an object, row to row")
-c.box("table", 600, 500, 20, 0.0, 200.0, -20.0)
-c.parts("blocks.byu", ["block_a", "block_b", "block_c"])
-c.floor = "-20"
-c.write(os.path.join(HERE, "rs-blocks.olp"))
+c = rsform.write_cell(HERE, "rs-blocks", "RS form: three blocks from a BYU file, every part an object, row to row")
 
 p = scenegen.Program(n_objects=len(c.objects))
 p.move(0.0, 300.0, 150.0, -90.0, 0.0, OPEN, speed=7)
