@@ -50,6 +50,8 @@ list(APPEND OLP_TEST_SOURCES scene/scene_test.cpp)
 list(APPEND OLP_TEST_SOURCES studio/studio_test.cpp studio/commands_test.cpp studio/server_test.cpp)
 
 add_executable(olp_tests ${OLP_TEST_SOURCES})
+# GoogleTest, Eigen and the engine's headers parsed once per batch of test files, not per file.
+set_target_properties(olp_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 # Tests that open the bundled scenes find them here.
 target_compile_definitions(olp_tests PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -444,7 +444,7 @@ bool boxesApart(const Vec3& ha, const Vec3& hb, const Mat3& R, const Vec3& T) {
 }
 
 // The corners of a box of half extents h about its centre, corner k at (+-x, +-y, +-z) by
-// k's bits; its 12 edges as corner pairs.
+// k's bits; its 12 edges as corner pairs, edges 4i to 4i + 3 parallel to axis i.
 std::array<Vec3, 8> corners(const Vec3& h, const Mat3& R = Mat3::Identity(),
                             const Vec3& T = Vec3::Zero()) {
   std::array<Vec3, 8> c;
@@ -456,6 +456,9 @@ std::array<Vec3, 8> corners(const Vec3& h, const Mat3& R = Mat3::Identity(),
 constexpr std::array<std::array<int, 2>, 12> kBoxEdges = {{{0, 1}, {2, 3}, {4, 5}, {6, 7},
                                                            {0, 2}, {1, 3}, {4, 6}, {5, 7},
                                                            {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
+/// mm: an edge pair is skipped only when it lies this much beyond the closest pair found, so
+/// that rounding in the bound never skips a pair that would tie.
+constexpr double kEdgeCull = 1e-9;
 
 }  // namespace
 
@@ -485,12 +488,29 @@ std::optional<DistanceResult> boxBoxDistance(const Vec3& size_a, const Pose& X_S
     const double d2 = (v - q).squaredNorm();
     if (d2 < best) best = d2, best_a = v, best_b = q;
   }
-  for (const auto& ea : kBoxEdges)
-    for (const auto& eb : kBoxEdges) {
+  // Edge against edge, skipping the pairs that cannot beat the closest found so far: no
+  // point of an edge lies farther from its midpoint than half its length, so two edges are at
+  // least the distance of their midpoints less both half lengths apart.
+  std::array<Vec3, 12> mid_a, mid_b;
+  std::array<double, 12> half_a, half_b;
+  for (size_t e = 0; e < kBoxEdges.size(); ++e) {
+    const auto [i, j] = kBoxEdges[e];
+    mid_a[e] = 0.5 * (a[static_cast<size_t>(i)] + a[static_cast<size_t>(j)]);
+    mid_b[e] = 0.5 * (b[static_cast<size_t>(i)] + b[static_cast<size_t>(j)]);
+    half_a[e] = ha[static_cast<int>(e / 4)];
+    half_b[e] = hb[static_cast<int>(e / 4)];
+  }
+  double best_d = std::sqrt(best);
+  for (size_t i = 0; i < kBoxEdges.size(); ++i)
+    for (size_t j = 0; j < kBoxEdges.size(); ++j) {
+      const double reach = best_d + half_a[i] + half_b[j] + kEdgeCull;
+      if ((mid_a[i] - mid_b[j]).squaredNorm() > reach * reach) continue;
       Vec3 p, q;
+      const auto& ea = kBoxEdges[i];
+      const auto& eb = kBoxEdges[j];
       const double d2 = segmentSegment(a[static_cast<size_t>(ea[0])], a[static_cast<size_t>(ea[1])],
                                        b[static_cast<size_t>(eb[0])], b[static_cast<size_t>(eb[1])], p, q);
-      if (d2 < best) best = d2, best_a = p, best_b = q;
+      if (d2 < best) best = d2, best_a = p, best_b = q, best_d = std::sqrt(best);
     }
   DistanceResult r;
   r.distance = std::sqrt(best);

@@ -41,7 +41,7 @@ struct Swept {
 
 class PathSweep {
  public:
-  explicit PathSweep(const VetContext& ctx) : ctx_(ctx), world_(ctx.bodies) {}
+  explicit PathSweep(const VetContext& ctx) : ctx_(ctx) {}
 
   SweepStage run() {
     const Path& path = ctx_.path;
@@ -80,6 +80,13 @@ class PathSweep {
         }
         return most;
       };
+      // What does not move with the robot stays where it is through the window unless a
+      // hold begins or ends inside it: then every body is placed again for each part.
+      const bool still_stay = std::none_of(
+          ctx_.motion.holds().begin(), ctx_.motion.holds().end(), [&](const Hold& h) {
+            return (h.t_grasp > wa && h.t_grasp < wb) || (h.t_release > wa && h.t_release < wb);
+          });
+      placeAll(wa);
       std::vector<double> moved;
       std::vector<std::pair<double, double>> todo = {{wa, wb}};
       while (!todo.empty()) {
@@ -92,7 +99,13 @@ class PathSweep {
           todo.push_back({a, m});  // earlier half first
           continue;
         }
-        sweepWindow(a, b, tm, att, moved, most, workers);
+        if (a != wa) {
+          if (still_stay)
+            placeMoving(a, moving);
+          else
+            placeAll(a);
+        }
+        sweepWindow(a, b, tm, att, moved, moving, workers);
       }
     }
     return std::move(out_);
@@ -104,22 +117,11 @@ class PathSweep {
   // the report does not depend on the number of workers. Expected contact is asked at `tm`,
   // the middle of the breakpoints' window the window lies in.
   void sweepWindow(double wa, double wb, double tm, const std::vector<Attachment>& att,
-                   const std::vector<double>& moved, double max_moved, Workers& workers) {
+                   const std::vector<double>& moved, const std::vector<int>& moving,
+                   Workers& workers) {
     const double reach = ctx_.checks.clearance + ctx_.settings.horizon;
-    window_X_ = ctx_.bodies.poses(ctx_.motion.stateAt(wa));
-    const collision::BodyPoses& X = window_X_;
     std::vector<Swept> swept;
-    for (const BodyPair& p : world_.candidatePairs(X, reach + 2 * max_moved)) {
-      const double ma = moved[static_cast<size_t>(p.a)], mb = moved[static_cast<size_t>(p.b)];
-      if (ma <= 0 && mb <= 0) continue;
-      // Boxes grown by each body's own motion bound.
-      Eigen::AlignedBox3d ba = collision::bodyBounds(ctx_.bodies.body(p.a), X[static_cast<size_t>(p.a)]);
-      Eigen::AlignedBox3d bb = collision::bodyBounds(ctx_.bodies.body(p.b), X[static_cast<size_t>(p.b)]);
-      ba.min().array() -= ma;
-      ba.max().array() += ma;
-      bb.min().array() -= mb;
-      bb.max().array() += mb;
-      if (ba.exteriorDistance(bb) > reach) continue;
+    for (const BodyPair& p : pairsNear(moved, moving, reach)) {
       const Contact cls = ctx_.expected.at(p, tm);
       if (cls == Contact::Skip) continue;
       Swept sw{p, cls, {}, {}};
@@ -164,6 +166,55 @@ class PathSweep {
       }
     }
     addToCurve(swept);
+  }
+
+  // Every body where it is at time a, and its box there.
+  void placeAll(double a) {
+    window_X_ = ctx_.bodies.poses(ctx_.motion.stateAt(a));
+    boxes_.resize(window_X_.size());
+    for (size_t i = 0; i < window_X_.size(); ++i)
+      boxes_[i] = collision::bodyBounds(ctx_.bodies.body(static_cast<int>(i)), window_X_[i]);
+  }
+
+  // The bodies that move with the robot where they are at time a, and their boxes there; the
+  // others stay.
+  void placeMoving(double a, const std::vector<int>& moving) {
+    for (int i : moving) {
+      const size_t k = static_cast<size_t>(i);
+      window_X_[k] = poseAt(i, a, 0);
+      boxes_[k] = collision::bodyBounds(ctx_.bodies.body(i), window_X_[k]);
+    }
+  }
+
+  // The pairs, sorted, of which one body at least moves in the window and whose boxes at the
+  // window's start, each grown by its body's travel bound `moved`, come within `reach`: every
+  // pair that can come within reach in the window. Only the moving bodies are looked at, each
+  // against every other body, so that still bodies, however many, cost a box test each.
+  std::vector<BodyPair> pairsNear(const std::vector<double>& moved, const std::vector<int>& moving,
+                                  double reach) const {
+    std::vector<BodyPair> pairs;
+    const int n = ctx_.bodies.size();
+    for (int m : moving) {
+      const double mm = moved[static_cast<size_t>(m)];
+      if (mm <= 0) continue;  // still in this window: its pairs are those of the others
+      Eigen::AlignedBox3d bm = boxes_[static_cast<size_t>(m)];
+      bm.min().array() -= mm;
+      bm.max().array() += mm;
+      for (int j = 0; j < n; ++j) {
+        if (j == m) continue;
+        const double mj = moved[static_cast<size_t>(j)];
+        // A pair of two moving bodies is taken from the side of its first body.
+        if (mj > 0 && j < m) continue;
+        Eigen::AlignedBox3d bj = boxes_[static_cast<size_t>(j)];
+        bj.min().array() -= mj;
+        bj.max().array() += mj;
+        if (bm.exteriorDistance(bj) > reach) continue;
+        pairs.push_back({std::min(m, j), std::max(m, j)});
+      }
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    return pairs;
   }
 
   // Per segment (in Path::segments() order): whether it starts, passes or ends at a point
@@ -281,10 +332,10 @@ class PathSweep {
   }
 
   const VetContext& ctx_;
-  collision::CollisionWorld world_;
   SweepStage out_;
   std::vector<int> held_in_window_;  ///< per object: the hold carrying it in the window, or -1
   collision::BodyPoses window_X_;    ///< every body at the start of the window being swept
+  std::vector<Eigen::AlignedBox3d> boxes_;  ///< every body's box there
   struct FkCache {
     double t = std::numeric_limits<double>::quiet_NaN();
     FkFrames frames;

@@ -62,11 +62,7 @@ Pose fromRows(std::initializer_list<std::initializer_list<double>> rows) {
   return Pose(T);
 }
 
-JointVector joints(double a, double b, double c, double d, double e) {
-  JointVector q(5);
-  q << a, b, c, d, e;
-  return q;
-}
+using test::joints;
 
 TEST(Kinematics, WristAndToolAgainstEq312) {
   const RobotModel& m = rvm1();

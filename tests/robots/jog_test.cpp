@@ -20,11 +20,7 @@ using robots::JogResult;
 using test::jointDistanceDeg;
 using test::rvm1;
 
-JointVector joints(double a, double b, double c, double d, double e) {
-  JointVector q(5);
-  q << a, b, c, d, e;
-  return q;
-}
+using test::joints;
 
 Pose toolInS(const JointVector& q, const Pose& X_SB) {
   return forwardKinematics(rvm1(), q, X_SB, rvm1().X_WT).X_ST;

@@ -154,11 +154,7 @@ TEST_F(RobotFiles, AModelWithoutCodeSaysSo) {
             where + ": model PLAIN1 has no controller coordinates (IK '' is not one olp knows)");
 }
 
-JointVector joints(double a, double b, double c, double d, double e) {
-  JointVector q(5);
-  q << a, b, c, d, e;
-  return q;
-}
+using test::joints;
 
 TEST(Robots, IkResultHelpers) {
   robots::IkResult r;

@@ -19,11 +19,7 @@ using test::jointDistanceDeg;
 using test::posesNear;
 using test::rvm1;
 
-JointVector joints(double a, double b, double c, double d, double e) {
-  JointVector q(5);
-  q << a, b, c, d, e;
-  return q;
-}
+using test::joints;
 
 // Every solution reproduces the target; the in-range flags are the model's; the original
 // configuration is among the solutions. Returns the solutions' count.

@@ -13,11 +13,7 @@
 namespace olp {
 namespace {
 
-JointVector joints(double j1, double j2, double j3, double j4, double j5) {
-  JointVector q(5);
-  q << j1, j2, j3, j4, j5;
-  return q;
-}
+using test::joints;
 
 std::string ambiguity(const JointVector& q) {
   const RobotModel& m = test::rvm1();

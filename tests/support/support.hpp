@@ -33,6 +33,13 @@ inline RobotInstance rvm1Robot(const Pose& X_SB = poseFromXyzRzyx(0, 0, 0, {90, 
   return r;
 }
 
+/// The RV-M1's five joint values J1..J5 (degrees).
+inline JointVector joints(double j1, double j2, double j3, double j4, double j5) {
+  JointVector q(5);
+  q << j1, j2, j3, j4, j5;
+  return q;
+}
+
 /// Joint values drawn uniformly in each joint's range.
 inline JointVector randomInRange(const RobotModel& m, std::mt19937& rng) {
   JointVector q(m.dof());

@@ -16,13 +16,13 @@ namespace {
 
 using vet::Contact;
 
-struct Fixture {
+struct PickFixture {
   Cell cell;
   Program program;
   std::optional<Motion> motion;
   std::optional<collision::CollisionModel> model;
 
-  explicit Fixture(const std::vector<std::pair<std::string, std::string>>& allow = {}) {
+  explicit PickFixture(const std::vector<std::pair<std::string, std::string>>& allow = {}) {
     cell = parseCell(test::kFixtureCell, "fixture.olp", "",
                      [](const std::string&, const std::string&) { return test::rvm1(); });
     cell.checks.allow = allow;
@@ -43,7 +43,7 @@ struct Fixture {
 };
 
 TEST(ExpectedContact, ApproachAndRetreatSpanTheMovingSegmentsAroundAPoint) {
-  const Fixture f;
+  const PickFixture f;
   // Closing (3 -> 4) and opening (7 -> 8) move no joint: the approach reaches back over them.
   ASSERT_EQ(f.from(3).motion_time, 0);
   ASSERT_EQ(f.from(7).motion_time, 0);
@@ -77,7 +77,7 @@ TEST(ExpectedContact, ApproachAndRetreatSpanTheMovingSegmentsAroundAPoint) {
 }
 
 TEST(ExpectedContact, AHoldNeverReleasedLastsToTheEnd) {
-  Fixture f;
+  PickFixture f;
   for (size_t k = 7; k < f.program.held.size(); ++k) f.program.held[k][1] = true;
   f.motion.emplace(f.cell, f.program, Path::build(f.cell.robots.front(), f.program));
   ASSERT_EQ(f.motion->holds().size(), 1u);
@@ -92,7 +92,7 @@ TEST(ExpectedContact, AHoldNeverReleasedLastsToTheEnd) {
 }
 
 TEST(ExpectedContact, TheHandAndItsPart) {
-  const Fixture f;
+  const PickFixture f;
   const vet::ExpectedContact e(*f.motion, *f.model, f.cell.checks);
   const auto hand = f.pair("rvm1.hand", "block"), finger = f.pair("rvm1.finger_left", "block"),
              other = f.pair("rvm1.finger_right", "block");
@@ -120,7 +120,7 @@ TEST(ExpectedContact, TheHandAndItsPart) {
 }
 
 TEST(ExpectedContact, APartAndWhatItStoodOnOrIsSetOnto) {
-  const Fixture f;
+  const PickFixture f;
   const vet::ExpectedContact e(*f.motion, *f.model, f.cell.checks);
   const auto table = f.pair("block", "table"), pin = f.pair("block", "pin");
   // Lifted off the table ("up" after the grasp): the table is expected.
@@ -140,7 +140,7 @@ TEST(ExpectedContact, APartAndWhatItStoodOnOrIsSetOnto) {
 }
 
 TEST(ExpectedContact, AdjacentLinksTheBaseAndAllowedPairsAreSkipped) {
-  const Fixture plain;
+  const PickFixture plain;
   const vet::ExpectedContact e(*plain.motion, *plain.model, plain.cell.checks);
   const double t = plain.middle(5);
   EXPECT_EQ(e.at(plain.pair("rvm1.base", "rvm1.waist"), t), Contact::Skip);
@@ -154,7 +154,7 @@ TEST(ExpectedContact, AdjacentLinksTheBaseAndAllowedPairsAreSkipped) {
   EXPECT_EQ(e.at(plain.pair("rvm1.base", "floor"), t), Contact::Normal);
   EXPECT_EQ(e.at(plain.pair("rvm1.forearm", "pin"), t), Contact::Normal);
 
-  const Fixture allowing(std::vector<std::pair<std::string, std::string>>{{"pin", "rvm1.*"}});
+  const PickFixture allowing(std::vector<std::pair<std::string, std::string>>{{"pin", "rvm1.*"}});
   const vet::ExpectedContact a(*allowing.motion, *allowing.model, allowing.cell.checks);
   EXPECT_EQ(a.at(allowing.pair("rvm1.forearm", "pin"), t), Contact::Skip);
   EXPECT_EQ(a.at(allowing.pair("pin", "rvm1.hand"), t), Contact::Skip);
@@ -162,7 +162,7 @@ TEST(ExpectedContact, AdjacentLinksTheBaseAndAllowedPairsAreSkipped) {
 }
 
 TEST(ExpectedContact, OneAnswerBetweenTwoBreakpoints) {
-  const Fixture f;
+  const PickFixture f;
   const vet::ExpectedContact e(*f.motion, *f.model, f.cell.checks);
   const std::vector<double> bps = f.path().breakpoints();
   int windows = 0;

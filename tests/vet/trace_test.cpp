@@ -20,15 +20,15 @@
 namespace olp {
 namespace {
 
-struct Fixture {
+struct TraceFixture {
   Cell cell;
   Program program;
   std::optional<vet::VetResult> result;
 };
 
-const Fixture& fixture() {
-  static Fixture x = [] {
-    Fixture x;
+const TraceFixture& fixture() {
+  static TraceFixture x = [] {
+    TraceFixture x;
     x.cell = parseCell(test::kFixtureCell, "fixture.olp", "",
                        [](const std::string&, const std::string&) { return test::rvm1(); });
     x.program = parseProgram(test::kFixtureProgram, "fixture.pts");
@@ -45,7 +45,7 @@ const Fixture& fixture() {
 }
 
 TEST(VetTrace, CurveIsSortedAndMatchesEachSegmentsMinimum) {
-  const Fixture& f = fixture();
+  const TraceFixture& f = fixture();
   const Report& r = f.result->report;
   const auto& curve = f.result->trace.curve;
   ASSERT_GT(curve.size(), 10u);
@@ -68,7 +68,7 @@ TEST(VetTrace, CurveIsSortedAndMatchesEachSegmentsMinimum) {
 }
 
 TEST(VetTrace, CurveDipsToTheCollisionTheCheckFound) {
-  const Fixture& f = fixture();
+  const TraceFixture& f = fixture();
   const Finding* hit = nullptr;
   for (const Finding& x : f.result->report.findings)
     if (x.kind == "collision") hit = &x;
@@ -82,7 +82,7 @@ TEST(VetTrace, CurveDipsToTheCollisionTheCheckFound) {
 }
 
 TEST(VetTrace, MotionHasTheRestPosesPhysicsFound) {
-  const Fixture& f = fixture();
+  const TraceFixture& f = fixture();
   const Motion& m = f.result->trace.motion;
   ASSERT_EQ(m.holds().size(), 1u);
   const Hold& h = m.holds().front();
