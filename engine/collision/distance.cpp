@@ -460,6 +460,25 @@ constexpr std::array<std::array<int, 2>, 12> kBoxEdges = {{{0, 1}, {2, 3}, {4, 5
 /// that rounding in the bound never skips a pair that would tie.
 constexpr double kEdgeCull = 1e-9;
 
+// Per edge of a box of half extents h (kBoxEdges' order): whether the points `other` reach
+// in front of the planes of both faces the edge joins (within kEdgeCull).
+std::array<bool, 12> edgesFacing(const Vec3& h, const std::array<Vec3, 8>& other) {
+  Vec3 lo = other[0], hi = other[0];
+  for (const Vec3& v : other) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  std::array<bool, 12> out{};
+  for (size_t e = 0; e < kBoxEdges.size(); ++e) {
+    const int axis = static_cast<int>(e / 4), corner = kBoxEdges[e][0];
+    bool facing = true;
+    for (int k = 0; k < 3; ++k) {
+      if (k == axis) continue;
+      // The edge's face across axis k: +h[k] if the corner's bit k is set, else -h[k].
+      facing = facing && ((corner >> k) & 1 ? hi[k] >= h[k] - kEdgeCull : lo[k] <= -h[k] + kEdgeCull);
+    }
+    out[e] = facing;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::optional<DistanceResult> boxBoxDistance(const Vec3& size_a, const Pose& X_SA,
@@ -482,15 +501,20 @@ std::optional<DistanceResult> boxBoxDistance(const Vec3& size_a, const Pose& X_S
     if (d2 < best) best = d2, best_a = q, best_b = v;
   }
   const Mat3 Rt = R.transpose();
-  for (const Vec3& v : a) {
-    const Vec3 v_B = Rt * (v - T);
+  std::array<Vec3, 8> a_in_b;  // A's corners in B's centre frame
+  for (size_t k = 0; k < a.size(); ++k) {
+    const Vec3& v = a[k];
+    const Vec3 v_B = a_in_b[k] = Rt * (v - T);
     const Vec3 q = R * v_B.cwiseMax(-hb).cwiseMin(hb) + T;
     const double d2 = (v - q).squaredNorm();
     if (d2 < best) best = d2, best_a = v, best_b = q;
   }
-  // Edge against edge, skipping the pairs that cannot beat the closest found so far: no
-  // point of an edge lies farther from its midpoint than half its length, so two edges are at
-  // least the distance of their midpoints less both half lengths apart.
+  // Edge against edge. Where two edges hold the closest points inside them, the line from
+  // one to the other leaves each edge between the normals of its two faces, so that the other
+  // box reaches in front of both faces' planes: only the edges both of whose faces the other
+  // box reaches past are tried. Of those, a pair is skipped when it cannot beat the closest
+  // found so far: no point of an edge lies farther from its midpoint than half its length.
+  const std::array<bool, 12> try_a = edgesFacing(ha, b), try_b = edgesFacing(hb, a_in_b);
   std::array<Vec3, 12> mid_a, mid_b;
   std::array<double, 12> half_a, half_b;
   for (size_t e = 0; e < kBoxEdges.size(); ++e) {
@@ -503,6 +527,7 @@ std::optional<DistanceResult> boxBoxDistance(const Vec3& size_a, const Pose& X_S
   double best_d = std::sqrt(best);
   for (size_t i = 0; i < kBoxEdges.size(); ++i)
     for (size_t j = 0; j < kBoxEdges.size(); ++j) {
+      if (!try_a[i] || !try_b[j]) continue;
       const double reach = best_d + half_a[i] + half_b[j] + kEdgeCull;
       if ((mid_a[i] - mid_b[j]).squaredNorm() > reach * reach) continue;
       Vec3 p, q;
