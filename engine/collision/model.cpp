@@ -53,6 +53,7 @@ CollisionModel::CollisionModel(const Cell& cell) {
                            .object = static_cast<int>(i),
                            .is_static = o.physics.fixed,
                            .geometry = cache.get(o.shape)});
+    object_body_.push_back(static_cast<int>(bodies_.size()) - 1);
     links_.emplace_back();
   }
   if (cell.floor_z) {
@@ -75,10 +76,9 @@ int CollisionModel::find(std::string_view name) const {
 }
 
 int CollisionModel::objectBody(int object) const {
-  for (size_t i = 0; i < bodies_.size(); ++i)
-    if (bodies_[i].kind == BodyKind::Object && bodies_[i].object == object)
-      return static_cast<int>(i);
-  return -1;
+  return object >= 0 && static_cast<size_t>(object) < object_body_.size()
+             ? object_body_[static_cast<size_t>(object)]
+             : -1;
 }
 
 const LinkGeometry& CollisionModel::link(int i) const {

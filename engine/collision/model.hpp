@@ -71,6 +71,7 @@ class CollisionModel {
  private:
   std::vector<Body> bodies_;
   std::vector<LinkGeometry> links_;  ///< per body: its link piece (robot links only)
+  std::vector<int> object_body_;     ///< per object: its body
   double floor_z_ = 0;
 };
 

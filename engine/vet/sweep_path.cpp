@@ -192,23 +192,30 @@ class PathSweep {
   // against every other body, so that still bodies, however many, cost a box test each.
   std::vector<BodyPair> pairsNear(const std::vector<double>& moved, const std::vector<int>& moving,
                                   double reach) const {
+    auto grown = [&](int i) {
+      Eigen::AlignedBox3d b = boxes_[static_cast<size_t>(i)];
+      b.min().array() -= moved[static_cast<size_t>(i)];
+      b.max().array() += moved[static_cast<size_t>(i)];
+      return b;
+    };
+    // The bodies that travel, and the box around all their grown boxes: a still body farther
+    // from it than reach is farther from each of them.
+    std::vector<int> travelling;
+    Eigen::AlignedBox3d all;
+    for (int m : moving)
+      if (moved[static_cast<size_t>(m)] > 0) travelling.push_back(m), all.extend(grown(m));
+    if (travelling.empty()) return {};
+    std::vector<int> others;
+    for (int j = 0; j < ctx_.bodies.size(); ++j)
+      if (moved[static_cast<size_t>(j)] > 0 || all.exteriorDistance(boxes_[static_cast<size_t>(j)]) <= reach)
+        others.push_back(j);
     std::vector<BodyPair> pairs;
-    const int n = ctx_.bodies.size();
-    for (int m : moving) {
-      const double mm = moved[static_cast<size_t>(m)];
-      if (mm <= 0) continue;  // still in this window: its pairs are those of the others
-      Eigen::AlignedBox3d bm = boxes_[static_cast<size_t>(m)];
-      bm.min().array() -= mm;
-      bm.max().array() += mm;
-      for (int j = 0; j < n; ++j) {
-        if (j == m) continue;
-        const double mj = moved[static_cast<size_t>(j)];
-        // A pair of two moving bodies is taken from the side of its first body.
-        if (mj > 0 && j < m) continue;
-        Eigen::AlignedBox3d bj = boxes_[static_cast<size_t>(j)];
-        bj.min().array() -= mj;
-        bj.max().array() += mj;
-        if (bm.exteriorDistance(bj) > reach) continue;
+    for (int m : travelling) {
+      const Eigen::AlignedBox3d bm = grown(m);
+      for (int j : others) {
+        // A pair of two travelling bodies is taken from the side of its first body.
+        if (j == m || (moved[static_cast<size_t>(j)] > 0 && j < m)) continue;
+        if (bm.exteriorDistance(grown(j)) > reach) continue;
         pairs.push_back({std::min(m, j), std::max(m, j)});
       }
     }
