@@ -15,7 +15,9 @@ using collision::BodyPair;
 /// as ending (starting) there; arrivals and segment ends are sums of the same durations.
 constexpr double kSameMoment = 1e-12;
 
-BodyPair ordered(int a, int b) { return BodyPair{std::min(a, b), std::max(a, b)}; }
+BodyPair ordered(int a, int b) {
+  return BodyPair{std::min(a, b), std::max(a, b)};
+}
 
 bool contains(const std::vector<int>& sorted, int v) {
   return std::binary_search(sorted.begin(), sorted.end(), v);
@@ -112,6 +114,10 @@ ExpectedContact::ExpectedContact(const Motion& motion, const collision::Collisio
     }
     return out;
   };
+  holds_of_body_.resize(n);
+  for (size_t hi = 0; hi < motion.holds().size(); ++hi)
+    holds_of_body_[static_cast<size_t>(model.objectBody(motion.holds()[hi].object))].push_back(
+        static_cast<int>(hi));
   for (const Hold& h : motion.holds()) {
     spans_.push_back(holdSpans(motion.path(), h));
     touching_at_grasp_.push_back(touching(h.object, h.t_grasp));
@@ -144,21 +150,22 @@ Contact ExpectedContact::at(const BodyPair& pair, double t) const {
   const int a = pair.a, b = pair.b;
   if (adjacentLinks(a, b) || standsOn(pair) || allowed(a, b)) return Contact::Skip;
   bool expected = false;
-  const std::vector<Hold>& holds = motion_->holds();
-  for (size_t hi = 0; hi < holds.size(); ++hi) {
-    const int ob = model_->objectBody(holds[hi].object);
-    if (a != ob && b != ob) continue;
-    const int other = a == ob ? b : a;
-    const HoldSpans& sp = spans_[hi];
-    // The fingers on the part they grasp are the grasp check's business.
-    if (isFinger(other) && (sp.approach_grasp.contains(t) || sp.held.contains(t)))
-      return Contact::Skip;
-    if (isHand(other) && (sp.handOnFreePart(t) || sp.held.contains(t))) expected = true;
-    // A part and what it stood on or against, as it is lifted away and as it is set down.
-    if (sp.retreat_grasp.contains(t) && contains(touching_at_grasp_[hi], other)) expected = true;
-    if (sp.approach_release.contains(t) && contains(touching_at_release_[hi], other))
-      expected = true;
-  }
+  // Only the holds of the pair's own parts, each of which decides alone (the answer does not
+  // depend on the order they are asked in).
+  for (const int ob : {a, b})
+    for (const int h : holds_of_body_[static_cast<size_t>(ob)]) {
+      const size_t hi = static_cast<size_t>(h);
+      const int other = a == ob ? b : a;
+      const HoldSpans& sp = spans_[hi];
+      // The fingers on the part they grasp are the grasp check's business.
+      if (isFinger(other) && (sp.approach_grasp.contains(t) || sp.held.contains(t)))
+        return Contact::Skip;
+      if (isHand(other) && (sp.handOnFreePart(t) || sp.held.contains(t))) expected = true;
+      // A part and what it stood on or against, as it is lifted away and as it is set down.
+      if (sp.retreat_grasp.contains(t) && contains(touching_at_grasp_[hi], other)) expected = true;
+      if (sp.approach_release.contains(t) && contains(touching_at_release_[hi], other))
+        expected = true;
+    }
   return expected ? Contact::Expected : Contact::Normal;
 }
 

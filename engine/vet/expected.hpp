@@ -100,6 +100,7 @@ class ExpectedContact {
   std::vector<int> frame_;  ///< per robot-link body: its frame (0..n, n + 1 the tool), else -1
   std::vector<collision::BodyPair> stands_on_;  ///< sorted
   std::vector<HoldSpans> spans_;
+  std::vector<std::vector<int>> holds_of_body_;  ///< per body: the holds of its object, in order
   std::vector<std::vector<int>> touching_at_grasp_, touching_at_release_;  ///< per hold, sorted
 };
 
