@@ -37,6 +37,8 @@ struct Swept {
   Contact cls;
   SweepRequest req;
   SweepResult res;
+  Attachment att_a, att_b;  ///< what each body moves with (bounds.hpp)
+  int worker = 0;           ///< the worker sweeping it
 };
 
 class PathSweep {
@@ -124,7 +126,7 @@ class PathSweep {
     for (const BodyPair& p : pairsNear(moved, moving, reach)) {
       const Contact cls = ctx_.expected.at(p, tm);
       if (cls == Contact::Skip) continue;
-      Swept sw{p, cls, {}, {}};
+      Swept sw{p, cls, {}, {}, att[static_cast<size_t>(p.a)], att[static_cast<size_t>(p.b)]};
       sw.req.t0 = wa;
       sw.req.t1 = wb;
       sw.req.threshold = cls == Contact::Expected ? 0.0 : ctx_.checks.clearance;
@@ -136,7 +138,8 @@ class PathSweep {
     }
     workers.run(swept.size(), [&](size_t k, int worker) {
       Swept& sw = swept[k];
-      sw.res = sweepPair(sw.req, distanceOf(sw.pair, worker), boundOf(sw.pair, att));
+      sw.worker = worker;
+      sw.res = sweepPair(sw.req, distanceOf(sw), boundOf(sw));
     });
     // The window's smallest clearance, accurate: every pair refined against it.
     double target = std::numeric_limits<double>::infinity();
@@ -151,9 +154,9 @@ class PathSweep {
     if (std::isfinite(target))
       workers.run(swept.size(), [&](size_t k, int worker) {
         Swept& sw = swept[k];
+        sw.worker = worker;
         if (sw.cls == Contact::Normal)
-          refineToTarget(sw.res, sw.req, distanceOf(sw.pair, worker), boundOf(sw.pair, att), target,
-                         slack);
+          refineToTarget(sw.res, sw.req, distanceOf(sw), boundOf(sw), target, slack);
       });
     for (Swept& sw : swept) {
       out_.queries += sw.res.queries;
@@ -280,8 +283,12 @@ class PathSweep {
     return Attachment{};
   }
 
-  DistanceAt distanceOf(const BodyPair& p, int worker) const {
-    return [this, p, worker](double t) {
+  // A swept pair's distance and motion bound, as the sweep asks them (each function holds two
+  // pointers, small enough not to be allocated per pair and window).
+  DistanceAt distanceOf(const Swept& sw) const {
+    return [this, s = &sw](double t) {
+      const BodyPair& p = s->pair;
+      const int worker = s->worker;
       const collision::DistanceResult d =
           collision::distance(ctx_.bodies.body(p.a).geometry, poseAt(p.a, t, worker),
                               ctx_.bodies.body(p.b).geometry, poseAt(p.b, t, worker), true);
@@ -289,10 +296,9 @@ class PathSweep {
     };
   }
 
-  BoundOver boundOf(const BodyPair& p, const std::vector<Attachment>& att) const {
-    const Attachment A = att[static_cast<size_t>(p.a)], B = att[static_cast<size_t>(p.b)];
-    return [this, A, B](double t0, double t1) {
-      return ctx_.bounds.pairBound(ctx_.path, A, B, t0, t1);
+  BoundOver boundOf(const Swept& sw) const {
+    return [this, s = &sw](double t0, double t1) {
+      return ctx_.bounds.pairBound(ctx_.path, s->att_a, s->att_b, t0, t1);
     };
   }
 
