@@ -55,11 +55,6 @@ nlohmann::json poseJson(const Pose& X) {
   return rows;
 }
 
-std::string segmentLimit(const PathSegment& s, const RobotModel& m) {
-  if (s.limiting_joint >= 0) return m.joints[static_cast<size_t>(s.limiting_joint)].name;
-  return s.limited_by == "gripper" ? "gripper" : "";
-}
-
 nlohmann::json pathJson(const Path& path, const Program& prog, const RobotModel& m,
                         const std::string& cell_name, const std::string& program_name) {
   nlohmann::json j;
@@ -69,19 +64,21 @@ nlohmann::json pathJson(const Path& path, const Program& prog, const RobotModel&
   j["cycle_time"] = path.cycleTime();
   j["segments"] = nlohmann::json::array();
   for (const auto& s : path.segments()) {
-    const std::string lim = segmentLimit(s, m);
-    j["segments"].push_back({{"index", s.index},
-                             {"from_point", s.from_point},
-                             {"to_point", s.to_point},
-                             {"via_points", s.via_points},
-                             {"t_start", s.t_start},
-                             {"t_end", s.t_end()},
-                             {"duration", s.duration},
-                             {"move", s.line ? "L" : "J"},
-                             {"line_steps", s.line ? nlohmann::json(s.line_steps) : nlohmann::json()},
-                             {"tool_deviation", s.tool_deviation},
-                             {"limiting_joint", lim.empty() ? nlohmann::json() : nlohmann::json(lim)},
-                             {"limited_by", s.limited_by.empty() ? nlohmann::json() : nlohmann::json(s.limited_by)}});
+    const std::string lim = limitName(s, m);
+    j["segments"].push_back(
+        {{"index", s.index},
+         {"from_point", s.from_point},
+         {"to_point", s.to_point},
+         {"via_points", s.via_points},
+         {"t_start", s.t_start},
+         {"t_end", s.t_end()},
+         {"duration", s.duration},
+         {"move", s.line ? "L" : "J"},
+         {"line_steps", s.line ? nlohmann::json(s.line_steps) : nlohmann::json()},
+         {"tool_deviation", s.tool_deviation},
+         {"limiting_joint", lim.empty() ? nlohmann::json() : nlohmann::json(lim)},
+         {"limited_by", s.limited_by == SegmentLimit::None ? nlohmann::json()
+                                                           : nlohmann::json(name(s.limited_by))}});
   }
   j["points"] = nlohmann::json::array();
   for (int k = 0; k < path.pointCount(); ++k)

@@ -83,8 +83,6 @@ std::string joinFixed(const JointVector& v, int decimals);
 
 nlohmann::json poseJson(const Pose& X);
 
-/// What limits a segment: its limiting joint's name, "gripper", or "" (nothing moves).
-std::string segmentLimit(const PathSegment& s, const RobotModel& m);
 /// The timed path as `olp path --json` writes it.
 nlohmann::json pathJson(const Path& path, const Program& prog, const RobotModel& m,
                         const std::string& cell_name, const std::string& program_name);

@@ -43,7 +43,6 @@ Command addPath(CLI::App& parent) {
             const Program prog = loadProgramFor(o->program, cell);
             const RobotModel& m = cell.robots.front().model;
             const Path path = Path::build(cell.robots.front(), prog);
-            auto limit = [&](const PathSegment& s) { return segmentLimit(s, m); };
 
             if (!o->csv.empty()) {
               std::string text = "t,j1,j2,j3,j4,j5,j6,grip\n";
@@ -83,14 +82,15 @@ Command addPath(CLI::App& parent) {
             for (const auto& s : path.segments()) {
               std::string pts = fmt::format("{} -> {}", s.from_point, s.to_point);
               if (!s.via_points.empty()) pts += fmt::format(" ({} via)", s.via_points.size());
-              const std::string lim = limit(s);
+              const std::string lim = limitName(s, m);
               const std::string move = s.line ? fmt::format("L k {}", s.line_steps) : "J";
               fmt::print("{:>7}  {:<12} {:>9} {:>9}  {:<7} {:>11}  {}\n", s.index, pts,
                          formatFixed(s.t_start, 3), formatFixed(s.duration, 3), move,
                          formatFixed(s.tool_deviation, 2),
                          lim.empty() ? std::string("(no motion)")
-                         : s.limited_by == "gripper" ? lim
-                                                     : fmt::format("{} ({})", lim, s.limited_by));
+                         : s.limited_by == SegmentLimit::Gripper
+                             ? lim
+                             : fmt::format("{} ({})", lim, name(s.limited_by)));
             }
             fmt::print("cycle time: {} s\n", formatFixed(path.cycleTime(), 3));
             return kOk;

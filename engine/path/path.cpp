@@ -200,8 +200,8 @@ Path Path::build(const RobotModel& m, const Program& p, const Pose& X_WT) {
           const Cubic& c = piece.joints[static_cast<size_t>(j)];
           const double hv = c.maxSlope() / vmax;
           const double ha = std::sqrt(c.maxCurvature() / amax);
-          if (hv > h) h = hv, s.limiting_joint = j, s.limited_by = "speed";
-          if (ha > h) h = ha, s.limiting_joint = j, s.limited_by = "acceleration";
+          if (hv > h) h = hv, s.limiting_joint = j, s.limited_by = SegmentLimit::Speed;
+          if (ha > h) h = ha, s.limiting_joint = j, s.limited_by = SegmentLimit::Acceleration;
         }
       }
     }
@@ -209,7 +209,7 @@ Path Path::build(const RobotModel& m, const Program& p, const Pose& X_WT) {
     s.motion_time = h * static_cast<double>(pieces);
     s.grip_time = s.grip_from != s.grip_to ? m.gripper.time : 0.0;
     s.duration = std::max(s.motion_time, s.grip_time);
-    if (s.grip_time > s.motion_time) s.limited_by = "gripper", s.limiting_joint = -1;
+    if (s.grip_time > s.motion_time) s.limited_by = SegmentLimit::Gripper, s.limiting_joint = -1;
 
     for (size_t k = 0; k < pieces; ++k) {
       const PathPiece& piece = s.pieces[k];
@@ -332,6 +332,11 @@ double Path::grip(double t) const {
   if (s->grip_time <= 0) return s->grip_to;
   const double f = std::min(local / s->grip_time, 1.0);
   return s->grip_from + f * (s->grip_to - s->grip_from);
+}
+
+std::string limitName(const PathSegment& s, const RobotModel& m) {
+  if (s.limiting_joint >= 0) return m.joints[static_cast<size_t>(s.limiting_joint)].name;
+  return s.limited_by == SegmentLimit::Gripper ? std::string(name(SegmentLimit::Gripper)) : "";
 }
 
 Program withLineSteps(Program p, const Path& path) {

@@ -9,9 +9,11 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/cell/cell.hpp"
+#include "engine/core/names.hpp"
 #include "engine/path/program.hpp"
 #include "engine/robot/robot_model.hpp"
 
@@ -43,6 +45,24 @@ struct PathPiece {
 /// the two adjacent pieces' mean velocities (the via rule).
 std::vector<std::vector<Cubic>> viaSpline(const std::vector<JointVector>& q);
 
+/// What sets a segment's duration: a joint's speed or acceleration limit, the gripper's time,
+/// or nothing (nothing moves).
+enum class SegmentLimit { None, Speed, Acceleration, Gripper };
+
+/// Each limit's name, as `olp path` writes it ("" for None).
+inline constexpr NameTable<SegmentLimit, 4> kSegmentLimits = {{
+    {SegmentLimit::None, ""},
+    {SegmentLimit::Speed, "speed"},
+    {SegmentLimit::Acceleration, "acceleration"},
+    {SegmentLimit::Gripper, "gripper"},
+}};
+static_assert(distinctNames(kSegmentLimits));
+
+/// "speed", "acceleration", "gripper" or "".
+constexpr std::string_view name(SegmentLimit limit) {
+  return nameIn(kSegmentLimits, limit);
+}
+
 struct PathSegment {
   int index = 0;       ///< k: from S/E point k to S/E point k + 1 (the k-th S/E point)
   int from_point = 0;  ///< point numbers (1-based) of its S/E ends
@@ -55,7 +75,7 @@ struct PathSegment {
   double grip_time = 0;    ///< s: the gripper time when the opening changes, else 0
   double grip_from = 0, grip_to = 0;
   int limiting_joint = -1;  ///< the joint that sets h (-1: none moves)
-  std::string limited_by;   ///< "speed", "acceleration", "gripper" or "" (nothing moves)
+  SegmentLimit limited_by = SegmentLimit::None;  ///< what sets h, or the gripper's time
   bool line = false;        ///< a straight-line move (its end point is an L point)
   int line_steps = 0;       ///< a line's k: its intermediate positions (k + 1 pieces)
   /// mm: the tool point's largest distance from the straight line between the tool points at
@@ -122,6 +142,10 @@ class Path {
   std::vector<JointVector> point_q_;
   std::vector<double> point_grip_;
 };
+
+/// What limits segment `s` of a path of model `m`, for people: its limiting joint's name,
+/// "gripper", or "" (nothing moves).
+std::string limitName(const PathSegment& s, const RobotModel& m);
 
 /// The program with each straight-line point's k as the path chose it (what a program is saved
 /// with, so that the controller is told the k that was vetted).

@@ -16,18 +16,26 @@ namespace {
 using nlohmann::json;
 
 // A finding as a scene's expectation sees it: bodies sorted so that the pair is unordered.
-using Key = std::tuple<std::string, std::vector<std::string>, int>;
+using Key = std::tuple<FindingKind, std::vector<std::string>, int>;
 
-Key keyOf(std::string kind, std::vector<std::string> bodies, int segment) {
+Key keyOf(FindingKind kind, std::vector<std::string> bodies, int segment) {
   std::sort(bodies.begin(), bodies.end());
-  return {std::move(kind), std::move(bodies), segment};
+  return {kind, std::move(bodies), segment};
 }
 
 std::string describe(const Key& k) {
   const auto& [kind, bodies, segment] = k;
   std::string b;
   for (size_t i = 0; i < bodies.size(); ++i) b += (i ? ", " : "") + bodies[i];
-  return fmt::format("{} [{}] in segment {}", kind, b, segment);
+  return fmt::format("{} [{}] in segment {}", name(kind), b, segment);
+}
+
+// "collision, near_miss, ..., disturbed".
+std::string kindNames() {
+  std::string out;
+  for (const auto& [kind, kind_name] : kFindingKinds)
+    out += (out.empty() ? "" : ", ") + std::string(kind_name);
+  return out;
 }
 
 [[noreturn]] void bad(const std::string& file, const std::string& what) {
@@ -51,6 +59,8 @@ void check(const json& e, const std::string& file) {
       const std::string at = fmt::format("findings[{}]", i++);
       if (!f.is_object() || !f.contains("kind") || !f["kind"].is_string())
         bad(file, at + ": expected an object with \"kind\" (a string)");
+      if (const std::string kind = f["kind"].get<std::string>(); !parseFindingKind(kind))
+        bad(file, fmt::format("{}: kind: expected one of {}, got \"{}\"", at, kindNames(), kind));
       if (!f.contains("bodies") || !f["bodies"].is_array())
         bad(file, at + ": expected \"bodies\": an array of body names");
       for (const json& b : f["bodies"])
@@ -87,8 +97,8 @@ std::vector<std::string> compareExpectation(const Report& r, const json& expect,
   std::vector<Key> expected_order;
   if (expect.contains("findings"))
     for (const json& f : expect["findings"]) {
-      Key k = keyOf(f["kind"].get<std::string>(), f["bodies"].get<std::vector<std::string>>(),
-                    f["segment"].get<int>());
+      Key k = keyOf(*parseFindingKind(f["kind"].get<std::string>()),
+                    f["bodies"].get<std::vector<std::string>>(), f["segment"].get<int>());
       if (expected[k]++ == 0) expected_order.push_back(k);
     }
   std::vector<std::string> unexpected;
@@ -135,7 +145,7 @@ json expectationFromReport(const Report& r) {
   for (const Finding& f : r.findings) {
     std::vector<std::string> bodies = f.bodies;
     std::sort(bodies.begin(), bodies.end());
-    e["findings"].push_back({{"kind", f.kind}, {"bodies", bodies}, {"segment", f.segment}});
+    e["findings"].push_back({{"kind", name(f.kind)}, {"bodies", bodies}, {"segment", f.segment}});
   }
   e["grasps"] = json::array();
   for (const GraspOutcome& g : r.grasps)

@@ -415,7 +415,8 @@ std::string views(const Report& r, const Motion& motion, const CollisionModel& w
     const std::string caption = fmt::format(
         "<a href=\"#finding-{0}\">Finding {0}</a>: <span class=\"sev-{1}\">{2}</span> of "
         "<span class=\"hlname\">{3}</span> at its worst moment, t = {4} s{5}.",
-        i + 1, severityName(f.severity), esc(f.kind), esc(joinBodies(f.bodies)), num(f.t_worst, 3),
+        i + 1, severityName(f.severity), esc(name(f.kind)), esc(joinBodies(f.bodies)),
+        num(f.t_worst, 3),
         f.distance ? esc(fmt::format(", distance {} mm", num(*f.distance, 2))) : "");
     o += figure(v, caption, fmt::format("view-{}", i + 1));
   }
@@ -439,7 +440,7 @@ std::string findingsTable(const Report& r) {
         "<tr id=\"finding-{0}\" class=\"{1}\"><td>{0}</td><td class=\"kind\">{2}</td>"
         "<td class=\"sev\">{1}</td><td class=\"bodies\">{3}</td><td>{4}</td><td>{5}</td>"
         "<td>{6}</td><td>{7}</td><td>{8}</td><td class=\"msg\">{9}</td></tr>\n",
-        i + 1, severityName(f.severity), esc(f.kind), esc(joinBodies(f.bodies)), f.segment,
+        i + 1, severityName(f.severity), esc(name(f.kind)), esc(joinBodies(f.bodies)), f.segment,
         num(f.t_start, 3), num(f.t_worst, 3), num(f.t_end, 3),
         f.distance ? num(*f.distance, 2) : "", esc(f.message));
   }

@@ -57,7 +57,7 @@ std::string reportJson(const Report& r) {
   }
   j["findings"] = json::array();
   for (const auto& f : r.findings) {
-    json jf = {{"kind", f.kind},
+    json jf = {{"kind", name(f.kind)},
                {"severity", f.severity == Severity::Fail ? "fail" : "warn"},
                {"segment", f.segment},
                {"bodies", f.bodies},
@@ -124,7 +124,7 @@ std::string reportText(const Report& r) {
   }
   if (r.findings.empty()) out += "findings: none\n";
   for (const auto& f : r.findings)
-    out += fmt::format("{} {}: {}\n", f.severity == Severity::Fail ? "FAIL" : "warn", f.kind,
+    out += fmt::format("{} {}: {}\n", f.severity == Severity::Fail ? "FAIL" : "warn", name(f.kind),
                        f.message);
   out += fmt::format("verdict: {} ({} distance queries, {} ms)\n", r.verdict(), r.distance_queries,
                      formatFixed(r.elapsed_ms, 1));

@@ -5,18 +5,62 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "engine/core/names.hpp"
 #include "engine/core/pose.hpp"
 
 namespace olp {
 
 enum class Severity { Warn, Fail };
 
+/// What a finding is (docs/vetting.md, "Findings"). A new kind gets its row in kFindingKinds.
+enum class FindingKind {
+  Collision,
+  NearMiss,
+  SelfCollision,
+  JointLimit,
+  Unreachable,
+  PdAmbiguous,
+  MissedGrasp,
+  GraspCrush,
+  OpenGrasp,
+  ReleaseClosed,
+  PlacementDrift,
+  Dropped,
+  Disturbed,
+};
+
+/// Each kind's name, as every report writes it and expect.json reads it (docs/report.md, "JSON").
+inline constexpr NameTable<FindingKind, 13> kFindingKinds = {{
+    {FindingKind::Collision, "collision"},
+    {FindingKind::NearMiss, "near_miss"},
+    {FindingKind::SelfCollision, "self_collision"},
+    {FindingKind::JointLimit, "joint_limit"},
+    {FindingKind::Unreachable, "unreachable"},
+    {FindingKind::PdAmbiguous, "pd_ambiguous"},
+    {FindingKind::MissedGrasp, "missed_grasp"},
+    {FindingKind::GraspCrush, "grasp_crush"},
+    {FindingKind::OpenGrasp, "open_grasp"},
+    {FindingKind::ReleaseClosed, "release_closed"},
+    {FindingKind::PlacementDrift, "placement_drift"},
+    {FindingKind::Dropped, "dropped"},
+    {FindingKind::Disturbed, "disturbed"},
+}};
+static_assert(distinctNames(kFindingKinds));
+
+/// "collision", "near_miss", ...
+constexpr std::string_view name(FindingKind kind) {
+  return nameIn(kFindingKinds, kind);
+}
+/// The kind named `name`; nullopt for a name no kind has.
+constexpr std::optional<FindingKind> parseFindingKind(std::string_view name) {
+  return valueIn(kFindingKinds, name);
+}
+
 struct Finding {
-  std::string kind;  ///< collision, near_miss, self_collision, joint_limit, unreachable,
-                     ///< pd_ambiguous, missed_grasp, grasp_crush, open_grasp, release_closed,
-                     ///< placement_drift, dropped, disturbed
+  FindingKind kind = FindingKind::Collision;
   Severity severity = Severity::Fail;
   int segment = 0;   ///< the segment of t_worst (0: before any motion)
   int point = 0;     ///< the program point a finding at a point concerns (0: none)

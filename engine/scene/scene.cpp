@@ -98,7 +98,7 @@ json cameraJson(const Camera& c) {
 json findingJson(const Finding& f) {
   json points = json::array();
   for (const Vec3& p : f.points) points.push_back(vec(p));
-  return {{"kind", f.kind},
+  return {{"kind", name(f.kind)},
           {"severity", f.severity == Severity::Fail ? "fail" : "warn"},
           {"segment", f.segment},
           {"point", f.point},

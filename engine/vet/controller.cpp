@@ -15,7 +15,7 @@ std::vector<Finding> controllerFindings(const RobotInstance& robot, const Progra
     const std::string why = m.cartesian->controllerAmbiguity(m, path.pointJoints(k), robot.X_WT);
     if (why.empty()) continue;
     Finding f;
-    f.kind = "pd_ambiguous";
+    f.kind = FindingKind::PdAmbiguous;
     f.point = program.points[static_cast<size_t>(k)].number;
     f.t_start = f.t_end = f.t_worst = path.arrivalTime(k);
     const PathSegment* s = path.segmentAt(f.t_worst);

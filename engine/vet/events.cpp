@@ -33,7 +33,8 @@ std::vector<Finding> eventFindings(const VetContext& ctx, const Tracks& tracks) 
       if (penetrates || !tr.expected[worst]) {
         Finding f;
         const bool self = ctx.isRobotLink(pair.a) && ctx.isRobotLink(pair.b);
-        f.kind = penetrates ? (self ? "self_collision" : "collision") : "near_miss";
+        f.kind = penetrates ? (self ? FindingKind::SelfCollision : FindingKind::Collision)
+                            : FindingKind::NearMiss;
         f.severity = penetrates ? Severity::Fail : Severity::Warn;
         f.t_start = tr.samples[i].t;
         f.t_end = tr.samples[j].t;
@@ -72,10 +73,7 @@ std::vector<SegmentSummary> segmentSummaries(const VetContext& ctx, const Tracks
     ss.t_start = s.t_start;
     ss.t_end = s.t_end();
     ss.tool_deviation = s.tool_deviation;
-    ss.limiting_joint = s.limiting_joint >= 0
-                            ? ctx.model.joints[static_cast<size_t>(s.limiting_joint)].name
-                        : s.limited_by == "gripper" ? "gripper"
-                                                    : "";
+    ss.limiting_joint = limitName(s, ctx.model);
     for (const auto& [pair, tr] : tracks) {
       // The track is sorted by time: only its samples within the segment.
       const auto first = std::lower_bound(tr.samples.begin(), tr.samples.end(), s.t_start,

@@ -61,7 +61,7 @@ GraspStage checkGrasps(const VetContext& ctx) {
     f.segment = ctx.segmentAt(h.t_grasp);
     f.bodies = {ob.name};
     if (ctx.finger_left < 0 || ctx.finger_right < 0) {
-      f.kind = "missed_grasp";
+      f.kind = FindingKind::MissedGrasp;
       f.message = fmt::format("{} is grasped at point {} but robot {} has no fingers", ob.name,
                               point, ctx.model.name);
       out.findings.push_back(f);
@@ -86,7 +86,7 @@ GraspStage checkGrasps(const VetContext& ctx) {
     const std::vector<std::string> hand_and_part = {ob.name, ctx.bodies.body(ctx.finger_left).name,
                                                     ctx.bodies.body(ctx.finger_right).name};
     if (missed) {
-      f.kind = "missed_grasp";
+      f.kind = FindingKind::MissedGrasp;
       f.bodies = hand_and_part;
       f.message = between ? fmt::format("missed grasp of {} at point {}: {} (grasp tolerance {} mm)",
                                         ob.name, point, gaps, formatNumber(gt))
@@ -96,7 +96,7 @@ GraspStage checkGrasps(const VetContext& ctx) {
       out.findings.push_back(f);
     }
     if (crush) {
-      f.kind = "grasp_crush";
+      f.kind = FindingKind::GraspCrush;
       f.bodies = hand_and_part;
       f.message = fmt::format("the fingers crush {} at point {}: {} (grasp tolerance {} mm; the "
                               "opening {} mm is narrower than the part)",
@@ -109,7 +109,7 @@ GraspStage checkGrasps(const VetContext& ctx) {
       const double o = program.points[static_cast<size_t>(k)].grip;
       if (o >= ctx.model.gripper.open_at) {
         Finding fo;
-        fo.kind = "open_grasp";
+        fo.kind = FindingKind::OpenGrasp;
         fo.point = ctx.pointNumber(k);
         fo.t_start = fo.t_end = fo.t_worst = ctx.path.arrivalTime(k);
         fo.segment = ctx.segmentAt(fo.t_worst);
@@ -125,7 +125,7 @@ GraspStage checkGrasps(const VetContext& ctx) {
       const double at = program.points[static_cast<size_t>(h.release_point)].grip;
       if (at <= before) {
         Finding fr;
-        fr.kind = "release_closed";
+        fr.kind = FindingKind::ReleaseClosed;
         fr.severity = Severity::Warn;
         fr.point = ctx.pointNumber(h.release_point);
         fr.t_start = fr.t_end = fr.t_worst = h.t_release;

@@ -49,7 +49,7 @@ PlacementStage judgePlacements(const VetContext& ctx, const physics::Outcome& o)
     const std::string moved = fmt::format("drift {} mm, tilt {} deg", formatFixed(st.drift, 1),
                                           formatFixed(st.tilt, 1));
     if (below_floor || fell || tipped) {
-      f.kind = "dropped";
+      f.kind = FindingKind::Dropped;
       f.message = fmt::format("{} released at point {} {} ({})", ob.name, p.point,
                               below_floor ? "ends below the floor"
                               : tipped    ? fmt::format("tips over, beyond tip {} deg",
@@ -59,7 +59,7 @@ PlacementStage judgePlacements(const VetContext& ctx, const physics::Outcome& o)
                               moved);
       out.findings.push_back(std::move(f));
     } else if (drifted) {
-      f.kind = "placement_drift";
+      f.kind = FindingKind::PlacementDrift;
       f.severity = Severity::Warn;
       f.message = fmt::format("{} released at point {} settles {} from where it was let go "
                               "(settle {} mm, {} deg)",
@@ -71,7 +71,7 @@ PlacementStage judgePlacements(const VetContext& ctx, const physics::Outcome& o)
   for (const physics::Disturbance& d : o.disturbances) {
     const Object& ob = ctx.cell.objects[static_cast<size_t>(d.object)];
     Finding f;
-    f.kind = "disturbed";
+    f.kind = FindingKind::Disturbed;
     f.t_start = f.t_end = f.t_worst = d.t;
     f.segment = ctx.segmentAt(d.t);
     f.bodies = {ob.name};

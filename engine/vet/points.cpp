@@ -50,7 +50,7 @@ std::vector<Finding> checkPoints(const VetContext& ctx) {
     const int j = ctx.model.firstOutOfRange(q);
     const Joint& jt = ctx.model.joints[static_cast<size_t>(j)];
     Finding f;
-    f.kind = "unreachable";
+    f.kind = FindingKind::Unreachable;
     f.point = ctx.pointNumber(k);
     f.t_start = f.t_end = f.t_worst = ctx.path.arrivalTime(k);
     f.segment = ctx.segmentAt(f.t_worst);
@@ -103,7 +103,7 @@ std::vector<Finding> checkJointRanges(const VetContext& ctx) {
             if (beyond(v, jt.min, jt.max) > beyond(worst, jt.min, jt.max)) worst = v, tau_worst = cuts[i];
           }
           Finding f;
-          f.kind = "joint_limit";
+          f.kind = FindingKind::JointLimit;
           f.t_start = timeAt(from);
           f.t_end = timeAt(cuts[i - 1]);
           f.t_worst = timeAt(tau_worst);

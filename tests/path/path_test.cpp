@@ -7,6 +7,9 @@
 
 #include <cmath>
 #include <random>
+#include <set>
+#include <string_view>
+#include <vector>
 
 #include "engine/core/error.hpp"
 #include "engine/path/turning_points.hpp"
@@ -45,6 +48,25 @@ Program randomProgram(std::mt19937& rng) {
   return p;
 }
 
+// The table lists each limit once (its values are 0..n-1, each once), every limit has a name
+// of its own ("" for none), and a name reads back as its limit.
+TEST(SegmentLimits, EachHasItsOwnNameThatReadsBack) {
+  std::vector<bool> listed(kSegmentLimits.size(), false);
+  std::set<std::string_view> names;
+  for (const auto& [limit, limit_name] : kSegmentLimits) {
+    const auto i = static_cast<size_t>(limit);
+    ASSERT_LT(i, listed.size()) << limit_name;
+    EXPECT_FALSE(listed[i]) << limit_name;
+    listed[i] = true;
+    EXPECT_TRUE(names.insert(limit_name).second) << limit_name;
+    EXPECT_EQ(name(limit), limit_name);
+    EXPECT_EQ(valueIn(kSegmentLimits, limit_name), limit) << limit_name;
+  }
+  EXPECT_EQ(name(SegmentLimit::None), "");
+  EXPECT_EQ(name(SegmentLimit::Acceleration), "acceleration");
+  EXPECT_EQ(valueIn(kSegmentLimits, "Speed"), std::nullopt);
+}
+
 TEST(Path, RestToRestPieceMatchesClosedForm) {
   // One joint from rest to rest: |qd| peaks at 1.5 D / T and |qdd| at 6 D / T^2, so T is the
   // larger of 1.5 D / vmax and sqrt(6 D / amax).
@@ -59,8 +81,9 @@ TEST(Path, RestToRestPieceMatchesClosedForm) {
     ASSERT_EQ(path.segments().size(), 1u);
     EXPECT_NEAR(path.cycleTime(), expect, 1e-12) << "delta " << delta;
     EXPECT_EQ(path.segments()[0].limiting_joint, 0);
-    EXPECT_EQ(path.segments()[0].limited_by,
-              1.5 * delta / vmax > std::sqrt(6 * delta / amax) ? "speed" : "acceleration");
+    EXPECT_EQ(path.segments()[0].limited_by, 1.5 * delta / vmax > std::sqrt(6 * delta / amax)
+                                                 ? SegmentLimit::Speed
+                                                 : SegmentLimit::Acceleration);
   }
 }
 
@@ -142,8 +165,8 @@ TEST(Path, SpeedLevelsScaleASpeedLimitedSegment) {
               point(3, 3, 0, {-120, 0, 0, 90, 0, 0}, 0, 4)};
   const Path path = Path::build(rvm1(), p);
   ASSERT_EQ(path.segments().size(), 2u);
-  EXPECT_EQ(path.segments()[0].limited_by, "speed");
-  EXPECT_EQ(path.segments()[1].limited_by, "speed");
+  EXPECT_EQ(path.segments()[0].limited_by, SegmentLimit::Speed);
+  EXPECT_EQ(path.segments()[1].limited_by, SegmentLimit::Speed);
   EXPECT_NEAR(path.segments()[1].duration / path.segments()[0].duration, 10.0 / 5.0, 1e-12);
   EXPECT_NEAR(path.segments()[0].duration, 1.5 * 240 / 120, 1e-12);
 }
@@ -157,9 +180,9 @@ TEST(Path, GripperTimeAndFingersMoveLinearly) {
   const auto& s = path.segments();
   ASSERT_EQ(s.size(), 3u);
   EXPECT_DOUBLE_EQ(s[0].duration, m.gripper.time);  // close in place
-  EXPECT_EQ(s[0].limited_by, "gripper");
+  EXPECT_EQ(s[0].limited_by, SegmentLimit::Gripper);
   EXPECT_DOUBLE_EQ(s[1].duration, 0.0);             // nothing changes
-  EXPECT_EQ(s[1].limited_by, "");
+  EXPECT_EQ(s[1].limited_by, SegmentLimit::None);
   EXPECT_DOUBLE_EQ(s[2].duration, m.gripper.time);  // a 1 degree move is quicker than the hand
   EXPECT_LT(s[2].motion_time, m.gripper.time);
   EXPECT_NEAR(path.grip(0.25 * m.gripper.time), 60 - 0.25 * 30, 1e-12);

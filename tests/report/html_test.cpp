@@ -265,7 +265,7 @@ TEST(ReportHtml, FaultSceneHasItsFindingAndPictures) {
     const Finding& f = r.findings[i];
     const auto cells = byName(*rows[i], "td");
     ASSERT_EQ(cells.size(), 10u);
-    EXPECT_EQ(cells[1]->textContent(), f.kind);
+    EXPECT_EQ(cells[1]->textContent(), name(f.kind));
     EXPECT_EQ(cells[2]->textContent(), f.severity == Severity::Fail ? "fail" : "warn");
     for (const auto& b : f.bodies)
       EXPECT_NE(cells[3]->textContent().find(b), std::string::npos) << b;
@@ -274,7 +274,8 @@ TEST(ReportHtml, FaultSceneHasItsFindingAndPictures) {
   }
   bool block_on_pin = false;
   for (const auto& f : r.findings)
-    block_on_pin |= f.kind == "collision" && f.bodies == std::vector<std::string>{"block", "pin"};
+    block_on_pin |=
+        f.kind == FindingKind::Collision && f.bodies == std::vector<std::string>{"block", "pin"};
   EXPECT_TRUE(block_on_pin);
 
   // The clearance chart: a curve of many samples inside the chart, the threshold, a marker

@@ -1,19 +1,23 @@
-// The report's text and verdict, against reports built by hand.
+// The report's text and verdict, against reports built by hand; the finding kinds' names.
 
 #include "engine/report/report.hpp"
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string_view>
+#include <vector>
+
 namespace olp {
 namespace {
 
-Finding finding(const std::string& kind, Severity s, int point, const std::string& body) {
+Finding finding(FindingKind kind, Severity s, int point, const std::string& body) {
   Finding f;
   f.kind = kind;
   f.severity = s;
   f.point = point;
   f.bodies = {body};
-  f.message = body + " " + kind;
+  f.message = body + " " + std::string(name(kind));
   return f;
 }
 
@@ -21,8 +25,8 @@ TEST(ReportText, PlacementsSayOkMovedOrFailed) {
   Report r;
   r.placements = {{8, "brick", true, 0.1, 0.0}, {16, "slab", false, 4.0, 0.0},
                   {24, "cube", false, 18.0, 49.4}};
-  r.findings = {finding("placement_drift", Severity::Warn, 16, "slab"),
-                finding("dropped", Severity::Fail, 24, "cube")};
+  r.findings = {finding(FindingKind::PlacementDrift, Severity::Warn, 16, "slab"),
+                finding(FindingKind::Dropped, Severity::Fail, 24, "cube")};
   const std::string t = reportText(r);
   EXPECT_NE(t.find("placement at point 8: brick ok (drift 0.10 mm, tilt 0.00 deg)\n"), t.npos) << t;
   EXPECT_NE(t.find("placement at point 16: slab moved (drift 4.00 mm, tilt 0.00 deg)\n"), t.npos) << t;
@@ -34,10 +38,33 @@ TEST(ReportText, PlacementsSayOkMovedOrFailed) {
 TEST(ReportText, VerdictFollowsTheWorstFinding) {
   Report r;
   EXPECT_EQ(r.verdict(), "pass");
-  r.findings = {finding("near_miss", Severity::Warn, 0, "x")};
+  r.findings = {finding(FindingKind::NearMiss, Severity::Warn, 0, "x")};
   EXPECT_EQ(r.verdict(), "warn");
-  r.findings.push_back(finding("collision", Severity::Fail, 0, "y"));
+  r.findings.push_back(finding(FindingKind::Collision, Severity::Fail, 0, "y"));
   EXPECT_EQ(r.verdict(), "fail");
+}
+
+// The table lists each kind once (its values are 0..n-1, each once), every kind has a name of
+// its own, and a name reads back as its kind.
+TEST(FindingKinds, EachHasItsOwnNameThatReadsBack) {
+  std::vector<bool> listed(kFindingKinds.size(), false);
+  std::set<std::string_view> names;
+  for (const auto& [kind, kind_name] : kFindingKinds) {
+    const auto i = static_cast<size_t>(kind);
+    ASSERT_LT(i, listed.size()) << kind_name;
+    EXPECT_FALSE(listed[i]) << kind_name;
+    listed[i] = true;
+    EXPECT_FALSE(kind_name.empty());
+    EXPECT_TRUE(names.insert(kind_name).second) << kind_name;
+    EXPECT_EQ(name(kind), kind_name);
+    EXPECT_EQ(parseFindingKind(kind_name), kind) << kind_name;
+  }
+  // The names the reports have always written (docs/report.md, "JSON").
+  EXPECT_EQ(name(FindingKind::SelfCollision), "self_collision");
+  EXPECT_EQ(name(FindingKind::PdAmbiguous), "pd_ambiguous");
+  EXPECT_EQ(name(FindingKind::Disturbed), "disturbed");
+  EXPECT_EQ(parseFindingKind("Collision"), std::nullopt);
+  EXPECT_EQ(parseFindingKind(""), std::nullopt);
 }
 
 }  // namespace

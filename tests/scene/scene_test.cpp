@@ -252,7 +252,7 @@ TEST(SceneDocument, FindingsWorstMomentsAreFramesAndTheCurveIsKept) {
   Report r;
   r.clearance = 5;
   Finding f;
-  f.kind = "near_miss";
+  f.kind = FindingKind::NearMiss;
   f.bodies = {"rvm1.hand", "wedge"};
   f.t_start = 1.0, f.t_worst = 1.23456789, f.t_end = 1.5;
   f.distance = 2.5;

@@ -14,10 +14,10 @@ namespace {
 
 using nlohmann::json;
 
-Finding finding(std::string kind, std::vector<std::string> bodies, int segment,
+Finding finding(FindingKind kind, std::vector<std::string> bodies, int segment,
                 Severity s = Severity::Fail) {
   Finding f;
-  f.kind = std::move(kind);
+  f.kind = kind;
   f.bodies = std::move(bodies);
   f.segment = segment;
   f.severity = s;
@@ -26,8 +26,8 @@ Finding finding(std::string kind, std::vector<std::string> bodies, int segment,
 
 Report twoCollisions() {
   Report r;
-  r.findings = {finding("collision", {"rvm1.finger_left", "pin"}, 3),
-                finding("collision", {"rvm1.finger_left", "pin"}, 3)};
+  r.findings = {finding(FindingKind::Collision, {"rvm1.finger_left", "pin"}, 3),
+                finding(FindingKind::Collision, {"rvm1.finger_left", "pin"}, 3)};
   r.grasps = {{4, "block", true, {0, 0}}};
   return r;
 }
@@ -99,7 +99,8 @@ TEST(Expect, VerdictAndGraspDifferences) {
 
 TEST(Expect, WarnVerdict) {
   Report r;
-  r.findings = {finding("near_miss", {"rvm1.finger_left", "obstacle"}, 1, Severity::Warn)};
+  r.findings = {
+      finding(FindingKind::NearMiss, {"rvm1.finger_left", "obstacle"}, 1, Severity::Warn)};
   EXPECT_EQ(expectationFromReport(r)["verdict"], "warn");
   EXPECT_TRUE(compareExpectation(r, expectationFromReport(r)).empty());
 }
@@ -122,6 +123,12 @@ TEST(Expect, BadExpectationsNameTheFileAndWhatWasExpected) {
             "scenes/x/expect.json: verdict: expected \"pass\", \"warn\" or \"fail\", got \"ok\"");
   EXPECT_EQ(errorOf(json::parse(R"({"verdict": "pass", "extra": 1})")),
             "scenes/x/expect.json: unknown key 'extra': expected verdict, findings or grasps");
+  EXPECT_EQ(
+      errorOf(json::parse(
+          R"({"verdict": "pass", "findings": [{"kind": "crash", "bodies": [], "segment": 1}]})")),
+      "scenes/x/expect.json: findings[0]: kind: expected one of collision, near_miss, "
+      "self_collision, joint_limit, unreachable, pd_ambiguous, missed_grasp, grasp_crush, "
+      "open_grasp, release_closed, placement_drift, dropped, disturbed, got \"crash\"");
   EXPECT_EQ(errorOf(json::parse(R"({"verdict": "pass", "findings": [{"kind": "collision", "segment": 1}]})")),
             "scenes/x/expect.json: findings[0]: expected \"bodies\": an array of body names");
   EXPECT_EQ(errorOf(json::parse(R"({"verdict": "pass", "findings": [{"kind": "collision", "bodies": [], "segment": "1"}]})")),

@@ -35,7 +35,7 @@ TEST(VetController, PointsTheControllerReadsOtherwiseAreFindingsAtTheirPoints) {
 
   std::vector<const Finding*> pd;
   for (const Finding& f : r.findings)
-    if (f.kind == "pd_ambiguous") pd.push_back(&f);
+    if (f.kind == FindingKind::PdAmbiguous) pd.push_back(&f);
   ASSERT_EQ(pd.size(), 2u) << reportText(r);
   EXPECT_EQ(pd[0]->point, 2);
   EXPECT_EQ(pd[0]->severity, Severity::Fail);
@@ -63,9 +63,9 @@ TEST(VetController, TheFixtureProgramHasNone) {
   vs.checks = cell.checks;
   vs.checks.physics = false;
   const Report r = vet::vetProgram(cell, prog, vs, "cell.olp", "fixture.pts");
-  EXPECT_TRUE(std::none_of(r.findings.begin(), r.findings.end(),
-                           [](const Finding& f) { return f.kind == "pd_ambiguous"; }))
-      << reportText(r);
+  EXPECT_TRUE(std::none_of(r.findings.begin(), r.findings.end(), [](const Finding& f) {
+    return f.kind == FindingKind::PdAmbiguous;
+  })) << reportText(r);
 }
 
 }  // namespace

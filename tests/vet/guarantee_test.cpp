@@ -167,9 +167,10 @@ TEST(VetGuarantee, NeverAboveDenseSamplingAndFindsEveryCollision) {
         for (const Finding& f : r.findings) {
           const bool same = (f.bodies.size() == 2 && ((f.bodies[0] == names.first && f.bodies[1] == names.second) ||
                                                       (f.bodies[1] == names.first && f.bodies[0] == names.second)));
-          const bool kind_ok = collision ? (f.kind == "collision" || f.kind == "self_collision")
-                                         : (f.kind == "near_miss" || f.kind == "collision" ||
-                                            f.kind == "self_collision");
+          const bool kind_ok =
+              collision ? (f.kind == FindingKind::Collision || f.kind == FindingKind::SelfCollision)
+                        : (f.kind == FindingKind::NearMiss || f.kind == FindingKind::Collision ||
+                           f.kind == FindingKind::SelfCollision);
           if (same && kind_ok && t >= f.t_start - 1e-3 && t <= f.t_end + 1e-3) return true;
         }
         return false;
@@ -224,7 +225,7 @@ TEST(VetGuarantee, FindsAThinPlateCrossedBetweenTwoFrames) {
   const Report r = vet::vetProgram(cell, p, s, "thin.olp", "thin.pts");
   bool found = false;
   for (const Finding& f : r.findings)
-    found = found || (f.kind == "collision" &&
+    found = found || (f.kind == FindingKind::Collision &&
                       std::find(f.bodies.begin(), f.bodies.end(), "plate") != f.bodies.end());
   EXPECT_TRUE(found) << reportText(r);
   EXPECT_EQ(r.verdict(), "fail");

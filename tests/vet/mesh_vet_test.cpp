@@ -73,7 +73,7 @@ TEST(VetMeshes, MeshesInEveryRoleVetLikeTheirPrimitives) {
   auto kinds = [](const Report& r) {
     std::vector<std::string> out;
     for (const Finding& f : r.findings) {
-      std::string k = f.kind;
+      std::string k(name(f.kind));
       for (const auto& x : f.bodies) k += " " + x;
       out.push_back(k);
     }

@@ -57,7 +57,7 @@ struct Staged {
 
 std::vector<std::string> kinds(const std::vector<Finding>& fs) {
   std::vector<std::string> out;
-  for (const Finding& f : fs) out.push_back(f.kind);
+  for (const Finding& f : fs) out.emplace_back(name(f.kind));
   return out;
 }
 
@@ -71,7 +71,7 @@ TEST(VetStages, PointsOutsideTheirRangesAreUnreachable) {
   EXPECT_EQ(vet::unreachablePoints(*s.ctx), std::vector<int>{4});
   const std::vector<Finding> f = vet::checkPoints(*s.ctx);
   ASSERT_EQ(f.size(), 1u);
-  EXPECT_EQ(f[0].kind, "unreachable");
+  EXPECT_EQ(f[0].kind, FindingKind::Unreachable);
   EXPECT_EQ(f[0].point, 5);
   EXPECT_EQ(f[0].t_worst, s.path().arrivalTime(4));
   EXPECT_EQ(f[0].message, "point 5: joint 2 (shoulder) = 120 is outside its range -30..100");
@@ -207,8 +207,9 @@ TEST(VetStages, SegmentsOfAnUnreachablePointAreNotSweptWithItsJointValues) {
   EXPECT_EQ(r.verdict(), "fail");
   bool unreachable = false;
   for (const Finding& f : r.findings) {
-    unreachable = unreachable || (f.kind == "unreachable" && f.point == 5);
-    EXPECT_FALSE(f.t_worst > in.t_start && f.t_worst < out.t_end() && f.kind != "unreachable")
+    unreachable = unreachable || (f.kind == FindingKind::Unreachable && f.point == 5);
+    EXPECT_FALSE(f.t_worst > in.t_start && f.t_worst < out.t_end() &&
+                 f.kind != FindingKind::Unreachable)
         << f.message;
   }
   EXPECT_TRUE(unreachable);

@@ -71,7 +71,7 @@ TEST(VetTrace, CurveDipsToTheCollisionTheCheckFound) {
   const Fixture& f = fixture();
   const Finding* hit = nullptr;
   for (const Finding& x : f.result->report.findings)
-    if (x.kind == "collision") hit = &x;
+    if (x.kind == FindingKind::Collision) hit = &x;
   ASSERT_NE(hit, nullptr);
   const auto& curve = f.result->trace.curve;
   const auto at = std::find_if(curve.begin(), curve.end(),
