@@ -10,6 +10,7 @@
 // begins and ends at one of Path::breakpoints(), so between two consecutive breakpoints each
 // pair has one answer throughout.
 
+#include <string>
 #include <vector>
 
 #include "engine/cell/cell.hpp"
@@ -103,7 +104,8 @@ class ExpectedContact {
   std::vector<std::vector<int>> touching_at_grasp_, touching_at_release_;  ///< per hold, sorted
 };
 
-/// Whether `name` matches `pattern`, where `*` stands for any run of characters.
+/// Whether `name` matches `pattern`, where `*` stands for any run of characters (the checks'
+/// `allow` patterns).
 bool wildcardMatch(const std::string& pattern, const std::string& name);
 
 }  // namespace olp::vet

@@ -17,7 +17,4 @@ namespace olp::vet {
 Report vetProgram(const Cell& cell, const Program& program, const VetSettings& settings,
                   const std::string& cell_name, const std::string& program_name);
 
-/// Whether `name` matches `pattern`, where `*` stands for any run of characters.
-bool wildcardMatch(const std::string& pattern, const std::string& name);
-
 }  // namespace olp::vet
