@@ -1,6 +1,7 @@
 #pragma once
-// The vet report of docs/vetting.md: findings, per-segment clearance, grasps, placements; as
-// JSON (format "olp-vet-report", version 1) and as text for people.
+// The vet report (docs/report.md) of the checks of docs/vetting.md: findings, per-segment
+// clearance, grasps, placements; as JSON (format "olp-vet-report", version 1) and as text for
+// people.
 
 #include <array>
 #include <optional>
@@ -127,7 +128,7 @@ struct Report {
   bool hasWarnings() const;
 };
 
-/// The JSON report of docs/vetting.md, as text (two-space indentation).
+/// The JSON report of docs/report.md ("JSON"), as text (two-space indentation).
 std::string reportJson(const Report& r);
 /// The report for people.
 std::string reportText(const Report& r);

@@ -1,5 +1,5 @@
 #pragma once
-// Expected contact (docs/vetting.md, "What is checked"): which pairs of bodies may touch, and
+// Expected contact (docs/vetting.md, "Expected contact"): which pairs of bodies may touch, and
 // when. The rule is written here once; the sweep, the clearance curve, the segment summaries,
 // physics (the hand passing through the part it approaches or leaves) and the tests all ask
 // it, as every query in Drake honours one collision filter.

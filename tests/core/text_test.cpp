@@ -1,5 +1,5 @@
 // engine/core/text: numbers in the C locale, fixed-decimal output, the section grammar of
-// formats.md and its error messages.
+// docs/formats.md ("The section grammar") and its error messages.
 
 #include "engine/core/text.hpp"
 
@@ -249,7 +249,8 @@ std::string failureOf(const std::function<void()>& f) {
 }
 
 TEST(Record, ExpectFieldsMessage) {
-  // The example of formats.md, word for word.
+  // The message of docs/formats.md ("The section grammar"), word for word after the file and
+  // line.
   const Record r = recordOf("OBJECT POSITIONS\n\n1 0 0 0 0 0\n");
   EXPECT_EQ(failureOf([&] { r.expectFields(7, "n x y z rz ry rx"); }),
             "cells/pallet.olp:3: OBJECT POSITIONS: expected 7 fields (n x y z rz ry rx), got 6");

@@ -59,7 +59,7 @@ constexpr const char* kThreeParts =
     "5 7 -6\n5 6 -8\n6 7 -8\n7 5 -8\n"
     "9 11 -10\n9 10 -12\n10 11 -12\n11 9 -12\n";
 
-// A cell with every section of formats.md (RS layout, then the new sections).
+// A cell with every section of docs/formats.md ("Sections from RS", then "Sections of olp").
 constexpr const char* kEverySection = R"(# FILE: every.olp
 CAMERA 1
 fovy 350
@@ -392,7 +392,8 @@ TEST_F(CellFile, WriteReadsBackToTheSameCellAndIsIdempotent) {
   expectSameCell(c1, c2);
   const std::string t2 = writeCell(c2);
   EXPECT_EQ(t1, t2);
-  // Paths relative to the cell's folder, tenths of a degree, and formats.md's section order.
+  // Paths relative to the cell's folder, tenths of a degree, and the section order of
+  // docs/formats.md ("Sections of olp": the order of its two tables).
   EXPECT_NE(t1.find("\n4 meshes/three.byu 2\n"), std::string::npos) << t1;
   EXPECT_NE(t1.find("\n2 meshes/two.byu\n"), std::string::npos) << t1;
   EXPECT_NE(t1.find("fovy 333\n"), std::string::npos) << t1;

@@ -18,7 +18,8 @@ namespace {
 using test::inputErrorOf;
 using test::TempDir;
 
-// formats.md's example.
+// Two points in the layout of docs/formats.md ("The program: `.pts`"), with RS's comments and
+// its one-decimal speed and acceleration fields.
 constexpr const char* kTwoBlocks = R"(# POINTS FILE: two-blocks.pts
 JOINT ANGLES
 # pt seg via  speed accel   j1    j2    j3    j4   j5   j6  grip

@@ -182,8 +182,8 @@ TEST(LineMove, AJointMoveReportsHowFarItStraysFromTheLine) {
 
 TEST(LineMove, TotalVariationAndTheMotionBoundCoverTheSubPieces) {
   // The continuous check bounds how far a body moves over a window by the joints' total
-  // variation (docs/vetting.md); over the sub-pieces of a line it must hold as over any
-  // piece: never below what dense sampling sees, and tight.
+  // variation (docs/vetting.md, "1. A bound on how far a body moves"); over the sub-pieces of a
+  // line it must hold as over any piece: never below what dense sampling sees, and tight.
   const RobotModel& m = rvm1();
   const JointVector a = solve(kLines[1].from), b = solve(kLines[1].to, &a);
   const Path path = Path::build(m, lineProgram(a, b));

@@ -265,8 +265,9 @@ TEST(Path, CubicTurningPointsAreWhereDenseSamplingTurns) {
 }
 
 TEST(Path, TotalVariationMatchesDenseSampling) {
-  // The motion bound of vetting.md rests on this: the summed |change| of a joint over an
-  // interval, including the turn-back of a via-point overshoot.
+  // The motion bound of docs/vetting.md ("1. A bound on how far a body moves") rests on this:
+  // the summed |change| of a joint over an interval, including the turn-back of a via-point
+  // overshoot.
   std::mt19937 rng(17);
   for (int trial = 0; trial < 20; ++trial) {
     const Program p = randomProgram(rng);

@@ -1,4 +1,4 @@
-// Settling after release (vetting.md, Physics): parts let go above their support drop onto
+// Settling after release (docs/vetting.md, "Physics"): parts let go above their support drop onto
 // it, parts hanging over an edge fall, stacks stand, and every run repeats exactly.
 
 #include "engine/physics/physics.hpp"

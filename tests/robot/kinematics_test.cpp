@@ -1,6 +1,6 @@
 // engine/robot/kinematics: forward kinematics of the RV-M1 against the thesis' closed-form wrist
-// matrix (Eq. 3.12), poses worked by hand from rvm1.md, the robot base pose (Eq. 3.9) and the
-// placement of link geometry.
+// matrix (Eq. 3.12), poses worked by hand from docs/rvm1.md ("The model"), the robot base pose
+// (Eq. 3.9) and the placement of link geometry.
 
 #include "engine/robot/kinematics.hpp"
 
@@ -17,7 +17,7 @@ namespace {
 using test::posesNear;
 using test::rvm1;
 
-// The RV-M1's link lengths as rvm1.md gives them (not read from the model).
+// The RV-M1's link lengths as docs/rvm1.md ("The model") gives them (not read from the model).
 constexpr double L1 = 300, L2 = 250, L3 = 160, kToolZ = 179;
 
 // Thesis Eq. 3.12: the wrist frame {5} in the base frame {0}, written out.
@@ -41,7 +41,8 @@ Pose eq312(const JointVector& q) {
   return Pose(T);
 }
 
-// The tool frame of rvm1.md: translate (0, 0, 179), then turn 180 degrees about x.
+// The tool frame of docs/rvm1.md ("The model"): translate (0, 0, 179), then turn 180 degrees
+// about x.
 Pose toolFrame() {
   Eigen::Matrix4d T;
   T << 1, 0, 0, 0,       //

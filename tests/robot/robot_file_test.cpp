@@ -1,5 +1,6 @@
-// engine/robot/robot_file: the `.robot` reader of formats.md. A good file gives the model it
-// describes; a broken one gives one error, asserted by its whole message "FILE:LINE: ...".
+// engine/robot/robot_file: the `.robot` reader of docs/formats.md ("The robot model: `.robot`").
+// A good file gives the model it describes; a broken one gives one error, asserted by its whole
+// message "FILE:LINE: ...".
 
 #include <gtest/gtest.h>
 

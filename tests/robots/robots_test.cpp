@@ -1,5 +1,5 @@
-// robots/robots: finding models, the bundled RV-M1 against rvm1.md, and the dispatch to a
-// model's own code.
+// robots/robots: finding models, the bundled RV-M1 against docs/rvm1.md ("The model"), and the
+// dispatch to a model's own code.
 
 #include "robots/robots.hpp"
 
@@ -31,7 +31,7 @@ TEST(Robots, BundledRvm1HasTheValuesOfTheSpec) {
     EXPECT_EQ(m.name, "RVM1");
     EXPECT_EQ(m.source, "robots/rvm1/rvm1.robot");
     ASSERT_EQ(m.dof(), 5);
-    // rvm1.md's table: alpha(i-1), a(i-1), d(i), range, top speed, name.
+    // The table of docs/rvm1.md ("The model"): alpha(i-1), a(i-1), d(i), range, top speed, name.
     struct Row {
       double alpha, a, d, min, max, vmax;
       const char* name;

@@ -1,4 +1,4 @@
-// Exported device code against values worked out by hand from rvm1.md.
+// Exported device code against values worked out by hand from docs/rvm1.md ("Device code").
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
 // robots/rvm1/ik: the closed-form inverse kinematics against forward kinematics, and the
-// controller's X Y Z P R coordinates against rvm1.md.
+// controller's X Y Z P R coordinates against docs/rvm1.md ("Controller coordinates and PD
+// values").
 
 #include <gtest/gtest.h>
 
@@ -126,7 +127,7 @@ TEST(Rvm1Ik, ControllerPositionsWorkedByHand) {
   };
   // Controller frame = base turned +90 about z: X_C = -y_0, Y_C = x_0.
   const Case cases[] = {
-      // Tool down over x_0 = 250 (rvm1.md: pitch -90 is a tool pointing down).
+      // Tool down over x_0 = 250 (docs/rvm1.md: P = -90 is a tool pointing straight down).
       {joints(0, 0, -90, 90, 0), 0, 250, -39, -90, 0},
       // The same with the waist at -90: the tool point at y_0 = -250.
       {joints(-90, 0, -90, 90, 0), 250, 0, -39, -90, 0},
@@ -153,8 +154,9 @@ TEST(Rvm1Ik, ControllerPositionsWorkedByHand) {
 }
 
 TEST(Rvm1Ik, ControllerCoordinatesAreStationaryCoordinatesForBaseTurned90) {
-  // rvm1.md: for a robot whose BS is 0 0 0 90 0 0 the PD values equal the stationary frame's
-  // coordinates.
+  // The controller's coordinates are the base frame turned +90 degrees about z (docs/rvm1.md,
+  // "Controller coordinates and PD values"): for a robot whose BS is 0 0 0 90 0 0 the PD values
+  // equal the stationary frame's coordinates.
   const RobotModel& m = rvm1();
   const Pose X_SB = poseFromXyzRzyx(0, 0, 0, {90, 0, 0});
   std::mt19937 rng(90);

@@ -1,7 +1,8 @@
-// The guarantee of vetting.md against a reference: on seeded random programs in a cluttered
-// cell, the continuous check never reports a pair's minimum larger than dense sampling finds
-// by more than the tolerance, and finds every collision and near miss that dense sampling
-// finds; a thin plate crossed between two 30 frames-per-second samples is found.
+// The guarantee of docs/vetting.md ("The continuous check and its guarantee") against a
+// reference: on seeded random programs in a cluttered cell, the continuous check never reports
+// a pair's minimum larger than dense sampling finds by more than the tolerance, and finds every
+// collision and near miss that dense sampling finds; a thin plate crossed between two 30
+// frames-per-second samples is found.
 
 #include <gtest/gtest.h>
 
@@ -143,7 +144,8 @@ TEST(VetGuarantee, NeverAboveDenseSamplingAndFindsEveryCollision) {
     std::vector<double> seg_dense;
     const auto dense = denseSample(cell, prog, 1e-3, clearance, tol, &seg_dense);
     // Each segment's smallest clearance: never above what dense sampling finds in it by more
-    // than the report's accuracy (the tolerance, growing above the clearance; docs/vetting.md).
+    // than the report's accuracy (the tolerance, growing above the clearance; docs/vetting.md,
+    // "3. When an interval needs no more samples").
     for (const SegmentSummary& ss : r.segments) {
       const double dm = seg_dense[static_cast<size_t>(ss.index - 1)];
       if (!(dm < clearance + s.horizon)) continue;
