@@ -1,10 +1,11 @@
 #pragma once
-// The vetter's stages (docs/vetting.md), each a function over one read-only context, one file
-// a stage, in the order vet.cpp runs them:
+// The vetter's stages (docs/vetting.md, "The vetter's stages"), each a function over one
+// read-only context, one file a stage, in the order vet.cpp runs them:
 //
 //   physics (engine/physics)     settles released parts, moving their rest poses into the Motion
 //   placements.cpp               judges each settled part and each disturbed one
 //   points.cpp                   the points' joint values and the joint ranges along the spline
+//   controller.cpp               the points as the controller reads them (controller.hpp)
 //   sweep_path.cpp               the continuous sweep of every pair that can come near
 //   events.cpp                   findings, segment summaries and pair minima from the tracks
 //   grasps.cpp                   each grasp's fingers, a part held open, a release kept closed
