@@ -51,6 +51,25 @@ constexpr double kFloorDepth = 1e4;
 // Past this many vertex-plane tests a mesh is not examined for convexity (it is measured as
 // any mesh is); CAD parts of that size are seldom convex.
 constexpr double kMaxConvexityTests = 4e6;
+/// A vertex this far beyond a face's plane, times the mesh's diagonal (mm, at least 1), is on it.
+constexpr double kConvexitySlack = 1e-6;
+/// mm^2: a triangle whose edges' cross product is shorter is degenerate.
+constexpr double kDegenerateTriangle = 1e-12;
+/// A cylinder axis whose horizontal part is shorter than this (of a unit vector) is vertical.
+constexpr double kVerticalAxis = 1e-12;
+/// mm: FCL's GJK distance tolerance (its default, 1e-6, leaves micrometre errors); a distance
+/// within it of 0 is contact.
+constexpr double kFclTolerance = 1e-9;
+/// A normal from EPA whose length is farther than this from 1 is no answer.
+constexpr double kUnitNormalSlack = 1e-6;
+/// mm: beyond EPA's depth, the hair by which A is moved out to certify the depth.
+constexpr double kCertifyMargin = 1e-6;
+/// Relative to |d1|^2 |d2|^2: two segments whose cross product squared is smaller are parallel.
+constexpr double kParallelSegments = 1e-12;
+/// Added to |R| in the separating-axis test against edges that are almost parallel (Gottschalk).
+constexpr double kSatEpsilon = 1e-12;
+/// The most triangle contacts FCL reports for a mesh pair whose depth is asked.
+constexpr int kMaxMeshContacts = 100000;
 
 // Whether `mesh` is the closed surface of a convex solid: every edge shared by exactly two
 // triangles, and every vertex on one side of (or on) every triangle's plane.
@@ -66,12 +85,12 @@ bool closedConvex(const TriangleMesh& mesh) {
     }
   for (const auto& [e, n] : edges)
     if (n != 2) return false;
-  const double eps = 1e-6 * std::max(1.0, meshBounds(mesh).diagonal().norm());  // mm
+  const double eps = kConvexitySlack * std::max(1.0, meshBounds(mesh).diagonal().norm());  // mm
   for (const auto& t : mesh.triangles) {
     const Vec3& a = mesh.vertices[static_cast<size_t>(t[0])];
     const Vec3 n = (mesh.vertices[static_cast<size_t>(t[1])] - a)
                        .cross(mesh.vertices[static_cast<size_t>(t[2])] - a);
-    if (n.norm() < 1e-12) return false;  // a degenerate triangle: leave it to the general case
+    if (n.norm() < kDegenerateTriangle) return false;  // leave it to the general case
     const Vec3 u = n.normalized();
     bool above = false, below = false;
     for (const Vec3& v : mesh.vertices) {
@@ -121,7 +140,7 @@ Vec3 lowestPoint(const Geometry::Impl& g, const Pose& X_SG) {
       const Vec3 axis = X_SG.linear().col(2);
       Vec3 radial = down - down.dot(axis) * axis;
       const double n = radial.norm();
-      radial = n > 1e-12 ? Vec3(radial / n * g.shape.radius) : Vec3::Zero();
+      radial = n > kVerticalAxis ? Vec3(radial / n * g.shape.radius) : Vec3::Zero();
       const Vec3 c0 = X_SG.translation();
       const Vec3 c1 = c0 + axis * g.shape.height;
       const Vec3 p0 = c0 + radial, p1 = c1 + radial;
@@ -317,7 +336,7 @@ double unsignedDistance(const Geometry::Impl& ga, const fcl::Transform3d& tf_a,
                         const Geometry::Impl& gb, const fcl::Transform3d& tf_b) {
   fcl::DistanceRequestd request;
   request.gjk_solver_type = fcl::GST_LIBCCD;
-  request.distance_tolerance = 1e-9;
+  request.distance_tolerance = kFclTolerance;
   fcl::DistanceResultd result;
   fcl::distance(ga.fcl.get(), tf_a, gb.fcl.get(), tf_b, request, result);
   return result.min_distance;
@@ -360,11 +379,11 @@ std::optional<DistanceResult> certifiedEpaDepth(const Geometry::Impl& ga, const 
   gjk.getClosestPoints(in, out, nullptr);
   if (!out.m_hasResult) return std::nullopt;
   const Vec3 n(out.m_normalOnBInWorld.x(), out.m_normalOnBInWorld.y(), out.m_normalOnBInWorld.z());
-  if (!n.allFinite() || std::abs(n.norm() - 1) >= 1e-6) return std::nullopt;
+  if (!n.allFinite() || std::abs(n.norm() - 1) >= kUnitNormalSlack) return std::nullopt;
   const Vec3 p_B(out.m_pointInWorld.x(), out.m_pointInWorld.y(), out.m_pointInWorld.z());
   const double depth = std::max(0.0, -static_cast<double>(out.m_distance));
   fcl::Transform3d moved = tf_a;
-  moved.translation() += (depth + 1e-6) * n;
+  moved.translation() += (depth + kCertifyMargin) * n;
   const bool mesh = ga.kind == Geometry::Kind::Mesh || gb.kind == Geometry::Kind::Mesh;
   if (mesh ? collides(ga, moved, gb, tf_b) : !(unsignedDistance(ga, moved, gb, tf_b) > 0))
     return std::nullopt;
@@ -411,7 +430,8 @@ double segmentSegment(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3
   const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
   const double c = d1.dot(r), b = d1.dot(d2);
   const double denom = a * e - b * b;
-  double s = denom > 1e-12 * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+  double s =
+      denom > kParallelSegments * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
   double t = (b * s + f) / e;
   if (t < 0) {
     t = 0;
@@ -428,7 +448,7 @@ double segmentSegment(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3
 // Whether two boxes (half extents ha, hb; B's centre frame in A's is R, T) are apart: some of
 // the 15 axes of the separating-axis test separates them (Gottschalk's OBB test).
 bool boxesApart(const Vec3& ha, const Vec3& hb, const Mat3& R, const Vec3& T) {
-  const Mat3 AR = R.cwiseAbs().array() + 1e-12;
+  const Mat3 AR = R.cwiseAbs().array() + kSatEpsilon;
   for (int i = 0; i < 3; ++i)
     if (std::abs(T[i]) > ha[i] + AR.row(i).dot(hb)) return true;
   for (int j = 0; j < 3; ++j)
@@ -527,7 +547,7 @@ DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, 
     // returns whatever it last held), so a collision test comes first, and the depth is the
     // deepest of the triangle contacts.
     r.penetration_exact = false;
-    fcl::CollisionRequestd creq(signed_distance ? 100000 : 1, signed_distance);
+    fcl::CollisionRequestd creq(signed_distance ? kMaxMeshContacts : 1, signed_distance);
     creq.gjk_solver_type = fcl::GST_LIBCCD;
     fcl::CollisionResultd cres;
     fcl::collide(ga.fcl.get(), tf_a, gb.fcl.get(), tf_b, creq, cres);
@@ -560,7 +580,7 @@ DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, 
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
   request.gjk_solver_type = fcl::GST_LIBCCD;
-  request.distance_tolerance = 1e-9;  // mm; FCL's default (1e-6) leaves micrometre errors
+  request.distance_tolerance = kFclTolerance;
   fcl::DistanceResultd result;
   fcl::distance(ga.fcl.get(), tf_a, gb.fcl.get(), tf_b, request, result);
   if (!(result.min_distance < std::numeric_limits<double>::max() / 2)) unsupported(a, b);
@@ -568,7 +588,7 @@ DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, 
   // standing on a table), and its collision test's depth (MPR) overestimates for cylinders.
   // The depth comes from Bullet's GJK/EPA, checked: pushing A out along EPA's normal by its
   // depth must separate the pair; where it does not, FCL's MPR depth (an upper bound) stands.
-  if (signed_distance && both_convex && result.min_distance <= 1e-9)
+  if (signed_distance && both_convex && result.min_distance <= kFclTolerance)
     return penetration(ga, tf_a, gb, tf_b);
 
   r.distance = result.min_distance;

@@ -4,6 +4,11 @@
 
 namespace olp {
 
+namespace {
+/// cos(ry) at or below this is gimbal lock (ry = +-90 deg), where only rz -+ rx is defined.
+constexpr double kGimbalLock = 1e-12;
+}  // namespace
+
 double wrapDeg(double deg) {
   double w = std::fmod(deg, 360.0);
   if (w <= -180.0) w += 360.0;
@@ -22,7 +27,7 @@ Rzyx rzyxFromRotation(const Mat3& R) {
   // R(2,0) = -sin(ry); R(1,0)/R(0,0) = tan(rz); R(2,1)/R(2,2) = tan(rx).
   const double cy = std::hypot(R(0, 0), R(1, 0));
   Rzyx a;
-  if (cy > 1e-12) {
+  if (cy > kGimbalLock) {
     a.rz = rad2deg(std::atan2(R(1, 0), R(0, 0)));
     a.ry = rad2deg(std::atan2(-R(2, 0), cy));
     a.rx = rad2deg(std::atan2(R(2, 1), R(2, 2)));

@@ -17,6 +17,9 @@ constexpr double kAxisClearance = 1.0;  // mm: a line this near the waist axis i
 constexpr double kWalkStep = 0.5;       // mm of the tool point, deg of pitch or roll
 constexpr double kJump = 5.0;           // deg (mm): more in one walk step is looked at closer
 constexpr double kMinStep = 1e-7;       // of the line: a jump over less is a change of branch
+constexpr double kSameJoints = 1e-6;    // deg (mm): joints this close are the same configuration
+constexpr int kGoldenSteps = 40;        // golden-section steps: 0.618^40, 4e-9 of the bracket
+constexpr int kBisectionSteps = 40;     // bisection steps: 2^-40, 1e-12 of the walk step
 
 double maxAbs(const JointVector& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
 
@@ -89,7 +92,7 @@ LineDeviation toolDeviation(const RobotModel& m, const Pose& X_WT,
     const double g = (std::sqrt(5.0) - 1) / 2;
     double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
     LineDeviation d1 = measure(piece, x1), d2 = measure(piece, x2);
-    for (int it = 0; it < 40; ++it) {
+    for (int it = 0; it < kGoldenSteps; ++it) {
       if (d1.distance > d2.distance) {
         hi = x2, x2 = x1, d2 = d1, x1 = hi - g * (hi - lo), d1 = measure(piece, x1);
       } else {
@@ -162,7 +165,7 @@ LinePlan planLine(const RobotModel& m, const Pose& X_WT, const JointVector& q_a,
     return out;
   };
   const Follow start = follow(0.0, q_a);
-  if (!start.q || maxAbs(*start.q - q_a) > 1e-6)
+  if (!start.q || maxAbs(*start.q - q_a) > kSameJoints)
     return refuse(0.0, "cannot start from the point's joints",
                   start.q ? "the inverse kinematics does not give them back" : start.unreachable);
   std::string branch = start.branch;
@@ -179,7 +182,7 @@ LinePlan planLine(const RobotModel& m, const Pose& X_WT, const JointVector& q_a,
   JointVector q = q_a;
   auto outOfRange = [&](const JointVector& v, int j) {
     const Joint& jt = m.joints[static_cast<size_t>(j)];
-    return v[j] < jt.min - 1e-9 || v[j] > jt.max + 1e-9;
+    return v[j] < jt.min - kJointRangeSlack || v[j] > jt.max + kJointRangeSlack;
   };
   while (s < s_stop) {
     const double sn = std::min(s_stop, s + ds);
@@ -188,7 +191,7 @@ LinePlan planLine(const RobotModel& m, const Pose& X_WT, const JointVector& q_a,
     auto boundary = [&](auto bad) {
       double lo = s, hi = sn;
       JointVector q_lo = q;
-      for (int it = 0; it < 40; ++it) {
+      for (int it = 0; it < kBisectionSteps; ++it) {
         const double mid = 0.5 * (lo + hi);
         const Follow fm = follow(mid, q_lo);
         if (bad(fm)) {
@@ -233,7 +236,7 @@ LinePlan planLine(const RobotModel& m, const Pose& X_WT, const JointVector& q_a,
     plan.refusal = axis;
     return plan;
   }
-  if (maxAbs(q - q_b) > 1e-6)
+  if (maxAbs(q - q_b) > kSameJoints)
     return refuse(1.0, "needs the IK branch to change",
                   fmt::format("the line arrives {}, the point's joints are another configuration",
                               branch));

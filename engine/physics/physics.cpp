@@ -27,6 +27,17 @@ namespace {
 // this boundary (masses stay in kg, gravity is 9.81 m/s^2).
 constexpr double kM = 1e-3;
 constexpr double kMargin = 0.0002;  // m: collision margin; boxes and cylinders keep their size
+/// A mesh hull shrinks by the margin, by at most this fraction of its inner radius (Bullet).
+constexpr double kHullShrinkClamp = 0.25;
+constexpr double kGravity = 9.81;  // m/s^2, along -z
+/// Iterations of Bullet's constraint solver per step.
+constexpr int kSolverIterations = 30;
+/// s: two times closer than this are one moment (a sum of steps reaching a duration).
+constexpr double kTimeSlack = 1e-12;
+/// m (1e-7 mm): a correction shorter than this ends moving a part out of its support.
+constexpr double kLeastCorrection = 1e-10;
+/// Steps between two progress reports (one simulated second at the default step).
+constexpr long kProgressSteps = 480;
 
 enum Group : int { kStatic = 1, kDynamic = 2, kKinematic = 4 };
 constexpr int kStaticMask = kDynamic, kDynamicMask = kStatic | kDynamic | kKinematic,
@@ -106,8 +117,9 @@ void makeShape(Item& it, const Shape& s, bool concave) {
           coords.insert(coords.end(), {p.x(), p.y(), p.z()});
         }
         btConvexHullComputer shrunk;
-        const double by = shrunk.compute(coords.data(), 3 * sizeof(double),
-                                         static_cast<int>(m.vertices.size()), kMargin, 0.25);
+        const double by =
+            shrunk.compute(coords.data(), 3 * sizeof(double), static_cast<int>(m.vertices.size()),
+                           kMargin, kHullShrinkClamp);
         auto hull = std::make_unique<btConvexHullShape>();
         if (by > 0 && shrunk.vertices.size() >= 4) {
           for (int i = 0; i < shrunk.vertices.size(); ++i) hull->addPoint(shrunk.vertices[i], false);
@@ -128,8 +140,8 @@ class World {
  public:
   World(const Cell& cell, const PhysicsSettings& s, bool with_robot)
       : dispatcher_(&config_), world_(&dispatcher_, &broadphase_, &solver_, &config_) {
-    world_.setGravity(btVector3(0, 0, -9.81));
-    world_.getSolverInfo().m_numIterations = 30;
+    world_.setGravity(btVector3(0, 0, -kGravity));
+    world_.getSolverInfo().m_numIterations = kSolverIterations;
     world_.getSolverInfo().m_solverMode |=
         SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
     (void)s;
@@ -298,7 +310,7 @@ class World {
           if (need > 0) c += dir * need;
         }
       }
-      if (c.length() < 1e-10) break;  // m: 1e-7 mm
+      if (c.length() < kLeastCorrection) break;
       btTransform T = it.body->getWorldTransform();
       T.setOrigin(T.getOrigin() + c);
       it.body->setWorldTransform(T);
@@ -548,7 +560,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       if (mode[u] != Mode::Awake || (!settling(i) && !w.moving(i, v_rest, w_rest))) continue;
       Mover m{{}, {}, i, false, false};
       w.objectBox(i, m.lo, m.hi);
-      const double reach = w.velocity(i).length() * tick + 0.5 * 9.81 * tick * tick;
+      const double reach = w.velocity(i).length() * tick + 0.5 * kGravity * tick * tick;
       m.lo -= btVector3(reach, reach, reach);
       m.hi += btVector3(reach, reach, reach);
       movers.push_back(m);
@@ -585,7 +597,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     const double t_now = static_cast<double>(k) * dt;
     const double t_next = static_cast<double>(k + 1) * dt;
     if (t_next > T && e == events.size() && active.empty()) break;
-    if (s.progress && k % 480 == 0) s.progress(std::min(t_now, T), T);
+    if (s.progress && k % kProgressSteps == 0) s.progress(std::min(t_now, T), T);
     if (k % tick_steps == 0)
       wakeNear(std::min(t_now, T), std::min(static_cast<double>(k + tick_steps) * dt, T));
     while (e < events.size() && events[e].t <= t_next) {
@@ -667,15 +679,15 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     std::vector<Active> done;
     for (size_t a = 0; a < active.size();) {
       active[a].quiet = still ? active[a].quiet + dt : 0;
-      const bool rested = active[a].quiet >= s.rest_time - 1e-12;
-      if (rested || t_next - active[a].r.t_release >= s.max_settle - 1e-12) {
+      const bool rested = active[a].quiet >= s.rest_time - kTimeSlack;
+      if (rested || t_next - active[a].r.t_release >= s.max_settle - kTimeSlack) {
         done.push_back(active[a]);
         active.erase(active.begin() + static_cast<long>(a));
       } else {
         ++a;
       }
     }
-    const bool at_rest = quiet_all >= s.rest_time - 1e-12 && active.empty();
+    const bool at_rest = quiet_all >= s.rest_time - kTimeSlack && active.empty();
     if (at_rest) {
       // Everything at rest: what nothing moving is near freezes where it lies, a part that was
       // not disturbed back at its reference pose (where the motion has it).
@@ -694,7 +706,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       return w.pose(a.r.object).translation().z() < w.pose(b.r.object).translation().z();
     });
     for (Active& a : done) {
-      const bool rested = a.quiet >= s.rest_time - 1e-12;
+      const bool rested = a.quiet >= s.rest_time - kTimeSlack;
       finish(a, t_next, rested);
       const size_t u = static_cast<size_t>(a.r.object);
       if (rested && at_rest && !near[u]) freeze(a.r.object, a.r.X_rest);
@@ -711,10 +723,10 @@ std::vector<Pose> settleObjects(const Cell& cell, const std::vector<Pose>& X_SO,
     if (!cell.objects[static_cast<size_t>(i)].physics.fixed) w.makeDynamic(i, X_SO.at(static_cast<size_t>(i)));
   const double v_rest = s.rest_speed * kM, w_rest = s.rest_spin * M_PI / 180;
   double quiet = 0;
-  for (long k = 0; static_cast<double>(k) * s.step < s.max_settle - 1e-12; ++k) {
+  for (long k = 0; static_cast<double>(k) * s.step < s.max_settle - kTimeSlack; ++k) {
     w.step(s.step);
     quiet = w.quiet(v_rest, w_rest) ? quiet + s.step : 0;
-    if (quiet >= s.rest_time - 1e-12) break;
+    if (quiet >= s.rest_time - kTimeSlack) break;
   }
   std::vector<Pose> out(X_SO);
   for (int i = 0; i < n; ++i)

@@ -22,6 +22,12 @@ using collision::BodyKind;
 using collision::CollisionModel;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// s: sample times of the tool's path closer than this are one.
+constexpr double kSameMoment = 1e-9;
+/// s: the clearance chart's time axis is never shorter (a program that does not move).
+constexpr double kShortestAxis = 1e-9;
+/// A tick this close past the end of its axis (in the axis' units) is still drawn.
+constexpr double kTickSlack = 1e-9;
 
 std::string esc(std::string_view s) {
   return htmlEscape(s);
@@ -69,8 +75,9 @@ std::vector<double> sampleTimes(const Report& r, const Path& path, int n) {
     for (double t : {f.t_start, f.t_worst, f.t_end}) ts.push_back(std::clamp(t, 0.0, T));
   for (const auto& s : path.segments()) ts.push_back(std::clamp(s.t_start, 0.0, T));
   std::sort(ts.begin(), ts.end());
-  ts.erase(std::unique(ts.begin(), ts.end(), [](double a, double b) { return b - a < 1e-9; }),
-           ts.end());
+  ts.erase(
+      std::unique(ts.begin(), ts.end(), [](double a, double b) { return b - a < kSameMoment; }),
+      ts.end());
   return ts;
 }
 
@@ -86,7 +93,7 @@ std::string clearanceChart(const Report& r, const Path& path,
                            const std::vector<vet::CurveSample>& curve) {
   const double W = 960, H = 300, ml = 56, mr = 16, mt = 26, mb = 40;
   const double pw = W - ml - mr, ph = H - mt - mb;
-  const double T = std::max(path.cycleTime(), 1e-9);
+  const double T = std::max(path.cycleTime(), kShortestAxis);
 
   double dmin = kInf, dmax = -kInf;
   for (const vet::CurveSample& c : curve)
@@ -123,7 +130,7 @@ std::string clearanceChart(const Report& r, const Path& path,
   }
   // Value ticks.
   const double ystep = tickStep(yhi - ylo, 5);
-  for (double v = std::ceil(ylo / ystep) * ystep; v <= yhi + 1e-9; v += ystep) {
+  for (double v = std::ceil(ylo / ystep) * ystep; v <= yhi + kTickSlack; v += ystep) {
     o += fmt::format("<line class=\"grid\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"/>", ml, px(Y(v)),
                      ml + pw, px(Y(v)));
     o += fmt::format("<text class=\"tick\" x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>\n",
@@ -135,7 +142,7 @@ std::string clearanceChart(const Report& r, const Path& path,
       px(mt + ph / 2), px(mt + ph / 2));
   // Time ticks.
   const double tstep = tickStep(T, 12);
-  for (double t = 0; t <= T + 1e-9; t += tstep)
+  for (double t = 0; t <= T + kTickSlack; t += tstep)
     o += fmt::format("<text class=\"tick\" x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
                      px(X(t)), px(mt + ph + 14), formatNumber(std::round(t * 1e6) / 1e6));
   o +=

@@ -18,6 +18,9 @@ using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 
 enum class JointType { Revolute, Prismatic };
 
+/// deg or mm: a joint value this far beyond its range still counts as inside it (rounding).
+constexpr double kJointRangeSlack = 1e-9;
+
 /// One row of the modified D-H table: alpha(i-1), a(i-1), d(i), theta offset.
 struct Joint {
   double alpha = 0;         ///< deg
@@ -68,9 +71,9 @@ struct RobotModel {
 
   int dof() const { return static_cast<int>(joints.size()); }
   /// True when every joint is within its range (with `tol` slack, deg or mm).
-  bool inRange(const JointVector& q, double tol = 1e-9) const;
+  bool inRange(const JointVector& q, double tol = kJointRangeSlack) const;
   /// Index of the first joint out of range, or -1.
-  int firstOutOfRange(const JointVector& q, double tol = 1e-9) const;
+  int firstOutOfRange(const JointVector& q, double tol = kJointRangeSlack) const;
   /// The link geometry's name as reports use it: "<model>.<link>" in lower case.
   std::string bodyName(const LinkGeometry& link) const;
 };

@@ -16,6 +16,11 @@ namespace {
 
 using nlohmann::json;
 
+/// Frames: a cycle time this close below a whole number of frames still ends on that frame.
+constexpr double kFrameSlack = 1e-9;
+/// s: frame times closer than this are one frame.
+constexpr double kSameFrame = 1e-6;
+
 json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 // A pose as the 7 numbers the timeline holds: x y z (mm), then the unit quaternion
@@ -117,7 +122,7 @@ std::vector<double> frameTimes(double cycle_time, double fps, std::vector<double
   if (!(fps > 0)) throw std::invalid_argument("scene: fps must be positive");
   const double T = std::max(0.0, cycle_time);
   std::vector<double> ts;
-  const auto n = static_cast<long>(std::floor(T * fps + 1e-9));
+  const auto n = static_cast<long>(std::floor(T * fps + kFrameSlack));
   ts.reserve(static_cast<size_t>(n) + 2 + extra.size());
   for (long k = 0; k <= n; ++k) ts.push_back(static_cast<double>(k) / fps);
   ts.push_back(T);
@@ -126,7 +131,7 @@ std::vector<double> frameTimes(double cycle_time, double fps, std::vector<double
   std::sort(ts.begin(), ts.end());
   std::vector<double> out;
   for (double t : ts)
-    if (out.empty() || t - out.back() >= 1e-6) out.push_back(t);
+    if (out.empty() || t - out.back() >= kSameFrame) out.push_back(t);
   return out;
 }
 

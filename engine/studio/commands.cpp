@@ -14,6 +14,9 @@ namespace {
 
 using Op = Command::Op;
 
+/// The lines the command window's log keeps; older ones are dropped.
+constexpr size_t kLogLines = 500;
+
 Reply reply(bool ok, std::string text) {
   Reply r;
   r.ok = ok;
@@ -383,7 +386,7 @@ std::string CommandWindow::help() {
 void CommandWindow::record(std::string line, const Reply& r) {
   log_.push_back({std::move(line), r.ok, r.text});
   ++logged_;
-  if (log_.size() > 500) log_.erase(log_.begin());
+  if (log_.size() > kLogLines) log_.erase(log_.begin());
 }
 
 Reply CommandWindow::run(std::string_view line) {

@@ -26,6 +26,17 @@ struct Studio::Live {
 
 namespace {
 
+/// mm: gripper openings this close are one opening.
+constexpr double kSameGrip = 1e-9;
+/// A base stands upright when its z axis is within this (1 - cos) of the vertical.
+constexpr double kUpright = 1e-9;
+/// mm: how finely the workspace map finds where reachability changes.
+constexpr double kEdgeResolution = 0.005;
+/// mm: the farthest the workspace map looks, beyond any arm this studio teaches.
+constexpr double kFarthest = 2000;
+/// mm: a radius this close past kFarthest is still looked at (the steps' rounding).
+constexpr double kRadiusSlack = 1e-9;
+
 JointVector zeroInRange(const RobotModel& m) {
   JointVector q = JointVector::Zero(m.dof());
   for (int j = 0; j < m.dof(); ++j)
@@ -165,7 +176,7 @@ Result Studio::move(const JointVector& q, double grip) {
     return Result::refuse(fmt::format("expected {} joint values, got {}", m.dof(), q.size()));
   if (!finite(q) || !std::isfinite(grip)) return Result::refuse("joint values must be numbers");
   if (!m.inRange(q)) return Result::refuse(rangeRefusal(m, q));
-  if (grip < 0 || grip > m.gripper.stroke + 1e-9)
+  if (grip < 0 || grip > m.gripper.stroke + kSameGrip)
     return Result::refuse(fmt::format("the gripper opens 0..{} mm (asked {})",
                                       formatNumber(m.gripper.stroke), formatNumber(grip)));
   state_.q = q;
@@ -301,7 +312,7 @@ Result Studio::insertPoint(int index, bool via) {
   if (via && index > 0) {
     // A via point lies within a segment: the gripper opening stays that of its start.
     const ProgramPoint& before = program_.points[static_cast<size_t>(index - 1)];
-    if (std::abs(before.grip - state_.grip) > 1e-9)
+    if (std::abs(before.grip - state_.grip) > kSameGrip)
       return Result::refuse(fmt::format(
           "a via point keeps its segment's gripper opening ({} mm); the gripper is at {} mm",
           formatNumber(before.grip), formatNumber(state_.grip)));
@@ -323,7 +334,8 @@ Result Studio::addPoint(bool via) { return insertPoint(static_cast<int>(program_
 Result Studio::replacePoint(int index) {
   if (Result r = checkIndex(index); !r) return r;
   ProgramPoint& p = program_.points[static_cast<size_t>(index)];
-  if (!p.isStop() && std::abs(program_.points[static_cast<size_t>(index - 1)].grip - state_.grip) > 1e-9)
+  if (!p.isStop() &&
+      std::abs(program_.points[static_cast<size_t>(index - 1)].grip - state_.grip) > kSameGrip)
     return Result::refuse(fmt::format(
         "a via point keeps its segment's gripper opening ({} mm); the gripper is at {} mm",
         formatNumber(program_.points[static_cast<size_t>(index - 1)].grip), formatNumber(state_.grip)));
@@ -500,7 +512,7 @@ WorkspaceMap Studio::workspaceMap(double step) const {
   const RobotInstance& r = robot();
   const RobotModel& m = r.model;
   // Drawn on the floor only under a base that stands upright.
-  if (r.X_SB.linear().col(2).z() < 1 - 1e-9 || !(step > 0)) return map;
+  if (r.X_SB.linear().col(2).z() < 1 - kUpright || !(step > 0)) return map;
   const robots::ControllerPosition here = controller();
   const double dir = std::atan2(here.y, here.x);
   auto at = [&](double radius) {
@@ -516,16 +528,15 @@ WorkspaceMap Studio::workspaceMap(double step) const {
   // Where reachability changes between a and b (reachable(a) != reachable(b)).
   auto edge = [&](double a, double b) {
     const bool ra = reachable(a);
-    while (b - a > 0.005) {
+    while (b - a > kEdgeResolution) {
       const double mid = 0.5 * (a + b);
       (reachable(mid) == ra ? a : b) = mid;
     }
     return 0.5 * (a + b);
   };
-  constexpr double kFarthest = 2000;  // mm: beyond any arm this studio teaches
   bool inside = reachable(0);
   double from = 0;
-  for (double radius = step; radius <= kFarthest + 1e-9; radius += step) {
+  for (double radius = step; radius <= kFarthest + kRadiusSlack; radius += step) {
     if (reachable(radius) == inside) continue;
     const double e = edge(radius - step, radius);
     if (inside) map.intervals.push_back({from, e});

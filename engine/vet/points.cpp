@@ -14,9 +14,6 @@ namespace olp::vet {
 
 namespace {
 
-/// deg or mm: a joint value this far beyond its range still counts as inside it (rounding of
-/// the points file's six decimals, and of the spline's arithmetic).
-constexpr double kRangeSlack = 1e-9;
 /// Bisection steps for where a monotone stretch of a cubic crosses a limit: halves [0, 1] down
 /// to below 1e-18, finer than a double resolves a moment inside a piece.
 constexpr int kCrossingSteps = 64;
@@ -70,7 +67,7 @@ std::vector<Finding> checkJointRanges(const VetContext& ctx) {
     if (s.motion_time <= 0) continue;
     for (int j = 0; j < ctx.model.dof(); ++j) {
       const Joint& jt = ctx.model.joints[static_cast<size_t>(j)];
-      const double lo = jt.min - kRangeSlack, hi = jt.max + kRangeSlack;
+      const double lo = jt.min - kJointRangeSlack, hi = jt.max + kJointRangeSlack;
       auto outside = [&](double v) { return v < lo || v > hi; };
       for (size_t k = 0; k < s.pieces.size(); ++k) {
         const Cubic& c = s.pieces[k].joints[static_cast<size_t>(j)];
