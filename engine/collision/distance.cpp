@@ -229,10 +229,6 @@ Geometry Geometry::halfSpace() {
   return Geometry(impl);
 }
 
-Geometry::Kind Geometry::kind() const {
-  return impl_->kind;
-}
-
 const Eigen::AlignedBox3d& Geometry::localBounds() const {
   return impl_->local_bounds;
 }

@@ -29,7 +29,6 @@ class Geometry {
   /// The half-space z <= 0 of its frame (the floor).
   static Geometry halfSpace();
 
-  Kind kind() const;
   /// Box, cylinder, sphere: exact signed distances and penetration depths. (A mesh that is the
   /// closed surface of a convex solid gets exact depths too, from its hull, against another
   /// convex body; it is still not `convex()`.)

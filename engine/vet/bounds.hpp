@@ -43,8 +43,6 @@ class MotionBounds {
   double pairBound(const Path& path, const Attachment& a, const Attachment& b, double t0,
                    double t1) const;
 
-  int toolFrame() const { return static_cast<int>(link_length_.size()); }
-
  private:
   const RobotModel* model_;
   /// link_length_[i]: bound on |origin of frame i+1 - origin of frame i| (i = 0 .. n-1 for

@@ -78,9 +78,6 @@ class ExpectedContact {
     return at(pair, 0.5 * (t0 + t1));
   }
 
-  /// Per hold of Motion::holds(): its spans.
-  const std::vector<HoldSpans>& spans() const { return spans_; }
-
   /// Bodies of the moving robot (robot 0, not on its base frame) on the tool frame: the hand
   /// and its fingers.
   bool isHand(int body) const { return hand_[static_cast<size_t>(body)]; }

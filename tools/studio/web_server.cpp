@@ -192,6 +192,4 @@ void WebServer::broadcast(const std::string& text) {
   }
 }
 
-std::size_t WebServer::sockets() const { return impl_->open.size(); }
-
 }  // namespace olp::web

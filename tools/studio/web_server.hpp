@@ -59,8 +59,6 @@ class WebServer {
   void stop();
   /// Sends `text` to every open socket (call it from a handler, on the serving thread).
   void broadcast(const std::string& text);
-  /// Open sockets now.
-  std::size_t sockets() const;
 
  private:
   struct Impl;
