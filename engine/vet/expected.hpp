@@ -1,5 +1,5 @@
 #pragma once
-// Expected contact (docs/vetting.md, "What is checked"): which pairs of bodies may touch, and
+// Expected contact (docs/vetting.md, "Expected contact"): which pairs of bodies may touch, and
 // when. The rule is written here once; the sweep, the clearance curve, the segment summaries,
 // physics (the hand passing through the part it approaches or leaves) and the tests all ask
 // it, as every query in Drake honours one collision filter.
@@ -10,6 +10,7 @@
 // begins and ends at one of Path::breakpoints(), so between two consecutive breakpoints each
 // pair has one answer throughout.
 
+#include <string>
 #include <vector>
 
 #include "engine/cell/cell.hpp"
@@ -77,9 +78,6 @@ class ExpectedContact {
     return at(pair, 0.5 * (t0 + t1));
   }
 
-  /// Per hold of Motion::holds(): its spans.
-  const std::vector<HoldSpans>& spans() const { return spans_; }
-
   /// Bodies of the moving robot (robot 0, not on its base frame) on the tool frame: the hand
   /// and its fingers.
   bool isHand(int body) const { return hand_[static_cast<size_t>(body)]; }
@@ -104,7 +102,8 @@ class ExpectedContact {
   std::vector<std::vector<int>> touching_at_grasp_, touching_at_release_;  ///< per hold, sorted
 };
 
-/// Whether `name` matches `pattern`, where `*` stands for any run of characters.
+/// Whether `name` matches `pattern`, where `*` stands for any run of characters (the checks'
+/// `allow` patterns).
 bool wildcardMatch(const std::string& pattern, const std::string& name);
 
 }  // namespace olp::vet

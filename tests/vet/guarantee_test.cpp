@@ -1,7 +1,8 @@
-// The guarantee of vetting.md against a reference: on seeded random programs in a cluttered
-// cell, the continuous check never reports a pair's minimum larger than dense sampling finds
-// by more than the tolerance, and finds every collision and near miss that dense sampling
-// finds; a thin plate crossed between two 30 frames-per-second samples is found.
+// The guarantee of docs/vetting.md ("The continuous check and its guarantee") against a
+// reference: on seeded random programs in a cluttered cell, the continuous check never reports
+// a pair's minimum larger than dense sampling finds by more than the tolerance, and finds every
+// collision and near miss that dense sampling finds; a thin plate crossed between two 30
+// frames-per-second samples is found.
 
 #include <gtest/gtest.h>
 
@@ -143,7 +144,8 @@ TEST(VetGuarantee, NeverAboveDenseSamplingAndFindsEveryCollision) {
     std::vector<double> seg_dense;
     const auto dense = denseSample(cell, prog, 1e-3, clearance, tol, &seg_dense);
     // Each segment's smallest clearance: never above what dense sampling finds in it by more
-    // than the report's accuracy (the tolerance, growing above the clearance; docs/vetting.md).
+    // than the report's accuracy (the tolerance, growing above the clearance; docs/vetting.md,
+    // "3. When an interval needs no more samples").
     for (const SegmentSummary& ss : r.segments) {
       const double dm = seg_dense[static_cast<size_t>(ss.index - 1)];
       if (!(dm < clearance + s.horizon)) continue;
@@ -167,9 +169,10 @@ TEST(VetGuarantee, NeverAboveDenseSamplingAndFindsEveryCollision) {
         for (const Finding& f : r.findings) {
           const bool same = (f.bodies.size() == 2 && ((f.bodies[0] == names.first && f.bodies[1] == names.second) ||
                                                       (f.bodies[1] == names.first && f.bodies[0] == names.second)));
-          const bool kind_ok = collision ? (f.kind == "collision" || f.kind == "self_collision")
-                                         : (f.kind == "near_miss" || f.kind == "collision" ||
-                                            f.kind == "self_collision");
+          const bool kind_ok =
+              collision ? (f.kind == FindingKind::Collision || f.kind == FindingKind::SelfCollision)
+                        : (f.kind == FindingKind::NearMiss || f.kind == FindingKind::Collision ||
+                           f.kind == FindingKind::SelfCollision);
           if (same && kind_ok && t >= f.t_start - 1e-3 && t <= f.t_end + 1e-3) return true;
         }
         return false;
@@ -224,7 +227,7 @@ TEST(VetGuarantee, FindsAThinPlateCrossedBetweenTwoFrames) {
   const Report r = vet::vetProgram(cell, p, s, "thin.olp", "thin.pts");
   bool found = false;
   for (const Finding& f : r.findings)
-    found = found || (f.kind == "collision" &&
+    found = found || (f.kind == FindingKind::Collision &&
                       std::find(f.bodies.begin(), f.bodies.end(), "plate") != f.bodies.end());
   EXPECT_TRUE(found) << reportText(r);
   EXPECT_EQ(r.verdict(), "fail");
