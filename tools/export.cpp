@@ -38,8 +38,7 @@ Command addExport(CLI::App& parent) {
             const int verdict = vetExit(r, o->vet.strict);
             if (verdict != kOk) {
               for (const Finding& f : r.findings)
-                fmt::print(stderr, "olp: {} {}: {}\n",
-                           f.severity == Severity::Fail ? "FAIL" : "warn", name(f.kind), f.message);
+                fmt::print(stderr, "olp: {} {}: {}\n", label(f.severity), name(f.kind), f.message);
               if (!o->force) {
                 fmt::print(stderr, "olp: vetting says {}: nothing written (--force writes anyway)\n",
                            r.verdict());

@@ -39,10 +39,6 @@ std::string px(double v) {
   return formatFixed(v, 1);
 }
 
-const char* severityName(Severity s) {
-  return s == Severity::Fail ? "fail" : "warn";
-}
-
 std::string joinBodies(const std::vector<std::string>& bodies) {
   std::string out;
   for (const auto& b : bodies) out += (out.empty() ? "" : ", ") + b;
@@ -126,7 +122,7 @@ std::string clearanceChart(const Report& r, const Path& path,
     o += fmt::format(
         "<rect class=\"span {}\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"><title>{}</title>"
         "</rect>\n",
-        severityName(f.severity), px(x0), mt, px(x1 - x0), ph, esc(f.message));
+        name(f.severity), px(x0), mt, px(x1 - x0), ph, esc(f.message));
   }
   // Value ticks.
   const double ystep = tickStep(yhi - ylo, 5);
@@ -201,7 +197,7 @@ std::string clearanceChart(const Report& r, const Path& path,
         "<a href=\"#finding-{0}\"><circle class=\"marker {1}\" data-finding=\"{0}\" cx=\"{2}\" "
         "cy=\"{3}\" r=\"5\"><title>{4}</title></circle><text class=\"mlabel\" x=\"{2}\" y=\"{5}\" "
         "text-anchor=\"middle\">{0}</text></a>\n",
-        i + 1, severityName(f.severity), px(x), px(y), esc(f.message), px(y - 9));
+        i + 1, name(f.severity), px(x), px(y), esc(f.message), px(y - 9));
   }
   if (!any)
     o += fmt::format(
@@ -422,7 +418,7 @@ std::string views(const Report& r, const Motion& motion, const CollisionModel& w
     const std::string caption = fmt::format(
         "<a href=\"#finding-{0}\">Finding {0}</a>: <span class=\"sev-{1}\">{2}</span> of "
         "<span class=\"hlname\">{3}</span> at its worst moment, t = {4} s{5}.",
-        i + 1, severityName(f.severity), esc(name(f.kind)), esc(joinBodies(f.bodies)),
+        i + 1, name(f.severity), esc(name(f.kind)), esc(joinBodies(f.bodies)),
         num(f.t_worst, 3),
         f.distance ? esc(fmt::format(", distance {} mm", num(*f.distance, 2))) : "");
     o += figure(v, caption, fmt::format("view-{}", i + 1));
@@ -447,7 +443,7 @@ std::string findingsTable(const Report& r) {
         "<tr id=\"finding-{0}\" class=\"{1}\"><td>{0}</td><td class=\"kind\">{2}</td>"
         "<td class=\"sev\">{1}</td><td class=\"bodies\">{3}</td><td>{4}</td><td>{5}</td>"
         "<td>{6}</td><td>{7}</td><td>{8}</td><td class=\"msg\">{9}</td></tr>\n",
-        i + 1, severityName(f.severity), esc(name(f.kind)), esc(joinBodies(f.bodies)), f.segment,
+        i + 1, name(f.severity), esc(name(f.kind)), esc(joinBodies(f.bodies)), f.segment,
         num(f.t_start, 3), num(f.t_worst, 3), num(f.t_end, 3),
         f.distance ? num(*f.distance, 2) : "", esc(f.message));
   }

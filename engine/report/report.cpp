@@ -58,7 +58,7 @@ std::string reportJson(const Report& r) {
   j["findings"] = json::array();
   for (const auto& f : r.findings) {
     json jf = {{"kind", name(f.kind)},
-               {"severity", f.severity == Severity::Fail ? "fail" : "warn"},
+               {"severity", name(f.severity)},
                {"segment", f.segment},
                {"bodies", f.bodies},
                {"t_start", r6(f.t_start)},
@@ -124,7 +124,7 @@ std::string reportText(const Report& r) {
   }
   if (r.findings.empty()) out += "findings: none\n";
   for (const auto& f : r.findings)
-    out += fmt::format("{} {}: {}\n", f.severity == Severity::Fail ? "FAIL" : "warn", name(f.kind),
+    out += fmt::format("{} {}: {}\n", label(f.severity), name(f.kind),
                        f.message);
   out += fmt::format("verdict: {} ({} distance queries, {} ms)\n", r.verdict(), r.distance_queries,
                      formatFixed(r.elapsed_ms, 1));

@@ -15,6 +15,17 @@
 namespace olp {
 
 enum class Severity { Warn, Fail };
+inline constexpr NameTable<Severity, 2> kSeverities = {{{Severity::Warn, "warn"},
+                                                       {Severity::Fail, "fail"}}};
+static_assert(distinctNames(kSeverities));
+/// "warn" or "fail", as the reports and the 3D view's document write a finding's severity.
+constexpr std::string_view name(Severity s) {
+  return nameIn(kSeverities, s);
+}
+/// The text reports' label of a finding: "FAIL", in capitals to stand out, or "warn".
+constexpr std::string_view label(Severity s) {
+  return s == Severity::Fail ? "FAIL" : name(s);
+}
 
 /// What a finding is (docs/vetting.md, "Findings"). A new kind gets its row in kFindingKinds.
 enum class FindingKind {

@@ -104,7 +104,7 @@ json findingJson(const Finding& f) {
   json points = json::array();
   for (const Vec3& p : f.points) points.push_back(vec(p));
   return {{"kind", name(f.kind)},
-          {"severity", f.severity == Severity::Fail ? "fail" : "warn"},
+          {"severity", name(f.severity)},
           {"segment", f.segment},
           {"point", f.point},
           {"bodies", f.bodies},

@@ -67,5 +67,15 @@ TEST(FindingKinds, EachHasItsOwnNameThatReadsBack) {
   EXPECT_EQ(parseFindingKind(""), std::nullopt);
 }
 
+TEST(Severities, TheReportsNamesAndTheTextLabel) {
+  // The JSON report and the 3D view's document write the name; the text reports the label.
+  EXPECT_EQ(name(Severity::Warn), "warn");
+  EXPECT_EQ(name(Severity::Fail), "fail");
+  EXPECT_EQ(label(Severity::Warn), "warn");
+  EXPECT_EQ(label(Severity::Fail), "FAIL");
+  EXPECT_EQ(valueIn(kSeverities, "fail"), Severity::Fail);
+  EXPECT_EQ(valueIn(kSeverities, "FAIL"), std::nullopt);
+}
+
 }  // namespace
 }  // namespace olp
