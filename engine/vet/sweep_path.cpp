@@ -115,7 +115,7 @@ class PathSweep {
 
  private:
   // One window: the pairs that can come within reach, each swept on a worker; each pair's
-  // result depends on the pair alone and the results are read in the broadphase's order, so
+  // result depends on the pair alone and the results are read in the pairs' (sorted) order, so
   // the report does not depend on the number of workers. Expected contact is asked at `tm`,
   // the middle of the breakpoints' window the window lies in.
   void sweepWindow(double wa, double wb, double tm, const std::vector<Attachment>& att,
