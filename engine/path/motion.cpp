@@ -31,6 +31,7 @@ Motion::Motion(const Cell& cell, const Program& program, Path path)
     }
   }
   rest_.assign(holds_.size(), std::nullopt);
+  after_.assign(holds_.size(), Pose::Identity());
   rebuild();
 }
 
@@ -50,6 +51,7 @@ void Motion::rebuild() {
       if (h.release_point < 0) break;
       const auto& rest = rest_[static_cast<size_t>(hi)];
       X_SO = rest ? *rest : toolPose(h.t_release) * h.X_TO;
+      after_[static_cast<size_t>(hi)] = X_SO;
     }
   }
 }
@@ -59,16 +61,17 @@ Pose Motion::toolPose(double t) const {
   return forwardKinematics(r.model, path_.q(t), r.X_SB, r.X_WT).X_ST;
 }
 
-Pose Motion::objectPose(int object, double t) const {
+Pose Motion::objectPose(int object, double t) const { return objectPose(object, t, nullptr); }
+
+Pose Motion::objectPose(int object, double t, const Pose* X_ST) const {
   const auto& list = holds_of_[static_cast<size_t>(object)];
   Pose X = cell_->objects[static_cast<size_t>(object)].X_SO;
   for (int hi : list) {
     const Hold& h = holds_[static_cast<size_t>(hi)];
     if (t < h.t_grasp) break;
-    if (t < h.t_release) return toolPose(t) * h.X_TO;  // Eq. 4.2
+    if (t < h.t_release) return (X_ST ? *X_ST : toolPose(t)) * h.X_TO;  // Eq. 4.2
     // Released: it stays where the hand let it go, or where it came to rest.
-    const auto& rest = rest_[static_cast<size_t>(hi)];
-    X = rest ? *rest : toolPose(h.t_release) * h.X_TO;
+    X = after_[static_cast<size_t>(hi)];
   }
   return X;
 }
@@ -94,10 +97,11 @@ State Motion::stateAt(double t) const {
     s.robots.push_back(std::move(rs));
   }
   const size_t n_obj = cell_->objects.size();
+  const Pose* X_ST = s.robots.empty() ? nullptr : &s.robots.front().frames.X_ST;
   s.X_SO.resize(n_obj);
   s.held.assign(n_obj, false);
   for (size_t i = 0; i < n_obj; ++i) {
-    s.X_SO[i] = objectPose(static_cast<int>(i), t);
+    s.X_SO[i] = objectPose(static_cast<int>(i), t, X_ST);
     for (int hi : holds_of_[i]) {
       const Hold& h = holds_[static_cast<size_t>(hi)];
       if (t >= h.t_grasp && t < h.t_release) s.held[i] = true;

@@ -47,6 +47,8 @@ class Motion {
  private:
   void rebuild();
   JointVector otherRobotJoints(const RobotInstance& r) const;
+  /// Object i's pose at time t, with robot 0's tool frame at t given when already known.
+  Pose objectPose(int object, double t, const Pose* X_ST) const;
 
   const Cell* cell_;
   const Program* program_;
@@ -54,6 +56,7 @@ class Motion {
   std::vector<Hold> holds_;
   std::vector<std::vector<int>> holds_of_;   ///< per object: its holds in time order
   std::vector<std::optional<Pose>> rest_;    ///< per hold: the pose after release, if set
+  std::vector<Pose> after_;                  ///< per hold: where it lies after its release
 };
 
 }  // namespace olp
