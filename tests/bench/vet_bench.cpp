@@ -21,6 +21,7 @@
 #include "engine/io/pts_file.hpp"
 #include "engine/collision/world.hpp"
 #include "engine/path/motion.hpp"
+#include "engine/physics/physics.hpp"
 #include "engine/vet/vet.hpp"
 #include "dense.hpp"
 #include "fcl_broadphase.hpp"
@@ -136,6 +137,22 @@ void BM_VetContinuous(benchmark::State& state, const std::string& name, bool phy
   state.counters["path_s"] = r.cycle_time;
 }
 
+// Physics alone (the stage the whole check runs first): the steps it simulated, the steps in
+// which something was awake, and the releases settled.
+void BM_Physics(benchmark::State& state, const std::string& name) {
+  const Scene& s = scene(name);
+  const auto v = settings(s);
+  olp::physics::Outcome o;
+  for (auto _ : state) {
+    olp::Motion motion(s.cell, s.program, olp::Path::build(s.cell.robots.front().model, s.program));
+    o = olp::physics::simulate(motion, v.checks.settle_mm, v.checks.settle_deg, v.physics);
+    benchmark::DoNotOptimize(o.settled.size());
+  }
+  state.counters["steps"] = static_cast<double>(o.steps);
+  state.counters["settled"] = static_cast<double>(o.settled.size());
+  state.counters["disturbed"] = static_cast<double>(o.disturbances.size());
+}
+
 // Distances at each frame of a 30 fps animation of the same program (no physics).
 void BM_VetFrames30(benchmark::State& state, const std::string& name) {
   const Scene& s = scene(name);
@@ -192,6 +209,8 @@ BENCHMARK_CAPTURE(BM_VetContinuous, blocks_physics, std::string("pick-place"), t
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetContinuous, blocks_physics_step_all, std::string("pick-place"), true, true)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Physics, blocks, std::string("pick-place"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Physics, pallet, std::string("pallet"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetFrames30, blocks, std::string("pick-place"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetDenseSampling, pick_place, std::string("pick-place"))
