@@ -30,8 +30,16 @@ constexpr double kMargin = 0.0002;  // m: collision margin; boxes and cylinders 
 /// A mesh hull shrinks by the margin, by at most this fraction of its inner radius (Bullet).
 constexpr double kHullShrinkClamp = 0.25;
 constexpr double kGravity = 9.81;  // m/s^2, along -z
-/// Iterations of Bullet's constraint solver per step.
+/// Iterations of Bullet's constraint solver per step, at most ...
 constexpr int kSolverIterations = 30;
+/// ... and fewer once an iteration corrects the impulses by less than this (the sum of their
+/// squares, (N s)^2: a correction of 1e-8 N s, a hundred-thousandth of the impulse that holds
+/// a 40 g part against gravity over a step), as resting contacts do after a few. Larger ones
+/// let a tall stack creep (Physics.TallStackOfPlatesStands: 0.9 mm in 30 s at 1e-12).
+constexpr double kSolverResidual = 1e-16;
+/// Contact manifolds and collision algorithms Bullet keeps ready (it allocates more when a
+/// cell needs them); its default of 4096 each costs milliseconds to set up per run.
+constexpr int kPoolSize = 256;
 /// s: two times closer than this are one moment (a sum of steps reaching a duration).
 constexpr double kTimeSlack = 1e-12;
 /// m (1e-7 mm): a correction shorter than this ends moving a part out of its support.
@@ -139,9 +147,10 @@ void makeShape(Item& it, const Shape& s, bool concave) {
 class World {
  public:
   World(const Cell& cell, const PhysicsSettings& s, bool with_robot)
-      : dispatcher_(&config_), world_(&dispatcher_, &broadphase_, &solver_, &config_) {
+      : config_(poolInfo()), dispatcher_(&config_), world_(&dispatcher_, &broadphase_, &solver_, &config_) {
     world_.setGravity(btVector3(0, 0, -kGravity));
     world_.getSolverInfo().m_numIterations = kSolverIterations;
+    world_.getSolverInfo().m_leastSquaresResidualThreshold = kSolverResidual;
     world_.getSolverInfo().m_solverMode |=
         SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
     (void)s;
@@ -400,6 +409,13 @@ class World {
     it.state->setWorldTransform(T);
   }
 
+  static btDefaultCollisionConstructionInfo poolInfo() {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = kPoolSize;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = kPoolSize;
+    return info;
+  }
+
   btDefaultCollisionConfiguration config_;
   btCollisionDispatcher dispatcher_;
   btDbvtBroadphase broadphase_;
@@ -528,20 +544,23 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
   };
   std::vector<Mover> movers;
   State st_a = st0;
+  // Robot 1's link boxes at the start of the tick (those at the end of the one before).
+  std::vector<std::pair<btVector3, btVector3>> boxes_a, boxes_b;
+  std::vector<bool> hand;
+  if (s.robot && w.hasRobot()) w.robotBoxes(cell, st_a, boxes_a, &hand);
   auto wakeNear = [&](double t0, double t1) {
     const State st_b = motion.stateAt(t1);
     movers.clear();
     if (s.robot && w.hasRobot()) {
-      std::vector<std::pair<btVector3, btVector3>> a, b;
-      std::vector<bool> hand;
-      w.robotBoxes(cell, st_a, a, &hand);
-      w.robotBoxes(cell, st_b, b);
-      for (size_t k = 0; k < a.size(); ++k) {
-        Mover m{a[k].first, a[k].second, -1, hand[k], true};
-        m.lo.setMin(b[k].first);
-        m.hi.setMax(b[k].second);
+      boxes_b.clear();
+      w.robotBoxes(cell, st_b, boxes_b);
+      for (size_t k = 0; k < boxes_a.size(); ++k) {
+        Mover m{boxes_a[k].first, boxes_a[k].second, -1, hand[k], true};
+        m.lo.setMin(boxes_b[k].first);
+        m.hi.setMax(boxes_b[k].second);
         movers.push_back(m);
       }
+      boxes_a.swap(boxes_b);
     }
     for (int i = 0; i < n; ++i) {
       const size_t u = static_cast<size_t>(i);
