@@ -27,8 +27,8 @@ void addVetOptions(CLI::App& app, VetOptions& o) {
                "skip settling released parts under gravity (no placement_drift, dropped or "
                "disturbed checks; same as CHECKS physics off)");
   app.add_option("--jobs", o.jobs,
-                 "threads that sweep the pairs of each stretch of the path at once (default: the "
-                 "number of cores); the report is the same for any number")
+                 "threads that sweep stretches of the path at once (default: the number of "
+                 "cores); the report is the same for any number")
       ->check(CLI::Range(1u, 256u));
 }
 

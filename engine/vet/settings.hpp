@@ -16,8 +16,8 @@ struct VetSettings {
   /// Fraction of `tolerance` used as the sweep's accuracy (see sweep.hpp).
   double accuracy_fraction = 0.25;
 
-  /// Threads that sweep the pairs of a window at once (1: the calling thread alone). The
-  /// report does not depend on it.
+  /// Threads that sweep runs of the path's windows at once (1: the calling thread alone).
+  /// The report does not depend on it.
   int jobs = 1;
 
   /// Settling after release (checks.physics turns it on or off).

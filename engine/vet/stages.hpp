@@ -114,7 +114,7 @@ struct SweepStage {
   long pairs_swept = 0;            ///< pairs swept, once per window
 };
 /// Sweeps the path window by window (between Path::breakpoints(), halved while a body may
-/// travel more than 50 mm), the pairs of a window on settings.jobs threads: every pair that can come
+/// travel more than 50 mm), runs of windows on settings.jobs threads: every pair that can come
 /// within clearance + horizon in a window and is not skipped is swept on its own clock
 /// (sweep.hpp). Segments that start or end at an unreachable point are not swept: their joint
 /// values are no configuration the robot can take.

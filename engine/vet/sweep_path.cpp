@@ -1,9 +1,12 @@
 // The sweep stage: every pair that can come near, window by window along the path, each on its
-// own clock (sweep.hpp), with expected contact asked once per pair and window.
+// own clock (sweep.hpp), with expected contact asked once per pair and window; runs of windows
+// on the workers, appended in time order.
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <mutex>
 
 #include "engine/collision/world.hpp"
 #include "engine/robot/kinematics.hpp"
@@ -26,6 +29,10 @@ constexpr double kShortestWindow = 1e-12;
 constexpr double kWindowTravel = 50.0;
 /// s: no window is split shorter.
 constexpr double kMinWindow = 1e-3;
+/// Breakpoints' windows per run: the runs are swept on the workers, each from its own start
+/// (a pair's first sample in a run is measured, not taken from the run before), so the
+/// report depends on this number and not on how many workers there are.
+constexpr size_t kRunWindows = 4;
 /// Above the clearance, a window's smallest clearance is reported to the tolerance plus this
 /// fraction of how far it lies above the clearance (docs/vetting.md, "The continuous check
 /// and its guarantee").
@@ -38,28 +45,81 @@ struct Swept {
   SweepRequest req;
   SweepResult res;
   Attachment att_a, att_b;  ///< what each body moves with (bounds.hpp)
-  int worker = 0;           ///< the worker sweeping it
 };
 
+/// One window between two breakpoints, with its middle (where expected contact is asked).
+struct Window {
+  double a = 0, b = 0, tm = 0;
+};
+
+// Per segment (in Path::segments() order): whether it starts, passes or ends at a point
+// whose joint values are out of their ranges.
+std::vector<bool> segmentsNotSwept(const VetContext& ctx) {
+  std::vector<bool> bad_number;
+  for (int k : unreachablePoints(ctx)) {
+    const size_t n = static_cast<size_t>(ctx.pointNumber(k));
+    if (bad_number.size() <= n) bad_number.resize(n + 1, false);
+    bad_number[n] = true;
+  }
+  auto bad = [&](int number) {
+    return number >= 0 && static_cast<size_t>(number) < bad_number.size() &&
+           bad_number[static_cast<size_t>(number)];
+  };
+  std::vector<bool> out;
+  for (const PathSegment& s : ctx.path.segments())
+    out.push_back(bad(s.from_point) || bad(s.to_point) ||
+                  std::any_of(s.via_points.begin(), s.via_points.end(), bad));
+  return out;
+}
+
+// The windows between the path's breakpoints that are swept, in time order.
+std::vector<Window> windowsToSweep(const VetContext& ctx) {
+  const Path& path = ctx.path;
+  const std::vector<double> bps = path.breakpoints();
+  const std::vector<bool> skip = segmentsNotSwept(ctx);
+  std::vector<Window> out;
+  for (size_t w = 1; w < bps.size(); ++w) {
+    const double wa = bps[w - 1], wb = bps[w];
+    if (wb - wa <= kShortestWindow) continue;
+    const double tm = 0.5 * (wa + wb);
+    if (const PathSegment* s = path.segmentAt(tm); s && skip[static_cast<size_t>(s - path.segments().data())])
+      continue;
+    out.push_back({wa, wb, tm});
+  }
+  return out;
+}
+
+// Appends a later run's sweep to the earlier ones': a pair's samples and the curve go on
+// from the last moment already there (a run's first sample repeats the previous run's last).
+void appendRun(SweepStage& to, SweepStage&& run) {
+  to.queries += run.queries;
+  to.pairs_swept += run.pairs_swept;
+  for (auto& [pair, tr] : run.tracks) {
+    Track& into = to.tracks[pair];
+    for (size_t i = 0; i < tr.samples.size(); ++i) {
+      if (!into.samples.empty() && tr.samples[i].t <= into.samples.back().t) continue;
+      into.samples.push_back(tr.samples[i]);
+      into.thresholds.push_back(tr.thresholds[i]);
+      into.expected.push_back(tr.expected[i]);
+    }
+  }
+  for (CurveSample& c : run.curve)
+    if (to.curve.empty() || c.t > to.curve.back().t) to.curve.push_back(std::move(c));
+}
+
+// One run of windows, swept on one thread, with its own placements and kinematics cache.
 class PathSweep {
  public:
-  explicit PathSweep(const VetContext& ctx) : ctx_(ctx) {}
+  PathSweep(const VetContext& ctx, const std::function<void(double)>& progress)
+      : ctx_(ctx), progress_(progress) {}
 
-  SweepStage run() {
+  SweepStage run(const std::vector<Window>& windows) {
     const Path& path = ctx_.path;
-    const std::vector<double> bps = path.breakpoints();
-    const std::vector<bool> skip = segmentsNotSwept();
     const Attachment still;
     const int n = ctx_.bodies.size();
-    Workers workers(ctx_.settings.jobs);
-    fk_.assign(static_cast<size_t>(workers.size()), FkCache{});
-    for (size_t w = 1; w < bps.size(); ++w) {
-      const double wa = bps[w - 1], wb = bps[w];
-      if (wb - wa <= kShortestWindow) continue;
-      const double tm = 0.5 * (wa + wb);
-      if (const PathSegment* s = path.segmentAt(tm); s && skip[static_cast<size_t>(s - path.segments().data())])
-        continue;
-      if (ctx_.settings.progress) ctx_.settings.progress("sweep", wa, path.cycleTime());
+    for (const Window& win : windows) {
+      const double wa = win.a, wb = win.b, tm = win.tm;
+      progress_(wa);
       held_in_window_.assign(ctx_.cell.objects.size(), -1);
       for (size_t hi = 0; hi < ctx_.motion.holds().size(); ++hi) {
         const Hold& h = ctx_.motion.holds()[hi];
@@ -107,20 +167,17 @@ class PathSweep {
           else
             placeAll(a);
         }
-        sweepWindow(a, b, tm, att, moved, moving, workers);
+        sweepWindow(a, b, tm, att, moved, moving);
       }
     }
     return std::move(out_);
   }
 
  private:
-  // One window: the pairs that can come within reach, each swept on a worker; each pair's
-  // result depends on the pair alone and the results are read in the pairs' (sorted) order, so
-  // the report does not depend on the number of workers. Expected contact is asked at `tm`,
-  // the middle of the breakpoints' window the window lies in.
+  // One window: the pairs that can come within reach, in their (sorted) order. Expected
+  // contact is asked at `tm`, the middle of the breakpoints' window the window lies in.
   void sweepWindow(double wa, double wb, double tm, const std::vector<Attachment>& att,
-                   const std::vector<double>& moved, const std::vector<int>& moving,
-                   Workers& workers) {
+                   const std::vector<double>& moved, const std::vector<int>& moving) {
     const double reach = ctx_.checks.clearance + ctx_.settings.horizon;
     std::vector<Swept> swept;
     for (const BodyPair& p : pairsNear(moved, moving, reach)) {
@@ -136,11 +193,7 @@ class PathSweep {
       swept.push_back(std::move(sw));
       ++out_.pairs_swept;
     }
-    workers.run(swept.size(), [&](size_t k, int worker) {
-      Swept& sw = swept[k];
-      sw.worker = worker;
-      sw.res = sweepPair(sw.req, distanceOf(sw), boundOf(sw));
-    });
+    for (Swept& sw : swept) sw.res = sweepPair(sw.req, distanceOf(sw), boundOf(sw));
     // The window's smallest clearance, accurate: every pair refined against it.
     double target = std::numeric_limits<double>::infinity();
     for (const Swept& sw : swept)
@@ -152,12 +205,9 @@ class PathSweep {
                              ? ctx_.accuracy
                              : ctx_.checks.tolerance + kSlackGrowth * (target - ctx_.checks.clearance);
     if (std::isfinite(target))
-      workers.run(swept.size(), [&](size_t k, int worker) {
-        Swept& sw = swept[k];
-        sw.worker = worker;
+      for (Swept& sw : swept)
         if (sw.cls == Contact::Normal)
           refineToTarget(sw.res, sw.req, distanceOf(sw), boundOf(sw), target, slack);
-      });
     for (Swept& sw : swept) {
       out_.queries += sw.res.queries;
       Track& tr = out_.tracks[sw.pair];
@@ -184,7 +234,7 @@ class PathSweep {
   void placeMoving(double a, const std::vector<int>& moving) {
     for (int i : moving) {
       const size_t k = static_cast<size_t>(i);
-      window_X_[k] = poseAt(i, a, 0);
+      window_X_[k] = poseAt(i, a);
       boxes_[k] = collision::bodyBounds(ctx_.bodies.body(i), window_X_[k]);
     }
   }
@@ -227,30 +277,10 @@ class PathSweep {
     return pairs;
   }
 
-  // Per segment (in Path::segments() order): whether it starts, passes or ends at a point
-  // whose joint values are out of their ranges.
-  std::vector<bool> segmentsNotSwept() const {
-    std::vector<bool> bad_number;
-    for (int k : unreachablePoints(ctx_)) {
-      const size_t n = static_cast<size_t>(ctx_.pointNumber(k));
-      if (bad_number.size() <= n) bad_number.resize(n + 1, false);
-      bad_number[n] = true;
-    }
-    auto bad = [&](int number) {
-      return number >= 0 && static_cast<size_t>(number) < bad_number.size() &&
-             bad_number[static_cast<size_t>(number)];
-    };
-    std::vector<bool> out;
-    for (const PathSegment& s : ctx_.path.segments())
-      out.push_back(bad(s.from_point) || bad(s.to_point) ||
-                    std::any_of(s.via_points.begin(), s.via_points.end(), bad));
-    return out;
-  }
-
-  // The robot's frames at time t, cached per worker thread (a pair's samples come in runs
-  // at the same t for both of its bodies).
-  const FkFrames& framesAt(double t, int worker) const {
-    FkCache& c = fk_[static_cast<size_t>(worker)];
+  // The robot's frames at time t, cached (a pair's samples come in runs at the same t for
+  // both of its bodies).
+  const FkFrames& framesAt(double t) const {
+    FkCache& c = fk_;
     if (t != c.t) {
       c.t = t;
       forwardKinematics(ctx_.model, ctx_.path.q(t), ctx_.robot.X_SB, ctx_.robot.X_WT, c.frames);
@@ -259,12 +289,12 @@ class PathSweep {
   }
 
   // Body i's geometry frame at time t within the current window.
-  Pose poseAt(int i, double t, int worker) const {
+  Pose poseAt(int i, double t) const {
     const Body& b = ctx_.bodies.body(i);
-    if (ctx_.isMovingLink(i)) return geometryPose(ctx_.bodies.link(i), framesAt(t, worker), ctx_.path.grip(t));
+    if (ctx_.isMovingLink(i)) return geometryPose(ctx_.bodies.link(i), framesAt(t), ctx_.path.grip(t));
     if (b.kind == BodyKind::Object) {
       const int h = held_in_window_[static_cast<size_t>(b.object)];
-      if (h >= 0) return framesAt(t, worker).X_ST * ctx_.motion.holds()[static_cast<size_t>(h)].X_TO;
+      if (h >= 0) return framesAt(t).X_ST * ctx_.motion.holds()[static_cast<size_t>(h)].X_TO;
     }
     return window_X_[static_cast<size_t>(i)];
   }
@@ -288,10 +318,9 @@ class PathSweep {
   DistanceAt distanceOf(const Swept& sw) const {
     return [this, s = &sw](double t) {
       const BodyPair& p = s->pair;
-      const int worker = s->worker;
       const collision::DistanceResult d =
-          collision::distance(ctx_.bodies.body(p.a).geometry, poseAt(p.a, t, worker),
-                              ctx_.bodies.body(p.b).geometry, poseAt(p.b, t, worker), true);
+          collision::distance(ctx_.bodies.body(p.a).geometry, poseAt(p.a, t),
+                              ctx_.bodies.body(p.b).geometry, poseAt(p.b, t), true);
       return PairSample{t, d.distance, d.p_A, d.p_B};
     };
   }
@@ -345,6 +374,7 @@ class PathSweep {
   }
 
   const VetContext& ctx_;
+  const std::function<void(double)>& progress_;
   SweepStage out_;
   std::vector<int> held_in_window_;  ///< per object: the hold carrying it in the window, or -1
   collision::BodyPoses window_X_;    ///< every body at the start of the window being swept
@@ -353,11 +383,36 @@ class PathSweep {
     double t = std::numeric_limits<double>::quiet_NaN();
     FkFrames frames;
   };
-  mutable std::vector<FkCache> fk_;  ///< one per worker
+  mutable FkCache fk_;
 };
 
 }  // namespace
 
-SweepStage sweepPath(const VetContext& ctx) { return PathSweep(ctx).run(); }
+// The windows in runs of kRunWindows, each run swept on a worker into a result of its own;
+// the runs' results are appended in time order. The runs do not depend on the number of
+// workers, and each run's result on itself alone, so the report is the same for any number.
+SweepStage sweepPath(const VetContext& ctx) {
+  const std::vector<Window> windows = windowsToSweep(ctx);
+  std::vector<std::vector<Window>> runs;
+  for (size_t k = 0; k < windows.size(); k += kRunWindows)
+    runs.emplace_back(windows.begin() + static_cast<long>(k),
+                      windows.begin() + static_cast<long>(std::min(windows.size(), k + kRunWindows)));
+  // Progress from whichever worker gets there, the latest moment reached only.
+  std::mutex progress_mutex;
+  double shown = -1;
+  const std::function<void(double)> progress = [&](double t) {
+    if (!ctx.settings.progress) return;
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    if (t <= shown) return;
+    shown = t;
+    ctx.settings.progress("sweep", t, ctx.path.cycleTime());
+  };
+  std::vector<SweepStage> swept(runs.size());
+  Workers workers(ctx.settings.jobs);
+  workers.run(runs.size(), [&](size_t k, int) { swept[k] = PathSweep(ctx, progress).run(runs[k]); });
+  SweepStage out;
+  for (SweepStage& r : swept) appendRun(out, std::move(r));
+  return out;
+}
 
 }  // namespace olp::vet

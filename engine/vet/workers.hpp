@@ -1,6 +1,6 @@
 #pragma once
-// A fixed set of worker threads that run the items of one batch at a time (the sweep's pairs
-// of a window). Which worker runs which item varies from run to run; callers make each item's
+// A fixed set of worker threads that run the items of one batch at a time (the sweep's runs
+// of windows). Which worker runs which item varies from run to run; callers make each item's
 // result depend on the item alone and read the results in item order, so what they compute
 // does not depend on the number of workers or on their timing.
 

@@ -119,11 +119,14 @@ olp::vet::VetSettings settings(const Scene& s) {
 // pairs it proposed (a pair counted once per window or piece it is swept over). `step_all`:
 // every free part counts as near a moving body all the time, so none is ever frozen and the
 // world is stepped over the whole cycle (what physics cost before parts at rest were frozen).
+// `jobs`: the sweep's threads (the `_jobs2` cases time the wall clock, the others one CPU's
+// time; the `_jobs1` twins time the same one-thread check on the wall clock beside them).
 void BM_VetContinuous(benchmark::State& state, const std::string& name, bool physics,
-                      bool step_all = false) {
+                      bool step_all = false, int jobs = 1) {
   const Scene& s = scene(name);
   auto v = settings(s);
   v.checks.physics = physics;
+  v.jobs = jobs;
   if (step_all) v.physics.wake_margin = 1e9;
   olp::Report r;
   for (auto _ : state) {
@@ -220,6 +223,18 @@ BENCHMARK_CAPTURE(BM_VetContinuous, pallet_nophysics, std::string("pallet"), fal
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetContinuous, pallet_physics, std::string("pallet"), true)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetContinuous, pallet_nophysics_jobs1, std::string("pallet"), false, false, 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_VetContinuous, pallet_nophysics_jobs2, std::string("pallet"), false, false, 2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_VetContinuous, pallet_physics_jobs1, std::string("pallet"), true, false, 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_VetContinuous, pallet_physics_jobs2, std::string("pallet"), true, false, 2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_VetContinuous, pallet_physics_step_all, std::string("pallet"), true, true)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);

@@ -1,6 +1,6 @@
 // The sweep's work split: windows kept short where the robot moves fast, so that far clutter
-// is never measured, and the pairs of a window swept on several threads with the same report
-// as on one.
+// is never measured, and runs of windows swept on several threads with the same report as on
+// one.
 
 #include <gtest/gtest.h>
 
