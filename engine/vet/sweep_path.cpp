@@ -343,27 +343,30 @@ class PathSweep {
         if (sw.cls == Contact::Normal || smp.d < -ctx_.collision_depth) ts.push_back(smp.t);
     std::sort(ts.begin(), ts.end());
     ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+    // Each pair's first sample at or after t: the times only grow, so it only moves on.
+    std::vector<size_t> next(swept.size(), 0);
     for (double t : ts) {
       if (!curve.empty() && t <= curve.back().t) continue;
       CurveSample c;
       c.t = t;
       c.distance = std::numeric_limits<double>::infinity();
-      for (const Swept& sw : swept) {
+      for (size_t k = 0; k < swept.size(); ++k) {
+        const Swept& sw = swept[k];
         const std::vector<PairSample>& v = sw.res.samples;
+        size_t& i = next[k];
+        while (i < v.size() && v[i].t < t) ++i;
         double d = std::numeric_limits<double>::infinity();
         if (sw.cls == Contact::Normal) {
-          const auto it = std::lower_bound(v.begin(), v.end(), t,
-                                           [](const PairSample& a, double x) { return a.t < x; });
-          if (it == v.end()) continue;
-          if (it->t == t || it == v.begin()) {
-            d = it->d;
+          if (i == v.size()) continue;
+          if (v[i].t == t || i == 0) {
+            d = v[i].d;
           } else {
-            const PairSample& a = *(it - 1);
-            d = a.d + (it->d - a.d) * (t - a.t) / (it->t - a.t);
+            const PairSample& a = v[i - 1];
+            d = a.d + (v[i].d - a.d) * (t - a.t) / (v[i].t - a.t);
           }
         } else {
-          for (const PairSample& smp : v)
-            if (smp.t == t && smp.d < -ctx_.collision_depth) d = smp.d;
+          for (size_t j = i; j < v.size() && v[j].t == t; ++j)
+            if (v[j].d < -ctx_.collision_depth) d = v[j].d;
         }
         if (d < c.distance)
           c.distance = d,
