@@ -654,19 +654,23 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     }
     const double tc = std::min(t_next, T);
     const double t0 = std::min(t_now, T);
+    // Where the robot and what it holds are at the end of the step (and, after a span not
+    // stepped, at its start): one kinematics each.
+    const State st_c = motion.stateAt(tc);
+    const State st_0 = stale ? motion.stateAt(t0) : State{};
     for (int i = 0; i < n; ++i) {
       const size_t u = static_cast<size_t>(i);
       bool on = false;
       for (const HandSpans& sp : ignore) on = on || (sp.object == i && sp.spans.handOnFreePart(tc));
       if (s.robot && on != ignoring[u]) w.ignoreHand(i, on), ignoring[u] = on;
       if (mode[u] == Mode::Held) {
-        if (stale) w.moveObject(i, motion.objectPose(i, t0), true);
-        w.moveObject(i, motion.objectPose(i, tc));
+        if (stale) w.moveObject(i, st_0.X_SO[u], true);
+        w.moveObject(i, st_c.X_SO[u]);
       }
     }
     if (s.robot) {
-      if (stale) w.moveRobot(cell, motion.stateAt(t0), true);
-      w.moveRobot(cell, motion.stateAt(tc));
+      if (stale) w.moveRobot(cell, st_0, true);
+      w.moveRobot(cell, st_c);
     }
     stale = false;
     w.step(dt);
