@@ -66,6 +66,18 @@ TEST(ParallelSweep, ReportIsTheSameOnOneThreadOrFour) {
   }
 }
 
+// The runs of windows are appended where the one before ends: the clearance curve goes on in
+// time without a repeated or a backward moment at the runs' borders (the pallet task has 25
+// runs), and it covers the path to its end.
+TEST(ParallelSweep, CurveRunsOnInTimeAcrossTheRuns) {
+  const Scene s = bundled("pallet");
+  const VetResult r = vetWith(s, 2, false);
+  const std::vector<CurveSample>& c = r.trace.curve;
+  ASSERT_GT(c.size(), 100u);
+  for (size_t i = 1; i < c.size(); ++i) ASSERT_LT(c[i - 1].t, c[i].t) << i;
+  EXPECT_NEAR(c.back().t, r.report.cycle_time, 1e-6);
+}
+
 TEST(ParallelSweep, FailingProgramGivesTheSameFindingsOnThreeThreads) {
   const Scene s = bundled("faults/fixture-collision");
   const VetResult one = vetWith(s, 1, true), three = vetWith(s, 3, true);
