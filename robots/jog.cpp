@@ -8,6 +8,13 @@
 
 namespace olp::robots {
 
+namespace {
+
+/// Of a unit vector: an approach axis whose z part is this close to +-1 is vertical.
+constexpr double kVerticalApproach = 1e-9;
+
+}  // namespace
+
 JogResult jogCartesian(const RobotModel& m, const JointVector& q, const Pose& X_SB,
                        const Pose& X_WT, const Vec3& d, JogMode mode) {
   JogResult res;
@@ -22,7 +29,7 @@ JogResult jogCartesian(const RobotModel& m, const JointVector& q, const Pose& X_
   if (mode == JogMode::RollCompensated) {
     // A tool whose approach axis is vertical keeps its whole orientation in {S}.
     const Vec3 approach = (X_SB.linear() * X_0T.linear() * X_WT.linear().transpose()).col(2);
-    if (std::abs(std::abs(approach.z()) - 1.0) < 1e-9) target.linear() = X_0T.linear();
+    if (std::abs(std::abs(approach.z()) - 1.0) < kVerticalApproach) target.linear() = X_0T.linear();
   }
   const IkResult ik = solveIk(m, target, X_WT, &q);
   if (ik.solutions.empty()) {

@@ -9,6 +9,7 @@
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
 #include "engine/path/path.hpp"
+#include "engine/scene/scene.hpp"
 #include "engine/scene/viewer_assets.hpp"
 #include "tools/common.hpp"
 #include "tools/view.hpp"
@@ -53,15 +54,14 @@ Command addPath(CLI::App& parent) {
                 throw InputError(fmt::format(
                     "--csv: the path's {} s at {} fps are more than {:.0f} frames",
                     formatFixed(path.cycleTime(), 1), formatNumber(o->fps), kMaxFrames));
-              const auto frames = static_cast<long>(std::floor(path.cycleTime() * o->fps + 1e-9));
               auto row = [&](double t) {
                 const JointVector q = path.q(t);
                 text += formatFixed(t, 4);
                 for (int j = 0; j < 6; ++j) text += "," + formatFixed(j < q.size() ? q[j] : 0.0, 4);
                 text += "," + formatFixed(path.grip(t), 4) + "\n";
               };
-              for (long k = 0; k <= frames; ++k) row(static_cast<double>(k) / o->fps);
-              if (static_cast<double>(frames) / o->fps < path.cycleTime() - 1e-9) row(path.cycleTime());
+              // The frames of the 3D view's timeline (one rule for both).
+              for (double t : scene::frameTimes(path.cycleTime(), o->fps, {})) row(t);
               writeOutput(o->csv, text);
               if (o->csv == "-") return kOk;
             }

@@ -11,6 +11,19 @@
 namespace olp::rvm1 {
 namespace {
 
+/// mm: a point this close to the waist axis is on it (the waist angle is then free).
+constexpr double kOnWaistAxis = 1e-9;
+/// Of a unit vector: an approach axis whose horizontal part is shorter than this is vertical.
+constexpr double kVerticalAxis = 1e-9;
+/// The law of cosines' |D| may pass 1 by this much (rounding) and still be reached.
+constexpr double kReachSlack = 1e-12;
+/// mm and (matrix norm) rad: what a solution's forward kinematics may miss the target by.
+constexpr double kConfirmPosition = 1e-6, kConfirmRotation = 1e-9;
+/// deg: two solutions closer than this in every joint are one.
+constexpr double kSameSolution = 1e-9;
+/// Relative to L2 L3: an elbow this close to the shoulder-wrist line is straight.
+constexpr double kStraightElbow = 1e-9;
+
 void checkStructure(const RobotModel& m) {
   bool ok = m.dof() == 5;
   for (const Joint& j : m.joints) ok = ok && j.type == JointType::Revolute;
@@ -42,9 +55,9 @@ robots::IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT
   // Eq. 3.15: the waist points at the wrist; on the waist axis the approach axis decides, and
   // where that is vertical too, the hint does.
   double t1;
-  if (std::hypot(p.x(), p.y()) > 1e-9)
+  if (std::hypot(p.x(), p.y()) > kOnWaistAxis)
     t1 = std::atan2(p.y(), p.x());
-  else if (std::hypot(z5.x(), z5.y()) > 1e-9)
+  else if (std::hypot(z5.x(), z5.y()) > kVerticalAxis)
     t1 = std::atan2(z5.y(), z5.x());
   else
     t1 = deg2rad(theta1_hint + m.joints[0].theta_offset);
@@ -57,7 +70,7 @@ robots::IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT
     const double r = c1 * p.x() + s1 * p.y(), h = p.z() - L1;
     // Eq. 3.17, law of cosines in the arm plane.
     double D = (r * r + h * h - L2 * L2 - L3 * L3) / (2 * L2 * L3);
-    if (std::abs(D) > 1 + 1e-12) continue;
+    if (std::abs(D) > 1 + kReachSlack) continue;
     reached = true;
     D = std::clamp(D, -1.0, 1.0);
     // Eq. 3.18: the summed pitch from the approach axis.
@@ -76,18 +89,19 @@ robots::IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT
 
       // Keep only what forward kinematics confirms.
       const Pose X = toolPose(m, q) * (m.X_WT.inverse() * X_WT);
-      if ((X.translation() - X_0T.translation()).norm() > 1e-6 ||
-          (X.linear() - X_0T.linear()).norm() > 1e-9)
+      if ((X.translation() - X_0T.translation()).norm() > kConfirmPosition ||
+          (X.linear() - X_0T.linear()).norm() > kConfirmRotation)
         continue;
       const bool dup = std::any_of(out.solutions.begin(), out.solutions.end(),
                                    [&](const robots::IkSolution& s) {
-                                     return (s.q - q).cwiseAbs().maxCoeff() < 1e-9;
+                                     return (s.q - q).cwiseAbs().maxCoeff() < kSameSolution;
                                    });
       if (dup) continue;
       // The elbow is "up" when it lies above the line from the shoulder to the wrist.
       const double ex = L2 * std::cos(t2), ey = L2 * std::sin(t2);
       const double side = (ey * r - ex * h) * (r < 0 ? -1.0 : 1.0);
-      const char* elbow = std::abs(side) < 1e-9 * L2 * L3 ? "straight" : side > 0 ? "up" : "down";
+      const char* elbow =
+          std::abs(side) < kStraightElbow * L2 * L3 ? "straight" : side > 0 ? "up" : "down";
       robots::IkSolution s;
       s.q = q;
       s.in_range = m.inRange(q);
@@ -116,7 +130,7 @@ Pose toolPoseFromController(const RobotModel& m, const robots::ControllerPositio
                             const Pose& X_WT) {
   checkStructure(m);
   const Vec3 p = m.X_C0.inverse() * Vec3(c.x, c.y, c.z);
-  const double t1 = std::hypot(p.x(), p.y()) > 1e-9 ? rad2deg(std::atan2(p.y(), p.x())) : 0.0;
+  const double t1 = std::hypot(p.x(), p.y()) > kOnWaistAxis ? rad2deg(std::atan2(p.y(), p.x())) : 0.0;
   Pose X = Pose::Identity();
   X.linear() = wristRotation(m, t1, c.pitch + 90.0, -c.roll) * X_WT.linear();
   X.translation() = p;
@@ -149,7 +163,7 @@ class Rvm1Cartesian final : public CartesianKinematics {
     const Vec3& p = c.p_0T;
     const double w_near = near[0] + m.joints[0].theta_offset;
     double w = w_near;
-    if (std::hypot(p.x(), p.y()) > 1e-9) {
+    if (std::hypot(p.x(), p.y()) > kOnWaistAxis) {
       const double a = rad2deg(std::atan2(p.y(), p.x()));
       w = std::abs(wrapDeg(a - w_near)) <= 90.0 ? a : a + 180.0;
     }
