@@ -30,12 +30,16 @@ constexpr std::optional<E> valueIn(const NameTable<E, N>& table, std::string_vie
   return std::nullopt;
 }
 
-/// Whether no value and no name appears twice in `table` (checked where each table is defined).
+/// Whether `table` lists each of the values 0 .. N-1 once, and no name twice (checked where each
+/// table is defined, so that a table missing or repeating an entry does not compile).
 template <class E, std::size_t N>
 constexpr bool distinctNames(const NameTable<E, N>& table) {
-  for (std::size_t i = 0; i < N; ++i)
+  for (std::size_t i = 0; i < N; ++i) {
+    const auto v = static_cast<long long>(table[i].first);
+    if (v < 0 || v >= static_cast<long long>(N)) return false;
     for (std::size_t j = i + 1; j < N; ++j)
       if (table[i].first == table[j].first || table[i].second == table[j].second) return false;
+  }
   return true;
 }
 

@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <random>
-#include <set>
 #include <string_view>
 #include <vector>
 
@@ -48,17 +47,11 @@ Program randomProgram(std::mt19937& rng) {
   return p;
 }
 
-// The table lists each limit once (its values are 0..n-1, each once), every limit has a name
-// of its own ("" for none), and a name reads back as its limit.
+// Every limit's name ("" for none) reads back as its limit (that the table lists each limit
+// once under a name of its own is checked where it is defined, distinctNames).
 TEST(SegmentLimits, EachHasItsOwnNameThatReadsBack) {
-  std::vector<bool> listed(kSegmentLimits.size(), false);
-  std::set<std::string_view> names;
+  static_assert(distinctNames(kSegmentLimits));
   for (const auto& [limit, limit_name] : kSegmentLimits) {
-    const auto i = static_cast<size_t>(limit);
-    ASSERT_LT(i, listed.size()) << limit_name;
-    EXPECT_FALSE(listed[i]) << limit_name;
-    listed[i] = true;
-    EXPECT_TRUE(names.insert(limit_name).second) << limit_name;
     EXPECT_EQ(name(limit), limit_name);
     EXPECT_EQ(valueIn(kSegmentLimits, limit_name), limit) << limit_name;
   }

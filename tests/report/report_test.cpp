@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <set>
 #include <string_view>
 #include <vector>
 
@@ -44,18 +43,12 @@ TEST(ReportText, VerdictFollowsTheWorstFinding) {
   EXPECT_EQ(r.verdict(), "fail");
 }
 
-// The table lists each kind once (its values are 0..n-1, each once), every kind has a name of
-// its own, and a name reads back as its kind.
+// Every kind has a name, and the name reads back as its kind (that the table lists each kind
+// once under a name of its own is checked where it is defined, distinctNames).
 TEST(FindingKinds, EachHasItsOwnNameThatReadsBack) {
-  std::vector<bool> listed(kFindingKinds.size(), false);
-  std::set<std::string_view> names;
+  static_assert(distinctNames(kFindingKinds));
   for (const auto& [kind, kind_name] : kFindingKinds) {
-    const auto i = static_cast<size_t>(kind);
-    ASSERT_LT(i, listed.size()) << kind_name;
-    EXPECT_FALSE(listed[i]) << kind_name;
-    listed[i] = true;
     EXPECT_FALSE(kind_name.empty());
-    EXPECT_TRUE(names.insert(kind_name).second) << kind_name;
     EXPECT_EQ(name(kind), kind_name);
     EXPECT_EQ(parseFindingKind(kind_name), kind) << kind_name;
   }
