@@ -1,11 +1,16 @@
 #include "engine/physics/physics.hpp"
 
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 #include <LinearMath/btConvexHullComputer.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <set>
 
 #include "engine/core/error.hpp"
@@ -44,6 +49,9 @@ constexpr int kPoolSize = 256;
 constexpr double kTimeSlack = 1e-12;
 /// m (1e-7 mm): a correction shorter than this ends moving a part out of its support.
 constexpr double kLeastCorrection = 1e-10;
+/// m (0.01 mm): how deep the robot or a held part may reach into a part at rest without waking
+/// it; a part it presses deeper is woken for the step (its push is then simulated).
+constexpr double kWakeDepth = 1e-5;
 /// Steps between two progress reports (one simulated second at the default step).
 constexpr long kProgressSteps = 480;
 
@@ -284,6 +292,21 @@ class World {
   }
   bool hasRobot() const { return !links_.empty(); }
 
+  // The distance (m) between object i where it lies and robot 1's k-th link (in the order of
+  // robotBoxes) in state st; negative: how deep they overlap. Nothing where a shape is not convex.
+  std::optional<double> linkGap(int i, const Cell& cell, const State& st, size_t k) const {
+    const auto& [l, it] = links_[k];
+    const Pose X = geometryPose(cell.robots.front().model.links[static_cast<size_t>(l)], st.robots[0].frames,
+                                st.robots[0].grip) *
+                   Eigen::Translation3d(it->c);
+    return gap(*objects_[static_cast<size_t>(i)], *it, toBt(X));
+  }
+  // The same for object j at X_SO.
+  std::optional<double> objectGap(int i, int j, const Pose& X_SO) const {
+    const Item& b = *objects_[static_cast<size_t>(j)];
+    return gap(*objects_[static_cast<size_t>(i)], b, toBt(X_SO * Eigen::Translation3d(b.c)));
+  }
+
   btVector3 velocity(int i) const { return objects_[static_cast<size_t>(i)]->body->getLinearVelocity(); }
   bool moving(int i, double v, double w) const {
     const btRigidBody& b = *objects_[static_cast<size_t>(i)]->body;
@@ -409,6 +432,24 @@ class World {
     it.state->setWorldTransform(T);
   }
 
+  // The signed distance between a's body where it lies and b's shape at T_b (Bullet's GJK, and
+  // its EPA for a depth), margins included: the shapes the dynamics collide.
+  static std::optional<double> gap(const Item& a, const Item& b, const btTransform& T_b) {
+    const auto* sa = dynamic_cast<const btConvexShape*>(a.shape.get());
+    const auto* sb = dynamic_cast<const btConvexShape*>(b.shape.get());
+    if (!sa || !sb) return std::nullopt;
+    btVoronoiSimplexSolver simplex;
+    btGjkEpaPenetrationDepthSolver epa;
+    btGjkPairDetector gjk(sa, sb, &simplex, &epa);
+    btDiscreteCollisionDetectorInterface::ClosestPointInput in;
+    in.m_transformA = a.body->getWorldTransform();
+    in.m_transformB = T_b;
+    btPointCollector r;
+    gjk.getClosestPoints(in, r, nullptr);
+    if (!r.m_hasResult) return std::nullopt;
+    return r.m_distance;
+  }
+
   static btDefaultCollisionConstructionInfo poolInfo() {
     btDefaultCollisionConstructionInfo info;
     info.m_defaultMaxPersistentManifoldPoolSize = kPoolSize;
@@ -467,14 +508,15 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
 
   // Each free object is frozen (a static body where it lies: at rest, nothing moving near),
   // awake (dynamic), or held (kinematic, carried by the hand). The world is stepped only while
-  // something is awake; a frozen part wakes when a moving body's box, grown by how far it can
-  // go within the next tick and by a margin, comes near it.
+  // something is awake. A frozen part wakes when a falling or pushed part's box, grown by how
+  // far it can go within the next tick, comes near it; and at the step in which the robot or
+  // a held part would press into it (a kinematic body that only passes near it, or touches it
+  // without pressing in, cannot move it).
   enum class Mode { Fixed, Frozen, Awake, Held };
   const State st0 = motion.stateAt(0);
   std::vector<Pose> ref(static_cast<size_t>(n));
   std::vector<Mode> mode(static_cast<size_t>(n), Mode::Fixed);
-  std::vector<bool> flagged(static_cast<size_t>(n), false), ignoring(static_cast<size_t>(n), false),
-      near(static_cast<size_t>(n), false);
+  std::vector<bool> flagged(static_cast<size_t>(n), false), ignoring(static_cast<size_t>(n), false);
   std::vector<std::set<int>> touched(static_cast<size_t>(n));
   std::vector<std::pair<btVector3, btVector3>> frozen_box(static_cast<size_t>(n));
   int awake = 0;
@@ -529,20 +571,28 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     out.settled.push_back(r);
   };
 
-  // Wakes the frozen parts near what moves in [t0, t1]: robot 1's links and the held parts
-  // (their boxes at both ends, grown by the margin), and the awake parts that still move
-  // (grown by how far they can go in the tick). The hand does not count for a part it passes
-  // through then (grasp approach, release retreat), nor a held part for itself. `near` marks
-  // the parts the robot or a held part comes near: they stay awake until it has gone.
+  // What moves in [t0, t1]: robot 1's links and the held parts (their boxes at both ends,
+  // grown by the margin), and the awake parts that still move (grown by how far they can go
+  // in the tick). A frozen part that an awake part's box comes near is woken; one that the
+  // robot's or a held part's box comes near is watched: each step of the tick measures how
+  // near that body is at the step's end, and wakes the part where it would reach into it. The
+  // hand does not count for a part it passes through then (grasp approach, release retreat),
+  // nor a held part for itself.
   const int tick_steps = std::max(1, static_cast<int>(std::lround(s.tick / dt)));
   const double margin = s.wake_margin * kM;
   struct Mover {
     btVector3 lo, hi;
     int object;  // the part it is, or -1 for a robot link
+    int link;    // robot 1's link (in robotBoxes' order), or -1 for a part
     bool hand;
     bool robot;  // the robot or what it holds
   };
   std::vector<Mover> movers;
+  struct Watch {
+    int part;          // the frozen part
+    int object, link;  // what may press into it: a held part, or robot 1's link
+  };
+  std::vector<Watch> watch;
   State st_a = st0;
   // Robot 1's link boxes at the start of the tick (those at the end of the one before).
   std::vector<std::pair<btVector3, btVector3>> boxes_a, boxes_b;
@@ -555,7 +605,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       boxes_b.clear();
       w.robotBoxes(cell, st_b, boxes_b);
       for (size_t k = 0; k < boxes_a.size(); ++k) {
-        Mover m{boxes_a[k].first, boxes_a[k].second, -1, hand[k], true};
+        Mover m{boxes_a[k].first, boxes_a[k].second, -1, static_cast<int>(k), hand[k], true};
         m.lo.setMin(boxes_b[k].first);
         m.hi.setMax(boxes_b[k].second);
         movers.push_back(m);
@@ -565,7 +615,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     for (int i = 0; i < n; ++i) {
       const size_t u = static_cast<size_t>(i);
       if (!st_a.held[u] && !st_b.held[u] && mode[u] != Mode::Held) continue;
-      Mover m{{}, {}, i, false, true};
+      Mover m{{}, {}, i, -1, false, true};
       btVector3 lo2, hi2;
       w.objectBoxAt(i, st_a.X_SO[u], m.lo, m.hi);
       w.objectBoxAt(i, st_b.X_SO[u], lo2, hi2);
@@ -577,20 +627,19 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     for (int i = 0; i < n; ++i) {
       const size_t u = static_cast<size_t>(i);
       if (mode[u] != Mode::Awake || (!settling(i) && !w.moving(i, v_rest, w_rest))) continue;
-      Mover m{{}, {}, i, false, false};
+      Mover m{{}, {}, i, -1, false, false};
       w.objectBox(i, m.lo, m.hi);
       const double reach = w.velocity(i).length() * tick + 0.5 * kGravity * tick * tick;
       m.lo -= btVector3(reach, reach, reach);
       m.hi += btVector3(reach, reach, reach);
       movers.push_back(m);
     }
+    watch.clear();
     for (int i = 0; i < n; ++i) {
       const size_t u = static_cast<size_t>(i);
-      near[u] = false;
-      if (mode[u] != Mode::Frozen && mode[u] != Mode::Awake) continue;
-      btVector3 lo, hi;
-      if (mode[u] == Mode::Frozen) lo = frozen_box[u].first, hi = frozen_box[u].second;
-      else w.objectBox(i, lo, hi);
+      if (mode[u] != Mode::Frozen) continue;
+      const btVector3& lo = frozen_box[u].first;
+      const btVector3& hi = frozen_box[u].second;
       bool passed = false;  // the hand passes through it within the tick
       for (const HandSpans& sp : ignore) {
         if (sp.object != i) continue;
@@ -602,8 +651,11 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
         bool apart = false;
         for (int d = 0; d < 3; ++d) apart = apart || m.lo[d] - margin > hi[d] || m.hi[d] + margin < lo[d];
         if (apart) continue;
-        if (m.robot) near[u] = true;
-        if (mode[u] == Mode::Frozen) wake(i);
+        if (!m.robot) {
+          wake(i);
+          break;
+        }
+        watch.push_back({i, m.object, m.link});
       }
     }
     st_a = st_b;
@@ -646,17 +698,26 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
         active.push_back(a);
       }
     }
+    const double tc = std::min(t_next, T);
+    const double t0 = std::min(t_now, T);
+    // Where the robot and what it holds are at the end of the step: one kinematics.
+    std::optional<State> st_c;
+    for (const Watch& wt : watch) {
+      if (mode[static_cast<size_t>(wt.part)] != Mode::Frozen) continue;
+      if (!st_c) st_c = motion.stateAt(tc);
+      const std::optional<double> d =
+          wt.link >= 0 ? w.linkGap(wt.part, cell, *st_c, static_cast<size_t>(wt.link))
+                       : w.objectGap(wt.part, wt.object, st_c->X_SO[static_cast<size_t>(wt.object)]);
+      if (!d || *d < -kWakeDepth) wake(wt.part);
+    }
     if (awake == 0) {
       // Nothing can move: no step. The robot and what it holds are put where they are when
       // stepping starts again.
       stale = true;
       continue;
     }
-    const double tc = std::min(t_next, T);
-    const double t0 = std::min(t_now, T);
-    // Where the robot and what it holds are at the end of the step (and, after a span not
-    // stepped, at its start): one kinematics each.
-    const State st_c = motion.stateAt(tc);
+    if (!st_c) st_c = motion.stateAt(tc);
+    // And, after a span not stepped, at its start.
     const State st_0 = stale ? motion.stateAt(t0) : State{};
     for (int i = 0; i < n; ++i) {
       const size_t u = static_cast<size_t>(i);
@@ -665,12 +726,12 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       if (s.robot && on != ignoring[u]) w.ignoreHand(i, on), ignoring[u] = on;
       if (mode[u] == Mode::Held) {
         if (stale) w.moveObject(i, st_0.X_SO[u], true);
-        w.moveObject(i, st_c.X_SO[u]);
+        w.moveObject(i, st_c->X_SO[u]);
       }
     }
     if (s.robot) {
       if (stale) w.moveRobot(cell, st_0, true);
-      w.moveRobot(cell, st_c);
+      w.moveRobot(cell, *st_c);
     }
     stale = false;
     w.step(dt);
@@ -712,27 +773,27 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     }
     const bool at_rest = quiet_all >= s.rest_time - kTimeSlack && active.empty();
     if (at_rest) {
-      // Everything at rest: what nothing moving is near freezes where it lies, a part that was
-      // not disturbed back at its reference pose (where the motion has it).
+      // Everything at rest: each part freezes where it lies, one that was not disturbed back at
+      // its reference pose (where the motion has it); the robot wakes it again where it
+      // reaches into it.
       quiet_all = 0;
       for (int i = 0; i < n; ++i) {
         const size_t u = static_cast<size_t>(i);
-        if (mode[u] == Mode::Awake && !near[u] && !std::any_of(done.begin(), done.end(), [&](const Active& a) {
+        if (mode[u] == Mode::Awake && !std::any_of(done.begin(), done.end(), [&](const Active& a) {
               return a.r.object == i;
             }))
           freeze(i, flagged[u] ? w.pose(i) : ref[u]);
       }
     }
     // The parts that came to rest, lowest first: each is moved out of what it rests on (frozen
-    // by now) and, unless the robot is still near, frozen in turn.
+    // by now) and frozen in turn.
     std::stable_sort(done.begin(), done.end(), [&](const Active& a, const Active& b) {
       return w.pose(a.r.object).translation().z() < w.pose(b.r.object).translation().z();
     });
     for (Active& a : done) {
       const bool rested = a.quiet >= s.rest_time - kTimeSlack;
       finish(a, t_next, rested);
-      const size_t u = static_cast<size_t>(a.r.object);
-      if (rested && at_rest && !near[u]) freeze(a.r.object, a.r.X_rest);
+      if (rested && at_rest) freeze(a.r.object, a.r.X_rest);
     }
   }
   return out;

@@ -3,9 +3,9 @@
 // gravity. Fixed objects and the floor are static bodies, free objects dynamic (mass and
 // friction from OBJECT PHYSICS), robot 1's links kinematic bodies driven along the path, so
 // that they push what they meet. Fixed time step, no wall time: a run repeats bit for bit.
-// Only what can move is simulated: a part at rest that nothing moving comes near is frozen
-// where it lies (a static body: it neither creeps nor costs a step), and spans in which
-// nothing is awake are not stepped at all.
+// Only what can move is simulated: a part at rest is frozen where it lies (a static body: it
+// neither creeps nor costs a step) until a falling or pushed part comes near it or the robot
+// or a held part presses into it, and spans in which nothing is awake are not stepped at all.
 // Lengths in mm and poses in {S} at this interface.
 
 #include <functional>
@@ -23,9 +23,11 @@ struct PhysicsSettings {
   double rest_spin = 2.0;    ///< deg/s: ... turning slower than this ...
   double rest_time = 0.1;    ///< s: ... for this long
   bool robot = true;         ///< robot 1's links take part as kinematic bodies
-  /// s: parts at rest are woken for what moves near them within the next tick of this length
+  /// s: what moves near a part at rest is looked for a tick of this length ahead
   double tick = 1.0 / 30;
-  double wake_margin = 2.0;  ///< mm: how near a moving body's box wakes a part at rest
+  /// mm: how near a moving part's box wakes a part at rest (and how near the robot's or a held
+  /// part's box has the part watched, step by step, for the moment it is pressed into)
+  double wake_margin = 2.0;
   /// Called now and then with the simulated time and the cycle time (s), for progress.
   std::function<void(double t, double cycle)> progress;
 };

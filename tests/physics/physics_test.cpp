@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "engine/geometry/mesh.hpp"
 #include "engine/io/olp_file.hpp"
 #include "engine/io/pts_file.hpp"
 #include "support/support.hpp"
@@ -146,8 +147,11 @@ TEST(Physics, MeshPartsRestOnTheirFacesNotAMarginAbove) {
   for (size_t i = 0; i < o.settled.size(); ++i) {
     const Settled& st = o.settled[i];
     EXPECT_TRUE(st.rested) << i;
-    // The parts stand at the identity pose in the file: the i-th block ends 30 i mm up.
-    EXPECT_NEAR(st.X_rest.translation().z(), 30.0 * static_cast<double>(i), 0.01) << i;
+    // The i-th 30 mm block ends with its centre 30 i + 15 mm up. (Not its pose's origin: the
+    // blocks lie some 250 mm from the file's origin, so a tilt of 0.003 deg lifts that by
+    // 0.015 mm.)
+    const Vec3 centre = st.X_rest * meshBounds(shapeMesh(c.objects[static_cast<size_t>(st.object)].shape)).center();
+    EXPECT_NEAR(centre.z(), 30.0 * static_cast<double>(i) + 15.0, 0.01) << i;
     EXPECT_LT(st.tilt, 0.01) << i;
   }
   EXPECT_TRUE(o.disturbances.empty());
@@ -171,6 +175,26 @@ TEST(Physics, PartsAtRestFarFromWhatMovesCostNoSteps) {
     EXPECT_EQ(std::memcmp(o.settled[i].X_rest.matrix().data(), o2.settled[i].X_rest.matrix().data(),
                           sizeof(double) * 16),
               0);
+}
+
+TEST(Physics, APartTheRobotOnlyComesNearCostsNoSteps) {
+  // The blocks task: each block is lowered onto the one below, held there while the hand opens
+  // and left, for about 0.6 s within 2 mm of it; the block below wakes only when the released
+  // one comes to lie on it. What is simulated: the start's settle and three releases' (0.1 s
+  // of rest each, 48 steps), and the few steps until each comes to rest.
+  const Cell c = sceneCell("pick-place");
+  const Program p = loadProgram(sceneFile("pick-place", ".pts"));
+  Motion m(c, p, Path::build(c.robots[0].model, p));
+  const PhysicsSettings s;
+  const Outcome o = simulate(m, 2, 5, s);
+  ASSERT_EQ(o.settled.size(), 3u);
+  const double rest_steps = s.rest_time / s.step;
+  EXPECT_LT(static_cast<double>(o.steps), 4 * rest_steps + 50) << o.steps;
+  for (const Settled& st : o.settled) {
+    EXPECT_TRUE(st.rested);
+    EXPECT_LT(st.drift, 0.02);
+  }
+  EXPECT_TRUE(o.disturbances.empty());
 }
 
 }  // namespace
