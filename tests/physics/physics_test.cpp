@@ -119,13 +119,24 @@ TEST(Physics, ObjectsAreTaggedByTheirPlaceInTheCell) {
   EXPECT_EQ(o.disturbances[0].by, std::vector<int>{-1});
 }
 
+// A bundled scene's program, simulated with the default settings (settle 2 mm, 5 deg).
+struct SceneRun {
+  explicit SceneRun(const std::string& scene)
+      : cell(sceneCell(scene)),
+        program(loadProgram(sceneFile(scene, ".pts"))),
+        motion(cell, program, Path::build(cell.robots[0].model, program)),
+        outcome(simulate(motion, 2, 5)) {}
+  const Cell cell;
+  const Program program;
+  Motion motion;
+  const Outcome outcome;
+};
+
 TEST(Physics, RestPosesDoNotSinkIntoTheirSupport) {
   // The pallet task: each plate comes to rest on the pallet's top (z = 10 mm), where the next
   // grasp takes it; the solver leaves resting bodies a little inside their support.
-  const Cell c = sceneCell("pallet");
-  const Program p = loadProgram(sceneFile("pallet", ".pts"));
-  Motion m(c, p, Path::build(c.robots[0].model, p));
-  const Outcome o = simulate(m, 2, 5);
+  const SceneRun run("pallet");
+  const Outcome& o = run.outcome;
   ASSERT_EQ(o.settled.size(), 12u);
   for (const Settled& st : o.settled) {
     EXPECT_TRUE(st.rested) << st.object;
@@ -139,10 +150,8 @@ TEST(Physics, MeshPartsRestOnTheirFacesNotAMarginAbove) {
   // RS's own form: three blocks from one BYU file stacked into a tower. A moving mesh is its
   // convex hull in Bullet, whose margin lies outside its points: unshrunk, each block rested
   // 0.2 mm above the one below, and the next block set down on it collided with it.
-  const Cell c = sceneCell("meshes/rs-tower");
-  const Program p = loadProgram(sceneFile("meshes/rs-tower", ".pts"));
-  Motion m(c, p, Path::build(c.robots[0].model, p));
-  const Outcome o = simulate(m, 2, 5);
+  const SceneRun run("meshes/rs-tower");
+  const Outcome& o = run.outcome;
   ASSERT_EQ(o.settled.size(), 3u);
   for (size_t i = 0; i < o.settled.size(); ++i) {
     const Settled& st = o.settled[i];
@@ -150,7 +159,8 @@ TEST(Physics, MeshPartsRestOnTheirFacesNotAMarginAbove) {
     // The i-th 30 mm block ends with its centre 30 i + 15 mm up. (Not its pose's origin: the
     // blocks lie some 250 mm from the file's origin, so a tilt of 0.003 deg lifts that by
     // 0.015 mm.)
-    const Vec3 centre = st.X_rest * meshBounds(shapeMesh(c.objects[static_cast<size_t>(st.object)].shape)).center();
+    const Shape& block = run.cell.objects[static_cast<size_t>(st.object)].shape;
+    const Vec3 centre = st.X_rest * meshBounds(shapeMesh(block)).center();
     EXPECT_NEAR(centre.z(), 30.0 * static_cast<double>(i) + 15.0, 0.01) << i;
     EXPECT_LT(st.tilt, 0.01) << i;
   }
@@ -159,16 +169,13 @@ TEST(Physics, MeshPartsRestOnTheirFacesNotAMarginAbove) {
 
 TEST(Physics, PartsAtRestFarFromWhatMovesCostNoSteps) {
   // The pallet task: 61 s of motion; the world is stepped only around the grasps and releases.
-  const Cell c = sceneCell("pallet");
-  const Program p = loadProgram(sceneFile("pallet", ".pts"));
-  Motion m(c, p, Path::build(c.robots[0].model, p));
-  const PhysicsSettings s;
-  const Outcome o = simulate(m, 2, 5, s);
-  const double all = m.path().cycleTime() / s.step;
+  const SceneRun run("pallet");
+  const Outcome& o = run.outcome;
+  const double all = run.motion.path().cycleTime() / PhysicsSettings{}.step;
   EXPECT_LT(static_cast<double>(o.steps), 0.3 * all) << o.steps << " of " << all;
   // And the same run again gives the same poses, bit for bit.
-  Motion m2(c, p, Path::build(c.robots[0].model, p));
-  const Outcome o2 = simulate(m2, 2, 5, s);
+  const SceneRun again("pallet");
+  const Outcome& o2 = again.outcome;
   ASSERT_EQ(o.settled.size(), o2.settled.size());
   EXPECT_EQ(o.steps, o2.steps);
   for (size_t i = 0; i < o.settled.size(); ++i)
@@ -182,12 +189,10 @@ TEST(Physics, APartTheRobotOnlyComesNearCostsNoSteps) {
   // and left, for about 0.6 s within 2 mm of it; the block below wakes only when the released
   // one comes to lie on it. What is simulated: the start's settle and three releases' (0.1 s
   // of rest each, 48 steps), and the few steps until each comes to rest.
-  const Cell c = sceneCell("pick-place");
-  const Program p = loadProgram(sceneFile("pick-place", ".pts"));
-  Motion m(c, p, Path::build(c.robots[0].model, p));
-  const PhysicsSettings s;
-  const Outcome o = simulate(m, 2, 5, s);
+  const SceneRun run("pick-place");
+  const Outcome& o = run.outcome;
   ASSERT_EQ(o.settled.size(), 3u);
+  const PhysicsSettings s;
   const double rest_steps = s.rest_time / s.step;
   EXPECT_LT(static_cast<double>(o.steps), 4 * rest_steps + 50) << o.steps;
   for (const Settled& st : o.settled) {
