@@ -9,9 +9,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
+#include <tuple>
 
 #include "engine/core/error.hpp"
 #include "engine/geometry/mesh.hpp"
@@ -52,6 +55,9 @@ constexpr double kLeastCorrection = 1e-10;
 /// m (0.01 mm): how deep the robot or a held part may reach into a part at rest without waking
 /// it; a part it presses deeper is woken for the step (its push is then simulated).
 constexpr double kWakeDepth = 1e-5;
+/// m (0.05 mm): a kinematic body nearer than this to a part touches it (it may drag it along or
+/// hold it up).
+constexpr double kTouchGap = 5e-5;
 /// Steps between two progress reports (one simulated second at the default step).
 constexpr long kProgressSteps = 480;
 
@@ -151,6 +157,13 @@ void makeShape(Item& it, const Shape& s, bool concave) {
   if (s.kind != Shape::Kind::Mesh) it.volume = shapeVolume(s);
   if (s.kind != Shape::Kind::Sphere) it.shape->setMargin(kMargin);
 }
+
+// The nearest points of a part at rest and a kinematic body: their distance (m, negative: how
+// deep they overlap), the normal from the body towards the part, the body's point.
+struct Gap {
+  double distance;
+  btVector3 normal, point;
+};
 
 class World {
  public:
@@ -292,21 +305,49 @@ class World {
   }
   bool hasRobot() const { return !links_.empty(); }
 
-  // The distance (m) between object i where it lies and robot 1's k-th link (in the order of
-  // robotBoxes) in state st; negative: how deep they overlap. Nothing where a shape is not convex.
-  std::optional<double> linkGap(int i, const Cell& cell, const State& st, size_t k) const {
-    const auto& [l, it] = links_[k];
-    const Pose X = geometryPose(cell.robots.front().model.links[static_cast<size_t>(l)], st.robots[0].frames,
-                                st.robots[0].grip) *
-                   Eigen::Translation3d(it->c);
-    return gap(*objects_[static_cast<size_t>(i)], *it, toBt(X));
+  // A kinematic body that may move a part at rest: robot 1's k-th link (in the order of
+  // robotBoxes), or a held object.
+  struct Kinematic {
+    int link = -1, object = -1;
+  };
+  // Where that body is (Bullet's frame of its shape) in state st.
+  btTransform where(const Cell& cell, const State& st, Kinematic b) const {
+    if (b.link >= 0) {
+      const auto& [l, it] = links_[static_cast<size_t>(b.link)];
+      return toBt(geometryPose(cell.robots.front().model.links[static_cast<size_t>(l)], st.robots[0].frames,
+                               st.robots[0].grip) *
+                  Eigen::Translation3d(it->c));
+    }
+    const Item& it = *objects_[static_cast<size_t>(b.object)];
+    return toBt(st.X_SO[static_cast<size_t>(b.object)] * Eigen::Translation3d(it.c));
   }
-  // The same for object j at X_SO.
-  std::optional<double> objectGap(int i, int j, const Pose& X_SO) const {
-    const Item& b = *objects_[static_cast<size_t>(j)];
-    return gap(*objects_[static_cast<size_t>(i)], b, toBt(X_SO * Eigen::Translation3d(b.c)));
+  // The nearest points of object i where it lies and body b at T_b (Bullet's GJK, and its EPA
+  // for a depth, margins included: the shapes the dynamics collide). Nothing where a shape is
+  // not convex or GJK finds nothing.
+  std::optional<Gap> gap(int i, Kinematic b, const btTransform& T_b) const {
+    return gapAt(i, objects_[static_cast<size_t>(i)]->body->getWorldTransform(), b, T_b);
   }
-
+  // The same with object i at X_SO.
+  std::optional<Gap> gap(int i, const Pose& X_SO, Kinematic b, const btTransform& T_b) const {
+    return gapAt(i, toBt(X_SO * Eigen::Translation3d(objects_[static_cast<size_t>(i)]->c)), b, T_b);
+  }
+  std::optional<Gap> gapAt(int i, const btTransform& T_a, Kinematic b, const btTransform& T_b) const {
+    const Item& a = *objects_[static_cast<size_t>(i)];
+    const Item& m = b.link >= 0 ? *links_[static_cast<size_t>(b.link)].second : *objects_[static_cast<size_t>(b.object)];
+    const auto* sa = dynamic_cast<const btConvexShape*>(a.shape.get());
+    const auto* sb = dynamic_cast<const btConvexShape*>(m.shape.get());
+    if (!sa || !sb) return std::nullopt;
+    btVoronoiSimplexSolver simplex;
+    btGjkEpaPenetrationDepthSolver epa;
+    btGjkPairDetector gjk(sa, sb, &simplex, &epa);
+    btDiscreteCollisionDetectorInterface::ClosestPointInput in;
+    in.m_transformA = T_a;
+    in.m_transformB = T_b;
+    btPointCollector r;
+    gjk.getClosestPoints(in, r, nullptr);
+    if (!r.m_hasResult) return std::nullopt;
+    return Gap{r.m_distance, r.m_normalOnBInWorld, r.m_pointInWorld};
+  }
   btVector3 velocity(int i) const { return objects_[static_cast<size_t>(i)]->body->getLinearVelocity(); }
   bool moving(int i, double v, double w) const {
     const btRigidBody& b = *objects_[static_cast<size_t>(i)]->body;
@@ -432,24 +473,6 @@ class World {
     it.state->setWorldTransform(T);
   }
 
-  // The signed distance between a's body where it lies and b's shape at T_b (Bullet's GJK, and
-  // its EPA for a depth), margins included: the shapes the dynamics collide.
-  static std::optional<double> gap(const Item& a, const Item& b, const btTransform& T_b) {
-    const auto* sa = dynamic_cast<const btConvexShape*>(a.shape.get());
-    const auto* sb = dynamic_cast<const btConvexShape*>(b.shape.get());
-    if (!sa || !sb) return std::nullopt;
-    btVoronoiSimplexSolver simplex;
-    btGjkEpaPenetrationDepthSolver epa;
-    btGjkPairDetector gjk(sa, sb, &simplex, &epa);
-    btDiscreteCollisionDetectorInterface::ClosestPointInput in;
-    in.m_transformA = a.body->getWorldTransform();
-    in.m_transformB = T_b;
-    btPointCollector r;
-    gjk.getClosestPoints(in, r, nullptr);
-    if (!r.m_hasResult) return std::nullopt;
-    return r.m_distance;
-  }
-
   static btDefaultCollisionConstructionInfo poolInfo() {
     btDefaultCollisionConstructionInfo info;
     info.m_defaultMaxPersistentManifoldPoolSize = kPoolSize;
@@ -531,12 +554,14 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
   }
   if (s.robot) w.moveRobot(cell, st0);
 
+  std::function<void(int)> watchFor;  // (below) what of the tick's movers may move a frozen part
   auto freeze = [&](int i, const Pose& X) {
     const size_t u = static_cast<size_t>(i);
     w.makeStatic(i, X);
     w.objectBox(i, frozen_box[u].first, frozen_box[u].second);
     mode[u] = Mode::Frozen;
     --awake;
+    watchFor(i);
   };
   auto wake = [&](int i) {
     const size_t u = static_cast<size_t>(i);
@@ -573,11 +598,10 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
 
   // What moves in [t0, t1]: robot 1's links and the held parts (their boxes at both ends,
   // grown by the margin), and the awake parts that still move (grown by how far they can go
-  // in the tick). A frozen part that an awake part's box comes near is woken; one that the
-  // robot's or a held part's box comes near is watched: each step of the tick measures how
-  // near that body is at the step's end, and wakes the part where it would reach into it. The
-  // hand does not count for a part it passes through then (grasp approach, release retreat),
-  // nor a held part for itself.
+  // in the tick). A frozen part that an awake part's box comes near is woken. One that the
+  // robot's or a held part's box comes near (a kinematic body: it moves the part only through
+  // their contact) is watched: each step measures their nearest points where the body is at
+  // the step's end (`watching`, below). A held part does not count for itself.
   const int tick_steps = std::max(1, static_cast<int>(std::lround(s.tick / dt)));
   const double margin = s.wake_margin * kM;
   struct Mover {
@@ -589,15 +613,32 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
   };
   std::vector<Mover> movers;
   struct Watch {
-    int part;          // the frozen part
-    int object, link;  // what may press into it: a held part, or robot 1's link
+    int part;  // the frozen part
+    World::Kinematic body;
+    bool hand;
   };
   std::vector<Watch> watch;
+  // How far (m) each kinematic body has slid along or drawn away from a frozen part it
+  // touches, since it first touched it: (part, link, object) -> m.
+  std::map<std::tuple<int, int, int>, double> slid;
   State st_a = st0;
   // Robot 1's link boxes at the start of the tick (those at the end of the one before).
   std::vector<std::pair<btVector3, btVector3>> boxes_a, boxes_b;
   std::vector<bool> hand;
   if (s.robot && w.hasRobot()) w.robotBoxes(cell, st_a, boxes_a, &hand);
+  // Whether a mover's box stays farther than the margin from frozen part u's box.
+  auto apart = [&](const Mover& m, size_t u) {
+    const btVector3& lo = frozen_box[u].first;
+    const btVector3& hi = frozen_box[u].second;
+    for (int d = 0; d < 3; ++d)
+      if (m.lo[d] - margin > hi[d] || m.hi[d] + margin < lo[d]) return true;
+    return false;
+  };
+  watchFor = [&](int i) {
+    for (const Mover& m : movers)
+      if (m.robot && m.object != i && !apart(m, static_cast<size_t>(i)))
+        watch.push_back({i, {m.link, m.link >= 0 ? -1 : m.object}, m.hand});
+  };
   auto wakeNear = [&](double t0, double t1) {
     const State st_b = motion.stateAt(t1);
     movers.clear();
@@ -638,28 +679,65 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     for (int i = 0; i < n; ++i) {
       const size_t u = static_cast<size_t>(i);
       if (mode[u] != Mode::Frozen) continue;
-      const btVector3& lo = frozen_box[u].first;
-      const btVector3& hi = frozen_box[u].second;
-      bool passed = false;  // the hand passes through it within the tick
-      for (const HandSpans& sp : ignore) {
-        if (sp.object != i) continue;
-        for (const vet::Span& h : {sp.spans.approach_grasp, sp.spans.retreat_release})
-          passed = passed || (h.t0 <= h.t1 && h.t0 <= t1 && h.t1 >= t0);
-      }
       for (const Mover& m : movers) {
-        if (m.object == i || (m.hand && passed)) continue;
-        bool apart = false;
-        for (int d = 0; d < 3; ++d) apart = apart || m.lo[d] - margin > hi[d] || m.hi[d] + margin < lo[d];
-        if (apart) continue;
-        if (!m.robot) {
-          wake(i);
-          break;
-        }
-        watch.push_back({i, m.object, m.link});
+        if (m.robot || m.object == i || apart(m, u)) continue;
+        wake(i);
+        break;
       }
+      if (mode[u] == Mode::Frozen) watchFor(i);
     }
     st_a = st_b;
   };
+
+  // Whether the hand passes through part i at time t (grasp approach, release retreat).
+  auto handOn = [&](int i, double t) {
+    for (const HandSpans& sp : ignore)
+      if (sp.object == i && sp.spans.handOnFreePart(t)) return true;
+    return false;
+  };
+  // Whether the watched body would move its frozen part in the step from state s0 to s1: it
+  // presses into it, deeper than kWakeDepth at the step's end or by the next step's end at
+  // the step's pace (as Bullet pushes an awake part, one step ahead); or, since it first
+  // touched it, it has slid along it in contact (dragging it) or drawn away beneath it (a
+  // support taken away) by more than kWakeDepth in all. Drawing away from above, or sliding
+  // while drawing away, moves nothing.
+  auto moves = [&](const Watch& wt, const State& s0, const State& s1) {
+    const btTransform T0 = w.where(cell, s0, wt.body), T1 = w.where(cell, s1, wt.body);
+    const std::optional<Gap> g = w.gap(wt.part, wt.body, T1);
+    if (!g) return true;
+    const btVector3 step = g->point - T0 * (T1.inverse() * g->point);  // its nearest point's
+    const double towards = step.dot(g->normal);
+    if (g->distance - std::max(towards, 0.0) < -kWakeDepth) return true;
+    const auto key = std::make_tuple(wt.part, wt.body.link, wt.body.object);
+    if (g->distance >= kTouchGap) {
+      slid.erase(key);
+      return false;
+    }
+    double& along = slid[key];
+    if (towards >= 0 && g->distance < kWakeDepth) along += (step - towards * g->normal).length();
+    if (towards < 0 && g->normal.z() > 0) along -= towards;  // the part lies on it
+    return along > kWakeDepth;
+  };
+  // Whether a kinematic body of the tick (in state st) would press into part i put at X_SO:
+  // a part the robot pushed less than `settle` is not put back at its reference pose into the
+  // finger that pushed it.
+  auto pressedAt = [&](int i, const Pose& X_SO, const State& st) {
+    btVector3 lo, hi;
+    w.objectBoxAt(i, X_SO, lo, hi);
+    for (const Mover& m : movers) {
+      if (!m.robot || m.object == i || (m.hand && handOn(i, st.t))) continue;
+      bool near = true;
+      for (int d = 0; d < 3; ++d) near = near && m.lo[d] - margin <= hi[d] && m.hi[d] + margin >= lo[d];
+      if (!near) continue;
+      const World::Kinematic b{m.link, m.link >= 0 ? -1 : m.object};
+      const std::optional<Gap> g = w.gap(i, X_SO, b, w.where(cell, st, b));
+      if (!g || g->distance < -kWakeDepth) return true;
+    }
+    return false;
+  };
+  // The state at the end of the last step measured (the start of the next).
+  std::optional<State> st_prev;
+  double t_prev = -1;
 
   size_t e = 0;
   double quiet_all = 0;
@@ -703,26 +781,25 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     // Where the robot and what it holds are at the end of the step: one kinematics.
     std::optional<State> st_c;
     for (const Watch& wt : watch) {
-      if (mode[static_cast<size_t>(wt.part)] != Mode::Frozen) continue;
+      if (mode[static_cast<size_t>(wt.part)] != Mode::Frozen || (wt.hand && handOn(wt.part, tc))) continue;
       if (!st_c) st_c = motion.stateAt(tc);
-      const std::optional<double> d =
-          wt.link >= 0 ? w.linkGap(wt.part, cell, *st_c, static_cast<size_t>(wt.link))
-                       : w.objectGap(wt.part, wt.object, st_c->X_SO[static_cast<size_t>(wt.object)]);
-      if (!d || *d < -kWakeDepth) wake(wt.part);
+      if (!st_prev || t_prev != t0) st_prev = motion.stateAt(t0);
+      t_prev = t0;
+      if (moves(wt, *st_prev, *st_c)) wake(wt.part);
     }
+    if (st_c) st_prev = st_c, t_prev = tc;
     if (awake == 0) {
       // Nothing can move: no step. The robot and what it holds are put where they are when
       // stepping starts again.
       stale = true;
       continue;
     }
-    if (!st_c) st_c = motion.stateAt(tc);
+    if (!st_c) st_c = motion.stateAt(tc), st_prev = st_c, t_prev = tc;
     // And, after a span not stepped, at its start.
     const State st_0 = stale ? motion.stateAt(t0) : State{};
     for (int i = 0; i < n; ++i) {
       const size_t u = static_cast<size_t>(i);
-      bool on = false;
-      for (const HandSpans& sp : ignore) on = on || (sp.object == i && sp.spans.handOnFreePart(tc));
+      const bool on = handOn(i, tc);
       if (s.robot && on != ignoring[u]) w.ignoreHand(i, on), ignoring[u] = on;
       if (mode[u] == Mode::Held) {
         if (stale) w.moveObject(i, st_0.X_SO[u], true);
@@ -782,7 +859,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
         if (mode[u] == Mode::Awake && !std::any_of(done.begin(), done.end(), [&](const Active& a) {
               return a.r.object == i;
             }))
-          freeze(i, flagged[u] ? w.pose(i) : ref[u]);
+          freeze(i, flagged[u] || pressedAt(i, ref[u], *st_c) ? w.pose(i) : ref[u]);
       }
     }
     // The parts that came to rest, lowest first: each is moved out of what it rests on (frozen
