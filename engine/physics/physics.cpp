@@ -52,8 +52,8 @@ constexpr int kPoolSize = 256;
 constexpr double kTimeSlack = 1e-12;
 /// m (1e-7 mm): a correction shorter than this ends moving a part out of its support.
 constexpr double kLeastCorrection = 1e-10;
-/// m (0.01 mm): how deep the robot or a held part may reach into a part at rest without waking
-/// it; a part it presses deeper is woken for the step (its push is then simulated).
+/// m (0.01 mm): how deep the robot or a held part may reach into a part at rest, and how far it
+/// may slide along it or draw away from beneath it, without waking it.
 constexpr double kWakeDepth = 1e-5;
 /// m (0.05 mm): a kinematic body nearer than this to a part touches it (it may drag it along or
 /// hold it up).
@@ -533,8 +533,8 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
   // awake (dynamic), or held (kinematic, carried by the hand). The world is stepped only while
   // something is awake. A frozen part wakes when a falling or pushed part's box, grown by how
   // far it can go within the next tick, comes near it; and at the step in which the robot or
-  // a held part would press into it (a kinematic body that only passes near it, or touches it
-  // without pressing in, cannot move it).
+  // a held part would press into it, drag it or be drawn from under it (`moves`, below: a
+  // kinematic body that only passes near it, or rests on it, cannot move it).
   enum class Mode { Fixed, Frozen, Awake, Held };
   const State st0 = motion.stateAt(0);
   std::vector<Pose> ref(static_cast<size_t>(n));
@@ -601,7 +601,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
   // in the tick). A frozen part that an awake part's box comes near is woken. One that the
   // robot's or a held part's box comes near (a kinematic body: it moves the part only through
   // their contact) is watched: each step measures their nearest points where the body is at
-  // the step's end (`watching`, below). A held part does not count for itself.
+  // the step's end (`moves`, below). A held part does not count for itself.
   const int tick_steps = std::max(1, static_cast<int>(std::lround(s.tick / dt)));
   const double margin = s.wake_margin * kM;
   struct Mover {
@@ -626,18 +626,23 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
   std::vector<std::pair<btVector3, btVector3>> boxes_a, boxes_b;
   std::vector<bool> hand;
   if (s.robot && w.hasRobot()) w.robotBoxes(cell, st_a, boxes_a, &hand);
-  // Whether a mover's box stays farther than the margin from frozen part u's box.
-  auto apart = [&](const Mover& m, size_t u) {
-    const btVector3& lo = frozen_box[u].first;
-    const btVector3& hi = frozen_box[u].second;
+  // Whether a mover's box stays farther than the margin from the box lo-hi.
+  auto apart = [&](const Mover& m, const btVector3& lo, const btVector3& hi) {
     for (int d = 0; d < 3; ++d)
       if (m.lo[d] - margin > hi[d] || m.hi[d] + margin < lo[d]) return true;
     return false;
   };
+  // The kinematic body a mover of the robot is: a link, or a held part.
+  auto kinematic = [](const Mover& m) { return World::Kinematic{m.link, m.link >= 0 ? -1 : m.object}; };
+  // Frozen part i watched (afresh: nothing slid yet) for the tick's links and held parts near it.
   watchFor = [&](int i) {
+    watch.erase(std::remove_if(watch.begin(), watch.end(), [&](const Watch& wt) { return wt.part == i; }),
+                watch.end());
+    std::erase_if(slid, [&](const auto& kv) { return std::get<0>(kv.first) == i; });
+    const size_t u = static_cast<size_t>(i);
     for (const Mover& m : movers)
-      if (m.robot && m.object != i && !apart(m, static_cast<size_t>(i)))
-        watch.push_back({i, {m.link, m.link >= 0 ? -1 : m.object}, m.hand});
+      if (m.robot && m.object != i && !apart(m, frozen_box[u].first, frozen_box[u].second))
+        watch.push_back({i, kinematic(m), m.hand});
   };
   auto wakeNear = [&](double t0, double t1) {
     const State st_b = motion.stateAt(t1);
@@ -680,7 +685,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       const size_t u = static_cast<size_t>(i);
       if (mode[u] != Mode::Frozen) continue;
       for (const Mover& m : movers) {
-        if (m.robot || m.object == i || apart(m, u)) continue;
+        if (m.robot || m.object == i || apart(m, frozen_box[u].first, frozen_box[u].second)) continue;
         wake(i);
         break;
       }
@@ -725,11 +730,8 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     btVector3 lo, hi;
     w.objectBoxAt(i, X_SO, lo, hi);
     for (const Mover& m : movers) {
-      if (!m.robot || m.object == i || (m.hand && handOn(i, st.t))) continue;
-      bool near = true;
-      for (int d = 0; d < 3; ++d) near = near && m.lo[d] - margin <= hi[d] && m.hi[d] + margin >= lo[d];
-      if (!near) continue;
-      const World::Kinematic b{m.link, m.link >= 0 ? -1 : m.object};
+      if (!m.robot || m.object == i || (m.hand && handOn(i, st.t)) || apart(m, lo, hi)) continue;
+      const World::Kinematic b = kinematic(m);
       const std::optional<Gap> g = w.gap(i, X_SO, b, w.where(cell, st, b));
       if (!g || g->distance < -kWakeDepth) return true;
     }
@@ -851,8 +853,8 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     const bool at_rest = quiet_all >= s.rest_time - kTimeSlack && active.empty();
     if (at_rest) {
       // Everything at rest: each part freezes where it lies, one that was not disturbed back at
-      // its reference pose (where the motion has it); the robot wakes it again where it
-      // reaches into it.
+      // its reference pose (where the motion has it) unless the robot would press into it
+      // there; the robot wakes it again where it would move it.
       quiet_all = 0;
       for (int i = 0; i < n; ++i) {
         const size_t u = static_cast<size_t>(i);
