@@ -35,8 +35,10 @@ Command addPath(CLI::App& parent) {
   app->add_flag("--json", o->json, "machine-readable output on standard output");
   app->add_option("--html", o->html,
                   "write a self-contained HTML page with a 3D view that plays the path (WebGL) "
-                  "to FILE; the path is not vetted");
+                  "to FILE ('-': standard output); the path is not vetted");
   return {app, [o]() {
+            if (o->csv == "-" && o->html == "-")
+              throw InputError("--csv - and --html - cannot both write to standard output");
             if (!(o->fps > 0 && o->fps <= 10000))
               throw InputError(fmt::format("--fps: expected a rate in (0, 10000], got {}", o->fps));
             const Cell cell = loadCellFile(o->cell);
@@ -45,8 +47,10 @@ Command addPath(CLI::App& parent) {
             const RobotModel& m = cell.robots.front().model;
             const Path path = Path::build(cell.robots.front(), prog);
 
+            // The outputs are made first and written all or none.
+            std::string csv;
             if (!o->csv.empty()) {
-              std::string text = "t,j1,j2,j3,j4,j5,j6,grip\n";
+              csv = "t,j1,j2,j3,j4,j5,j6,grip\n";
               // The rows are bounded, not the joint values: a million frames is over nine
               // hours at 30 fps.
               constexpr double kMaxFrames = 1e6;
@@ -56,20 +60,19 @@ Command addPath(CLI::App& parent) {
                     formatFixed(path.cycleTime(), 1), formatNumber(o->fps), kMaxFrames));
               auto row = [&](double t) {
                 const JointVector q = path.q(t);
-                text += formatFixed(t, 4);
-                for (int j = 0; j < 6; ++j) text += "," + formatFixed(j < q.size() ? q[j] : 0.0, 4);
-                text += "," + formatFixed(path.grip(t), 4) + "\n";
+                csv += formatFixed(t, 4);
+                for (int j = 0; j < 6; ++j) csv += "," + formatFixed(j < q.size() ? q[j] : 0.0, 4);
+                csv += "," + formatFixed(path.grip(t), 4) + "\n";
               };
               // The frames of the 3D view's timeline (one rule for both).
               for (double t : scene::frameTimes(path.cycleTime(), o->fps, {})) row(t);
-              writeOutput(o->csv, text);
-              if (o->csv == "-") return kOk;
             }
-
+            std::string html;
             if (!o->html.empty())
-              writeFileAtomically(o->html,
-                                  scene::pathPage(sceneFor(cell, prog, o->cell, o->program),
-                                                  "olp path: " + o->program + " in " + o->cell));
+              html = scene::pathPage(sceneFor(cell, prog, o->cell, o->program),
+                                     "olp path: " + o->program + " in " + o->cell);
+            writeOutputs({{o->csv, csv}, {o->html, html}});
+            if (o->csv == "-" || o->html == "-") return kOk;
 
             if (o->json) {
               std::cout << pathJson(path, prog, m, o->cell, o->program).dump(2) << "\n";

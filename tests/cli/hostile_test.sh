@@ -86,9 +86,32 @@ case $case_name in
     grep -q '^verdict:' <<<"$out" && fail "the text report was mixed into the page"
     ;;
   outputs_all_or_none)
+    # Every command with several outputs, each way round: the one that cannot be written keeps
+    # the others from being written.
     run vet "$cell" "$prog" --no-physics --json "$tmp/ok.json" --html "$tmp/missing/r.html"
     expect 2 "olp: $tmp/missing/r.html: cannot write the file (No such file or directory)"
-    [ ! -e "$tmp/ok.json" ] || fail "ok.json was written though r.html could not be"
+    [ ! -e "$tmp/ok.json" ] || fail "vet: ok.json was written though r.html could not be"
+    run vet "$cell" "$prog" --no-physics --html "$tmp/ok.html" --json "$tmp/missing/r.json"
+    expect 2 "olp: $tmp/missing/r.json: cannot write the file (No such file or directory)"
+    [ ! -e "$tmp/ok.html" ] || fail "vet: ok.html was written though r.json could not be"
+    run path "$cell" "$prog" --csv "$tmp/ok.csv" --html "$tmp/missing/x.html"
+    expect 2 "olp: $tmp/missing/x.html: cannot write the file (No such file or directory)"
+    [ ! -e "$tmp/ok.csv" ] || fail "path: ok.csv was written though x.html could not be"
+    run path "$cell" "$prog" --html "$tmp/ok.html" --csv "$tmp/missing/x.csv"
+    expect 2 "olp: $tmp/missing/x.csv: cannot write the file (No such file or directory)"
+    [ ! -e "$tmp/ok.html" ] || fail "path: ok.html was written though x.csv could not be"
+    # Nothing on standard output either when a file cannot be written.
+    run path "$cell" "$prog" --csv - --html "$tmp/missing/x.html"
+    expect 2 "olp: $tmp/missing/x.html: cannot write the file (No such file or directory)"
+    [ -z "$out" ] || fail "path: the CSV went to standard output though x.html could not be written"
+    run path "$cell" "$prog" --csv - --html -
+    expect 2 "olp: --csv - and --html - cannot both write to standard output"
+    # export has one output: a program it refuses leaves the file there as it was.
+    printf 'old\n' >"$tmp/p.txt"
+    awk '$1 == 4 && NF == 12 { $12 = "20.0" } { print }' "$prog" >"$tmp/crush.pts"
+    run export "$cell" "$tmp/crush.pts" --dialect movemaster --no-physics -o "$tmp/p.txt"
+    [ "$rc" -eq 1 ] || fail "export: a failing program: exit $rc, expected 1: $err"
+    [ "$(cat "$tmp/p.txt")" = old ] || fail "export: the refused program replaced p.txt"
     ;;
   clearance_not_finite)
     for v in inf nan 1e308 -1; do
