@@ -24,13 +24,22 @@ std::string lower(std::string_view s) {
 }
 
 [[noreturn]] void noCode(const RobotModel& m, std::string_view what) {
-  throw InputError(m.source, 0,
-                   fmt::format("model {} has no {} (IK '{}' is not one olp knows)", m.name, what,
-                               m.ik));
+  throw InputError(m.source, m.ik_line,
+                   m.ik.empty() ? fmt::format("model {} has no {} (it names no IK)", m.name, what)
+                                : fmt::format("model {} has no {} (IK '{}' is not one olp knows)",
+                                              m.name, what, m.ik));
 }
-// The model with the code the library has for it.
+// The model with the code the library has for it. A model without IK has none (forward
+// kinematics only); one that names an IK the library lacks, or whose joints that IK cannot
+// drive, is refused where its file says so.
 RobotModel withCode(RobotModel m) {
-  if (m.ik == "rvm1") m.cartesian = rvm1::cartesianKinematics();
+  if (m.ik == "rvm1") {
+    rvm1::checkStructure(m);
+    m.cartesian = rvm1::cartesianKinematics();
+  } else if (!m.ik.empty()) {
+    throw InputError(m.source, m.ik_line,
+                     fmt::format("IK: '{}' is not an inverse kinematics olp knows (rvm1)", m.ik));
+  }
   return m;
 }
 }  // namespace

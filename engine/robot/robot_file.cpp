@@ -88,6 +88,7 @@ void readJoints(const Section& s, const SectionFile& f, RobotModel& m) {
     if (!(j.min < j.max)) r.fail(fmt::format("joint {}: min {} is not below max {}", n, r[6], r[7]));
     j.vmax = positive(r, 8, "vmax");
     j.name = r[9];
+    j.line = r.line;
     m.joints.push_back(j);
   }
 }
@@ -191,6 +192,7 @@ RobotModel parseRobotModel(std::string_view text, const std::string& display_nam
       const Record& r = single(s, f);
       r.expectFields(1, "the inverse kinematics' name");
       m.ik = r[0];
+      m.ik_line = r.line;
     } else if (s.name == "DIALECTS") {
       for (const Record& r : s.records)
         m.dialects.insert(m.dialects.end(), r.fields.begin(), r.fields.end());

@@ -31,6 +31,7 @@ struct Joint {
   double min = 0, max = 0;  ///< deg or mm
   double vmax = 0;          ///< top speed, deg/s or mm/s
   std::string name;
+  int line = 0;  ///< its record's line in the model's file (0: not read from a file)
 };
 
 struct GripperSpec {
@@ -63,6 +64,7 @@ struct RobotModel {
   double accel_time_low = 0;   ///< s with flag L
   Pose X_C0 = Pose::Identity();  ///< base frame {0} in the controller's coordinate system
   std::string ik;                 ///< name of the model's closed-form inverse kinematics
+  int ik_line = 0;                ///< the line of `ik` in `source` (0: no IK section)
   std::vector<std::string> dialects;
   std::vector<LinkGeometry> links;
   /// The model's inverse kinematics for straight-line moves, attached by the robot library

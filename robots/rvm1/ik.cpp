@@ -24,14 +24,22 @@ constexpr double kSameSolution = 1e-9;
 /// Relative to L2 L3: an elbow this close to the shoulder-wrist line is straight.
 constexpr double kStraightElbow = 1e-9;
 
+}  // namespace
+
 void checkStructure(const RobotModel& m) {
-  bool ok = m.dof() == 5;
-  for (const Joint& j : m.joints) ok = ok && j.type == JointType::Revolute;
-  if (!ok)
-    throw InputError(m.source, 0,
-                     fmt::format("IK rvm1 needs 5 revolute joints, model {} has {}", m.name,
-                                 m.dof()));
+  if (m.dof() != 5)
+    throw InputError(m.source, m.ik_line,
+                     fmt::format("IK: rvm1 needs 5 revolute joints, model {} has {} joints",
+                                 m.name, m.dof()));
+  for (size_t i = 0; i < m.joints.size(); ++i)
+    if (m.joints[i].type != JointType::Revolute)
+      throw InputError(m.source, m.joints[i].line,
+                       fmt::format("JOINTS: joint {} ({}) is prismatic; IK rvm1 needs 5 revolute "
+                                   "joints",
+                                   i + 1, m.joints[i].name));
 }
+
+namespace {
 
 // Rotation of the wrist frame {5} for waist t1, summed pitch t234 and roll t5 (deg; the
 // rotation depends on the three pitch joints only through their sum).

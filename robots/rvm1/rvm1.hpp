@@ -16,6 +16,10 @@ namespace olp::rvm1 {
 robots::IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT,
                          double theta1_hint);
 
+/// Throws InputError at the model's IK line (or the joint's) unless the model has the RV-M1's
+/// structure, 5 revolute joints, that the rest of this code takes for granted.
+void checkStructure(const RobotModel& m);
+
 /// The RV-M1's kinematics for straight-line moves (engine/robot/cartesian.hpp).
 std::shared_ptr<const CartesianKinematics> cartesianKinematics();
 

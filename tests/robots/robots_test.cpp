@@ -149,9 +149,40 @@ TEST_F(RobotFiles, AModelWithoutCodeSaysSo) {
   q << 0;
   const std::string where = (dir_ / "plain.robot").string();
   EXPECT_EQ(errorOf([&] { robots::solveIk(m, Pose::Identity(), m.X_WT); }),
-            where + ": model PLAIN1 has no inverse kinematics (IK '' is not one olp knows)");
+            where + ": model PLAIN1 has no inverse kinematics (it names no IK)");
   EXPECT_EQ(errorOf([&] { robots::controllerPosition(m, q, m.X_WT); }),
-            where + ": model PLAIN1 has no controller coordinates (IK '' is not one olp knows)");
+            where + ": model PLAIN1 has no controller coordinates (it names no IK)");
+}
+
+// A model whose IK the library lacks, or whose joints that IK cannot drive, is refused when
+// it is loaded, at the line that says so; each row by its whole message.
+TEST_F(RobotFiles, ModelsTheirIkCannotDriveAreReportedByFileAndLine) {
+  const std::string head = "ROBOT NAME\nRV5\nJOINTS\n";  // lines 1-3
+  const std::string j1 = "1 0 0 300 0 R -150 150 120 waist\n";  // line 4
+  const std::string j2to4 =
+      "2 90 0 0 0 R -30 100 72 shoulder\n3 0 250 0 0 R -110 0 109 elbow\n"
+      "4 0 160 0 0 R 0 180 100 wrist_pitch\n";  // lines 5-7
+  const std::string j5 = "5 90 0 0 0 R -180 180 163 wrist_roll\n";  // line 8
+  const std::string accel = "ACCELERATION\nhigh 0.2\nlow 0.4\n";
+  const std::string file = (dir_ / "m.robot").string();
+  struct Row {
+    const char* what;
+    std::string text, message;
+  };
+  const Row rows[] = {
+      {"the RV-M1's structure", head + j1 + j2to4 + j5 + accel + "IK\nrvm1\n", "(no error)"},
+      {"an IK olp does not know", head + j1 + j2to4 + j5 + accel + "IK\nfoo\n",
+       file + ":13: IK: 'foo' is not an inverse kinematics olp knows (rvm1)"},
+      {"a prismatic joint 1",
+       head + "1 0 0 300 0 P -150 150 120 waist\n" + j2to4 + j5 + accel + "IK\nrvm1\n",
+       file + ":4: JOINTS: joint 1 (waist) is prismatic; IK rvm1 needs 5 revolute joints"},
+      {"four joints", head + j1 + j2to4 + accel + "IK\nrvm1\n",
+       file + ":12: IK: rvm1 needs 5 revolute joints, model RV5 has 4 joints"},
+  };
+  for (const Row& r : rows) {
+    std::ofstream(file) << r.text;
+    EXPECT_EQ(errorOf([&] { robots::loadModel(file); }), r.message) << r.what;
+  }
 }
 
 using test::joints;
