@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
+#include <optional>
 #include <memory>
 
 #include "engine/core/text.hpp"
+#include "engine/geometry/mesh.hpp"
 #include "tools/common.hpp"
 
 namespace olp::cli {
@@ -16,6 +19,13 @@ std::string poseText(const Pose& X) {
   return fmt::format("x {} y {} z {}  rz {} ry {} rx {}", formatFixed(p.x, 1), formatFixed(p.y, 1),
                      formatFixed(p.z, 1), formatFixed(p.r.rz, 1), formatFixed(p.r.ry, 1),
                      formatFixed(p.r.rx, 1));
+}
+// kg: the mass a free object settles with (given, or from its volume); none for a fixed one,
+// which never moves. The volume is physics' own: a mesh's taken whole, whichever way it faces.
+std::optional<double> massOf(const Object& ob) {
+  if (ob.physics.fixed) return std::nullopt;
+  const TriangleMesh mesh = ob.shape.kind == Shape::Kind::Mesh ? shapeMesh(ob.shape) : TriangleMesh{};
+  return ob.physics.massFor(std::abs(shapeVolume(ob.shape, &mesh)));
 }
 nlohmann::json poseObj(const Pose& X) {
   const XyzRzyx p = xyzRzyxFromPose(X);
@@ -48,8 +58,9 @@ Command addInfo(CLI::App& parent) {
                 nlohmann::json oj = {{"index", ob.index},       {"name", ob.name},
                                      {"shape", ob.shape.describe()}, {"pose", poseObj(ob.X_SO)},
                                      {"fixed", ob.physics.fixed}};
-                if (ob.physics.mass) oj["mass"] = *ob.physics.mass;
-                if (ob.physics.friction) oj["friction"] = *ob.physics.friction;
+                const std::optional<double> mass = massOf(ob);
+                oj["mass"] = mass ? nlohmann::json(*mass) : nlohmann::json();
+                oj["friction"] = ob.physics.frictionOrDefault();
                 j["objects"].push_back(oj);
               }
               j["floor"] = c.floor_z ? nlohmann::json(*c.floor_z) : nlohmann::json("off");
@@ -59,7 +70,9 @@ Command addInfo(CLI::App& parent) {
                              {"tolerance", c.checks.tolerance},
                              {"grasp_tolerance", c.checks.grasp_tolerance},
                              {"settle", {c.checks.settle_mm, c.checks.settle_deg}},
-                             {"physics", c.checks.physics}};
+                             {"tip", c.checks.tip_deg},
+                             {"physics", c.checks.physics},
+                             {"allow", c.checks.allow}};
               std::cout << j.dump(2) << "\n";
               return kOk;
             }
@@ -69,17 +82,22 @@ Command addInfo(CLI::App& parent) {
               fmt::print("  {} {} ({} joints)  base {}\n", r.index, r.model.name, r.model.dof(),
                          poseText(r.X_SB));
             fmt::print("objects: {}\n", c.objects.size());
-            for (const auto& ob : c.objects)
-              fmt::print("  {} {:<12} {:<5} {:<22} {}\n", ob.index, ob.name,
-                         ob.physics.fixed ? "fixed" : "free", ob.shape.describe(), poseText(ob.X_SO));
+            for (const auto& ob : c.objects) {
+              const std::optional<double> mass = massOf(ob);
+              fmt::print("  {} {:<12} {:<5} {:<22} {}  mass {} friction {}\n", ob.index, ob.name,
+                         ob.physics.fixed ? "fixed" : "free", ob.shape.describe(), poseText(ob.X_SO),
+                         mass ? fmt::format("{:.4g} kg", *mass) : std::string("-"),
+                         formatNumber(ob.physics.frictionOrDefault()));
+            }
             fmt::print("floor: {}\n", c.floor_z ? formatNumber(*c.floor_z) : std::string("off"));
             fmt::print("cameras: {}  lights: {}  materials: {}\n", c.cameras.size(), c.lights.size(),
                        c.materials.size());
             fmt::print("checks: clearance {} mm, tolerance {} mm, grasp_tolerance {} mm, settle {} mm "
-                       "{} deg, physics {}\n",
+                       "{} deg, tip {} deg, physics {}\n",
                        formatNumber(c.checks.clearance), formatNumber(c.checks.tolerance),
                        formatNumber(c.checks.grasp_tolerance), formatNumber(c.checks.settle_mm),
-                       formatNumber(c.checks.settle_deg), c.checks.physics ? "on" : "off");
+                       formatNumber(c.checks.settle_deg), formatNumber(c.checks.tip_deg),
+                       c.checks.physics ? "on" : "off");
             for (const auto& a : c.checks.allow) fmt::print("  allow {} {}\n", a.first, a.second);
             return kOk;
           }};

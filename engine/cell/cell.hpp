@@ -64,6 +64,9 @@ struct ObjectPhysics {
   std::optional<double> friction; ///< empty: `kDefaultFriction`
   static constexpr double kDefaultDensity = 0.7e-6;  ///< kg/mm^3 (0.7 g/cm^3)
   static constexpr double kDefaultFriction = 0.6;
+  /// kg: the mass a free part of `volume` mm^3 settles with.
+  double massFor(double volume) const { return mass.value_or(volume * kDefaultDensity); }
+  double frictionOrDefault() const { return friction.value_or(kDefaultFriction); }
 };
 
 struct Object {

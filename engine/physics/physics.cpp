@@ -180,9 +180,9 @@ class World {
       makeShape(*it, o.shape, o.physics.fixed);
       // Bullet multiplies the two bodies' coefficients; the square roots make two parts of
       // one friction combine to it (different ones to their geometric mean).
-      const double mu = std::sqrt(o.physics.friction.value_or(ObjectPhysics::kDefaultFriction));
+      const double mu = std::sqrt(o.physics.frictionOrDefault());
       if (!o.physics.fixed) {
-        it->mass = o.physics.mass.value_or(it->volume * ObjectPhysics::kDefaultDensity);
+        it->mass = o.physics.massFor(it->volume);
         it->shape->calculateLocalInertia(it->mass, it->inertia);
       }
       it->state = std::make_unique<btDefaultMotionState>(toBt(o.X_SO * Eigen::Translation3d(it->c)));
