@@ -119,6 +119,20 @@ add_test(NAME scenes.regress
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/regress_test.sh $<TARGET_FILE:olp>
                  ${PROJECT_SOURCE_DIR}/scenes)
 
+# The documentation against the program (docs/testing.md, "The docs"): README.md's examples run
+# and compared with what they show, its scenes table against each scene's expect.json, and the
+# Markdown of README.md and docs/ (fences that close, links and images that exist).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME docs.readme_examples
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_test.py
+                 $<TARGET_FILE:olp> ${PROJECT_SOURCE_DIR} examples)
+add_test(NAME docs.readme_scenes
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_test.py
+                 $<TARGET_FILE:olp> ${PROJECT_SOURCE_DIR} scenes)
+add_test(NAME docs.markdown
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/markdown_check.py
+                 ${PROJECT_SOURCE_DIR})
+
 # The studio's page in Debian's chromium, driven over the DevTools protocol by node (no npm
 # package): teach the pick-and-place by hand, vet, save, two tabs in step.
 find_program(OLP_NODE node)

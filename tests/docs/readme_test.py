@@ -104,15 +104,19 @@ def compare(shown, printed):
             starts = range(at, len(printed) - len(texts) + 1)
         found = next((s for s in starts if s >= at and printed[s:s + len(texts)] == texts), None)
         if found is None:
-            # Name the first shown line of the run that is not where it should be.
-            s = starts[0] if first or last else at
-            for k, (n, l) in enumerate(run):
-                got = printed[s + k] if 0 <= s + k < len(printed) else "(nothing)"
-                if first or last or l not in printed[at:]:
+            # Name the first shown line of the run that is not where it should be: at the
+            # start or the end, against the line printed there; in between, one not printed.
+            if first or last:
+                for k, (n, l) in enumerate(run):
+                    s = starts[0] + k
+                    got = printed[s] if 0 <= s < len(printed) and s >= at else "(nothing)"
                     if got != l:
                         return n, f"shows {l!r}, the program prints {got!r}"
+            for n, l in run:
+                if l not in printed[at:]:
+                    return n, f"shows {l!r}, which the program does not print there"
             return run[0][0], f"shows {texts[0]!r} and the lines under it, which the program " \
-                              f"does not print in that order"
+                              f"does not print one after another"
         if last and not first and found + len(texts) != len(printed):
             return run[-1][0], "the program prints more lines after the last one shown"
         at = found + len(texts)
