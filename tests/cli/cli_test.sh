@@ -79,13 +79,61 @@ case $case_name in
     [ "$rc" -eq 2 ] || fail "no subcommand: exit $rc, expected 2"
     ;;
   info_pick_place)
+    # The whole output: every object's mass and friction as physics takes them (a fixed one
+    # has no mass; 30 mm blocks at 0.7 g/cm3 weigh 18.9 g; the table's friction is the
+    # default), every vetting setting.
     run info "$cell"
     [ "$rc" -eq 0 ] || fail "exit $rc: $err"
-    grep -q 'block_a' <<<"$out" || fail "no block_a in: $out"
-    grep -q 'RVM1' <<<"$out" || fail "no robot in: $out"
-    run info "$cell" --json
-    python3 -c 'import json,sys; j=json.load(sys.stdin); assert len(j["objects"])==4, j' <<<"$out" \
-      || fail "info --json: $out"
+    [ "$out" = "cell: $cell
+robots: 1
+  1 RVM1 (5 joints)  base x 0.0 y 0.0 z 0.0  rz 90.0 ry 0.0 rx 0.0
+objects: 4
+  1 table        fixed box 600 500 20         x 0.0 y 150.0 z -20.0  rz 0.0 ry 0.0 rx 0.0  mass - friction 0.6
+  2 block_a      free  box 30 30 30           x -160.0 y 220.0 z 0.0  rz 0.0 ry 0.0 rx 0.0  mass 0.0189 kg friction 0.5
+  3 block_b      free  box 30 30 30           x -60.0 y 290.0 z 0.0  rz 0.0 ry 0.0 rx 0.0  mass 0.0189 kg friction 0.5
+  4 block_c      free  box 30 30 30           x -180.0 y 320.0 z 0.0  rz 0.0 ry 0.0 rx 0.0  mass 0.0189 kg friction 0.5
+floor: -20
+cameras: 2  lights: 2  materials: 2
+checks: clearance 5 mm, tolerance 0.1 mm, grasp_tolerance 1 mm, settle 2 mm 5 deg, tip 15 deg, physics on" ] \
+      || fail "info: $out"
+    # A mass given, tip and allow set: in the text's last lines and in the whole JSON (its
+    # numbers to 9 digits).
+    sed -e 's/^2 free friction 0.5$/2 free mass 0.05 friction 0.5/' \
+        -e 's/^clearance 5$/clearance 5\ntip 20\nallow block_* table/' "$cell" >"$tmp/c.olp"
+    run info "$tmp/c.olp"
+    [ "$rc" -eq 0 ] || fail "exit $rc: $err"
+    [ "$(tail -n 2 <<<"$out")" = "checks: clearance 5 mm, tolerance 0.1 mm, grasp_tolerance 1 mm, settle 2 mm 5 deg, tip 20 deg, physics on
+  allow block_* table" ] || fail "info, tip and allow: $out"
+    grep -q '^  2 block_a .*  mass 0.05 kg friction 0.5$' <<<"$out" || fail "info, a given mass: $out"
+    run info "$tmp/c.olp" --json
+    [ "$rc" -eq 0 ] || fail "--json: exit $rc: $err"
+    printf '%s' "$out" >"$tmp/info.json"
+    python3 - "$tmp/c.olp" "$tmp/info.json" <<'PY' || fail "info --json: $out"
+import json, sys
+def rounded(v):
+    if isinstance(v, float): return round(v, 9) + 0.0
+    if isinstance(v, list): return [rounded(x) for x in v]
+    if isinstance(v, dict): return {k: rounded(x) for k, x in v.items()}
+    return v
+def pose(x, y, z, rz=0.0, rx=0.0): return {"x": x, "y": y, "z": z, "rz": rz, "ry": 0.0, "rx": rx}
+def obj(i, name, shape, p, fixed, mass, friction):
+    return {"index": i, "name": name, "shape": shape, "pose": p, "fixed": fixed, "mass": mass,
+            "friction": friction}
+want = {
+    "cell": sys.argv[1],
+    "robots": [{"index": 1, "model": "RVM1", "joints": 5, "base": pose(0.0, 0.0, 0.0, 90.0),
+                "tool": pose(0.0, 0.0, 179.0, 0.0, 180.0)}],
+    "objects": [obj(1, "table", "box 600 500 20", pose(0.0, 150.0, -20.0), True, None, 0.6),
+                obj(2, "block_a", "box 30 30 30", pose(-160.0, 220.0, 0.0), False, 0.05, 0.5),
+                obj(3, "block_b", "box 30 30 30", pose(-60.0, 290.0, 0.0), False, 0.0189, 0.5),
+                obj(4, "block_c", "box 30 30 30", pose(-180.0, 320.0, 0.0), False, 0.0189, 0.5)],
+    "floor": -20.0, "cameras": 2, "lights": 2,
+    "checks": {"clearance": 5.0, "tolerance": 0.1, "grasp_tolerance": 1.0, "settle": [2.0, 5.0],
+               "tip": 20.0, "physics": True, "allow": [["block_*", "table"]]},
+}
+got = rounded(json.load(open(sys.argv[2])))
+assert got == want, json.dumps(got, sort_keys=True)
+PY
     ;;
   path_csv)
     run path "$cell" "$prog" --csv "$tmp/frames.csv" --fps 10
