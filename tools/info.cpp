@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <iostream>
-#include <optional>
 #include <memory>
+#include <optional>
 
 #include "engine/core/text.hpp"
 #include "engine/geometry/mesh.hpp"
@@ -24,7 +24,8 @@ std::string poseText(const Pose& X) {
 // which never moves. The volume is physics' own: a mesh's taken whole, whichever way it faces.
 std::optional<double> massOf(const Object& ob) {
   if (ob.physics.fixed) return std::nullopt;
-  const TriangleMesh mesh = ob.shape.kind == Shape::Kind::Mesh ? shapeMesh(ob.shape) : TriangleMesh{};
+  const TriangleMesh mesh =
+      ob.shape.kind == Shape::Kind::Mesh ? shapeMesh(ob.shape) : TriangleMesh{};
   return ob.physics.massFor(std::abs(shapeVolume(ob.shape, &mesh)));
 }
 nlohmann::json poseObj(const Pose& X) {

@@ -64,7 +64,7 @@ struct RobotModel {
   double accel_time_low = 0;   ///< s with flag L
   Pose X_C0 = Pose::Identity();  ///< base frame {0} in the controller's coordinate system
   std::string ik;                 ///< name of the model's closed-form inverse kinematics
-  int ik_line = 0;                ///< the line of `ik` in `source` (0: no IK section)
+  int ik_line = 0;                ///< its line in `source` (0: no IK section)
   std::vector<std::string> dialects;
   std::vector<LinkGeometry> links;
   /// The model's inverse kinematics for straight-line moves, attached by the robot library

@@ -28,9 +28,9 @@ constexpr double kStraightElbow = 1e-9;
 
 void checkStructure(const RobotModel& m) {
   if (m.dof() != 5)
-    throw InputError(m.source, m.ik_line,
-                     fmt::format("IK: rvm1 needs 5 revolute joints, model {} has {} joints",
-                                 m.name, m.dof()));
+    throw InputError(
+        m.source, m.ik_line,
+        fmt::format("IK: rvm1 needs 5 revolute joints, model {} has {} joints", m.name, m.dof()));
   for (size_t i = 0; i < m.joints.size(); ++i)
     if (m.joints[i].type != JointType::Revolute)
       throw InputError(m.source, m.joints[i].line,
