@@ -5,6 +5,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sys/stat.h>
 #include <fcntl.h>
 #include <iostream>
 #include <memory>
@@ -28,8 +31,33 @@ std::string randomToken() {
   return t;
 }
 
-// Opens the page in the desktop's browser, detached; a failure only means the user opens it.
-void openBrowser(const std::string& url) {
+// A page only this user can read that sends the browser on to `url`: the token then stays
+// off the command line of the browser's opener, which every user can read (as Jupyter does).
+// Returns its path, or "" when it cannot be written.
+std::string redirectFile(const std::string& url) {
+  std::error_code ec;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path(ec);
+  if (ec) return "";
+  std::string name = (dir / "olp-studio-XXXXXX.html").string();
+  const int fd = ::mkstemps(name.data(), 5);  // created 0600
+  if (fd < 0) return "";
+  const std::string html = fmt::format(
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\">"
+      "<meta http-equiv=\"refresh\" content=\"0;url={0}\"><title>olp studio</title></head>"
+      "<body><p>Opening the studio: <a href=\"{0}\">{0}</a></p>"
+      "<script>location.replace(\"{0}\");</script></body></html>\n",
+      url);
+  const bool ok = ::fchmod(fd, 0600) == 0 &&
+                  ::write(fd, html.data(), html.size()) == static_cast<ssize_t>(html.size());
+  if (::close(fd) != 0 || !ok) {
+    ::unlink(name.c_str());
+    return "";
+  }
+  return name;
+}
+
+// Opens `target` in the desktop's browser, detached; a failure only means the user opens it.
+void openBrowser(const std::string& target) {
   const pid_t pid = fork();
   if (pid < 0) return;
   if (pid > 0) {
@@ -43,7 +71,7 @@ void openBrowser(const std::string& url) {
     dup2(null, STDOUT_FILENO);
     dup2(null, STDERR_FILENO);
   }
-  execlp("xdg-open", "xdg-open", url.c_str(), static_cast<char*>(nullptr));
+  execlp("xdg-open", "xdg-open", target.c_str(), static_cast<char*>(nullptr));
   _exit(127);
 }
 
@@ -85,6 +113,7 @@ Command addStudio(CLI::App& parent) {
             StudioApi api(studio, token, [&server](const std::string& m) {
               if (server) server->broadcast(m);
             });
+            api.allowHost(o->host);
             web::ServerHandlers h;
             h.http = [&api](const web::HttpRequest& r) { return api.handle(r); };
             h.accept_socket = [&api](const web::HttpRequest& r) { return api.acceptSocket(r); };
@@ -100,8 +129,11 @@ Command addStudio(CLI::App& parent) {
             const std::string url = fmt::format("http://{}:{}/?token={}", host, port, token);
             fmt::print("olp studio: {} at {}\nCtrl-C stops it.\n", o->cell, url);
             std::fflush(stdout);
-            if (!o->no_open) openBrowser(url);
+            // The browser is given a local file that redirects, never the token itself.
+            const std::string redirect = o->no_open ? std::string() : redirectFile(url);
+            if (!redirect.empty()) openBrowser(redirect);
             server->run(true);
+            if (!redirect.empty()) ::unlink(redirect.c_str());
             fmt::print("olp studio: stopped{}\n",
                        studio.dirty() ? " (unsaved changes were not written)" : "");
             return kOk;

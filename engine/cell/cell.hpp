@@ -66,6 +66,13 @@ struct ObjectPhysics {
   static constexpr double kDefaultFriction = 0.6;
 };
 
+/// Why `name` cannot name an object, or "" when it can: one word of letters, digits, '_' and
+/// '-', and not "floor" (the floor plane's). The `.olp` reader, the writer and the studio all
+/// ask here.
+std::string objectNameProblem(const std::string& name);
+/// Whether `name` can name an object (objectNameProblem gives no reason).
+bool validObjectName(const std::string& name);
+
 struct Object {
   int index = 0;  ///< 1..n, as the file numbers it
   std::string name;          ///< `OBJECT NAMES`, default "object<n>"

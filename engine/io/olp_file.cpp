@@ -79,12 +79,6 @@ Pose readPose(const Record& r, size_t first) {
       Rzyx{r.bounded(first + 3, "rz"), r.bounded(first + 4, "ry"), r.bounded(first + 5, "rx")});
 }
 
-bool validName(const std::string& name) {
-  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-  });
-}
-
 // Remembers which keys a section has seen, and where, to report duplicates.
 template <class Key>
 class Seen {
@@ -517,9 +511,7 @@ class CellReader {
       Object& o = objectAt(r, 0);
       seen.add(r, o.index, fmt::format("object {}", o.index));
       const std::string& name = r[1];
-      if (!validName(name))
-        r.fail(fmt::format("name '{}' may hold only letters, digits, '_' and '-'", name));
-      if (name == "floor") r.fail("the name 'floor' is the floor plane's");
+      if (const std::string why = objectNameProblem(name); !why.empty()) r.fail(why);
       if (auto it = names_.find(name); it != names_.end())
         r.fail(fmt::format("duplicate name '{}' (object {} on line {})", name, it->second.first,
                            it->second.second));
@@ -818,8 +810,12 @@ class CellWriter {
   void writeObjectNames() {
     std::vector<std::string> names;  // only those that differ from the default
     for (size_t i = 0; i < cell_.objects.size(); ++i)
-      if (cell_.objects[i].name != fmt::format("object{}", i + 1))
-        names.push_back(fmt::format("{} {}", i + 1, word(cell_.objects[i].name, "object name")));
+      if (cell_.objects[i].name != fmt::format("object{}", i + 1)) {
+        if (!validObjectName(cell_.objects[i].name))
+          throw std::invalid_argument(
+              fmt::format("writeCell: {}", objectNameProblem(cell_.objects[i].name)));
+        names.push_back(fmt::format("{} {}", i + 1, cell_.objects[i].name));
+      }
     if (names.empty()) return;
     section("OBJECT NAMES");
     for (const std::string& n : names) line(n);

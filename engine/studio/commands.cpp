@@ -261,6 +261,14 @@ std::variant<Command, std::string> parseCommand(std::string_view line) {
   if (k == "save") {
     c.op = Op::Save;
     if (!in.done() && in.w[in.i] == "cell") c.op = Op::SaveCell, ++in.i;
+    else if (!in.done() && in.w[in.i] == "all") {
+      c.op = Op::SaveAll, ++in.i;
+      if (in.done()) return finish();
+      c.name = in.w[in.i++];
+      if (in.done()) return in.fail("the cell's file after the program's, or no file at all");
+      c.text = in.w[in.i++];
+      return finish();
+    }
     if (!in.done()) c.name = in.w[in.i++];
     return finish();
   }
@@ -342,6 +350,7 @@ std::string Command::line() const {
     case Op::Export: return "export " + name + (flag ? " force" : "");
     case Op::Save: return name.empty() ? "save" : "save " + name;
     case Op::SaveCell: return name.empty() ? "save cell" : "save cell " + name;
+    case Op::SaveAll: return name.empty() ? "save all" : "save all " + name + " " + text;
     case Op::ObjectPose: {
       std::string s = "object " + name + " pose";
       for (double v : values) s += " " + num(v);
@@ -377,6 +386,7 @@ std::string CommandWindow::help() {
          "vet [CLEARANCE]         vet the program (near misses closer than CLEARANCE mm)\n"
          "export DIALECT [force]  the device code (rvm1-basic, movemaster); refused when vetting fails\n"
          "save [FILE] | save cell [FILE]   write the program (.pts) or the cell (.olp)\n"
+         "save all [PROGRAM CELL]  write both, all or none\n"
          "object NAME pose X Y Z RZ RY RX | fixed | free | name NEW   the objects subsystem\n"
          "reset                   objects back to their positions in the cell\n"
          "state                   where the robot is, the clearance, the current point\n"
@@ -506,13 +516,20 @@ Reply CommandWindow::perform(const Command& c) {
     case Op::Save: {
       const std::string path = c.name.empty() ? s.program().path : c.name;
       Reply r = fromResult(s.saveProgram(path), "wrote " + path);
-      if (r.ok) r.written = path;
+      if (r.ok) r.written = {path};
       return r;
     }
     case Op::SaveCell: {
       const std::string path = c.name.empty() ? s.cell().path : c.name;
       Reply r = fromResult(s.saveCell(path), "wrote " + path);
-      if (r.ok) r.written = path;
+      if (r.ok) r.written = {path};
+      return r;
+    }
+    case Op::SaveAll: {
+      const std::string program = c.name.empty() ? s.program().path : c.name;
+      const std::string cell = c.name.empty() ? s.cell().path : c.text;
+      Reply r = fromResult(s.save(program, cell), "wrote " + program + " and " + cell);
+      if (r.ok) r.written = {program, cell};
       return r;
     }
     case Op::ObjectPose: {

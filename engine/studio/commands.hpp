@@ -45,6 +45,7 @@ struct Command {
     Export,      ///< export DIALECT [force]
     Save,        ///< save [FILE]
     SaveCell,    ///< save cell [FILE]
+    SaveAll,     ///< save all [PROGRAM CELL]   (both files, all or none)
     ObjectPose,  ///< object NAME pose X Y Z RZ RY RX
     ObjectFixed, ///< object NAME fixed | free
     ObjectName,  ///< object NAME name NEW
@@ -60,9 +61,9 @@ struct Command {
   std::optional<bool> wrist;       ///< Jog, Mode: wrist-roll compensation named
   std::optional<double> grip;      ///< Joints: the gripper opening named
   bool flag = false;               ///< Accel: high; ObjectFixed: fixed; Insert: via; Export: force
-  std::string name;                ///< an object, a dialect, a file
+  std::string name;                ///< an object, a dialect, a file (SaveAll: the program's)
   std::vector<std::string> names;  ///< objects
-  std::string text;                ///< ObjectName: the new name
+  std::string text;                ///< ObjectName: the new name; SaveAll: the cell's file
 
   /// The line that does this, as the command window shows it (numbers read back exactly).
   std::string line() const;
@@ -80,7 +81,7 @@ struct Reply {
   std::optional<vet::Trace> trace;  ///< vet: the motion as it ran and the clearance curve
                                     ///< (refers to the studio's cell and program)
   std::optional<std::string> code;  ///< export: the device code
-  std::string written;              ///< save: the file written
+  std::vector<std::string> written; ///< save: the files written
 };
 
 /// One line of the window's log.

@@ -4,8 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cctype>
 #include <exception>
+#include <filesystem>
+#include <system_error>
 
 #include "engine/collision/world.hpp"
 #include "engine/core/error.hpp"
@@ -561,6 +562,12 @@ WorkspaceMap Studio::workspaceMap(double step) const {
 Result Studio::setObjectPose(int object, const Pose& X_SO) {
   if (Result r = checkObject(object); !r) return r;
   if (!X_SO.matrix().allFinite()) return Result::refuse("a pose is six numbers");
+  // The reader's range for coordinates: a cell saved is one the reader takes back.
+  const Vec3 p = X_SO.translation();
+  if (p.cwiseAbs().maxCoeff() > kMaxMagnitude)
+    return Result::refuse(fmt::format("pose: x, y and z must be within -{0}..{0} mm, got {1} {2} {3}",
+                                      formatNumber(kMaxMagnitude), formatNumber(p.x()),
+                                      formatNumber(p.y()), formatNumber(p.z())));
   const auto i = static_cast<size_t>(object);
   if (state_.held[i])
     return Result::refuse(fmt::format("{} is in the hand: take it out first", cell_.objects[i].name));
@@ -595,10 +602,7 @@ Result Studio::setObjectFixed(int object, bool fixed) {
 
 Result Studio::setObjectName(int object, const std::string& name) {
   if (Result r = checkObject(object); !r) return r;
-  if (name.empty() || std::any_of(name.begin(), name.end(), [](unsigned char c) {
-        return std::isspace(c) || !std::isprint(c);
-      }))
-    return Result::refuse(fmt::format("name: expected one word without spaces, got '{}'", name));
+  if (const std::string why = objectNameProblem(name); !why.empty()) return Result::refuse(why);
   const int other = findObject(name);
   if (other >= 0 && other != object)
     return Result::refuse(fmt::format("object {} is already named '{}'", other + 1, name));
@@ -612,32 +616,71 @@ Result Studio::setObjectName(int object, const std::string& name) {
 
 // -- Files --------------------------------------------------------------------------------
 
-Result Studio::saveProgram(const std::string& path) {
-  if (path.empty()) return Result::refuse("save: the program has no file name yet; give one");
-  const std::string text = writeProgram(program_);
+namespace {
+
+// Where a save may write: a file name without NUL, and a regular file or none yet (a FIFO or a
+// device would block the studio or swallow the cell).
+Result checkTarget(const std::string& path, const char* what) {
+  if (path.empty()) return Result::refuse(fmt::format("save: the {} has no file name yet; give one", what));
+  if (path.find('\0') != std::string::npos)
+    return Result::refuse(fmt::format("save: the {}'s file name holds a NUL character", what));
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);  // through links
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    return Result::refuse(
+        fmt::format("nothing written: {} is not a regular file (the studio writes only those)", path));
+  return {};
+}
+
+}  // namespace
+
+Result Studio::save(const std::optional<std::string>& program_path,
+                    const std::optional<std::string>& cell_path) {
+  if (!program_path && !cell_path) return Result::refuse("save: nothing to save");
+  if (program_path)
+    if (Result r = checkTarget(*program_path, "program"); !r) return r;
+  if (cell_path)
+    if (Result r = checkTarget(*cell_path, "cell"); !r) return r;
+  if (program_path && cell_path &&
+      std::filesystem::weakly_canonical(*program_path) == std::filesystem::weakly_canonical(*cell_path))
+    return Result::refuse("save: the program and the cell cannot go to one file");
+  std::vector<OutputFile> files;
   try {
-    (void)parseProgram(text, path);  // the rules of the format, checked as a reader checks them
-    writeFileAtomically(path, text);
+    // Each file is read back by its reader's rules before anything is written.
+    if (program_path) {
+      std::string text = writeProgram(program_);
+      (void)parseProgram(text, *program_path);
+      files.push_back({*program_path, std::move(text)});
+    }
+    if (cell_path) {
+      std::string text = writeCell(cell_);
+      const std::string dir = std::filesystem::path(*cell_path).parent_path().string();
+      (void)parseCell(text, *cell_path, dir.empty() ? "." : dir,
+                      [this](const std::string& name, const std::string&) {
+                        for (const RobotInstance& r : cell_.robots)
+                          if (r.model_name == name) return r.model;
+                        throw InputError(fmt::format("no robot model '{}' in the cell", name));
+                      });
+      files.push_back({*cell_path, std::move(text)});
+    }
+    writeFilesAtomically(files);  // all or none
   } catch (const std::exception& e) {
     return Result::refuse(fmt::format("nothing written: {}", e.what()));
   }
-  program_.path = path;
-  state_.program_dirty = false;
+  if (program_path) {
+    program_.path = *program_path;
+    state_.program_dirty = false;
+  }
+  if (cell_path) {
+    cell_.path = *cell_path;
+    state_.cell_dirty = false;
+  }
   ++revision_;
   return {};
 }
 
-Result Studio::saveCell(const std::string& path) {
-  if (path.empty()) return Result::refuse("save: the cell has no file name yet; give one");
-  try {
-    writeFileAtomically(path, writeCell(cell_));
-  } catch (const std::exception& e) {
-    return Result::refuse(fmt::format("nothing written: {}", e.what()));
-  }
-  cell_.path = path;
-  state_.cell_dirty = false;
-  ++revision_;
-  return {};
-}
+Result Studio::saveProgram(const std::string& path) { return save(path, std::nullopt); }
+
+Result Studio::saveCell(const std::string& path) { return save(std::nullopt, path); }
 
 }  // namespace olp::studio

@@ -187,10 +187,15 @@ class Studio {
 
   // -- Files -----------------------------------------------------------------------------
 
-  /// Writes the program as a .pts, whole or not at all. Refused (nothing written) when the
-  /// program is not one the format can hold. Clears the program's unsaved mark.
+  /// Writes the program as a .pts and/or the cell as a .olp, all or none: each text is read
+  /// back by its reader's rules first, and only regular files (or new ones) are written, never
+  /// a FIFO or a device. Refused (nothing written) otherwise. Clears the unsaved marks of what
+  /// it wrote.
+  Result save(const std::optional<std::string>& program_path,
+              const std::optional<std::string>& cell_path);
+  /// save() of the program alone.
   Result saveProgram(const std::string& path);
-  /// Writes the cell as a .olp, whole or not at all. Clears the cell's unsaved mark.
+  /// save() of the cell alone.
   Result saveCell(const std::string& path);
 
  private:

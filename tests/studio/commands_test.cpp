@@ -56,7 +56,7 @@ TEST(Commands, EveryLineReadsBackAsItself) {
         "hold block_a block_b", "release block_a", "add", "via", "insert 3 via", "replace",
         "delete 4", "up 2", "down", "point 7", "speed 3", "speed 7 2", "accel l 5", "holds 4 block_a",
         "compute", "vet", "vet 2.5", "export rvm1-basic force", "save", "save out.pts",
-        "save cell", "object block_a pose 1 2 3 4 5 6", "object table fixed", "object b name c",
+        "save cell", "save all", "save all a.pts b.olp", "object block_a pose 1 2 3 4 5 6", "object table fixed", "object b name c",
         "reset", "state", "help"}) {
     auto r = parseCommand(line);
     ASSERT_TRUE(std::holds_alternative<Command>(r)) << line << ": " << std::get<std::string>(r);

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
+#include <optional>
+#include <string_view>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -28,8 +31,55 @@ struct BadRequest : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// JSON text of an answer or a message. A byte that is not UTF-8 (a file name in another
+// encoding) is written as U+FFFD: an answer is never lost to the bytes of a name.
+std::string dumpJson(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+
 web::HttpResponse answer(int status, const json& body) {
-  return {status, "application/json", body.dump()};
+  return {status, "application/json", dumpJson(body)};
+}
+
+// Where `s` stops being UTF-8 (its size when it is): shortest forms only, no surrogates.
+std::size_t utf8End(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (n == 0 || (n == 2 && c < 0xc2) || (n == 4 && c > 0xf4) || i + n > s.size()) return i;
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return i;
+    const auto c1 = static_cast<unsigned char>(n > 1 ? s[i + 1] : 0);
+    if ((c == 0xe0 && c1 < 0xa0) || (c == 0xed && c1 >= 0xa0) || (c == 0xf0 && c1 < 0x90) ||
+        (c == 0xf4 && c1 >= 0x90))
+      return i;
+    i += n;
+  }
+  return s.size();
+}
+
+// A request's text is UTF-8: where it is not, 400 saying where.
+void requireUtf8(std::string_view s, const char* where) {
+  const std::size_t at = utf8End(s);
+  if (at < s.size())
+    throw BadRequest(fmt::format("the request's {} is not UTF-8: byte 0x{:02X} at offset {}", where,
+                                 static_cast<unsigned char>(s[at]), at));
+}
+
+// The host a Host header or an Origin's authority names, without its port.
+std::string hostOf(std::string_view authority) {
+  if (authority.starts_with('[')) {
+    const std::size_t end = authority.find(']');
+    return end == std::string_view::npos ? std::string() : std::string(authority.substr(1, end - 1));
+  }
+  const std::size_t colon = authority.find(':');
+  if (colon != std::string_view::npos && authority.find(':', colon + 1) != std::string_view::npos)
+    return std::string(authority);  // a bare IPv6 address
+  return std::string(authority.substr(0, colon));
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
 }
 
 web::HttpResponse error(int status, const std::string& message, json extra = json::object()) {
@@ -66,7 +116,10 @@ std::optional<double> optionalNumber(const json& j, const char* key, const std::
 std::string text(const json& j, const char* key, const std::string& where) {
   if (!j.contains(key) || !j[key].is_string())
     throw BadRequest(fmt::format("{}: expected \"{}\" (a string)", where, key));
-  return j[key].get<std::string>();
+  std::string t = j[key].get<std::string>();
+  if (t.find('\0') != std::string::npos)
+    throw BadRequest(fmt::format("{}: \"{}\" holds a NUL character", where, key));
+  return t;
 }
 
 bool flag(const json& j, const char* key, const std::string& where, bool fallback = false) {
@@ -179,7 +232,7 @@ std::string StudioApi::snapshot() const {
   const auto& l = window_.log();
   for (size_t i = l.size() > 200 ? l.size() - 200 : 0; i < l.size(); ++i)
     log.push_back({{"line", l[i].line}, {"ok", l[i].ok}, {"text", l[i].text}});
-  return json{{"type", "snapshot"}, {"state", stateJson()}, {"program", programJson()}, {"log", log}}.dump();
+  return dumpJson({{"type", "snapshot"}, {"state", stateJson()}, {"program", programJson()}, {"log", log}});
 }
 
 std::string StudioApi::stateMessage(const std::string* state) {
@@ -189,8 +242,8 @@ std::string StudioApi::stateMessage(const std::string* state) {
   for (size_t i = l.size() - fresh; i < l.size(); ++i)
     log.push_back({{"line", l[i].line}, {"ok", l[i].ok}, {"text", l[i].text}});
   pushed_log_ = window_.logged();
-  return R"({"type":"state","state":)" + (state ? *state : stateJson().dump()) + R"(,"log":)" +
-         log.dump() + "}";
+  return R"({"type":"state","state":)" + (state ? *state : dumpJson(stateJson())) + R"(,"log":)" +
+         dumpJson(log) + "}";
 }
 
 void StudioApi::push(const std::string* state) {
@@ -227,8 +280,11 @@ json StudioApi::workspaceJson() const {
           {"floor", studio_->cell().floor_z ? json(*studio_->cell().floor_z) : json(0.0)}};
 }
 
-bool StudioApi::authorised(const web::HttpRequest& r) const {
-  const std::string given = !r.header("X-Olp-Token").empty() ? r.header("X-Olp-Token") : r.query("token");
+bool StudioApi::authorised(const web::HttpRequest& r, bool socket) const {
+  // The token comes in a header; only a websocket, which cannot set one, names it in its URL.
+  const std::string given = !r.header("X-Olp-Token").empty() ? r.header("X-Olp-Token")
+                            : socket                         ? r.query("token")
+                                                             : std::string();
   if (given.size() != token_.size()) return false;
   unsigned diff = 0;
   for (size_t i = 0; i < given.size(); ++i) diff |= static_cast<unsigned char>(given[i] ^ token_[i]);
@@ -236,13 +292,13 @@ bool StudioApi::authorised(const web::HttpRequest& r) const {
 }
 
 bool StudioApi::acceptSocket(const web::HttpRequest& r) const {
-  return r.path() == "/ws" && authorised(r);
+  return r.path() == "/ws" && fromHere(r) && authorised(r, true);
 }
 
 web::HttpResponse StudioApi::act(const Cmd& c, bool program_answer) {
   const studio::Reply r = window_.execute(c);
   // The state is written once, for the answer and for the pages: a jog's whole cost.
-  const std::string state = stateJson().dump();
+  const std::string state = dumpJson(stateJson());
   push(&state);
   if (r.ok && !program_answer) return {200, "application/json", state};
   json body = {{"state", json::parse(state)}};
@@ -251,8 +307,24 @@ web::HttpResponse StudioApi::act(const Cmd& c, bool program_answer) {
   return answer(200, body);
 }
 
+void StudioApi::allowHost(const std::string& host) { hosts_.push_back(lower(host)); }
+
+bool StudioApi::fromHere(const web::HttpRequest& r) const {
+  const std::string host = r.header("Host");
+  if (host.empty() || std::find(hosts_.begin(), hosts_.end(), lower(hostOf(host))) == hosts_.end())
+    return false;
+  // A page of another site (or a file) that sends a request here names its own origin.
+  const std::string origin = r.header("Origin");
+  return origin.empty() || lower(origin) == "http://" + lower(host);
+}
+
 web::HttpResponse StudioApi::handle(const web::HttpRequest& r) {
   try {
+    if (!fromHere(r))
+      return error(403, "this studio answers only its own pages (Host and Origin 127.0.0.1, "
+                        "localhost or the --host given)");
+    requireUtf8(r.resource, "target");
+    requireUtf8(r.body, "body");
     return route(r);
   } catch (const BadRequest& e) {
     return error(400, e.what());
@@ -275,7 +347,7 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
     return {200, "text/javascript; charset=utf-8", std::string(scene::viewerBundle())};
   }
   if (path.rfind("/api/", 0) != 0) return error(404, "no such page: " + path);
-  if (!authorised(r)) return error(403, "missing or wrong token (X-Olp-Token header or token parameter)");
+  if (!authorised(r, false)) return error(403, "missing or wrong token (the X-Olp-Token header)");
   const bool get = r.method == "GET", post = r.method == "POST";
   if (!get && !post) return error(405, "GET or POST only");
   auto want = [&](bool ok) {
@@ -501,24 +573,31 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
     return answer(200, out);
   }
   if (path == "/api/save") {
-    json written = json::array();
-    const bool any = body.contains("program") || body.contains("cell");
-    for (const char* what : {"program", "cell"}) {
-      if (any && !body.contains(what)) continue;
-      Cmd c;
-      c.op = std::string(what) == "cell" ? Op::SaveCell : Op::Save;
-      if (body.contains(what) && !body[what].is_null() && !(body[what].is_boolean() && body[what].get<bool>()))
-        c.name = text(body, what, "save");
-      if (std::string(what) == "cell" && !any) break;  // a bare save writes the program
-      const studio::Reply r = window_.execute(c);
-      if (!r.ok) {
-        push();
-        return error(409, r.text, {{"written", written}});
-      }
-      written.push_back(r.written);
+    // Each of "program" and "cell": a file name, or true for the file it came from.
+    auto target = [&](const char* what) -> std::optional<std::string> {
+      if (!body.contains(what) || body[what].is_null() || body[what] == false) return std::nullopt;
+      if (body[what] == true) return std::string();
+      return text(body, what, "save");
+    };
+    const auto program = target("program"), cell = target("cell");
+    Cmd c;
+    if (program && cell) {  // both or neither
+      c.op = Op::SaveAll;
+      c.name = program->empty() ? s.program().path : *program;
+      c.text = cell->empty() ? s.cell().path : *cell;
+      if (c.name.empty() || c.text.empty())
+        throw BadRequest("save: both files need a name (the program or the cell has none yet)");
+    } else if (cell) {
+      c.op = Op::SaveCell;
+      c.name = *cell;
+    } else {  // a bare save writes the program
+      c.op = Op::Save;
+      c.name = program.value_or("");
     }
+    const studio::Reply r = window_.execute(c);
     push();
-    return answer(200, {{"written", written}, {"state", stateJson()}});
+    if (!r.ok) return error(409, r.text, {{"written", json::array()}});
+    return answer(200, {{"written", r.written}, {"done", r.text}, {"state", stateJson()}});
   }
   if (path == "/api/command") {
     const std::string line = text(body, "line", "command");

@@ -24,7 +24,12 @@ class StudioApi {
   /// `push` sends a message to every open page.
   StudioApi(studio::Studio& studio, std::string token, std::function<void(const std::string&)> push);
 
+  /// Answers a request. One whose Host is not one of the studio's names (127.0.0.1,
+  /// localhost, ::1 and those allowHost adds) or whose Origin is not its own page is 403; text
+  /// that is not UTF-8 is 400.
   web::HttpResponse handle(const web::HttpRequest& request);
+  /// Takes `host` (the address served on) as one of the studio's names.
+  void allowHost(const std::string& host);
   /// Whether a websocket handshake may open: /ws with the token.
   bool acceptSocket(const web::HttpRequest& request) const;
   /// What a page is sent when its socket opens, and after a change to the program or the cell:
@@ -48,7 +53,11 @@ class StudioApi {
   static constexpr std::size_t kMaxBody = 64 * 1024;
 
  private:
-  bool authorised(const web::HttpRequest& r) const;
+  /// The token, from the X-Olp-Token header (or, for a websocket, the `token` parameter).
+  bool authorised(const web::HttpRequest& r, bool socket) const;
+  /// Whether the request's Host is one of this studio's names and its Origin, if any, is the
+  /// studio's own page.
+  bool fromHere(const web::HttpRequest& r) const;
   web::HttpResponse route(const web::HttpRequest& r);
   /// Runs a command a request built; 409 with `error` when refused.
   web::HttpResponse act(const studio::Command& c, bool program_answer);
@@ -59,6 +68,7 @@ class StudioApi {
   studio::Studio* studio_;
   studio::CommandWindow window_;
   std::string token_;
+  std::vector<std::string> hosts_ = {"127.0.0.1", "localhost", "::1"};  ///< lower case
   std::function<void(const std::string&)> push_;
   std::uint64_t pushed_revision_ = 0;  ///< the studio's revision the pages have
   std::size_t pushed_log_ = 0;         ///< the log lines the pages have
