@@ -37,12 +37,7 @@ vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& 
   requireRobot(cell);
   vet::VetSettings s;
   s.checks = cell.checks;
-  if (o.clearance) {
-    if (!(*o.clearance >= 0 && *o.clearance <= kMaxMagnitude))  // the cell's own range
-      throw InputError(
-          fmt::format("--clearance: expected a distance in 0..1e6 mm, got {}", *o.clearance));
-    s.checks.clearance = *o.clearance;
-  }
+  if (o.clearance) vet::overrideClearance(s, *o.clearance, "--clearance");
   if (o.no_physics) s.checks.physics = false;
   s.jobs = static_cast<int>(o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency()));
   // Progress on a terminal only: "physics 12.3 / 60.8 s", rewritten in place.

@@ -472,11 +472,7 @@ vet::VetResult Studio::vetTraced(std::optional<double> clearance, bool physics) 
   (void)computePath();  // refuses a program that cannot run, with the reason
   vet::VetSettings s;
   s.checks = cell_.checks;
-  if (clearance) {
-    if (!(*clearance >= 0) || !std::isfinite(*clearance))
-      throw InputError(fmt::format("clearance: expected a distance >= 0 mm, got {}", *clearance));
-    s.checks.clearance = *clearance;
-  }
+  if (clearance) vet::overrideClearance(s, *clearance, "clearance");
   if (!physics) s.checks.physics = false;
   return vet::vetProgramTraced(cell_, program_, s, cell_.path.empty() ? "cell" : cell_.path,
                                program_.path.empty() ? "program" : program_.path);

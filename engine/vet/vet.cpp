@@ -2,11 +2,14 @@
 
 #include "engine/vet/vet.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 
 #include "engine/collision/model.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
 #include "engine/path/motion.hpp"
 #include "engine/physics/physics.hpp"
 #include "engine/vet/controller.hpp"
@@ -89,6 +92,12 @@ VetResult vetProgramTraced(const Cell& cell, const Program& program, const VetSe
   r.elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return VetResult{std::move(r), Trace{motion, std::move(swept.curve)}};
+}
+
+void overrideClearance(VetSettings& settings, double mm, std::string_view what) {
+  if (!(mm >= 0 && mm <= kMaxMagnitude))  // the cell's own range
+    throw InputError(fmt::format("{}: expected a distance in 0..1e6 mm, got {}", what, mm));
+  settings.checks.clearance = mm;
 }
 
 Report vetProgram(const Cell& cell, const Program& program, const VetSettings& settings,

@@ -4,6 +4,7 @@
 // grasps, and the report.
 
 #include <string>
+#include <string_view>
 
 #include "engine/cell/cell.hpp"
 #include "engine/path/program.hpp"
@@ -16,5 +17,10 @@ namespace olp::vet {
 /// vetProgramTraced(...).report: the report alone.
 Report vetProgram(const Cell& cell, const Program& program, const VetSettings& settings,
                   const std::string& cell_name, const std::string& program_name);
+
+/// Sets the clearance of one vet (`olp vet --clearance`, the studio's vet) in place of the
+/// cell's: a distance in the cell's own range, 0..1e6 mm. Throws InputError
+/// "WHAT: expected a distance in 0..1e6 mm, got V" for any other value (NaN, infinite too).
+void overrideClearance(VetSettings& settings, double mm, std::string_view what);
 
 }  // namespace olp::vet

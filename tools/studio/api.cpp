@@ -16,6 +16,7 @@
 #include "engine/report/report.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/scene/viewer_assets.hpp"
+#include "engine/vet/vet.hpp"
 #include "tools/common.hpp"
 
 namespace olp::cli {
@@ -545,7 +546,12 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
     Cmd c;
     c.op = Op::Vet;
     if (const auto cl = optionalNumber(body, "clearance", "vet")) {
-      if (*cl < 0) throw BadRequest("vet: \"clearance\" must be >= 0");
+      vet::VetSettings check;  // the command line's rule, answered 400 before anything runs
+      try {
+        vet::overrideClearance(check, *cl, "vet: \"clearance\"");
+      } catch (const InputError& e) {
+        throw BadRequest(e.what());
+      }
       c.values = {*cl};
     }
     const bool strict = flag(body, "strict", "vet");
