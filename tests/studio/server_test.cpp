@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,7 +14,10 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "engine/io/olp_file.hpp"
+#include "geometry/temp_dir.hpp"
 #include "engine/io/pts_file.hpp"
 #include "robots/robots.hpp"
 #include "tools/studio/api.hpp"
@@ -84,14 +88,46 @@ Answer request(std::uint16_t port, const std::string& method, const std::string&
   return a;
 }
 
+// Bytes sent as they are on a connection of their own; everything the server answers until it
+// closes the connection.
+std::string raw(std::uint16_t port, const std::string& bytes) {
+  const int fd = connectTo(port);
+  if (fd < 0) return "";
+  sendAll(fd, bytes);
+  std::string got;
+  char buf[65536];
+  for (;;) {
+    const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+    if (n <= 0) break;
+    got.append(buf, static_cast<size_t>(n));
+  }
+  ::close(fd);
+  return got;
+}
+
+int statusOf(const std::string& answer) { return answer.size() > 12 ? std::atoi(answer.c_str() + 9) : 0; }
+
+std::string bodyOf(const std::string& answer) {
+  const size_t head = answer.find("\r\n\r\n");
+  return head == std::string::npos ? "" : answer.substr(head + 4);
+}
+
+// A request with the headers given (Host among them, or not).
+std::string withHeaders(const std::string& method, const std::string& target, const std::string& headers,
+                        const std::string& body = "") {
+  return method + " " + target + " HTTP/1.1\r\n" + headers + "Content-Length: " + std::to_string(body.size()) +
+         "\r\n\r\n" + body;
+}
+
 // A websocket client just good enough to read what the server pushes.
 struct Socket {
   int fd = -1;
-  bool open(std::uint16_t port, const std::string& token) {
+  bool open(std::uint16_t port, const std::string& token, const std::string& headers = "") {
     fd = connectTo(port);
     sendAll(fd, "GET /ws?token=" + token +
                     " HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-                    "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n");
+                    "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n" +
+                    headers + "\r\n");
     std::string got;
     char c;
     while (got.find("\r\n\r\n") == std::string::npos && ::recv(fd, &c, 1, 0) == 1) got += c;
@@ -164,7 +200,9 @@ TEST_F(Server, EveryRequestNeedsTheToken) {
   EXPECT_EQ(request(port_, "GET", "/api/state", "", "").status, 403);
   EXPECT_EQ(request(port_, "GET", "/api/state", "", "wrong").status, 403);
   EXPECT_EQ(request(port_, "POST", "/api/jog", R"({"axis":"z","delta":5})", "secrex").status, 403);
-  EXPECT_EQ(request(port_, "GET", "/api/state?token=secret", "", "").status, 200);
+  // The token comes in the header: never in a request's URL, which logs and histories keep.
+  EXPECT_EQ(request(port_, "GET", "/api/state?token=secret", "", "").status, 403);
+  EXPECT_EQ(request(port_, "POST", "/api/jog?token=secret", R"({"axis":"z","delta":5})", "").status, 403);
   const Answer a = request(port_, "GET", "/api/state");
   ASSERT_EQ(a.status, 200);
   const json s = json::parse(a.body);
@@ -332,6 +370,118 @@ TEST_F(Server, TheViewGetsTheSceneAndThePathsTimelines) {
   const json map = json::parse(ws.body);
   EXPECT_TRUE(map["valid"].get<bool>());
   EXPECT_FALSE(map["intervals"].empty());
+}
+
+// Saving from the page: a FIFO is refused at once (the server never waits on a reader), a NUL
+// in a file name is a bad request, and two files are written both or neither.
+TEST_F(Server, SavesAreRegularFilesBothOrNoneAndNamesHaveNoNul) {
+  test::TempDir dir;
+  const std::string fifo = (dir.path() / "pipe.pts").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const Answer f = request(port_, "POST", "/api/save", json{{"program", fifo}}.dump());
+  EXPECT_EQ(f.status, 409) << f.body;
+  EXPECT_EQ(json::parse(f.body)["error"],
+            fmt::format("nothing written: {} is not a regular file (the studio writes only those)", fifo));
+  const std::string nul = (dir.path() / "nul").string();
+  const Answer n = request(port_, "POST", "/api/save", json{{"program", nul + std::string("\0tail.pts", 9)}}.dump());
+  EXPECT_EQ(n.status, 400) << n.body;
+  EXPECT_EQ(json::parse(n.body)["error"], "save: \"program\" holds a NUL character");
+  EXPECT_FALSE(std::filesystem::exists(nul));
+  const std::string pts = (dir.path() / "p.pts").string();
+  const Answer both = request(port_, "POST", "/api/save",
+                              json{{"program", pts}, {"cell", (dir.path() / "none" / "c.olp").string()}}.dump());
+  EXPECT_EQ(both.status, 409) << both.body;
+  EXPECT_FALSE(std::filesystem::exists(pts));
+  const std::string olp = (dir.path() / "c.olp").string();
+  const Answer ok = request(port_, "POST", "/api/save", json{{"program", pts}, {"cell", olp}}.dump());
+  ASSERT_EQ(ok.status, 200) << ok.body;
+  const json w = json::parse(ok.body);
+  EXPECT_EQ(w["written"], json::array({pts, olp}));
+  EXPECT_EQ(w["done"], "wrote " + pts + " and " + olp);
+}
+
+// The object names and poses the API takes are those the .olp reader takes.
+TEST_F(Server, ObjectNamesAndPosesAreTheReadersOwn) {
+  for (const char* bad : {"floor", "a.b", "a*b", "#x", "<b>x</b>"}) {
+    const Answer a = request(port_, "POST", "/api/object", json{{"name", "block_a"}, {"rename", bad}}.dump());
+    EXPECT_EQ(a.status, 409) << bad << ": " << a.body;
+  }
+  const Answer p = request(port_, "POST", "/api/object", R"({"name":"block_a","pose":[1e300,0,0,0,0,0]})");
+  EXPECT_EQ(p.status, 409) << p.body;
+  EXPECT_EQ(json::parse(p.body)["error"], "pose: x, y and z must be within -1000000..1000000 mm, got 1e+300 0 0");
+  EXPECT_FALSE(json::parse(request(port_, "GET", "/api/state").body)["cell_dirty"].get<bool>());
+}
+
+// Text that is not UTF-8 is a bad request that says where; a file name that is not UTF-8 is
+// written with U+FFFD, and every answer still says what was done.
+TEST_F(Server, NonUtf8IsABadRequestAndNamesNeverSpoilAnAnswer) {
+  const Answer a = request(port_, "POST", "/api/command", "{\"line\":\"j1 \xff\"}");
+  EXPECT_EQ(a.status, 400) << a.body;
+  EXPECT_EQ(json::parse(a.body)["error"], "the request's body is not UTF-8: byte 0xFF at offset 12");
+  const Answer t = request(port_, "GET", "/api/st\xc3\x28te");
+  EXPECT_EQ(t.status, 400) << t.body;
+  EXPECT_EQ(json::parse(t.body)["error"], "the request's target is not UTF-8: byte 0xC3 at offset 7");
+
+  test::TempDir dir;
+  const std::string latin1 = (dir.path() / "caf\xe9.olp").string();
+  ASSERT_TRUE(studio_->saveCell(latin1));  // the cell's name is now no UTF-8
+  const Answer j = request(port_, "POST", "/api/command", R"({"line":"j1 25"})");
+  ASSERT_EQ(j.status, 200) << j.body;
+  const json out = json::parse(j.body);
+  EXPECT_TRUE(out["ok"].get<bool>());
+  EXPECT_EQ(out["state"]["joints"][0], 25.0);
+  EXPECT_EQ(out["program"]["cell"], (dir.path() / "caf\xef\xbf\xbd.olp").string());
+  for (const char* get : {"/api/state", "/api/program", "/api/log", "/api/scene"})
+    EXPECT_EQ(request(port_, "GET", get).status, 200) << get;
+  Socket ws;
+  ASSERT_TRUE(ws.open(port_, "secret"));
+  EXPECT_EQ(json::parse(ws.message())["type"], "snapshot");
+}
+
+// Defence in depth against other sites' pages: a Host or an Origin that is not the studio's
+// own is refused whatever the token, on HTTP and on the websocket.
+TEST_F(Server, ForeignHostsAndOriginsAre403) {
+  const std::string token = "X-Olp-Token: secret\r\n";
+  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state", token))), 403);  // no Host
+  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state", token + "Host: evil.example:80\r\n"))), 403);
+  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/", "Host: 127.0.0.1.evil.example\r\n"))), 403);
+  const std::string host = "Host: 127.0.0.1:" + std::to_string(port_) + "\r\n";
+  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state", token + host + "Origin: http://evil.example\r\n"))),
+            403);
+  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state", token + host + "Origin: null\r\n"))), 403);
+  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state",
+                                            token + host + "Origin: http://127.0.0.1:" + std::to_string(port_) + "\r\n"))),
+            200);
+  for (const char* name : {"localhost", "LOCALHOST", "[::1]"})
+    EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state",
+                                              token + "Host: " + name + ":" + std::to_string(port_) + "\r\n"))),
+              200)
+        << name;
+  Socket foreign;
+  EXPECT_FALSE(foreign.open(port_, "secret", "Origin: http://evil.example\r\n"));
+  Socket own;
+  EXPECT_TRUE(own.open(port_, "secret", "Origin: http://127.0.0.1\r\n"));
+}
+
+// One request a connection, said so (Connection: close) so that a client sends what it
+// pipelined again; a request with two Content-Length headers (or chunks) is refused.
+TEST_F(Server, PipelinedRequestsAndTwoLengthsFollowHttp11) {
+  const std::string head = "Host: 127.0.0.1\r\nX-Olp-Token: secret\r\n";
+  const std::string two = withHeaders("GET", "/api/state", head) + withHeaders("GET", "/api/program", head);
+  const std::string got = raw(port_, two);
+  EXPECT_EQ(statusOf(got), 200);
+  EXPECT_NE(got.find("Connection: close\r\n"), std::string::npos) << got.substr(0, 300);
+  EXPECT_EQ(got.find("HTTP/1.1", 1), std::string::npos);  // the second is not answered
+  const std::string body = R"({"line":"j1 5"})";
+  const std::string dup = "POST /api/command HTTP/1.1\r\n" + head + "Content-Length: " + std::to_string(body.size()) +
+                          "\r\nContent-Length: 3\r\n\r\n" + body;
+  const std::string d = raw(port_, dup);
+  EXPECT_EQ(statusOf(d), 400) << d;
+  EXPECT_EQ(json::parse(bodyOf(d))["error"], "a request has one Content-Length");
+  const std::string chunked = "POST /api/command HTTP/1.1\r\n" + head +
+                              "Transfer-Encoding: chunked\r\n\r\nf\r\n" + body + "\r\n0\r\n\r\n";
+  EXPECT_EQ(statusOf(raw(port_, chunked)), 400);
+  EXPECT_EQ(json::parse(request(port_, "GET", "/api/state").body)["joints"][0], 0.0);
 }
 
 }  // namespace

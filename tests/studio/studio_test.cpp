@@ -5,9 +5,12 @@
 #include "engine/studio/studio.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <random>
 
 #include "engine/collision/world.hpp"
@@ -291,7 +294,7 @@ TEST(Studio, ObjectsSubsystem) {
   const int b = s.findObject("block_b");
   EXPECT_EQ(s.setObjectName(b, "block_a").message, "object 2 is already named 'block_a'");
   EXPECT_EQ(s.setObjectName(b, "two words").message,
-            "name: expected one word without spaces, got 'two words'");
+            "name 'two words' may hold only letters, digits, '_' and '-'");
   ASSERT_TRUE(s.setObjectName(b, "brick"));
   EXPECT_EQ(s.findObject("brick"), b);
   EXPECT_TRUE(s.dirty());
@@ -310,6 +313,72 @@ TEST(Studio, ObjectsSubsystem) {
   EXPECT_EQ(back.objects[static_cast<size_t>(b)].name, "brick");
   EXPECT_TRUE(back.objects[static_cast<size_t>(b)].physics.fixed);
   EXPECT_TRUE(back.objects[static_cast<size_t>(b)].X_SO.isApprox(X, 1e-6));
+}
+
+// The names and poses the studio takes are those the .olp reader takes back: a cell the studio
+// saves is one it can open.
+TEST(Studio, ObjectNamesAndPosesAreTheReadersOwn) {
+  Studio s(loadSceneCell("pick-place"), loadProgram(scene("pick-place", ".pts")));
+  const int b = s.findObject("block_b");
+  const StudioState before = s.state();
+  for (const char* bad : {"a.b", "a*b", "#x", "", "na\xefve"})
+    EXPECT_EQ(s.setObjectName(b, bad).message,
+              fmt::format("name '{}' may hold only letters, digits, '_' and '-'", bad));
+  EXPECT_EQ(s.setObjectName(b, "floor").message, "the name 'floor' is the floor plane's");
+  EXPECT_EQ(s.setObjectPose(b, poseFromXyzRzyx(1e300, 0, 20, {0, 0, 0})).message,
+            "pose: x, y and z must be within -1000000..1000000 mm, got 1e+300 0 20");
+  EXPECT_EQ(s.setObjectPose(b, poseFromXyzRzyx(0, -1000001, 0, {0, 0, 0})).message,
+            "pose: x, y and z must be within -1000000..1000000 mm, got 0 -1000001 0");
+  EXPECT_EQ(s.cell().objects[static_cast<size_t>(b)].name, "block_b");
+  EXPECT_TRUE(s.state().X_SO[static_cast<size_t>(b)].isApprox(before.X_SO[static_cast<size_t>(b)]));
+  EXPECT_FALSE(s.dirty());
+  ASSERT_TRUE(s.setObjectPose(b, poseFromXyzRzyx(1e6, -1e6, 20, {0, 0, 0})));
+}
+
+// A save writes regular files (or new ones) only: a FIFO would block until someone reads it.
+// A NUL would cut the file name short. Two files are written both or neither, and a cell is
+// read back by the reader's rules before it replaces the file.
+TEST(Studio, SavesRegularFilesOnlyBothOrNoneEachReadBackFirst) {
+  Studio s(loadSceneCell("pick-place"), loadProgram(scene("pick-place", ".pts")));
+  test::TempDir dir;
+  const std::string fifo = (dir.path() / "pipe.pts").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(s.saveProgram(fifo).message,
+            fmt::format("nothing written: {} is not a regular file (the studio writes only those)", fifo));
+  EXPECT_EQ(s.saveCell(dir.path().string()).message,
+            fmt::format("nothing written: {} is not a regular file (the studio writes only those)",
+                        dir.path().string()));
+  const std::string nul = (dir.path() / "nul").string() + std::string("\0tail.pts", 9);
+  EXPECT_EQ(s.saveProgram(nul).message, "save: the program's file name holds a NUL character");
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "nul"));
+
+  // The cell cannot go where it is asked: the program is not written either.
+  const std::string pts = (dir.path() / "taught.pts").string();
+  const std::string olp = (dir.path() / "no-such-folder" / "cell.olp").string();
+  const Result both = s.save(pts, olp);
+  EXPECT_FALSE(both.ok);
+  EXPECT_EQ(both.message.rfind("nothing written: ", 0), 0u) << both.message;
+  EXPECT_FALSE(std::filesystem::exists(pts));
+  const std::string good = (dir.path() / "cell.olp").string();
+  ASSERT_TRUE(s.save(pts, good)) << s.save(pts, good).message;
+  EXPECT_TRUE(std::filesystem::exists(pts));
+  EXPECT_EQ(s.program().path, pts);
+  EXPECT_EQ(s.cell().path, good);
+
+  // A cell the reader would refuse is not written over the good one.
+  Cell odd = loadSceneCell("pick-place");
+  odd.checks.clearance = -1;
+  Studio t(std::move(odd), Program{});
+  std::ifstream in(good);
+  std::stringstream was;
+  was << in.rdbuf();
+  const Result r = t.saveCell(good);
+  EXPECT_EQ(r.message, fmt::format("nothing written: {}:{}: clearance must not be negative, got -1",
+                                   good, 0));
+  std::ifstream again(good);
+  std::stringstream now;
+  now << again.rdbuf();
+  EXPECT_EQ(now.str(), was.str());
 }
 
 TEST(Studio, ExportRefusesAFailingProgramUnlessForced) {
