@@ -110,8 +110,8 @@ Command addStudio(CLI::App& parent) {
             studio::Studio studio(std::move(cell), std::move(prog));
 
             std::unique_ptr<web::WebServer> server;
-            StudioApi api(studio, token, [&server](const std::string& m) {
-              if (server) server->broadcast(m);
+            StudioApi api(studio, token, [&server](const std::string& m, web::Message kind) {
+              if (server) server->broadcast(m, kind);
             });
             api.allowHost(o->host);
             web::ServerHandlers h;

@@ -444,6 +444,44 @@ std::string stateText(const Studio& s) {
 
 }  // namespace
 
+bool CommandWindow::isLong(const Command& c) {
+  return c.op == Op::Compute || c.op == Op::Vet || c.op == Op::Export;
+}
+
+Reply CommandWindow::performAside(const Command& c, const Cell& cell, const Program& program) {
+  try {
+    switch (c.op) {
+      case Op::Compute: {
+        Reply r;
+        r.path = computePath(cell, program);
+        const size_t n = r.path->segments().size();
+        r.text = fmt::format("{} points, {} segment{}, cycle time {} s", r.path->pointCount(), n,
+                             n == 1 ? "" : "s", formatFixed(r.path->cycleTime(), 3));
+        return r;
+      }
+      case Op::Vet: {
+        Reply r;
+        vet::VetResult v = vetTraced(cell, program,
+                                     c.values.empty() ? std::nullopt : std::optional<double>(c.values[0]));
+        r.report = std::move(v.report);
+        r.trace = std::move(v.trace);
+        r.text = reportText(*r.report);
+        return r;
+      }
+      case Op::Export: {
+        ExportResult e = exportCode(cell, program, c.name, c.flag);
+        Reply r = reply(e.ok, e.ok ? e.code : e.message);
+        r.report = std::move(e.report);
+        if (e.ok) r.code = std::move(e.code);
+        return r;
+      }
+      default: return reply(false, "not long work: " + c.line());
+    }
+  } catch (const InputError& e) {
+    return reply(false, e.what());
+  }
+}
+
 Reply CommandWindow::perform(const Command& c) {
   Studio& s = *studio_;
   const int current = s.state().current;
@@ -490,29 +528,9 @@ Reply CommandWindow::perform(const Command& c) {
     case Op::Speed: return fromResult(s.setPointSpeed(at, static_cast<int>(c.values.at(0))));
     case Op::Accel: return fromResult(s.setPointAccel(at, c.flag));
     case Op::PointHold: return fromResult(s.setPointHold(c.index, c.names));
-    case Op::Compute: {
-      Reply r;
-      r.path = s.computePath();
-      const size_t n = r.path->segments().size();
-      r.text = fmt::format("{} points, {} segment{}, cycle time {} s", r.path->pointCount(), n,
-                           n == 1 ? "" : "s", formatFixed(r.path->cycleTime(), 3));
-      return r;
-    }
-    case Op::Vet: {
-      Reply r;
-      vet::VetResult v = s.vetTraced(c.values.empty() ? std::nullopt : std::optional<double>(c.values[0]));
-      r.report = std::move(v.report);
-      r.trace = std::move(v.trace);
-      r.text = reportText(*r.report);
-      return r;
-    }
-    case Op::Export: {
-      Studio::ExportResult e = s.exportCode(c.name, c.flag);
-      Reply r = reply(e.ok, e.ok ? e.code : e.message);
-      r.report = std::move(e.report);
-      if (e.ok) r.code = std::move(e.code);
-      return r;
-    }
+    case Op::Compute:
+    case Op::Vet:
+    case Op::Export: return performAside(c, s.cell(), s.program());
     case Op::Save: {
       const std::string path = c.name.empty() ? s.program().path : c.name;
       Reply r = fromResult(s.saveProgram(path), "wrote " + path);

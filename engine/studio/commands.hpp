@@ -106,6 +106,13 @@ class CommandWindow {
   std::size_t logged() const { return logged_; }
   /// The language, one command a line.
   static std::string help();
+  /// Whether `c` is long work (compute, vet, export): performAside runs it anywhere.
+  static bool isLong(const Command& c);
+  /// Runs compute, vet or export on a cell and a program of its own (a copy of the
+  /// studio's), on any thread; log() it afterwards. What it gives refers to them.
+  static Reply performAside(const Command& c, const Cell& cell, const Program& program);
+  /// Logs a command run elsewhere (performAside) with what it gave, as execute() would.
+  void log(const Command& c, const Reply& r) { record(c.line(), r); }
 
  private:
   Reply perform(const Command& c);

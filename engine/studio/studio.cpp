@@ -454,40 +454,39 @@ Result Studio::setPointHold(int index, const std::vector<std::string>& names) {
 
 // -- Compute, vet, export -----------------------------------------------------------------
 
-Path Studio::computePath() const {
-  const std::string name = program_.path.empty() ? "program" : program_.path;
-  if (program_.points.empty()) throw InputError(name, 0, "the program has no points");
-  if (!program_.points.back().isStop())
+Path computePath(const Cell& cell, const Program& program) {
+  const std::string name = program.path.empty() ? "program" : program.path;
+  if (program.points.empty()) throw InputError(name, 0, "the program has no points");
+  if (!program.points.back().isStop())
     throw InputError(name, 0,
                      fmt::format("the last point {} is a via point; a program ends at a start/end point",
-                                 program_.points.back().number));
-  return Path::build(robot(), program_);
+                                 program.points.back().number));
+  return Path::build(cell.robots.front(), program);
 }
 
-Report Studio::vet(std::optional<double> clearance, bool physics) const {
-  return vetTraced(clearance, physics).report;
-}
-
-vet::VetResult Studio::vetTraced(std::optional<double> clearance, bool physics) const {
-  (void)computePath();  // refuses a program that cannot run, with the reason
+vet::VetResult vetTraced(const Cell& cell, const Program& program, std::optional<double> clearance,
+                         bool physics) {
+  (void)computePath(cell, program);  // refuses a program that cannot run, with the reason
   vet::VetSettings s;
-  s.checks = cell_.checks;
+  s.checks = cell.checks;
   if (clearance) vet::overrideClearance(s, *clearance, "clearance");
   if (!physics) s.checks.physics = false;
-  return vet::vetProgramTraced(cell_, program_, s, cell_.path.empty() ? "cell" : cell_.path,
-                               program_.path.empty() ? "program" : program_.path);
+  return vet::vetProgramTraced(cell, program, s, cell.path.empty() ? "cell" : cell.path,
+                               program.path.empty() ? "program" : program.path);
 }
 
-Studio::ExportResult Studio::exportCode(const std::string& dialect, bool force, bool strict) const {
+ExportResult exportCode(const Cell& cell, const Program& program, const std::string& dialect, bool force,
+                        bool strict) {
   ExportResult out;
-  const auto& dialects = robot().model.dialects;
+  const RobotInstance& robot = cell.robots.front();
+  const auto& dialects = robot.model.dialects;
   if (std::find(dialects.begin(), dialects.end(), dialect) == dialects.end()) {
     std::string list;
     for (const auto& d : dialects) list += (list.empty() ? "" : ", ") + d;
     out.message = fmt::format("dialect: expected one of {}, got '{}'", list, dialect);
     return out;
   }
-  out.report = vet();
+  out.report = vetTraced(cell, program).report;
   const bool fails = out.report.hasFailures() || (strict && out.report.hasWarnings());
   if (fails && !force) {
     out.message = fmt::format("vetting says {}: no device code (force writes it anyway)",
@@ -495,13 +494,27 @@ Studio::ExportResult Studio::exportCode(const std::string& dialect, bool force, 
     return out;
   }
   try {
-    out.code = robots::exportProgram(robot(), program_, dialect);
+    out.code = robots::exportProgram(robot, program, dialect);
   } catch (const InputError& e) {
     out.message = e.what();
     return out;
   }
   out.ok = true;
   return out;
+}
+
+Path Studio::computePath() const { return studio::computePath(cell_, program_); }
+
+Report Studio::vet(std::optional<double> clearance, bool physics) const {
+  return vetTraced(clearance, physics).report;
+}
+
+vet::VetResult Studio::vetTraced(std::optional<double> clearance, bool physics) const {
+  return studio::vetTraced(cell_, program_, clearance, physics);
+}
+
+ExportResult Studio::exportCode(const std::string& dialect, bool force, bool strict) const {
+  return studio::exportCode(cell_, program_, dialect, force, strict);
 }
 
 WorkspaceMap Studio::workspaceMap(double step) const {

@@ -76,6 +76,27 @@ struct StudioState {
   bool program_dirty = false, cell_dirty = false;
 };
 
+struct ExportResult {
+  bool ok = false;
+  std::string code;     ///< the device code, when ok
+  std::string message;  ///< why not
+  Report report;        ///< the vetting that decided
+};
+
+// Compute, vet and export of a program in its cell (robot 1), as the Studio's calls of the
+// same names do. They read only what they are given, so that a copy of the studio's cell and
+// program can be vetted on another thread while the studio goes on; what they return refers
+// to the cell and the program given.
+
+/// Studio::computePath of `program` in `cell`.
+Path computePath(const Cell& cell, const Program& program);
+/// Studio::vetTraced of `program` in `cell`.
+vet::VetResult vetTraced(const Cell& cell, const Program& program,
+                         std::optional<double> clearance = std::nullopt, bool physics = true);
+/// Studio::exportCode of `program` in `cell`.
+ExportResult exportCode(const Cell& cell, const Program& program, const std::string& dialect,
+                        bool force, bool strict = false);
+
 class Studio {
  public:
   /// Opens the studio on a cell (robot 1 is taught) and a program (may have no points).
@@ -158,12 +179,7 @@ class Studio {
   /// The same, with what the pictures need (the motion as it ran, the clearance curve). The
   /// trace refers to this studio's cell and program: use it before the next change.
   vet::VetResult vetTraced(std::optional<double> clearance = std::nullopt, bool physics = true) const;
-  struct ExportResult {
-    bool ok = false;
-    std::string code;     ///< the device code, when ok
-    std::string message;  ///< why not
-    Report report;        ///< the vetting that decided
-  };
+  using ExportResult = studio::ExportResult;
   /// The device code in `dialect`, refused when vetting fails (or warns, with `strict`) unless
   /// `force`, as `olp export` does.
   ExportResult exportCode(const std::string& dialect, bool force, bool strict = false) const;

@@ -57,7 +57,7 @@ void BM_StudioJog(benchmark::State& state, const std::string& name, olp::studio:
 void BM_StudioApiJog(benchmark::State& state, const std::string& name) {
   auto s = openScene(name);
   std::size_t pushed = 0, messages = 0;
-  olp::cli::StudioApi api(*s, "t", [&](const std::string& m) {
+  olp::cli::StudioApi api(*s, "t", [&](const std::string& m, olp::web::Message) {
     pushed += m.size();
     ++messages;
   });
@@ -65,7 +65,7 @@ void BM_StudioApiJog(benchmark::State& state, const std::string& name) {
   olp::web::HttpRequest up, down;
   up.method = down.method = "POST";
   up.resource = down.resource = "/api/jog";
-  up.headers = down.headers = {{"X-Olp-Token", "t"}};
+  up.headers = down.headers = {{"X-Olp-Token", "t"}, {"Host", "127.0.0.1"}};
   up.body = R"({"axis":"z","delta":1,"frame":"world"})";
   down.body = R"({"axis":"z","delta":-1,"frame":"world"})";
   int k = 0, done = 0, refused = 0;

@@ -173,8 +173,8 @@ class Server : public ::testing::Test {
       return robots::loadModel(m, {std::filesystem::path(d)});
     });
     studio_ = std::make_unique<studio::Studio>(std::move(cell), loadProgram(dir + "pick-place.pts"));
-    api_ = std::make_unique<StudioApi>(*studio_, "secret", [this](const std::string& m) {
-      if (server_) server_->broadcast(m);
+    api_ = std::make_unique<StudioApi>(*studio_, "secret", [this](const std::string& m, web::Message kind) {
+      if (server_) server_->broadcast(m, kind);
     });
     web::ServerHandlers h;
     h.http = [this](const web::HttpRequest& r) { return api_->handle(r); };

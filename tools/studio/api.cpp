@@ -8,6 +8,8 @@
 #include <string_view>
 #include <cmath>
 #include <filesystem>
+#include <memory>
+#include <variant>
 #include <stdexcept>
 
 #include "engine/core/error.hpp"
@@ -152,7 +154,8 @@ std::string fileName(const std::string& path) {
 
 }  // namespace
 
-StudioApi::StudioApi(studio::Studio& s, std::string token, std::function<void(const std::string&)> push)
+StudioApi::StudioApi(studio::Studio& s, std::string token,
+                     std::function<void(const std::string&, web::Message)> push)
     : studio_(&s), window_(s), token_(std::move(token)), push_(std::move(push)),
       pushed_revision_(s.revision()) {}
 
@@ -251,22 +254,64 @@ void StudioApi::push(const std::string* state) {
   if (studio_->revision() != pushed_revision_) {
     pushed_revision_ = studio_->revision();
     pushed_log_ = window_.logged();
-    push_(snapshot());
+    push_(snapshot(), web::Message::Snapshot);
     return;
   }
-  push_(stateMessage(state));
+  push_(stateMessage(state), web::Message::Update);
 }
+
+namespace {
+
+// The scene document of a motion of `program` in `cell`, with its vet report and clearance
+// curve when it has them.
+json motionScene(const Cell& cell, const Program& program, const Motion& motion, const Report* report,
+                 const std::vector<vet::CurveSample>* curve) {
+  scene::SceneOptions o;
+  o.report = report;
+  o.curve = curve;
+  o.cell_name = fileName(cell.path);
+  o.program_name = fileName(program.path);
+  return scene::sceneDocument(cell, motion, o);
+}
+
+}  // namespace
 
 json StudioApi::sceneJson(const Motion* motion, const Report* report,
                           const std::vector<vet::CurveSample>* curve) const {
   const studio::Studio& s = *studio_;
+  if (motion) return motionScene(s.cell(), s.program(), *motion, report, curve);
   scene::SceneOptions o;
-  o.report = report;
-  o.curve = curve;
   o.cell_name = fileName(s.cell().path);
   o.program_name = fileName(s.program().path);
-  if (!motion) return scene::stateDocument(s.cell(), s.cellState(), o);
-  return scene::sceneDocument(s.cell(), *motion, o);
+  return scene::stateDocument(s.cell(), s.cellState(), o);
+}
+
+// Long work on copies of the cell and the program, on a thread of its own: the server goes on
+// answering jogs and the state meanwhile. `heavy` makes the answer's JSON there too (from the
+// copies); `finish` completes it on the serving thread, where the live state may be read.
+web::HttpResponse StudioApi::aside(const Cmd& c, std::function<void(Job&)> heavy,
+                                   std::function<web::HttpResponse(Job&)> finish) {
+  if (!busy_.empty())
+    return error(503, fmt::format("busy: '{}' is still running; ask again when it has answered", busy_));
+  busy_ = c.line();
+  auto job = std::make_shared<Job>(Job{studio_->cell(), studio_->program(), c, {}, json::object()});
+  web::HttpResponse res;
+  res.work = [job, heavy = std::move(heavy)]() {
+    try {
+      job->reply = studio::CommandWindow::performAside(job->command, job->cell, job->program);
+      if (job->reply.ok || job->reply.report) heavy(*job);
+    } catch (const std::exception& e) {
+      job->reply.ok = false;
+      job->reply.text = fmt::format("{} failed: {}", job->command.line(), e.what());
+    }
+  };
+  res.done = [this, job, finish = std::move(finish)]() {
+    busy_.clear();
+    window_.log(job->command, job->reply);
+    push();
+    return finish(*job);
+  };
+  return res;
 }
 
 json StudioApi::workspaceJson() const {
@@ -534,13 +579,15 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
   if (path == "/api/path") {
     Cmd c;
     c.op = Op::Compute;
-    const studio::Reply r = window_.execute(c);
-    push();
-    if (!r.ok) return error(409, r.text);
-    const Program& p = s.program();
-    const Motion motion(s.cell(), p, *r.path);
-    return answer(200, {{"path", pathJson(*r.path, p, s.robot().model, s.cell().path, p.path)},
-                        {"scene", sceneJson(&motion, nullptr, nullptr)}});
+    return aside(
+        c,
+        [](Job& j) {
+          const Motion motion(j.cell, j.program, *j.reply.path);
+          j.out = {{"path", pathJson(*j.reply.path, j.program, j.cell.robots.front().model, j.cell.path,
+                                     j.program.path)},
+                   {"scene", motionScene(j.cell, j.program, motion, nullptr, nullptr)}};
+        },
+        [](Job& j) { return j.reply.ok ? answer(200, j.out) : error(409, j.reply.text); });
   }
   if (path == "/api/vet") {
     Cmd c;
@@ -555,28 +602,30 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
       c.values = {*cl};
     }
     const bool strict = flag(body, "strict", "vet");
-    const studio::Reply r = window_.execute(c);
-    push();
-    if (!r.ok) return error(409, r.text);
-    const bool passes = !(r.report->hasFailures() || (strict && r.report->hasWarnings()));
-    return answer(200, {{"report", json::parse(reportJson(*r.report))},
-                        {"verdict", r.report->verdict()},
-                        {"passes", passes},
-                        {"scene", sceneJson(&r.trace->motion, &*r.report, &r.trace->curve)}});
+    return aside(
+        c,
+        [strict](Job& j) {
+          const Report& rep = *j.reply.report;
+          j.out = {{"report", json::parse(reportJson(rep))},
+                   {"verdict", rep.verdict()},
+                   {"passes", !(rep.hasFailures() || (strict && rep.hasWarnings()))},
+                   {"scene", motionScene(j.cell, j.program, j.reply.trace->motion, &rep, &j.reply.trace->curve)}};
+        },
+        [](Job& j) { return j.reply.ok ? answer(200, j.out) : error(409, j.reply.text); });
   }
   if (path == "/api/export") {
     Cmd c;
     c.op = Op::Export;
     c.name = text(body, "dialect", "export");
     c.flag = flag(body, "force", "export");
-    const studio::Reply r = window_.execute(c);
-    push();
-    json out = json::object();
-    if (r.report) out["report"] = json::parse(reportJson(*r.report));
-    if (!r.ok) return error(409, r.text, out);
-    out["code"] = *r.code;
-    out["dialect"] = c.name;
-    return answer(200, out);
+    return aside(
+        c, [](Job& j) { j.out["report"] = json::parse(reportJson(*j.reply.report)); },
+        [](Job& j) {
+          if (!j.reply.ok) return error(409, j.reply.text, j.out);
+          j.out["code"] = *j.reply.code;
+          j.out["dialect"] = j.command.name;
+          return answer(200, j.out);
+        });
   }
   if (path == "/api/save") {
     // Each of "program" and "cell": a file name, or true for the file it came from.
@@ -608,6 +657,28 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
   if (path == "/api/command") {
     const std::string line = text(body, "line", "command");
     if (line.size() > 2000) throw BadRequest("command: a line of at most 2000 characters");
+    // compute, vet and export run aside as their buttons' requests do.
+    const auto parsed = studio::parseCommand(line);
+    if (const Cmd* c = std::get_if<Cmd>(&parsed); c && studio::CommandWindow::isLong(*c))
+      return aside(
+          *c,
+          [](Job& j) {
+            if (j.reply.report) j.out["report"] = json::parse(reportJson(*j.reply.report));
+            if (j.reply.path) {
+              const Motion motion(j.cell, j.program, *j.reply.path);
+              j.out["scene"] = motionScene(j.cell, j.program, motion, nullptr, nullptr);
+            } else if (j.reply.trace) {
+              j.out["scene"] = motionScene(j.cell, j.program, j.reply.trace->motion, &*j.reply.report,
+                                           &j.reply.trace->curve);
+            }
+          },
+          [this](Job& j) {
+            j.out["ok"] = j.reply.ok;
+            j.out["output"] = j.reply.text;
+            j.out["state"] = stateJson();
+            j.out["program"] = programJson();
+            return answer(200, j.out);
+          });
     const studio::Reply r = window_.run(line);
     push();
     json out = {{"ok", r.ok}, {"output", r.text}, {"state", stateJson()}, {"program", programJson()}};

@@ -21,8 +21,9 @@ namespace olp::cli {
 
 class StudioApi {
  public:
-  /// `push` sends a message to every open page.
-  StudioApi(studio::Studio& studio, std::string token, std::function<void(const std::string&)> push);
+  /// `push` sends a message to every open page (a snapshot, or an update of the state).
+  StudioApi(studio::Studio& studio, std::string token,
+            std::function<void(const std::string&, web::Message)> push);
 
   /// Answers a request. One whose Host is not one of the studio's names (127.0.0.1,
   /// localhost, ::1 and those allowHost adds) or whose Origin is not its own page is 403; text
@@ -61,6 +62,20 @@ class StudioApi {
   web::HttpResponse route(const web::HttpRequest& r);
   /// Runs a command a request built; 409 with `error` when refused.
   web::HttpResponse act(const studio::Command& c, bool program_answer);
+  /// Long work (compute, vet, export) on copies of the cell and the program, and what its
+  /// answer is made of.
+  struct Job {
+    Cell cell;
+    Program program;
+    studio::Command command;
+    studio::Reply reply;
+    nlohmann::json out;
+  };
+  /// Runs `c` aside (web::HttpResponse::work): `heavy` builds the answer's JSON from the job
+  /// on its thread, `finish` the answer on the serving thread. One at a time: 503 while
+  /// another runs.
+  web::HttpResponse aside(const studio::Command& c, std::function<void(Job&)> heavy,
+                          std::function<web::HttpResponse(Job&)> finish);
   /// Tells every page what changed: the snapshot when the program or the cell did, else the
   /// state and the new log lines (`state`: its JSON text, when the caller has it).
   void push(const std::string* state = nullptr);
@@ -69,7 +84,8 @@ class StudioApi {
   studio::CommandWindow window_;
   std::string token_;
   std::vector<std::string> hosts_ = {"127.0.0.1", "localhost", "::1"};  ///< lower case
-  std::function<void(const std::string&)> push_;
+  std::function<void(const std::string&, web::Message)> push_;
+  std::string busy_;  ///< the long work under way (its command line), or ""
   std::uint64_t pushed_revision_ = 0;  ///< the studio's revision the pages have
   std::size_t pushed_log_ = 0;         ///< the log lines the pages have
 };
