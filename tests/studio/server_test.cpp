@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -482,6 +484,94 @@ TEST_F(Server, PipelinedRequestsAndTwoLengthsFollowHttp11) {
                               "Transfer-Encoding: chunked\r\n\r\nf\r\n" + body + "\r\n0\r\n\r\n";
   EXPECT_EQ(statusOf(raw(port_, chunked)), 400);
   EXPECT_EQ(json::parse(request(port_, "GET", "/api/state").body)["joints"][0], 0.0);
+}
+
+// The API takes the command line's ranges, and long work runs aside: while a vet runs, the
+// state and jogs are answered, a second vet is told the studio is busy, and the vet answers
+// after them.
+TEST_F(Server, LongWorkRunsAsideAndTheRestIsAnswered) {
+  const Answer huge = request(port_, "POST", "/api/vet", R"({"clearance":1e308})");
+  EXPECT_EQ(huge.status, 400) << huge.body;
+  EXPECT_EQ(json::parse(huge.body)["error"], "vet: \"clearance\": expected a distance in 0..1e6 mm, got 1e+308");
+  EXPECT_EQ(request(port_, "POST", "/api/vet", R"({"clearance":-1})").status, 400);
+  EXPECT_EQ(request(port_, "POST", "/api/command", R"({"line":"vet 2000000"})").body.find("ok\":false") !=
+                std::string::npos,
+            true);
+
+  std::atomic<bool> vetted{false};
+  Answer vet;
+  std::thread t([&]() {
+    vet = request(port_, "POST", "/api/vet", "{}");
+    vetted = true;
+  });
+  // Asked again until the server says it is at it: then it is under way.
+  Answer again;
+  for (int k = 0; k < 2000 && !vetted && again.status != 503; ++k)
+    again = request(port_, "POST", "/api/vet", "{}");
+  ASSERT_EQ(again.status, 503) << again.body;
+  EXPECT_EQ(json::parse(again.body)["error"], "busy: 'vet' is still running; ask again when it has answered");
+  const Answer state = request(port_, "GET", "/api/state");
+  const Answer jog = request(port_, "POST", "/api/jog", R"({"frame":"world","axis":"z","delta":-5})");
+  const bool before = !vetted;
+  t.join();
+  EXPECT_TRUE(before) << "the vet answered before the state and the jog";
+  EXPECT_EQ(state.status, 200);
+  EXPECT_EQ(jog.status, 200) << jog.body;
+  ASSERT_EQ(vet.status, 200) << vet.body;
+  EXPECT_TRUE(json::parse(vet.body)["report"].is_object());
+  const json log = json::parse(request(port_, "GET", "/api/log").body)["log"];
+  EXPECT_EQ(log.back()["line"], "vet");
+}
+
+// A page that does not read: the server holds at most its queue for it (what it misses
+// collapses into the latest message), and closes it when it stays behind; then nothing is
+// held for it.
+TEST(WebServerQueues, APageThatDoesNotReadIsBoundedGetsTheLatestAndIsClosed) {
+  web::WebServer* server = nullptr;
+  int sent = 0;
+  web::ServerHandlers h;
+  h.http = [&](const web::HttpRequest&) {
+    server->broadcast(fmt::format("{:08d}", sent++) + std::string(64 * 1024, 'x'), web::Message::Update);
+    return web::HttpResponse{200, "text/plain", "ok"};
+  };
+  h.accept_socket = [](const web::HttpRequest&) { return true; };
+  h.greeting = []() { return std::string("hello"); };
+  web::WebServer srv(h, 1024);
+  server = &srv;
+  srv.limitSockets(256 * 1024, 30);
+  const std::uint16_t port = srv.listen("127.0.0.1", 0);
+  std::thread t([&]() { srv.run(false); });
+  constexpr int kBurst = 200;  // 13 MB, more than the kernel's buffers hold
+  {
+    Socket slow;
+    ASSERT_TRUE(slow.open(port, "any"));
+    ASSERT_EQ(slow.message(), "hello");
+    for (int k = 0; k < kBurst; ++k) ASSERT_EQ(request(port, "GET", "/").status, 200);
+    const auto [sockets, bytes] = srv.socketBacklog();
+    EXPECT_EQ(sockets, 1u);
+    EXPECT_LE(bytes, 512u * 1024) << "queued for a page that does not read";
+    int got = 0;
+    std::string last;
+    while (last.substr(0, 8) != fmt::format("{:08d}", kBurst - 1)) {
+      last = slow.message();
+      ASSERT_FALSE(last.empty()) << "the latest message never came";
+      ++got;
+    }
+    EXPECT_LT(got, kBurst) << "stale messages were all kept";
+  }
+  srv.limitSockets(256 * 1024, 0.2);
+  Socket idle;
+  ASSERT_TRUE(idle.open(port, "any"));
+  for (int k = 0; k < kBurst; ++k) ASSERT_EQ(request(port, "GET", "/").status, 200);
+  std::pair<std::size_t, std::size_t> backlog{1, 1};
+  for (int k = 0; k < 100 && backlog.first > 0; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    backlog = srv.socketBacklog();
+  }
+  EXPECT_EQ(backlog.first, 0u) << "a page behind for seconds is still open";
+  EXPECT_EQ(backlog.second, 0u);
+  srv.stop();
+  t.join();
 }
 
 }  // namespace
