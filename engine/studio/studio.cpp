@@ -574,9 +574,8 @@ Result Studio::setObjectPose(int object, const Pose& X_SO) {
   // The reader's range for coordinates: a cell saved is one the reader takes back.
   const Vec3 p = X_SO.translation();
   if (p.cwiseAbs().maxCoeff() > kMaxMagnitude)
-    return Result::refuse(fmt::format("pose: x, y and z must be within -{0}..{0} mm, got {1} {2} {3}",
-                                      formatNumber(kMaxMagnitude), formatNumber(p.x()),
-                                      formatNumber(p.y()), formatNumber(p.z())));
+    return Result::refuse(fmt::format("pose: x, y and z must be within -1e6..1e6 mm, got {} {} {}",
+                                      formatNumber(p.x()), formatNumber(p.y()), formatNumber(p.z())));
   const auto i = static_cast<size_t>(object);
   if (state_.held[i])
     return Result::refuse(fmt::format("{} is in the hand: take it out first", cell_.objects[i].name));

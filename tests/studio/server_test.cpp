@@ -14,6 +14,7 @@
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <future>
 #include <thread>
 
 #include <fmt/format.h>
@@ -410,7 +411,7 @@ TEST_F(Server, ObjectNamesAndPosesAreTheReadersOwn) {
   }
   const Answer p = request(port_, "POST", "/api/object", R"({"name":"block_a","pose":[1e300,0,0,0,0,0]})");
   EXPECT_EQ(p.status, 409) << p.body;
-  EXPECT_EQ(json::parse(p.body)["error"], "pose: x, y and z must be within -1000000..1000000 mm, got 1e+300 0 0");
+  EXPECT_EQ(json::parse(p.body)["error"], "pose: x, y and z must be within -1e6..1e6 mm, got 1e+300 0 0");
   EXPECT_FALSE(json::parse(request(port_, "GET", "/api/state").body)["cell_dirty"].get<bool>());
 }
 
@@ -444,7 +445,7 @@ TEST_F(Server, NonUtf8IsABadRequestAndNamesNeverSpoilAnAnswer) {
 // own is refused whatever the token, on HTTP and on the websocket.
 TEST_F(Server, ForeignHostsAndOriginsAre403) {
   const std::string token = "X-Olp-Token: secret\r\n";
-  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state", token))), 403);  // no Host
+  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state", token))), 400);  // no Host: not HTTP/1.1
   EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state", token + "Host: evil.example:80\r\n"))), 403);
   EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/", "Host: 127.0.0.1.evil.example\r\n"))), 403);
   const std::string host = "Host: 127.0.0.1:" + std::to_string(port_) + "\r\n";
@@ -494,33 +495,64 @@ TEST_F(Server, LongWorkRunsAsideAndTheRestIsAnswered) {
   EXPECT_EQ(huge.status, 400) << huge.body;
   EXPECT_EQ(json::parse(huge.body)["error"], "vet: \"clearance\": expected a distance in 0..1e6 mm, got 1e+308");
   EXPECT_EQ(request(port_, "POST", "/api/vet", R"({"clearance":-1})").status, 400);
-  EXPECT_EQ(request(port_, "POST", "/api/command", R"({"line":"vet 2000000"})").body.find("ok\":false") !=
-                std::string::npos,
-            true);
+  const json typed = json::parse(request(port_, "POST", "/api/command", R"({"line":"vet 2000000"})").body);
+  EXPECT_FALSE(typed["ok"].get<bool>());
+  EXPECT_EQ(typed["output"], "clearance: expected a distance in 0..1e6 mm, got 2000000");
 
-  std::atomic<bool> vetted{false};
-  Answer vet;
-  std::thread t([&]() {
-    vet = request(port_, "POST", "/api/vet", "{}");
-    vetted = true;
-  });
-  // Asked again until the server says it is at it: then it is under way.
-  Answer again;
-  for (int k = 0; k < 2000 && !vetted && again.status != 503; ++k)
-    again = request(port_, "POST", "/api/vet", "{}");
-  ASSERT_EQ(again.status, 503) << again.body;
-  EXPECT_EQ(json::parse(again.body)["error"], "busy: 'vet' is still running; ask again when it has answered");
-  const Answer state = request(port_, "GET", "/api/state");
-  const Answer jog = request(port_, "POST", "/api/jog", R"({"frame":"world","axis":"z","delta":-5})");
-  const bool before = !vetted;
+  // The vet runs aside: its answer is work for another thread; a second one meanwhile is
+  // told the studio is busy, and jogs and the state are answered.
+  web::HttpRequest vet;
+  vet.method = "POST";
+  vet.resource = "/api/vet";
+  vet.headers = {{"Host", "127.0.0.1"}, {"X-Olp-Token", "secret"}};
+  web::HttpResponse running = api_->handle(vet);
+  ASSERT_TRUE(running.work && running.done) << running.status << " " << running.body;
+  const web::HttpResponse busy = api_->handle(vet);
+  EXPECT_EQ(busy.status, 503);
+  EXPECT_EQ(json::parse(busy.body)["error"], "busy: 'vet' is still running; ask again when it has answered");
+  running.work();
+  const web::HttpResponse done = running.done();
+  ASSERT_EQ(done.status, 200) << done.body;
+  EXPECT_TRUE(json::parse(done.body)["report"].is_object());
+  EXPECT_EQ(json::parse(request(port_, "GET", "/api/log").body)["log"].back()["line"], "vet");
+  EXPECT_EQ(request(port_, "POST", "/api/vet", "{}").status, 200);  // no longer busy
+}
+
+// The server answers other requests while an answer's long work runs on its own thread.
+TEST(WebServerWork, OtherRequestsAreAnsweredWhileLongWorkRuns) {
+  std::promise<void> release;
+  std::shared_future<void> released = release.get_future().share();
+  std::atomic<bool> finished{false};
+  web::ServerHandlers h;
+  h.http = [&](const web::HttpRequest& r) {
+    web::HttpResponse res{200, "text/plain", "quick"};
+    if (r.path() == "/long") {
+      res.work = [released]() { released.wait(); };
+      res.done = [&finished]() {
+        finished = true;
+        return web::HttpResponse{200, "text/plain", "long"};
+      };
+    }
+    return res;
+  };
+  h.accept_socket = [](const web::HttpRequest&) { return false; };
+  web::WebServer srv(h, 1024);
+  const std::uint16_t port = srv.listen("127.0.0.1", 0);
+  std::thread t([&]() { srv.run(false); });
+  Answer slow;
+  std::thread asker([&]() { slow = request(port, "GET", "/long"); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const Answer quick = request(port, "GET", "/state");
+  const bool before = !finished;
+  release.set_value();
+  asker.join();
+  srv.stop();
   t.join();
-  EXPECT_TRUE(before) << "the vet answered before the state and the jog";
-  EXPECT_EQ(state.status, 200);
-  EXPECT_EQ(jog.status, 200) << jog.body;
-  ASSERT_EQ(vet.status, 200) << vet.body;
-  EXPECT_TRUE(json::parse(vet.body)["report"].is_object());
-  const json log = json::parse(request(port_, "GET", "/api/log").body)["log"];
-  EXPECT_EQ(log.back()["line"], "vet");
+  EXPECT_EQ(quick.status, 200);
+  EXPECT_EQ(quick.body, "quick");
+  EXPECT_TRUE(before) << "the quick request waited for the long one";
+  EXPECT_EQ(slow.status, 200);
+  EXPECT_EQ(slow.body, "long");
 }
 
 // A page that does not read: the server holds at most its queue for it (what it misses

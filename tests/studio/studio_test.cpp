@@ -326,9 +326,9 @@ TEST(Studio, ObjectNamesAndPosesAreTheReadersOwn) {
               fmt::format("name '{}' may hold only letters, digits, '_' and '-'", bad));
   EXPECT_EQ(s.setObjectName(b, "floor").message, "the name 'floor' is the floor plane's");
   EXPECT_EQ(s.setObjectPose(b, poseFromXyzRzyx(1e300, 0, 20, {0, 0, 0})).message,
-            "pose: x, y and z must be within -1000000..1000000 mm, got 1e+300 0 20");
+            "pose: x, y and z must be within -1e6..1e6 mm, got 1e+300 0 20");
   EXPECT_EQ(s.setObjectPose(b, poseFromXyzRzyx(0, -1000001, 0, {0, 0, 0})).message,
-            "pose: x, y and z must be within -1000000..1000000 mm, got 0 -1000001 0");
+            "pose: x, y and z must be within -1e6..1e6 mm, got 0 -1000001 0");
   EXPECT_EQ(s.cell().objects[static_cast<size_t>(b)].name, "block_b");
   EXPECT_TRUE(s.state().X_SO[static_cast<size_t>(b)].isApprox(before.X_SO[static_cast<size_t>(b)]));
   EXPECT_FALSE(s.dirty());
@@ -373,8 +373,8 @@ TEST(Studio, SavesRegularFilesOnlyBothOrNoneEachReadBackFirst) {
   std::stringstream was;
   was << in.rdbuf();
   const Result r = t.saveCell(good);
-  EXPECT_EQ(r.message, fmt::format("nothing written: {}:{}: clearance must not be negative, got -1",
-                                   good, 0));
+  EXPECT_EQ(r.message,
+            fmt::format("nothing written: {}:70: CHECKS: clearance must not be negative, got -1", good));
   std::ifstream again(good);
   std::stringstream now;
   now << again.rdbuf();
