@@ -261,6 +261,14 @@ std::variant<Command, std::string> parseCommand(std::string_view line) {
   if (k == "save") {
     c.op = Op::Save;
     if (!in.done() && in.w[in.i] == "cell") c.op = Op::SaveCell, ++in.i;
+    else if (!in.done() && in.w[in.i] == "all") {
+      c.op = Op::SaveAll, ++in.i;
+      if (in.done()) return finish();
+      c.name = in.w[in.i++];
+      if (in.done()) return in.fail("the cell's file after the program's, or no file at all");
+      c.text = in.w[in.i++];
+      return finish();
+    }
     if (!in.done()) c.name = in.w[in.i++];
     return finish();
   }
@@ -342,6 +350,7 @@ std::string Command::line() const {
     case Op::Export: return "export " + name + (flag ? " force" : "");
     case Op::Save: return name.empty() ? "save" : "save " + name;
     case Op::SaveCell: return name.empty() ? "save cell" : "save cell " + name;
+    case Op::SaveAll: return name.empty() ? "save all" : "save all " + name + " " + text;
     case Op::ObjectPose: {
       std::string s = "object " + name + " pose";
       for (double v : values) s += " " + num(v);
@@ -377,6 +386,7 @@ std::string CommandWindow::help() {
          "vet [CLEARANCE]         vet the program (near misses closer than CLEARANCE mm)\n"
          "export DIALECT [force]  the device code (rvm1-basic, movemaster); refused when vetting fails\n"
          "save [FILE] | save cell [FILE]   write the program (.pts) or the cell (.olp)\n"
+         "save all [PROGRAM CELL]  write both, all or none\n"
          "object NAME pose X Y Z RZ RY RX | fixed | free | name NEW   the objects subsystem\n"
          "reset                   objects back to their positions in the cell\n"
          "state                   where the robot is, the clearance, the current point\n"
@@ -434,6 +444,44 @@ std::string stateText(const Studio& s) {
 
 }  // namespace
 
+bool CommandWindow::isLong(const Command& c) {
+  return c.op == Op::Compute || c.op == Op::Vet || c.op == Op::Export;
+}
+
+Reply CommandWindow::performAside(const Command& c, const Cell& cell, const Program& program) {
+  try {
+    switch (c.op) {
+      case Op::Compute: {
+        Reply r;
+        r.path = computePath(cell, program);
+        const size_t n = r.path->segments().size();
+        r.text = fmt::format("{} points, {} segment{}, cycle time {} s", r.path->pointCount(), n,
+                             n == 1 ? "" : "s", formatFixed(r.path->cycleTime(), 3));
+        return r;
+      }
+      case Op::Vet: {
+        Reply r;
+        vet::VetResult v = vetTraced(cell, program,
+                                     c.values.empty() ? std::nullopt : std::optional<double>(c.values[0]));
+        r.report = std::move(v.report);
+        r.trace = std::move(v.trace);
+        r.text = reportText(*r.report);
+        return r;
+      }
+      case Op::Export: {
+        ExportResult e = exportCode(cell, program, c.name, c.flag);
+        Reply r = reply(e.ok, e.ok ? e.code : e.message);
+        r.report = std::move(e.report);
+        if (e.ok) r.code = std::move(e.code);
+        return r;
+      }
+      default: return reply(false, "not long work: " + c.line());
+    }
+  } catch (const InputError& e) {
+    return reply(false, e.what());
+  }
+}
+
 Reply CommandWindow::perform(const Command& c) {
   Studio& s = *studio_;
   const int current = s.state().current;
@@ -480,39 +528,26 @@ Reply CommandWindow::perform(const Command& c) {
     case Op::Speed: return fromResult(s.setPointSpeed(at, static_cast<int>(c.values.at(0))));
     case Op::Accel: return fromResult(s.setPointAccel(at, c.flag));
     case Op::PointHold: return fromResult(s.setPointHold(c.index, c.names));
-    case Op::Compute: {
-      Reply r;
-      r.path = s.computePath();
-      const size_t n = r.path->segments().size();
-      r.text = fmt::format("{} points, {} segment{}, cycle time {} s", r.path->pointCount(), n,
-                           n == 1 ? "" : "s", formatFixed(r.path->cycleTime(), 3));
-      return r;
-    }
-    case Op::Vet: {
-      Reply r;
-      vet::VetResult v = s.vetTraced(c.values.empty() ? std::nullopt : std::optional<double>(c.values[0]));
-      r.report = std::move(v.report);
-      r.trace = std::move(v.trace);
-      r.text = reportText(*r.report);
-      return r;
-    }
-    case Op::Export: {
-      Studio::ExportResult e = s.exportCode(c.name, c.flag);
-      Reply r = reply(e.ok, e.ok ? e.code : e.message);
-      r.report = std::move(e.report);
-      if (e.ok) r.code = std::move(e.code);
-      return r;
-    }
+    case Op::Compute:
+    case Op::Vet:
+    case Op::Export: return performAside(c, s.cell(), s.program());
     case Op::Save: {
       const std::string path = c.name.empty() ? s.program().path : c.name;
       Reply r = fromResult(s.saveProgram(path), "wrote " + path);
-      if (r.ok) r.written = path;
+      if (r.ok) r.written = {path};
       return r;
     }
     case Op::SaveCell: {
       const std::string path = c.name.empty() ? s.cell().path : c.name;
       Reply r = fromResult(s.saveCell(path), "wrote " + path);
-      if (r.ok) r.written = path;
+      if (r.ok) r.written = {path};
+      return r;
+    }
+    case Op::SaveAll: {
+      const std::string program = c.name.empty() ? s.program().path : c.name;
+      const std::string cell = c.name.empty() ? s.cell().path : c.text;
+      Reply r = fromResult(s.save(program, cell), "wrote " + program + " and " + cell);
+      if (r.ok) r.written = {program, cell};
       return r;
     }
     case Op::ObjectPose: {

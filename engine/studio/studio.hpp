@@ -76,6 +76,27 @@ struct StudioState {
   bool program_dirty = false, cell_dirty = false;
 };
 
+struct ExportResult {
+  bool ok = false;
+  std::string code;     ///< the device code, when ok
+  std::string message;  ///< why not
+  Report report;        ///< the vetting that decided
+};
+
+// Compute, vet and export of a program in its cell (robot 1), as the Studio's calls of the
+// same names do. They read only what they are given, so that a copy of the studio's cell and
+// program can be vetted on another thread while the studio goes on; what they return refers
+// to the cell and the program given.
+
+/// Studio::computePath of `program` in `cell`.
+Path computePath(const Cell& cell, const Program& program);
+/// Studio::vetTraced of `program` in `cell`.
+vet::VetResult vetTraced(const Cell& cell, const Program& program,
+                         std::optional<double> clearance = std::nullopt, bool physics = true);
+/// Studio::exportCode of `program` in `cell`.
+ExportResult exportCode(const Cell& cell, const Program& program, const std::string& dialect,
+                        bool force, bool strict = false);
+
 class Studio {
  public:
   /// Opens the studio on a cell (robot 1 is taught) and a program (may have no points).
@@ -158,12 +179,7 @@ class Studio {
   /// The same, with what the pictures need (the motion as it ran, the clearance curve). The
   /// trace refers to this studio's cell and program: use it before the next change.
   vet::VetResult vetTraced(std::optional<double> clearance = std::nullopt, bool physics = true) const;
-  struct ExportResult {
-    bool ok = false;
-    std::string code;     ///< the device code, when ok
-    std::string message;  ///< why not
-    Report report;        ///< the vetting that decided
-  };
+  using ExportResult = studio::ExportResult;
   /// The device code in `dialect`, refused when vetting fails (or warns, with `strict`) unless
   /// `force`, as `olp export` does.
   ExportResult exportCode(const std::string& dialect, bool force, bool strict = false) const;
@@ -187,10 +203,15 @@ class Studio {
 
   // -- Files -----------------------------------------------------------------------------
 
-  /// Writes the program as a .pts, whole or not at all. Refused (nothing written) when the
-  /// program is not one the format can hold. Clears the program's unsaved mark.
+  /// Writes the program as a .pts and/or the cell as a .olp, all or none: each text is read
+  /// back by its reader's rules first, and only regular files (or new ones) are written, never
+  /// a FIFO or a device. Refused (nothing written) otherwise. Clears the unsaved marks of what
+  /// it wrote.
+  Result save(const std::optional<std::string>& program_path,
+              const std::optional<std::string>& cell_path);
+  /// save() of the program alone.
   Result saveProgram(const std::string& path);
-  /// Writes the cell as a .olp, whole or not at all. Clears the cell's unsaved mark.
+  /// save() of the cell alone.
   Result saveCell(const std::string& path);
 
  private:

@@ -6,14 +6,21 @@
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <future>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "engine/io/olp_file.hpp"
+#include "geometry/temp_dir.hpp"
 #include "engine/io/pts_file.hpp"
 #include "robots/robots.hpp"
 #include "tools/studio/api.hpp"
@@ -84,14 +91,46 @@ Answer request(std::uint16_t port, const std::string& method, const std::string&
   return a;
 }
 
+// Bytes sent as they are on a connection of their own; everything the server answers until it
+// closes the connection.
+std::string raw(std::uint16_t port, const std::string& bytes) {
+  const int fd = connectTo(port);
+  if (fd < 0) return "";
+  sendAll(fd, bytes);
+  std::string got;
+  char buf[65536];
+  for (;;) {
+    const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+    if (n <= 0) break;
+    got.append(buf, static_cast<size_t>(n));
+  }
+  ::close(fd);
+  return got;
+}
+
+int statusOf(const std::string& answer) { return answer.size() > 12 ? std::atoi(answer.c_str() + 9) : 0; }
+
+std::string bodyOf(const std::string& answer) {
+  const size_t head = answer.find("\r\n\r\n");
+  return head == std::string::npos ? "" : answer.substr(head + 4);
+}
+
+// A request with the headers given (Host among them, or not).
+std::string withHeaders(const std::string& method, const std::string& target, const std::string& headers,
+                        const std::string& body = "") {
+  return method + " " + target + " HTTP/1.1\r\n" + headers + "Content-Length: " + std::to_string(body.size()) +
+         "\r\n\r\n" + body;
+}
+
 // A websocket client just good enough to read what the server pushes.
 struct Socket {
   int fd = -1;
-  bool open(std::uint16_t port, const std::string& token) {
+  bool open(std::uint16_t port, const std::string& token, const std::string& headers = "") {
     fd = connectTo(port);
     sendAll(fd, "GET /ws?token=" + token +
                     " HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-                    "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n");
+                    "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n" +
+                    headers + "\r\n");
     std::string got;
     char c;
     while (got.find("\r\n\r\n") == std::string::npos && ::recv(fd, &c, 1, 0) == 1) got += c;
@@ -137,8 +176,8 @@ class Server : public ::testing::Test {
       return robots::loadModel(m, {std::filesystem::path(d)});
     });
     studio_ = std::make_unique<studio::Studio>(std::move(cell), loadProgram(dir + "pick-place.pts"));
-    api_ = std::make_unique<StudioApi>(*studio_, "secret", [this](const std::string& m) {
-      if (server_) server_->broadcast(m);
+    api_ = std::make_unique<StudioApi>(*studio_, "secret", [this](const std::string& m, web::Message kind) {
+      if (server_) server_->broadcast(m, kind);
     });
     web::ServerHandlers h;
     h.http = [this](const web::HttpRequest& r) { return api_->handle(r); };
@@ -164,7 +203,9 @@ TEST_F(Server, EveryRequestNeedsTheToken) {
   EXPECT_EQ(request(port_, "GET", "/api/state", "", "").status, 403);
   EXPECT_EQ(request(port_, "GET", "/api/state", "", "wrong").status, 403);
   EXPECT_EQ(request(port_, "POST", "/api/jog", R"({"axis":"z","delta":5})", "secrex").status, 403);
-  EXPECT_EQ(request(port_, "GET", "/api/state?token=secret", "", "").status, 200);
+  // The token comes in the header: never in a request's URL, which logs and histories keep.
+  EXPECT_EQ(request(port_, "GET", "/api/state?token=secret", "", "").status, 403);
+  EXPECT_EQ(request(port_, "POST", "/api/jog?token=secret", R"({"axis":"z","delta":5})", "").status, 403);
   const Answer a = request(port_, "GET", "/api/state");
   ASSERT_EQ(a.status, 200);
   const json s = json::parse(a.body);
@@ -332,6 +373,237 @@ TEST_F(Server, TheViewGetsTheSceneAndThePathsTimelines) {
   const json map = json::parse(ws.body);
   EXPECT_TRUE(map["valid"].get<bool>());
   EXPECT_FALSE(map["intervals"].empty());
+}
+
+// Saving from the page: a FIFO is refused at once (the server never waits on a reader), a NUL
+// in a file name is a bad request, and two files are written both or neither.
+TEST_F(Server, SavesAreRegularFilesBothOrNoneAndNamesHaveNoNul) {
+  test::TempDir dir;
+  const std::string fifo = (dir.path() / "pipe.pts").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const Answer f = request(port_, "POST", "/api/save", json{{"program", fifo}}.dump());
+  EXPECT_EQ(f.status, 409) << f.body;
+  EXPECT_EQ(json::parse(f.body)["error"],
+            fmt::format("nothing written: {} is not a regular file (the studio writes only those)", fifo));
+  const std::string nul = (dir.path() / "nul").string();
+  const Answer n = request(port_, "POST", "/api/save", json{{"program", nul + std::string("\0tail.pts", 9)}}.dump());
+  EXPECT_EQ(n.status, 400) << n.body;
+  EXPECT_EQ(json::parse(n.body)["error"], "save: \"program\" holds a NUL character");
+  EXPECT_FALSE(std::filesystem::exists(nul));
+  const std::string pts = (dir.path() / "p.pts").string();
+  const Answer both = request(port_, "POST", "/api/save",
+                              json{{"program", pts}, {"cell", (dir.path() / "none" / "c.olp").string()}}.dump());
+  EXPECT_EQ(both.status, 409) << both.body;
+  EXPECT_FALSE(std::filesystem::exists(pts));
+  const std::string olp = (dir.path() / "c.olp").string();
+  const Answer ok = request(port_, "POST", "/api/save", json{{"program", pts}, {"cell", olp}}.dump());
+  ASSERT_EQ(ok.status, 200) << ok.body;
+  const json w = json::parse(ok.body);
+  EXPECT_EQ(w["written"], json::array({pts, olp}));
+  EXPECT_EQ(w["done"], "wrote " + pts + " and " + olp);
+}
+
+// The object names and poses the API takes are those the .olp reader takes.
+TEST_F(Server, ObjectNamesAndPosesAreTheReadersOwn) {
+  for (const char* bad : {"floor", "a.b", "a*b", "#x", "<b>x</b>"}) {
+    const Answer a = request(port_, "POST", "/api/object", json{{"name", "block_a"}, {"rename", bad}}.dump());
+    EXPECT_EQ(a.status, 409) << bad << ": " << a.body;
+  }
+  const Answer p = request(port_, "POST", "/api/object", R"({"name":"block_a","pose":[1e300,0,0,0,0,0]})");
+  EXPECT_EQ(p.status, 409) << p.body;
+  EXPECT_EQ(json::parse(p.body)["error"], "pose: x, y and z must be within -1e6..1e6 mm, got 1e+300 0 0");
+  EXPECT_FALSE(json::parse(request(port_, "GET", "/api/state").body)["cell_dirty"].get<bool>());
+}
+
+// Text that is not UTF-8 is a bad request that says where; a file name that is not UTF-8 is
+// written with U+FFFD, and every answer still says what was done.
+TEST_F(Server, NonUtf8IsABadRequestAndNamesNeverSpoilAnAnswer) {
+  const Answer a = request(port_, "POST", "/api/command", "{\"line\":\"j1 \xff\"}");
+  EXPECT_EQ(a.status, 400) << a.body;
+  EXPECT_EQ(json::parse(a.body)["error"], "the request's body is not UTF-8: byte 0xFF at offset 12");
+  const Answer t = request(port_, "GET", "/api/st\xc3\x28te");
+  EXPECT_EQ(t.status, 400) << t.body;
+  EXPECT_EQ(json::parse(t.body)["error"], "the request's target is not UTF-8: byte 0xC3 at offset 7");
+
+  test::TempDir dir;
+  const std::string latin1 = (dir.path() / "caf\xe9.olp").string();
+  ASSERT_TRUE(studio_->saveCell(latin1));  // the cell's name is now no UTF-8
+  const Answer j = request(port_, "POST", "/api/command", R"({"line":"j1 25"})");
+  ASSERT_EQ(j.status, 200) << j.body;
+  const json out = json::parse(j.body);
+  EXPECT_TRUE(out["ok"].get<bool>());
+  EXPECT_EQ(out["state"]["joints"][0], 25.0);
+  EXPECT_EQ(out["program"]["cell"], (dir.path() / "caf\xef\xbf\xbd.olp").string());
+  for (const char* get : {"/api/state", "/api/program", "/api/log", "/api/scene"})
+    EXPECT_EQ(request(port_, "GET", get).status, 200) << get;
+  Socket ws;
+  ASSERT_TRUE(ws.open(port_, "secret"));
+  EXPECT_EQ(json::parse(ws.message())["type"], "snapshot");
+}
+
+// Defence in depth against other sites' pages: a Host or an Origin that is not the studio's
+// own is refused whatever the token, on HTTP and on the websocket.
+TEST_F(Server, ForeignHostsAndOriginsAre403) {
+  const std::string token = "X-Olp-Token: secret\r\n";
+  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state", token))), 400);  // no Host: not HTTP/1.1
+  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state", token + "Host: evil.example:80\r\n"))), 403);
+  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/", "Host: 127.0.0.1.evil.example\r\n"))), 403);
+  const std::string host = "Host: 127.0.0.1:" + std::to_string(port_) + "\r\n";
+  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state", token + host + "Origin: http://evil.example\r\n"))),
+            403);
+  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state", token + host + "Origin: null\r\n"))), 403);
+  EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state",
+                                            token + host + "Origin: http://127.0.0.1:" + std::to_string(port_) + "\r\n"))),
+            200);
+  for (const char* name : {"localhost", "LOCALHOST", "[::1]"})
+    EXPECT_EQ(statusOf(raw(port_, withHeaders("GET", "/api/state",
+                                              token + "Host: " + name + ":" + std::to_string(port_) + "\r\n"))),
+              200)
+        << name;
+  Socket foreign;
+  EXPECT_FALSE(foreign.open(port_, "secret", "Origin: http://evil.example\r\n"));
+  Socket own;
+  EXPECT_TRUE(own.open(port_, "secret", "Origin: http://127.0.0.1\r\n"));
+}
+
+// One request a connection, said so (Connection: close) so that a client sends what it
+// pipelined again; a request with two Content-Length headers (or chunks) is refused.
+TEST_F(Server, PipelinedRequestsAndTwoLengthsFollowHttp11) {
+  const std::string head = "Host: 127.0.0.1\r\nX-Olp-Token: secret\r\n";
+  const std::string two = withHeaders("GET", "/api/state", head) + withHeaders("GET", "/api/program", head);
+  const std::string got = raw(port_, two);
+  EXPECT_EQ(statusOf(got), 200);
+  EXPECT_NE(got.find("Connection: close\r\n"), std::string::npos) << got.substr(0, 300);
+  EXPECT_EQ(got.find("HTTP/1.1", 1), std::string::npos);  // the second is not answered
+  const std::string body = R"({"line":"j1 5"})";
+  const std::string dup = "POST /api/command HTTP/1.1\r\n" + head + "Content-Length: " + std::to_string(body.size()) +
+                          "\r\nContent-Length: 3\r\n\r\n" + body;
+  const std::string d = raw(port_, dup);
+  EXPECT_EQ(statusOf(d), 400) << d;
+  EXPECT_EQ(json::parse(bodyOf(d))["error"], "a request has one Content-Length");
+  const std::string chunked = "POST /api/command HTTP/1.1\r\n" + head +
+                              "Transfer-Encoding: chunked\r\n\r\nf\r\n" + body + "\r\n0\r\n\r\n";
+  EXPECT_EQ(statusOf(raw(port_, chunked)), 400);
+  EXPECT_EQ(json::parse(request(port_, "GET", "/api/state").body)["joints"][0], 0.0);
+}
+
+// The API takes the command line's ranges, and long work runs aside: while a vet runs, the
+// state and jogs are answered, a second vet is told the studio is busy, and the vet answers
+// after them.
+TEST_F(Server, LongWorkRunsAsideAndTheRestIsAnswered) {
+  const Answer huge = request(port_, "POST", "/api/vet", R"({"clearance":1e308})");
+  EXPECT_EQ(huge.status, 400) << huge.body;
+  EXPECT_EQ(json::parse(huge.body)["error"], "vet: \"clearance\": expected a distance in 0..1e6 mm, got 1e+308");
+  EXPECT_EQ(request(port_, "POST", "/api/vet", R"({"clearance":-1})").status, 400);
+  const json typed = json::parse(request(port_, "POST", "/api/command", R"({"line":"vet 2000000"})").body);
+  EXPECT_FALSE(typed["ok"].get<bool>());
+  EXPECT_EQ(typed["output"], "clearance: expected a distance in 0..1e6 mm, got 2000000");
+
+  // The vet runs aside: its answer is work for another thread; a second one meanwhile is
+  // told the studio is busy, and jogs and the state are answered.
+  web::HttpRequest vet;
+  vet.method = "POST";
+  vet.resource = "/api/vet";
+  vet.headers = {{"Host", "127.0.0.1"}, {"X-Olp-Token", "secret"}};
+  web::HttpResponse running = api_->handle(vet);
+  ASSERT_TRUE(running.work && running.done) << running.status << " " << running.body;
+  const web::HttpResponse busy = api_->handle(vet);
+  EXPECT_EQ(busy.status, 503);
+  EXPECT_EQ(json::parse(busy.body)["error"], "busy: 'vet' is still running; ask again when it has answered");
+  running.work();
+  const web::HttpResponse done = running.done();
+  ASSERT_EQ(done.status, 200) << done.body;
+  EXPECT_TRUE(json::parse(done.body)["report"].is_object());
+  EXPECT_EQ(json::parse(request(port_, "GET", "/api/log").body)["log"].back()["line"], "vet");
+  EXPECT_EQ(request(port_, "POST", "/api/vet", "{}").status, 200);  // no longer busy
+}
+
+// The server answers other requests while an answer's long work runs on its own thread.
+TEST(WebServerWork, OtherRequestsAreAnsweredWhileLongWorkRuns) {
+  std::promise<void> release;
+  std::shared_future<void> released = release.get_future().share();
+  std::atomic<bool> finished{false};
+  web::ServerHandlers h;
+  h.http = [&](const web::HttpRequest& r) {
+    web::HttpResponse res{200, "text/plain", "quick"};
+    if (r.path() == "/long") {
+      res.work = [released]() { released.wait(); };
+      res.done = [&finished]() {
+        finished = true;
+        return web::HttpResponse{200, "text/plain", "long"};
+      };
+    }
+    return res;
+  };
+  h.accept_socket = [](const web::HttpRequest&) { return false; };
+  web::WebServer srv(h, 1024);
+  const std::uint16_t port = srv.listen("127.0.0.1", 0);
+  std::thread t([&]() { srv.run(false); });
+  Answer slow;
+  std::thread asker([&]() { slow = request(port, "GET", "/long"); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const Answer quick = request(port, "GET", "/state");
+  const bool before = !finished;
+  release.set_value();
+  asker.join();
+  srv.stop();
+  t.join();
+  EXPECT_EQ(quick.status, 200);
+  EXPECT_EQ(quick.body, "quick");
+  EXPECT_TRUE(before) << "the quick request waited for the long one";
+  EXPECT_EQ(slow.status, 200);
+  EXPECT_EQ(slow.body, "long");
+}
+
+// A page that does not read: the server holds at most its queue for it (what it misses
+// collapses into the latest message), and closes it when it stays behind; then nothing is
+// held for it.
+TEST(WebServerQueues, APageThatDoesNotReadIsBoundedGetsTheLatestAndIsClosed) {
+  web::WebServer* server = nullptr;
+  int sent = 0;
+  web::ServerHandlers h;
+  h.http = [&](const web::HttpRequest&) {
+    server->broadcast(fmt::format("{:08d}", sent++) + std::string(64 * 1024, 'x'), web::Message::Update);
+    return web::HttpResponse{200, "text/plain", "ok"};
+  };
+  h.accept_socket = [](const web::HttpRequest&) { return true; };
+  h.greeting = []() { return std::string("hello"); };
+  web::WebServer srv(h, 1024);
+  server = &srv;
+  srv.limitSockets(256 * 1024, 30);
+  const std::uint16_t port = srv.listen("127.0.0.1", 0);
+  std::thread t([&]() { srv.run(false); });
+  constexpr int kBurst = 200;  // 13 MB, more than the kernel's buffers hold
+  {
+    Socket slow;
+    ASSERT_TRUE(slow.open(port, "any"));
+    ASSERT_EQ(slow.message(), "hello");
+    for (int k = 0; k < kBurst; ++k) ASSERT_EQ(request(port, "GET", "/").status, 200);
+    const auto [sockets, bytes] = srv.socketBacklog();
+    EXPECT_EQ(sockets, 1u);
+    EXPECT_LE(bytes, 512u * 1024) << "queued for a page that does not read";
+    int got = 0;
+    std::string last;
+    while (last.substr(0, 8) != fmt::format("{:08d}", kBurst - 1)) {
+      last = slow.message();
+      ASSERT_FALSE(last.empty()) << "the latest message never came";
+      ++got;
+    }
+    EXPECT_LT(got, kBurst) << "stale messages were all kept";
+  }
+  srv.limitSockets(256 * 1024, 0.2);
+  Socket idle;
+  ASSERT_TRUE(idle.open(port, "any"));
+  for (int k = 0; k < kBurst; ++k) ASSERT_EQ(request(port, "GET", "/").status, 200);
+  std::pair<std::size_t, std::size_t> backlog{1, 1};
+  for (int k = 0; k < 100 && backlog.first > 0; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    backlog = srv.socketBacklog();
+  }
+  EXPECT_EQ(backlog.first, 0u) << "a page behind for seconds is still open";
+  EXPECT_EQ(backlog.second, 0u);
+  srv.stop();
+  t.join();
 }
 
 }  // namespace

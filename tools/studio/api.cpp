@@ -3,8 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
+#include <optional>
+#include <string_view>
 #include <cmath>
 #include <filesystem>
+#include <memory>
+#include <variant>
 #include <stdexcept>
 
 #include "engine/core/error.hpp"
@@ -13,6 +18,7 @@
 #include "engine/report/report.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/scene/viewer_assets.hpp"
+#include "engine/vet/vet.hpp"
 #include "tools/common.hpp"
 
 namespace olp::cli {
@@ -28,8 +34,55 @@ struct BadRequest : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// JSON text of an answer or a message. A byte that is not UTF-8 (a file name in another
+// encoding) is written as U+FFFD: an answer is never lost to the bytes of a name.
+std::string dumpJson(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+
 web::HttpResponse answer(int status, const json& body) {
-  return {status, "application/json", body.dump()};
+  return {status, "application/json", dumpJson(body)};
+}
+
+// Where `s` stops being UTF-8 (its size when it is): shortest forms only, no surrogates.
+std::size_t utf8End(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (n == 0 || (n == 2 && c < 0xc2) || (n == 4 && c > 0xf4) || i + n > s.size()) return i;
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return i;
+    const auto c1 = static_cast<unsigned char>(n > 1 ? s[i + 1] : 0);
+    if ((c == 0xe0 && c1 < 0xa0) || (c == 0xed && c1 >= 0xa0) || (c == 0xf0 && c1 < 0x90) ||
+        (c == 0xf4 && c1 >= 0x90))
+      return i;
+    i += n;
+  }
+  return s.size();
+}
+
+// A request's text is UTF-8: where it is not, 400 saying where.
+void requireUtf8(std::string_view s, const char* where) {
+  const std::size_t at = utf8End(s);
+  if (at < s.size())
+    throw BadRequest(fmt::format("the request's {} is not UTF-8: byte 0x{:02X} at offset {}", where,
+                                 static_cast<unsigned char>(s[at]), at));
+}
+
+// The host a Host header or an Origin's authority names, without its port.
+std::string hostOf(std::string_view authority) {
+  if (authority.starts_with('[')) {
+    const std::size_t end = authority.find(']');
+    return end == std::string_view::npos ? std::string() : std::string(authority.substr(1, end - 1));
+  }
+  const std::size_t colon = authority.find(':');
+  if (colon != std::string_view::npos && authority.find(':', colon + 1) != std::string_view::npos)
+    return std::string(authority);  // a bare IPv6 address
+  return std::string(authority.substr(0, colon));
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
 }
 
 web::HttpResponse error(int status, const std::string& message, json extra = json::object()) {
@@ -66,7 +119,10 @@ std::optional<double> optionalNumber(const json& j, const char* key, const std::
 std::string text(const json& j, const char* key, const std::string& where) {
   if (!j.contains(key) || !j[key].is_string())
     throw BadRequest(fmt::format("{}: expected \"{}\" (a string)", where, key));
-  return j[key].get<std::string>();
+  std::string t = j[key].get<std::string>();
+  if (t.find('\0') != std::string::npos)
+    throw BadRequest(fmt::format("{}: \"{}\" holds a NUL character", where, key));
+  return t;
 }
 
 bool flag(const json& j, const char* key, const std::string& where, bool fallback = false) {
@@ -98,7 +154,8 @@ std::string fileName(const std::string& path) {
 
 }  // namespace
 
-StudioApi::StudioApi(studio::Studio& s, std::string token, std::function<void(const std::string&)> push)
+StudioApi::StudioApi(studio::Studio& s, std::string token,
+                     std::function<void(const std::string&, web::Message)> push)
     : studio_(&s), window_(s), token_(std::move(token)), push_(std::move(push)),
       pushed_revision_(s.revision()) {}
 
@@ -179,7 +236,7 @@ std::string StudioApi::snapshot() const {
   const auto& l = window_.log();
   for (size_t i = l.size() > 200 ? l.size() - 200 : 0; i < l.size(); ++i)
     log.push_back({{"line", l[i].line}, {"ok", l[i].ok}, {"text", l[i].text}});
-  return json{{"type", "snapshot"}, {"state", stateJson()}, {"program", programJson()}, {"log", log}}.dump();
+  return dumpJson({{"type", "snapshot"}, {"state", stateJson()}, {"program", programJson()}, {"log", log}});
 }
 
 std::string StudioApi::stateMessage(const std::string* state) {
@@ -189,30 +246,72 @@ std::string StudioApi::stateMessage(const std::string* state) {
   for (size_t i = l.size() - fresh; i < l.size(); ++i)
     log.push_back({{"line", l[i].line}, {"ok", l[i].ok}, {"text", l[i].text}});
   pushed_log_ = window_.logged();
-  return R"({"type":"state","state":)" + (state ? *state : stateJson().dump()) + R"(,"log":)" +
-         log.dump() + "}";
+  return R"({"type":"state","state":)" + (state ? *state : dumpJson(stateJson())) + R"(,"log":)" +
+         dumpJson(log) + "}";
 }
 
 void StudioApi::push(const std::string* state) {
   if (studio_->revision() != pushed_revision_) {
     pushed_revision_ = studio_->revision();
     pushed_log_ = window_.logged();
-    push_(snapshot());
+    push_(snapshot(), web::Message::Snapshot);
     return;
   }
-  push_(stateMessage(state));
+  push_(stateMessage(state), web::Message::Update);
 }
+
+namespace {
+
+// The scene document of a motion of `program` in `cell`, with its vet report and clearance
+// curve when it has them.
+json motionScene(const Cell& cell, const Program& program, const Motion& motion, const Report* report,
+                 const std::vector<vet::CurveSample>* curve) {
+  scene::SceneOptions o;
+  o.report = report;
+  o.curve = curve;
+  o.cell_name = fileName(cell.path);
+  o.program_name = fileName(program.path);
+  return scene::sceneDocument(cell, motion, o);
+}
+
+}  // namespace
 
 json StudioApi::sceneJson(const Motion* motion, const Report* report,
                           const std::vector<vet::CurveSample>* curve) const {
   const studio::Studio& s = *studio_;
+  if (motion) return motionScene(s.cell(), s.program(), *motion, report, curve);
   scene::SceneOptions o;
-  o.report = report;
-  o.curve = curve;
   o.cell_name = fileName(s.cell().path);
   o.program_name = fileName(s.program().path);
-  if (!motion) return scene::stateDocument(s.cell(), s.cellState(), o);
-  return scene::sceneDocument(s.cell(), *motion, o);
+  return scene::stateDocument(s.cell(), s.cellState(), o);
+}
+
+// Long work on copies of the cell and the program, on a thread of its own: the server goes on
+// answering jogs and the state meanwhile. `heavy` makes the answer's JSON there too (from the
+// copies); `finish` completes it on the serving thread, where the live state may be read.
+web::HttpResponse StudioApi::aside(const Cmd& c, std::function<void(Job&)> heavy,
+                                   std::function<web::HttpResponse(Job&)> finish) {
+  if (!busy_.empty())
+    return error(503, fmt::format("busy: '{}' is still running; ask again when it has answered", busy_));
+  busy_ = c.line();
+  auto job = std::make_shared<Job>(Job{studio_->cell(), studio_->program(), c, {}, json::object()});
+  web::HttpResponse res;
+  res.work = [job, heavy = std::move(heavy)]() {
+    try {
+      job->reply = studio::CommandWindow::performAside(job->command, job->cell, job->program);
+      if (job->reply.ok || job->reply.report) heavy(*job);
+    } catch (const std::exception& e) {
+      job->reply.ok = false;
+      job->reply.text = fmt::format("{} failed: {}", job->command.line(), e.what());
+    }
+  };
+  res.done = [this, job, finish = std::move(finish)]() {
+    busy_.clear();
+    window_.log(job->command, job->reply);
+    push();
+    return finish(*job);
+  };
+  return res;
 }
 
 json StudioApi::workspaceJson() const {
@@ -227,8 +326,11 @@ json StudioApi::workspaceJson() const {
           {"floor", studio_->cell().floor_z ? json(*studio_->cell().floor_z) : json(0.0)}};
 }
 
-bool StudioApi::authorised(const web::HttpRequest& r) const {
-  const std::string given = !r.header("X-Olp-Token").empty() ? r.header("X-Olp-Token") : r.query("token");
+bool StudioApi::authorised(const web::HttpRequest& r, bool socket) const {
+  // The token comes in a header; only a websocket, which cannot set one, names it in its URL.
+  const std::string given = !r.header("X-Olp-Token").empty() ? r.header("X-Olp-Token")
+                            : socket                         ? r.query("token")
+                                                             : std::string();
   if (given.size() != token_.size()) return false;
   unsigned diff = 0;
   for (size_t i = 0; i < given.size(); ++i) diff |= static_cast<unsigned char>(given[i] ^ token_[i]);
@@ -236,13 +338,13 @@ bool StudioApi::authorised(const web::HttpRequest& r) const {
 }
 
 bool StudioApi::acceptSocket(const web::HttpRequest& r) const {
-  return r.path() == "/ws" && authorised(r);
+  return r.path() == "/ws" && fromHere(r) && authorised(r, true);
 }
 
 web::HttpResponse StudioApi::act(const Cmd& c, bool program_answer) {
   const studio::Reply r = window_.execute(c);
   // The state is written once, for the answer and for the pages: a jog's whole cost.
-  const std::string state = stateJson().dump();
+  const std::string state = dumpJson(stateJson());
   push(&state);
   if (r.ok && !program_answer) return {200, "application/json", state};
   json body = {{"state", json::parse(state)}};
@@ -251,8 +353,24 @@ web::HttpResponse StudioApi::act(const Cmd& c, bool program_answer) {
   return answer(200, body);
 }
 
+void StudioApi::allowHost(const std::string& host) { hosts_.push_back(lower(host)); }
+
+bool StudioApi::fromHere(const web::HttpRequest& r) const {
+  const std::string host = r.header("Host");
+  if (host.empty() || std::find(hosts_.begin(), hosts_.end(), lower(hostOf(host))) == hosts_.end())
+    return false;
+  // A page of another site (or a file) that sends a request here names its own origin.
+  const std::string origin = r.header("Origin");
+  return origin.empty() || lower(origin) == "http://" + lower(host);
+}
+
 web::HttpResponse StudioApi::handle(const web::HttpRequest& r) {
   try {
+    if (!fromHere(r))
+      return error(403, "this studio answers only its own pages (Host and Origin 127.0.0.1, "
+                        "localhost or the --host given)");
+    requireUtf8(r.resource, "target");
+    requireUtf8(r.body, "body");
     return route(r);
   } catch (const BadRequest& e) {
     return error(400, e.what());
@@ -275,7 +393,7 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
     return {200, "text/javascript; charset=utf-8", std::string(scene::viewerBundle())};
   }
   if (path.rfind("/api/", 0) != 0) return error(404, "no such page: " + path);
-  if (!authorised(r)) return error(403, "missing or wrong token (X-Olp-Token header or token parameter)");
+  if (!authorised(r, false)) return error(403, "missing or wrong token (the X-Olp-Token header)");
   const bool get = r.method == "GET", post = r.method == "POST";
   if (!get && !post) return error(405, "GET or POST only");
   auto want = [&](bool ok) {
@@ -461,68 +579,106 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
   if (path == "/api/path") {
     Cmd c;
     c.op = Op::Compute;
-    const studio::Reply r = window_.execute(c);
-    push();
-    if (!r.ok) return error(409, r.text);
-    const Program& p = s.program();
-    const Motion motion(s.cell(), p, *r.path);
-    return answer(200, {{"path", pathJson(*r.path, p, s.robot().model, s.cell().path, p.path)},
-                        {"scene", sceneJson(&motion, nullptr, nullptr)}});
+    return aside(
+        c,
+        [](Job& j) {
+          const Motion motion(j.cell, j.program, *j.reply.path);
+          j.out = {{"path", pathJson(*j.reply.path, j.program, j.cell.robots.front().model, j.cell.path,
+                                     j.program.path)},
+                   {"scene", motionScene(j.cell, j.program, motion, nullptr, nullptr)}};
+        },
+        [](Job& j) { return j.reply.ok ? answer(200, j.out) : error(409, j.reply.text); });
   }
   if (path == "/api/vet") {
     Cmd c;
     c.op = Op::Vet;
     if (const auto cl = optionalNumber(body, "clearance", "vet")) {
-      if (*cl < 0) throw BadRequest("vet: \"clearance\" must be >= 0");
+      vet::VetSettings check;  // the command line's rule, answered 400 before anything runs
+      try {
+        vet::overrideClearance(check, *cl, "vet: \"clearance\"");
+      } catch (const InputError& e) {
+        throw BadRequest(e.what());
+      }
       c.values = {*cl};
     }
     const bool strict = flag(body, "strict", "vet");
-    const studio::Reply r = window_.execute(c);
-    push();
-    if (!r.ok) return error(409, r.text);
-    const bool passes = !(r.report->hasFailures() || (strict && r.report->hasWarnings()));
-    return answer(200, {{"report", json::parse(reportJson(*r.report))},
-                        {"verdict", r.report->verdict()},
-                        {"passes", passes},
-                        {"scene", sceneJson(&r.trace->motion, &*r.report, &r.trace->curve)}});
+    return aside(
+        c,
+        [strict](Job& j) {
+          const Report& rep = *j.reply.report;
+          j.out = {{"report", json::parse(reportJson(rep))},
+                   {"verdict", rep.verdict()},
+                   {"passes", !(rep.hasFailures() || (strict && rep.hasWarnings()))},
+                   {"scene", motionScene(j.cell, j.program, j.reply.trace->motion, &rep, &j.reply.trace->curve)}};
+        },
+        [](Job& j) { return j.reply.ok ? answer(200, j.out) : error(409, j.reply.text); });
   }
   if (path == "/api/export") {
     Cmd c;
     c.op = Op::Export;
     c.name = text(body, "dialect", "export");
     c.flag = flag(body, "force", "export");
-    const studio::Reply r = window_.execute(c);
-    push();
-    json out = json::object();
-    if (r.report) out["report"] = json::parse(reportJson(*r.report));
-    if (!r.ok) return error(409, r.text, out);
-    out["code"] = *r.code;
-    out["dialect"] = c.name;
-    return answer(200, out);
+    return aside(
+        c, [](Job& j) { j.out["report"] = json::parse(reportJson(*j.reply.report)); },
+        [](Job& j) {
+          if (!j.reply.ok) return error(409, j.reply.text, j.out);
+          j.out["code"] = *j.reply.code;
+          j.out["dialect"] = j.command.name;
+          return answer(200, j.out);
+        });
   }
   if (path == "/api/save") {
-    json written = json::array();
-    const bool any = body.contains("program") || body.contains("cell");
-    for (const char* what : {"program", "cell"}) {
-      if (any && !body.contains(what)) continue;
-      Cmd c;
-      c.op = std::string(what) == "cell" ? Op::SaveCell : Op::Save;
-      if (body.contains(what) && !body[what].is_null() && !(body[what].is_boolean() && body[what].get<bool>()))
-        c.name = text(body, what, "save");
-      if (std::string(what) == "cell" && !any) break;  // a bare save writes the program
-      const studio::Reply r = window_.execute(c);
-      if (!r.ok) {
-        push();
-        return error(409, r.text, {{"written", written}});
-      }
-      written.push_back(r.written);
+    // Each of "program" and "cell": a file name, or true for the file it came from.
+    auto target = [&](const char* what) -> std::optional<std::string> {
+      if (!body.contains(what) || body[what].is_null() || body[what] == false) return std::nullopt;
+      if (body[what] == true) return std::string();
+      return text(body, what, "save");
+    };
+    const auto program = target("program"), cell = target("cell");
+    Cmd c;
+    if (program && cell) {  // both or neither
+      c.op = Op::SaveAll;
+      c.name = program->empty() ? s.program().path : *program;
+      c.text = cell->empty() ? s.cell().path : *cell;
+      if (c.name.empty() || c.text.empty())
+        throw BadRequest("save: both files need a name (the program or the cell has none yet)");
+    } else if (cell) {
+      c.op = Op::SaveCell;
+      c.name = *cell;
+    } else {  // a bare save writes the program
+      c.op = Op::Save;
+      c.name = program.value_or("");
     }
+    const studio::Reply r = window_.execute(c);
     push();
-    return answer(200, {{"written", written}, {"state", stateJson()}});
+    if (!r.ok) return error(409, r.text, {{"written", json::array()}});
+    return answer(200, {{"written", r.written}, {"done", r.text}, {"state", stateJson()}});
   }
   if (path == "/api/command") {
     const std::string line = text(body, "line", "command");
     if (line.size() > 2000) throw BadRequest("command: a line of at most 2000 characters");
+    // compute, vet and export run aside as their buttons' requests do.
+    const auto parsed = studio::parseCommand(line);
+    if (const Cmd* c = std::get_if<Cmd>(&parsed); c && studio::CommandWindow::isLong(*c))
+      return aside(
+          *c,
+          [](Job& j) {
+            if (j.reply.report) j.out["report"] = json::parse(reportJson(*j.reply.report));
+            if (j.reply.path) {
+              const Motion motion(j.cell, j.program, *j.reply.path);
+              j.out["scene"] = motionScene(j.cell, j.program, motion, nullptr, nullptr);
+            } else if (j.reply.trace) {
+              j.out["scene"] = motionScene(j.cell, j.program, j.reply.trace->motion, &*j.reply.report,
+                                           &j.reply.trace->curve);
+            }
+          },
+          [this](Job& j) {
+            j.out["ok"] = j.reply.ok;
+            j.out["output"] = j.reply.text;
+            j.out["state"] = stateJson();
+            j.out["program"] = programJson();
+            return answer(200, j.out);
+          });
     const studio::Reply r = window_.run(line);
     push();
     json out = {{"ok", r.ok}, {"output", r.text}, {"state", stateJson()}, {"program", programJson()}};
