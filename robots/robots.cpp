@@ -108,8 +108,9 @@ std::string exportProgram(const RobotInstance& robot, const Program& p, const st
   if (std::find(m.dialects.begin(), m.dialects.end(), dialect) == m.dialects.end()) {
     std::string known;
     for (const auto& d : m.dialects) known += (known.empty() ? "" : ", ") + d;
-    throw InputError(fmt::format("model {} has no dialect '{}' (it has: {})", m.name, dialect,
-                                 known.empty() ? "none" : known));
+    throw InputError(m.source, m.dialects_line,
+                     fmt::format("model {} has no dialect '{}' (it has: {})", m.name,
+                                 clipped(dialect), known.empty() ? "none" : known));
   }
   if (m.ik == "rvm1") return rvm1::writeDialect(robot, p, dialect, o);
   noCode(m, "device-code writer");

@@ -106,6 +106,11 @@ set(OLP_HOSTILE_CASES
   cell_without_robot
   byu_index_out_of_range
   vet_deterministic
+  physical_ranges
+  fifo_inputs
+  nul_in_a_word
+  long_token
+  not_utf8
 )
 foreach(case ${OLP_HOSTILE_CASES})
   add_test(NAME cli.hostile.${case}

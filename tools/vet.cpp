@@ -38,9 +38,9 @@ vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& 
   vet::VetSettings s;
   s.checks = cell.checks;
   if (o.clearance) {
-    if (!(*o.clearance >= 0 && *o.clearance <= kMaxMagnitude))  // the cell's own range
-      throw InputError(
-          fmt::format("--clearance: expected a distance in 0..1e6 mm, got {}", *o.clearance));
+    if (!ranges::kClearance.contains(*o.clearance))  // the cell's own range
+      throw InputError(fmt::format("--clearance: {}, got {}", describe(ranges::kClearance),
+                                   formatNumber(*o.clearance)));
     s.checks.clearance = *o.clearance;
   }
   if (o.no_physics) s.checks.physics = false;

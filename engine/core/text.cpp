@@ -94,6 +94,56 @@ std::optional<std::vector<double>> parseNumberList(std::string_view s) {
   return out;
 }
 
+std::string clipped(std::string_view token) {
+  if (token.size() <= kQuoteLength) return std::string(token);
+  size_t n = kQuoteLength;
+  // Back up to the start of a UTF-8 character (at most three continuation bytes).
+  for (int k = 0; k < 3 && n > 0 && (static_cast<unsigned char>(token[n]) & 0xC0) == 0x80; ++k) --n;
+  return std::string(token.substr(0, n)) + "...";
+}
+
+std::optional<size_t> invalidUtf8At(std::string_view text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t n = text.size();
+  size_t i = 0;
+  while (i < n) {
+    const unsigned char c = s[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    size_t len = 0;
+    unsigned lo = 0x80, hi = 0xBF;  // the second byte's range (RFC 3629, table 3-7)
+    if (c >= 0xC2 && c <= 0xDF) len = 2;
+    else if (c == 0xE0) len = 3, lo = 0xA0;
+    else if (c == 0xED) len = 3, hi = 0x9F;  // no surrogates
+    else if (c >= 0xE1 && c <= 0xEF) len = 3;
+    else if (c == 0xF0) len = 4, lo = 0x90;
+    else if (c == 0xF4) len = 4, hi = 0x8F;
+    else if (c >= 0xF1 && c <= 0xF3) len = 4;
+    else return i;
+    if (i + len > n || s[i + 1] < lo || s[i + 1] > hi) return i;
+    for (size_t k = 2; k < len; ++k)
+      if ((s[i + k] & 0xC0) != 0x80) return i;
+    i += len;
+  }
+  return std::nullopt;
+}
+
+std::string lineProblem(std::string_view line) {
+  if (const size_t nul = line.find('\0'); nul != std::string_view::npos)
+    return fmt::format("a NUL byte at column {}", nul + 1);
+  if (const auto bad = invalidUtf8At(line))
+    return fmt::format("a byte that is not UTF-8 text (0x{:02x}) at column {}",
+                       static_cast<unsigned char>(line[*bad]), *bad + 1);
+  return {};
+}
+
+std::string describe(const Range& range) {
+  return fmt::format("expected a value in {}..{}{}{}", formatNumber(range.lo),
+                     formatNumber(range.hi), range.unit.empty() ? "" : " ", range.unit);
+}
+
 void Record::fail(std::string_view message) const {
   throw InputError(path, line, fmt::format("{}: {}", section, message));
 }
@@ -111,20 +161,30 @@ void Record::expectFields(size_t lo, size_t hi, std::string_view layout) const {
 
 double Record::number(size_t i, std::string_view what) const {
   auto v = i < fields.size() ? parseDouble(fields[i]) : std::nullopt;
-  if (!v) fail(fmt::format("{}: expected a number, got '{}'", what, i < fields.size() ? fields[i] : ""));
+  if (!v)
+    fail(fmt::format("{}: expected a number, got '{}'", what,
+                     i < fields.size() ? clipped(fields[i]) : ""));
   return *v;
 }
 
 double Record::bounded(size_t i, std::string_view what) const {
   const double v = number(i, what);
   if (std::abs(v) > kMaxMagnitude)
-    fail(fmt::format("{}: expected a value within -1e6..1e6, got {}", what, fields[i]));
+    fail(fmt::format("{}: expected a value within -1e6..1e6, got {}", what, clipped(fields[i])));
+  return v;
+}
+
+double Record::inRange(size_t i, std::string_view what, const Range& range) const {
+  const double v = number(i, what);
+  if (!range.contains(v)) fail(fmt::format("{}: {}, got {}", what, describe(range), clipped(fields[i])));
   return v;
 }
 
 long Record::integer(size_t i, std::string_view what, long lo, long hi) const {
   auto v = i < fields.size() ? parseInt(fields[i]) : std::nullopt;
-  if (!v) fail(fmt::format("{}: expected an integer, got '{}'", what, i < fields.size() ? fields[i] : ""));
+  if (!v)
+    fail(fmt::format("{}: expected an integer, got '{}'", what,
+                     i < fields.size() ? clipped(fields[i]) : ""));
   if (*v < lo || *v > hi) fail(fmt::format("{} {} out of range {}..{}", what, *v, lo, hi));
   return *v;
 }
@@ -186,6 +246,7 @@ SectionFile parseSectionText(std::string_view text, std::string display_name,
     pos = end + 1;
     ++line_no;
     if (end < text.size() || !line.empty()) out.last_line = line_no;  // not the empty tail
+    if (std::string problem = lineProblem(line); !problem.empty()) out.fail(line_no, problem);
     if (auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
     auto fields = splitFields(line);
     if (fields.empty()) {
@@ -212,7 +273,7 @@ SectionFile parseSectionText(std::string_view text, std::string display_name,
           std::string header_text = name;
           if (words < fields.size()) header_text += " " + fields.back();
           const std::string nearest = nearestName(name, known);
-          out.fail(line_no, fmt::format("unknown section '{}'{}", header_text,
+          out.fail(line_no, fmt::format("unknown section '{}'{}", clipped(header_text),
                                         nearest.empty()
                                             ? std::string()
                                             : fmt::format(" (the nearest known one is {})",
@@ -232,7 +293,7 @@ SectionFile parseSectionText(std::string_view text, std::string display_name,
       out.sections.push_back(std::move(s));
     } else {
       if (out.sections.empty())
-        out.fail(line_no, fmt::format("expected a section header before '{}'", fields[0]));
+        out.fail(line_no, fmt::format("expected a section header before '{}'", clipped(fields[0])));
       Record r;
       r.path = out.path;
       r.section = out.sections.back().header;
@@ -246,20 +307,39 @@ SectionFile parseSectionText(std::string_view text, std::string display_name,
 }
 
 std::string readTextFile(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path.string(), 0, "is a folder, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "cannot read the file");
-  // Read in blocks up to a limit, so that a device that never ends (/dev/zero) is an error.
+  // Opened without blocking (a FIFO with no writer would wait forever), then taken only if it
+  // is a regular file, as meshes are.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+      throw InputError(path.string(), 0, "is a folder, not a file");
+    throw InputError(path.string(), 0, "cannot read the file");
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw InputError(path.string(), 0, "cannot read the file");
+  if (S_ISDIR(st.st_mode)) throw InputError(path.string(), 0, "is a folder, not a file");
+  if (!S_ISREG(st.st_mode))
+    throw InputError(path.string(), 0, "cannot read the file: not a regular file");
   constexpr size_t kLimit = size_t(256) << 20;
+  if (static_cast<unsigned long long>(st.st_size) > kLimit)
+    throw InputError(path.string(), 0, "the file is larger than 256 MiB");
+  // A regular file never blocks; clear O_NONBLOCK all the same.
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   std::string out;
   char block[1 << 16];
-  while (in.read(block, sizeof block) || in.gcount() > 0) {
-    out.append(block, static_cast<size_t>(in.gcount()));
+  for (;;) {
+    const ssize_t n = ::read(fd, block, sizeof block);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(path.string(), 0, "error while reading the file");
+    if (n == 0) break;
+    out.append(block, static_cast<size_t>(n));
     if (out.size() > kLimit) throw InputError(path.string(), 0, "the file is larger than 256 MiB");
   }
-  if (in.bad()) throw InputError(path.string(), 0, "error while reading the file");
   return out;
 }
 

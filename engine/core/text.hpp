@@ -33,6 +33,44 @@ std::optional<std::vector<double>> parseNumberList(std::string_view s);
 /// spans metres, and numbers far beyond (1e200 mm) break the geometry's arithmetic.
 constexpr double kMaxMagnitude = 1e6;
 
+/// A token as error messages quote it: at most kQuoteLength characters of it, then "...", so
+/// that a megabyte-long word gives a one-line message (cut at a character's boundary).
+constexpr size_t kQuoteLength = 80;
+std::string clipped(std::string_view token);
+
+/// The offset of the first byte of `text` that is not part of well-formed UTF-8 (an overlong
+/// form, a surrogate, a stray continuation byte, a truncated sequence); nullopt if all is.
+std::optional<size_t> invalidUtf8At(std::string_view text);
+
+/// What is wrong with a line of a text file, or "" if nothing is: a NUL byte (which would cut
+/// every message that quotes the line short) or bytes that are not UTF-8 ("a NUL byte at column
+/// 3"). Every reader of text checks each line with it, comments included.
+std::string lineProblem(std::string_view line);
+
+/// A physical quantity's sane range, as kMaxMagnitude is for coordinates: every reader and
+/// option checks its values against the one range stated here (docs/formats.md, "Ranges").
+/// Beyond them the arithmetic breaks: a mass of 1e-310 kg divides to infinity, a joint speed
+/// of 1e-9 deg/s takes longer than a double's seconds can count.
+struct Range {
+  double lo, hi;
+  std::string_view unit;  ///< "kg", "s", "" for a pure number
+  bool contains(double v) const { return v >= lo && v <= hi; }
+};
+namespace ranges {
+inline constexpr Range kMass{1e-4, 1e4, "kg"};                 ///< OBJECT PHYSICS mass
+inline constexpr Range kFriction{0, 10, ""};                   ///< OBJECT PHYSICS friction
+inline constexpr Range kJointSpeed{0.1, 1e4, "deg/s or mm/s"};  ///< JOINTS vmax
+inline constexpr Range kAccelTime{1e-3, 60, "s"};             ///< ACCELERATION high, low
+inline constexpr Range kGripperTime{1e-3, 60, "s"};           ///< GRIPPER time
+inline constexpr Range kClearance{0, 1000, "mm"};             ///< CHECKS clearance, --clearance
+inline constexpr Range kTolerance{1e-3, 100, "mm"};           ///< CHECKS tolerance
+inline constexpr Range kGraspTolerance{0, 100, "mm"};         ///< CHECKS grasp_tolerance
+inline constexpr Range kSettleDistance{0, 1e6, "mm"};         ///< CHECKS settle MM
+inline constexpr Range kSettleAngle{0, 180, "deg"};           ///< CHECKS settle DEG
+}  // namespace ranges
+/// "expected a value in 0.1..10000 deg/s or mm/s": what a message says of a range.
+std::string describe(const Range& range);
+
 /// One record of a section: its fields, where it stands.
 struct Record {
   std::string path;     ///< the file's name as messages give it
@@ -53,6 +91,8 @@ struct Record {
   double number(size_t i, std::string_view what) const;
   /// Field i as a number within +-kMaxMagnitude (a coordinate, a size, a joint value).
   double bounded(size_t i, std::string_view what) const;
+  /// Field i as a number within `range` (a mass, a speed, a time, a tolerance).
+  double inRange(size_t i, std::string_view what, const Range& range) const;
   /// Field i as an integer in [lo, hi].
   long integer(size_t i, std::string_view what, long lo, long hi) const;
 };
@@ -90,7 +130,8 @@ SectionFile parseSectionText(std::string_view text, std::string display_name,
 /// The name in `candidates` nearest to `word` by edit distance (ties: the first); "" if none.
 std::string nearestName(std::string_view word, const std::vector<std::string_view>& candidates);
 
-/// Reads a whole text file; throws InputError naming it if it cannot be read or is a folder.
+/// Reads a whole text file; throws InputError naming it if it cannot be read or is not a
+/// regular file (a folder, a FIFO that would block, a device that never ends).
 std::string readTextFile(const std::filesystem::path& path);
 
 /// One output of a command: where it goes and what it holds.

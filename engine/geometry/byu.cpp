@@ -54,7 +54,18 @@ Lines tokenize(std::string_view text) {
 
 class ByuReader {
  public:
-  ByuReader(std::string_view text, const std::string& name) : name_(name), lines_(tokenize(text)) {}
+  ByuReader(std::string_view text, const std::string& name) : name_(name) {
+    // A NUL or a byte that is not UTF-8 is an error on its line, before any token quotes it.
+    int line_no = 0;
+    for (size_t pos = 0; pos <= text.size(); ++line_no) {
+      size_t end = text.find('\n', pos);
+      if (end == std::string_view::npos) end = text.size();
+      if (std::string problem = lineProblem(text.substr(pos, end - pos)); !problem.empty())
+        fail(line_no + 1, problem);
+      pos = end + 1;
+    }
+    lines_ = tokenize(text);
+  }
 
   MeshParts read() {
     readHeader();
@@ -72,7 +83,7 @@ class ByuReader {
 
   long count(const Token& t, std::string_view what, long lo) const {
     auto v = parseInt(t.text);
-    if (!v) fail(t.line, fmt::format("header: {}: expected an integer, got '{}'", what, t.text));
+    if (!v) fail(t.line, fmt::format("header: {}: expected an integer, got '{}'", what, clipped(t.text)));
     if (*v < lo) fail(t.line, fmt::format("header: {} must be at least {}, got {}", what, lo, *v));
     return *v;
   }
@@ -111,7 +122,7 @@ class ByuReader {
         auto v = parseInt(l[k].text);
         if (!v)
           fail(l[k].line,
-               fmt::format("part {}: expected a polygon number, got '{}'", p, l[k].text));
+               fmt::format("part {}: expected a polygon number, got '{}'", p, clipped(l[k].text)));
         range[k] = *v;
       }
       const int line = l[0].line;
@@ -150,7 +161,7 @@ class ByuReader {
       for (size_t k = 0; k < 3; ++k) {
         const Token& t = rest_[3 * v + k];
         auto x = parseDouble(t.text);
-        if (!x) fail(t.line, fmt::format("vertex {}: expected a number, got '{}'", v + 1, t.text));
+        if (!x) fail(t.line, fmt::format("vertex {}: expected a number, got '{}'", v + 1, clipped(t.text)));
         if (std::abs(*x) > kMaxMagnitude)
           fail(t.line, fmt::format("vertex {}: expected a coordinate within -1e6..1e6, got {}",
                                    v + 1, t.text));
@@ -173,7 +184,7 @@ class ByuReader {
              fmt::format("polygon {} is beyond the header's {} polygons", number, npolygons_));
       auto v = parseInt(t.text);
       if (!v)
-        fail(t.line, fmt::format("polygon {}: expected a vertex index, got '{}'", number, t.text));
+        fail(t.line, fmt::format("polygon {}: expected a vertex index, got '{}'", number, clipped(t.text)));
       if (*v == 0)
         fail(t.line, fmt::format("polygon {}: vertex index 0 (indices are 1-based)", number));
       // Compared before negating: -(-2^63) is out of range.

@@ -152,12 +152,12 @@ TriangleMesh selectPart(const MeshParts& mesh, const std::string& part,
   if (hits.size() > 1)
     throw InputError(display_name, 0,
                      fmt::format("part name '{}' is ambiguous (parts {} and {}); give its number",
-                                 part, hits[0] + 1, hits[1] + 1));
+                                 clipped(part), hits[0] + 1, hits[1] + 1));
   std::string names;
   for (size_t i = 0; i < mesh.names.size(); ++i)
     if (!mesh.names[i].empty()) names += (names.empty() ? "" : ", ") + mesh.names[i];
   throw InputError(display_name, 0,
-                   fmt::format("no part '{}' (parts 1..{}{})", part, n,
+                   fmt::format("no part '{}' (parts 1..{}{})", clipped(part), n,
                                names.empty() ? std::string() : "; named " + names));
 }
 

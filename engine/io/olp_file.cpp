@@ -44,20 +44,20 @@ std::string range(size_t n) {
 
 double positive(const Record& r, size_t i, std::string_view what) {
   const double v = r.bounded(i, what);
-  if (v <= 0) r.fail(fmt::format("{} must be positive, got {}", what, r[i]));
+  if (v <= 0) r.fail(fmt::format("{} must be positive, got {}", what, clipped(r[i])));
   return v;
 }
 
 double nonNegative(const Record& r, size_t i, std::string_view what) {
   const double v = r.bounded(i, what);
-  if (v < 0) r.fail(fmt::format("{} must not be negative, got {}", what, r[i]));
+  if (v < 0) r.fail(fmt::format("{} must not be negative, got {}", what, clipped(r[i])));
   return v;
 }
 
 // A colour component, 0..1.
 double unit(const Record& r, size_t i, std::string_view what) {
   const double v = r.number(i, what);
-  if (v < 0 || v > 1) r.fail(fmt::format("{}: expected a value in 0..1, got {}", what, r[i]));
+  if (v < 0 || v > 1) r.fail(fmt::format("{}: expected a value in 0..1, got {}", what, clipped(r[i])));
   return v;
 }
 
@@ -116,7 +116,7 @@ class CellReader {
     for (const Section& s : f_.sections) {
       if (auto [it, fresh] = seen.emplace(s.header, s.line); !fresh)
         f_.fail(s.line,
-                fmt::format("duplicate section {} (first on line {})", s.header, it->second));
+                fmt::format("duplicate section {} (first on line {})", clipped(s.header), it->second));
       if (s.name == "CAMERA" || s.name == "LIGHT") {
         indexedSection(s);
         continue;
@@ -172,7 +172,7 @@ class CellReader {
 
  private:
   [[noreturn]] void unknown(const Section& s) const {
-    f_.fail(s.line, fmt::format("unknown section '{}'", s.header));
+    f_.fail(s.line, fmt::format("unknown section '{}'", clipped(s.header)));
   }
 
   std::string resolve(const std::string& p) const {
@@ -188,7 +188,7 @@ class CellReader {
     try {
       return meshes_.emplace(resolved, loadMeshFile(resolved)).first->second;
     } catch (const InputError& e) {
-      r.fail(fmt::format("mesh file '{}': {}", field, e.what()));
+      r.fail(fmt::format("mesh file '{}': {}", clipped(field), e.what()));
     }
   }
 
@@ -202,7 +202,7 @@ class CellReader {
       f_.fail(s.line, fmt::format("{0}: expected a {1} number ({0} 1..{2})", s.name, what, max));
     if (*s.index < 1 || *s.index > max)
       f_.fail(s.line,
-              fmt::format("{}: {} number {} out of range 1..{}", s.header, what, *s.index, max));
+              fmt::format("{}: {} number {} out of range 1..{}", clipped(s.header), what, *s.index, max));
     if (camera)
       readCamera(s);
     else
@@ -219,7 +219,7 @@ class CellReader {
         r.expectFields(2, "fovy F, in tenths of a degree");
         const double tenths = r.number(1, "fovy");
         if (tenths <= 0 || tenths >= 1800)
-          r.fail(fmt::format("fovy: expected 0 < F < 1800 (tenths of a degree), got {}", r[1]));
+          r.fail(fmt::format("fovy: expected 0 < F < 1800 (tenths of a degree), got {}", clipped(r[1])));
         c.fovy = tenths / 10;
       } else if (key == "aspect") {
         r.expectFields(2, "aspect A");
@@ -229,7 +229,7 @@ class CellReader {
         c.clip_near = positive(r, 1, "NEAR");
         c.clip_far = r.bounded(2, "FAR");
         if (c.clip_far <= c.clip_near)
-          r.fail(fmt::format("clip: FAR {} must lie beyond NEAR {}", r[2], r[1]));
+          r.fail(fmt::format("clip: FAR {} must lie beyond NEAR {}", clipped(r[2]), clipped(r[1])));
       } else if (key == "polar") {
         r.expectFields(5, "polar DIST AZIM INC TWIST, angles in tenths of a degree");
         c.distance = positive(r, 1, "DIST");
@@ -240,9 +240,9 @@ class CellReader {
         r.expectFields(4, "lookat X Y Z");
         c.lookat = Vec3(r.bounded(1, "X"), r.bounded(2, "Y"), r.bounded(3, "Z"));
       } else {
-        r.fail(fmt::format("expected fovy, aspect, clip, polar or lookat, got '{}'", key));
+        r.fail(fmt::format("expected fovy, aspect, clip, polar or lookat, got '{}'", clipped(key)));
       }
-      seen.add(r, key, fmt::format("'{}'", key));
+      seen.add(r, key, fmt::format("'{}'", clipped(key)));
     }
     cell_.cameras.push_back(c);
   }
@@ -258,7 +258,7 @@ class CellReader {
     const Record& state = s.records[0];
     state.expectFields(1, "on or off");
     if (state[0] != "on" && state[0] != "off")
-      state.fail(fmt::format("expected 'on' or 'off', got '{}'", state[0]));
+      state.fail(fmt::format("expected 'on' or 'off', got '{}'", clipped(state[0])));
     l.on = state[0] == "on";
     const Record& r = s.records[1];
     r.expectFields(10, "r g b ar ag ab x y z w");
@@ -307,7 +307,7 @@ class CellReader {
   DrawAttributes drawAttributes(const Record& r) const {
     DrawAttributes d;
     if (std::find(std::begin(kDrawModes), std::end(kDrawModes), r[1]) == std::end(kDrawModes))
-      r.fail(fmt::format("expected flat, smooth, wire or box, got '{}'", r[1]));
+      r.fail(fmt::format("expected flat, smooth, wire or box, got '{}'", clipped(r[1])));
     d.mode = r[1];
     if (r.size() == 3) d.material = material(r, 2);
     return d;
@@ -327,7 +327,7 @@ class CellReader {
       try {
         inst.model = load_model_(r[1], base_dir_);
       } catch (const InputError& e) {
-        r.fail(fmt::format("robot model '{}': {}", r[1], e.what()));
+        r.fail(fmt::format("robot model '{}': {}", clipped(r[1]), e.what()));
       }
       inst.X_WT = inst.model.X_WT;
       robots_.emplace(n, std::move(inst));
@@ -369,7 +369,7 @@ class CellReader {
         r.fail(
             fmt::format("'{}' has {}, model {} has {} (one part per link, in the model's "
                         "link order)",
-                        r[1], plural(parts.parts.size(), "part"), inst.model.name,
+                        clipped(r[1]), plural(parts.parts.size(), "part"), inst.model.name,
                         plural(inst.model.links.size(), "link")));
       inst.geometry = path;
       // The parts are in the link frames.
@@ -385,8 +385,8 @@ class CellReader {
     for (const Record& r : s.records) {
       r.expectFields(8, "n BS|TW x y z rz ry rx");
       RobotInstance& inst = robotAt(r, 0);
-      if (r[1] != "BS" && r[1] != "TW") r.fail(fmt::format("expected BS or TW, got '{}'", r[1]));
-      seen.add(r, {inst.index, r[1]}, fmt::format("{} of robot {}", r[1], inst.index));
+      if (r[1] != "BS" && r[1] != "TW") r.fail(fmt::format("expected BS or TW, got '{}'", clipped(r[1])));
+      seen.add(r, {inst.index, r[1]}, fmt::format("{} of robot {}", clipped(r[1]), inst.index));
       const Pose X = readPose(r, 2);
       if (r[1] == "BS") {
         inst.X_SB = X;
@@ -518,10 +518,10 @@ class CellReader {
       seen.add(r, o.index, fmt::format("object {}", o.index));
       const std::string& name = r[1];
       if (!validName(name))
-        r.fail(fmt::format("name '{}' may hold only letters, digits, '_' and '-'", name));
+        r.fail(fmt::format("name '{}' may hold only letters, digits, '_' and '-'", clipped(name)));
       if (name == "floor") r.fail("the name 'floor' is the floor plane's");
       if (auto it = names_.find(name); it != names_.end())
-        r.fail(fmt::format("duplicate name '{}' (object {} on line {})", name, it->second.first,
+        r.fail(fmt::format("duplicate name '{}' (object {} on line {})", clipped(name), it->second.first,
                            it->second.second));
       names_[name] = {o.index, r.line};
       o.name = name;
@@ -547,19 +547,19 @@ class CellReader {
       Object& o = objectAt(r, 0);
       seen.add(r, o.index, fmt::format("object {}", o.index));
       if (r[1] != "fixed" && r[1] != "free")
-        r.fail(fmt::format("expected fixed or free, got '{}'", r[1]));
+        r.fail(fmt::format("expected fixed or free, got '{}'", clipped(r[1])));
       o.physics.fixed = r[1] == "fixed";
       std::set<std::string> given;
       for (size_t i = 2; i < r.size(); i += 2) {
         const std::string& key = r[i];
         if (key != "mass" && key != "friction")
-          r.fail(fmt::format("expected mass KG or friction MU, got '{}'", key));
-        if (!given.insert(key).second) r.fail(fmt::format("duplicate '{}'", key));
-        if (i + 1 >= r.size()) r.fail(fmt::format("{}: expected a value after it", key));
+          r.fail(fmt::format("expected mass KG or friction MU, got '{}'", clipped(key)));
+        if (!given.insert(key).second) r.fail(fmt::format("duplicate '{}'", clipped(key)));
+        if (i + 1 >= r.size()) r.fail(fmt::format("{}: expected a value after it", clipped(key)));
         if (key == "mass")
-          o.physics.mass = positive(r, i + 1, "mass");
+          o.physics.mass = r.inRange(i + 1, "mass", ranges::kMass);
         else
-          o.physics.friction = nonNegative(r, i + 1, "friction");
+          o.physics.friction = r.inRange(i + 1, "friction", ranges::kFriction);
       }
     }
   }
@@ -584,26 +584,26 @@ class CellReader {
       const std::string& key = r[0];
       if (key == "clearance") {
         r.expectFields(2, "clearance MM");
-        c.clearance = nonNegative(r, 1, "clearance");
+        c.clearance = r.inRange(1, "clearance", ranges::kClearance);
       } else if (key == "tolerance") {
         r.expectFields(2, "tolerance MM");
-        c.tolerance = positive(r, 1, "tolerance");
+        c.tolerance = r.inRange(1, "tolerance", ranges::kTolerance);
       } else if (key == "grasp_tolerance") {
         r.expectFields(2, "grasp_tolerance MM");
-        c.grasp_tolerance = nonNegative(r, 1, "grasp_tolerance");
+        c.grasp_tolerance = r.inRange(1, "grasp_tolerance", ranges::kGraspTolerance);
       } else if (key == "settle") {
         r.expectFields(3, "settle MM DEG");
-        c.settle_mm = nonNegative(r, 1, "settle MM");
-        c.settle_deg = nonNegative(r, 2, "settle DEG");
+        c.settle_mm = r.inRange(1, "settle MM", ranges::kSettleDistance);
+        c.settle_deg = r.inRange(2, "settle DEG", ranges::kSettleAngle);
       } else if (key == "tip") {
         r.expectFields(2, "tip DEG");
         c.tip_deg = r.bounded(1, "tip");
         if (!(c.tip_deg > 0 && c.tip_deg <= 180))
-          r.fail(fmt::format("tip: expected degrees in (0, 180], got {}", r[1]));
+          r.fail(fmt::format("tip: expected degrees in (0, 180], got {}", clipped(r[1])));
       } else if (key == "physics") {
         r.expectFields(2, "physics on|off");
         if (r[1] != "on" && r[1] != "off")
-          r.fail(fmt::format("physics: expected on or off, got '{}'", r[1]));
+          r.fail(fmt::format("physics: expected on or off, got '{}'", clipped(r[1])));
         c.physics = r[1] == "on";
       } else if (key == "allow") {
         r.expectFields(3, "allow A B");
@@ -613,9 +613,9 @@ class CellReader {
         r.fail(
             fmt::format("expected clearance, tolerance, grasp_tolerance, settle, tip, physics "
                         "or allow, got '{}'",
-                        key));
+                        clipped(key)));
       }
-      seen.add(r, key, fmt::format("'{}'", key));
+      seen.add(r, key, fmt::format("'{}'", clipped(key)));
     }
   }
 

@@ -27,7 +27,7 @@ int level(const Record& r, size_t i, std::string_view what, int lo, int hi,
           std::string_view expected) {
   const double v = r.number(i, what);
   if (v != std::floor(v) || v < lo || v > hi)
-    r.fail(fmt::format("{}: expected {}, got '{}'", what, expected, r[i]));
+    r.fail(fmt::format("{}: expected {}, got '{}'", what, expected, clipped(r[i])));
   return static_cast<int>(v);
 }
 
@@ -72,17 +72,17 @@ ProgramPoint readPoint(const Record& r, int expected_number, const ProgramPoint*
   static constexpr std::string_view kJoint[6] = {"j1", "j2", "j3", "j4", "j5", "j6"};
   for (size_t j = 0; j < 6; ++j) p.joints[j] = r.bounded(5 + j, kJoint[j]);
   p.grip = r.bounded(11, "grip");
-  if (p.grip < 0) r.fail(fmt::format("grip: the opening must not be negative, got {}", r[11]));
+  if (p.grip < 0) r.fail(fmt::format("grip: the opening must not be negative, got {}", clipped(r[11])));
   if (r.size() >= 13) {
     if (r[12] != "J" && r[12] != "L")
-      r.fail(fmt::format("interpolation: expected J or L, got '{}'", r[12]));
+      r.fail(fmt::format("interpolation: expected J or L, got '{}'", clipped(r[12])));
     p.interp = r[12][0];
   }
   if (r.size() == 14) {
     if (!p.isLine())
       r.fail(fmt::format("k: intermediate positions are for straight-line (L) points only, got "
                          "'{}' after J",
-                         r[13]));
+                         clipped(r[13])));
     p.line_steps = level(r, 13, "k", 1, ProgramPoint::kMaxLineSteps,
                          fmt::format("the number of intermediate positions 1..{}",
                                      ProgramPoint::kMaxLineSteps));
@@ -142,7 +142,7 @@ void readStatus(const Section& s, const SectionFile& f, Program& prog) {
     std::vector<bool> held;
     for (size_t i = 3; i < r.size(); ++i) {
       if (r[i] != "0" && r[i] != "1")
-        r.fail(fmt::format("flag for object {}: expected 0 or 1, got '{}'", i - 2, r[i]));
+        r.fail(fmt::format("flag for object {}: expected 0 or 1, got '{}'", i - 2, clipped(r[i])));
       held.push_back(r[i] == "1");
     }
     prog.held.push_back(std::move(held));
@@ -198,7 +198,7 @@ Program parseProgram(std::string_view text, const std::string& display_name) {
     if (!s.index && s.name == "OBJECT STATUS") slot = &status;
     if (slot == nullptr)
       f.fail(s.line, fmt::format("unknown section '{}' (expected JOINT ANGLES or OBJECT STATUS)",
-                                 s.header));
+                                 clipped(s.header)));
     if (*slot != nullptr) f.fail(s.line, fmt::format("duplicate section {}", s.name));
     *slot = &s;
   }

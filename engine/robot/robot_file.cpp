@@ -24,13 +24,13 @@ Pose readPose(const Record& r, size_t first) {
 
 const Record& single(const Section& s, const SectionFile& f) {
   if (s.records.size() != 1)
-    f.fail(s.line, fmt::format("{}: expected one record, got {}", s.header, s.records.size()));
+    f.fail(s.line, fmt::format("{}: expected one record, got {}", clipped(s.header), s.records.size()));
   return s.records.front();
 }
 
 double positive(const Record& r, size_t i, std::string_view what) {
   const double v = r.bounded(i, what);
-  if (v <= 0) r.fail(fmt::format("{} must be positive, got {}", what, r[i]));
+  if (v <= 0) r.fail(fmt::format("{} must be positive, got {}", what, clipped(r[i])));
   return v;
 }
 
@@ -41,7 +41,7 @@ size_t readShape(const Record& r, size_t i, size_t end, const std::string& base_
   const std::string& kind = r[i];
   auto need = [&](size_t n, std::string_view layout) {
     if (i + 1 + n > end)
-      r.fail(fmt::format("{}: expected {} numbers ({})", kind, n, layout));
+      r.fail(fmt::format("{}: expected {} numbers ({})", clipped(kind), n, layout));
   };
   if (kind == "box") {
     need(3, "LX LY LZ");
@@ -82,11 +82,11 @@ void readJoints(const Section& s, const SectionFile& f, RobotModel& m) {
     else if (r[5] == "P")
       j.type = JointType::Prismatic;
     else
-      r.fail(fmt::format("joint type: expected R or P, got '{}'", r[5]));
+      r.fail(fmt::format("joint type: expected R or P, got '{}'", clipped(r[5])));
     j.min = r.bounded(6, "min");
     j.max = r.bounded(7, "max");
-    if (!(j.min < j.max)) r.fail(fmt::format("joint {}: min {} is not below max {}", n, r[6], r[7]));
-    j.vmax = positive(r, 8, "vmax");
+    if (!(j.min < j.max)) r.fail(fmt::format("joint {}: min {} is not below max {}", n, clipped(r[6]), clipped(r[7])));
+    j.vmax = r.inRange(8, "vmax", ranges::kJointSpeed);
     j.name = r[9];
     m.joints.push_back(j);
   }
@@ -97,16 +97,16 @@ void readGripper(const Section& s, RobotModel& m) {
   const Record* open_at = nullptr;
   for (const Record& r : s.records) {
     r.expectFields(2, "stroke MM, time S or open_at MM");
-    if (!seen.insert(r[0]).second) r.fail(fmt::format("duplicate '{}'", r[0]));
+    if (!seen.insert(r[0]).second) r.fail(fmt::format("duplicate '{}'", clipped(r[0])));
     if (r[0] == "stroke")
       m.gripper.stroke = r.bounded(1, "stroke");
     else if (r[0] == "time")
-      m.gripper.time = positive(r, 1, "time");
+      m.gripper.time = r.inRange(1, "time", ranges::kGripperTime);
     else if (r[0] == "open_at") {
       m.gripper.open_at = r.bounded(1, "open_at");
       open_at = &r;  // a bad open_at is reported on its own line
     } else
-      r.fail(fmt::format("expected stroke, time or open_at, got '{}'", r[0]));
+      r.fail(fmt::format("expected stroke, time or open_at, got '{}'", clipped(r[0])));
     if (m.gripper.stroke < 0) r.fail("stroke must not be negative");
   }
   if (open_at && (m.gripper.open_at < 0 || m.gripper.open_at > m.gripper.stroke))
@@ -118,11 +118,11 @@ void readAcceleration(const Section& s, const SectionFile& f, RobotModel& m) {
   for (const Record& r : s.records) {
     r.expectFields(2, "high S or low S");
     if (r[0] == "high")
-      m.accel_time_high = positive(r, 1, "high");
+      m.accel_time_high = r.inRange(1, "high", ranges::kAccelTime);
     else if (r[0] == "low")
-      m.accel_time_low = positive(r, 1, "low");
+      m.accel_time_low = r.inRange(1, "low", ranges::kAccelTime);
     else
-      r.fail(fmt::format("expected high or low, got '{}'", r[0]));
+      r.fail(fmt::format("expected high or low, got '{}'", clipped(r[0])));
   }
   if (m.accel_time_high <= 0 || m.accel_time_low <= 0)
     f.fail(s.line, "ACCELERATION: expected both 'high S' and 'low S'");
@@ -135,7 +135,7 @@ void readLinks(const Section& s, const std::string& base_dir, RobotModel& m) {
     if (r.size() < 9) r.fail(fmt::format("expected at least 9 fields ({}), got {}", layout, r.size()));
     LinkGeometry g;
     g.name = r[0];
-    if (!names.insert(g.name).second) r.fail(fmt::format("duplicate link '{}'", g.name));
+    if (!names.insert(g.name).second) r.fail(fmt::format("duplicate link '{}'", clipped(g.name)));
     if (r[1] == "T")
       g.frame = LinkGeometry::kToolFrame;
     else
@@ -148,7 +148,7 @@ void readLinks(const Section& s, const std::string& base_dir, RobotModel& m) {
       end -= 2;
     }
     const size_t after = readShape(r, 8, end, base_dir, g.shape);
-    if (after != end) r.fail(fmt::format("unexpected field '{}' after the shape", r[after]));
+    if (after != end) r.fail(fmt::format("unexpected field '{}' after the shape", clipped(r[after])));
     m.links.push_back(std::move(g));
   }
 }
@@ -167,7 +167,7 @@ RobotModel parseRobotModel(std::string_view text, const std::string& display_nam
   std::set<std::string> seen;
   const Section* links = nullptr;
   for (const Section& s : f.sections) {
-    if (s.index) f.fail(s.line, fmt::format("unknown section '{}'", s.header));
+    if (s.index) f.fail(s.line, fmt::format("unknown section '{}'", clipped(s.header)));
     if (!seen.insert(s.name).second) f.fail(s.line, fmt::format("duplicate section {}", s.name));
     if (s.name == "ROBOT NAME") {
       const Record& r = single(s, f);
@@ -192,12 +192,13 @@ RobotModel parseRobotModel(std::string_view text, const std::string& display_nam
       r.expectFields(1, "the inverse kinematics' name");
       m.ik = r[0];
     } else if (s.name == "DIALECTS") {
+      m.dialects_line = s.line;
       for (const Record& r : s.records)
         m.dialects.insert(m.dialects.end(), r.fields.begin(), r.fields.end());
     } else if (s.name == "LINKS") {
       links = &s;  // read after JOINTS, whatever the order, so frames can be checked
     } else {
-      f.fail(s.line, fmt::format("unknown section '{}'", s.header));
+      f.fail(s.line, fmt::format("unknown section '{}'", clipped(s.header)));
     }
   }
   // A missing section is missed where the reader stopped: the file's last line.
@@ -205,6 +206,7 @@ RobotModel parseRobotModel(std::string_view text, const std::string& display_nam
   if (m.name.empty()) f.fail(end, "missing section ROBOT NAME");
   if (m.joints.empty()) f.fail(end, "missing section JOINTS");
   if (!seen.count("ACCELERATION")) f.fail(end, "missing section ACCELERATION");
+  if (m.dialects_line == 0) m.dialects_line = end;
   if (links) readLinks(*links, base_dir, m);
   return m;
 }

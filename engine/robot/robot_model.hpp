@@ -64,6 +64,7 @@ struct RobotModel {
   Pose X_C0 = Pose::Identity();  ///< base frame {0} in the controller's coordinate system
   std::string ik;                 ///< name of the model's closed-form inverse kinematics
   std::vector<std::string> dialects;
+  int dialects_line = 0;  ///< where DIALECTS stands in `source` (its last line if it has none)
   std::vector<LinkGeometry> links;
   /// The model's inverse kinematics for straight-line moves, attached by the robot library
   /// (robots/) when it loads a model whose `IK` it knows; null otherwise.

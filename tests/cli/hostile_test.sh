@@ -91,10 +91,10 @@ case $case_name in
     [ ! -e "$tmp/ok.json" ] || fail "ok.json was written though r.html could not be"
     ;;
   clearance_not_finite)
-    for v in inf nan 1e308 -1; do
+    for v in inf nan 1e308 -1 1e6 1001; do
       run vet "$cell" "$prog" --clearance "$v"
       [ "$rc" -eq 2 ] || fail "--clearance $v: exit $rc: $err"
-      [[ $err == "olp: --clearance: expected a distance in 0..1e6 mm, got "* ]] \
+      [[ $err == "olp: --clearance: expected a value in 0..1000 mm, got "* ]] \
         || fail "--clearance $v: $err"
     done
     ;;
@@ -202,6 +202,100 @@ Run 'olp --help' for usage."
         done
       done
     done
+    ;;
+  physical_ranges)
+    # A mass, a joint speed or a time outside its range is refused at its line, before the
+    # physics divides by it (1e-310 kg aborted in the collision library) or a move takes
+    # longer than a double's seconds count (vmax 1e-9: a cycle time of inf).
+    for v in 1e-310 0 2e4; do
+      c=$(cell_with "s/^2 free friction 0.5$/2 free mass $v friction 0.5/")
+      for cmd in vet "export --dialect movemaster"; do
+        # shellcheck disable=SC2086
+        run $cmd "$c" "$prog"
+        expect 2 "olp: $c:$(line_of '^2 free mass' "$c"): OBJECT PHYSICS: mass: expected a value in 0.0001..10000 kg, got $v"
+      done
+    done
+    c=$(cell_with "s/^2 free friction 0.5$/2 free friction 1e300/")
+    run info "$c"
+    expect 2 "olp: $c:$(line_of '^2 free friction' "$c"): OBJECT PHYSICS: friction: expected a value in 0..10, got 1e300"
+    c=$(cell_with "s/^clearance 5$/tolerance 1e-300/")
+    run info "$c"
+    expect 2 "olp: $c:$(line_of '^tolerance' "$c"): CHECKS: tolerance: expected a value in 0.001..100 mm, got 1e-300"
+    mkdir -p "$tmp/m"
+    sed 's/^1 RVM1$/1 m\/slow.robot/' "$cell" >"$tmp/m.olp"
+    for v in 1e-9 1e-7 1e-100 1e-310; do
+      awk -v v="$v" '/^JOINTS/{ s = 1; print; next } /^[A-Z]/{ s = 0 } s && $1 == 2 { $9 = v } { print }' \
+        "$root/robots/rvm1/rvm1.robot" >"$tmp/m/slow.robot"
+      n=$(awk '/^JOINTS/{ s = 1; next } s && $1 == 2 { print NR; exit }' "$tmp/m/slow.robot")
+      for cmd in path vet; do
+        run "$cmd" "$tmp/m.olp" "$prog"
+        expect 2 "olp: $tmp/m.olp:$(line_of '^1 m/slow.robot' "$tmp/m.olp"): ROBOT MODELS: robot model 'm/slow.robot': $tmp/m/slow.robot:$n: JOINTS: vmax: expected a value in 0.1..10000 deg/s or mm/s, got $v"
+      done
+    done
+    for key in high low; do
+      sed "s/^$key .*/$key 1e-300/" "$root/robots/rvm1/rvm1.robot" >"$tmp/m/slow.robot"
+      run path "$tmp/m.olp" "$prog"
+      [[ $err == *"slow.robot:$(line_of "^$key " "$tmp/m/slow.robot"): ACCELERATION: $key: expected a value in 0.001..60 s, got 1e-300" ]] \
+        || fail "$key: exit $rc: $err"
+    done
+    ;;
+  fifo_inputs)
+    # A FIFO named as the cell, the program or a robot model is refused, never waited on.
+    mkfifo "$tmp/cell.olp" "$tmp/prog.pts" "$tmp/m.robot"
+    for args in "info $tmp/cell.olp" "vet $tmp/cell.olp $prog" "vet $cell $tmp/prog.pts" \
+                "path $cell $tmp/prog.pts"; do
+      # shellcheck disable=SC2086
+      out=$(timeout 10 "$olp" $args 2>&1); rc=$?
+      [ "$rc" -eq 2 ] || fail "$args: exit $rc (124: it hung): $out"
+      [[ $out == "olp: $tmp/"*": cannot read the file: not a regular file" ]] || fail "$args: $out"
+    done
+    sed 's/^1 RVM1$/1 m.robot/' "$cell" >"$tmp/c.olp"
+    out=$(timeout 10 "$olp" info "$tmp/c.olp" 2>&1); rc=$?
+    [ "$rc" -eq 2 ] || fail "robot model: exit $rc (124: it hung): $out"
+    [ "$out" = "olp: $tmp/c.olp:$(line_of '^1 m.robot' "$tmp/c.olp"): ROBOT MODELS: robot model 'm.robot': $tmp/m.robot: cannot read the file: not a regular file" ] \
+      || fail "robot model: $out"
+    ;;
+  nul_in_a_word)
+    # A NUL is an error where it is read; it never cuts a message short.
+    mkdir -p "$tmp/m"
+    sed 's/^1 RVM1$/1 m\/nul.robot/' "$cell" >"$tmp/m.olp"
+    sed 's/^rvm1-basic/rv\x00m1-basic/' "$root/robots/rvm1/rvm1.robot" >"$tmp/m/nul.robot"
+    run export "$tmp/m.olp" "$prog" --dialect rvm1-basic
+    expect 2 "olp: $tmp/m.olp:$(line_of '^1 m/nul.robot' "$tmp/m.olp"): ROBOT MODELS: robot model 'm/nul.robot': $tmp/m/nul.robot:$(grep -an '^rv' "$tmp/m/nul.robot" | cut -d: -f1): a NUL byte at column 3"
+    # A model without dialects: the message names the model's file and its last line.
+    awk '/^DIALECTS/{ s = 1; next } /^[A-Z]/{ s = 0 } !s' "$root/robots/rvm1/rvm1.robot" >"$tmp/m/nul.robot"
+    run export "$tmp/m.olp" "$prog" --dialect rvm1-basic --no-physics
+    expect 2 "olp: $tmp/m/nul.robot:$(grep -c '' "$tmp/m/nul.robot"): model RVM1 has no dialect 'rvm1-basic' (it has: none)"
+    ;;
+  long_token)
+    # A megabyte-long word is quoted by its first 80 characters.
+    long=$(head -c 1000000 /dev/zero | tr '\0' 'x')
+    c=$(cell_with "s/^1 flat 1$/1 $long 1/")
+    run info "$c"
+    expect 2 "olp: $c:$(line_of "^1 x" "$c"): OBJECT ATTRIBUTES: expected flat, smooth, wire or box, got '${long:0:80}...'"
+    c=$(cell_with "s/^clearance 5$/clearance 5$long/")
+    run info "$c"
+    expect 2 "olp: $c:$(line_of "^clearance" "$c"): CHECKS: clearance: expected a number, got '5${long:0:79}...'"
+    ;;
+  not_utf8)
+    # Bytes that are not UTF-8 in a name are refused where they stand; a file name that is not
+    # UTF-8 is written into JSON and HTML with replacement characters, never a crash.
+    mkdir -p "$tmp/m"
+    sed 's/^1 RVM1$/1 m\/bad.robot/' "$cell" >"$tmp/m.olp"
+    sed 's/^RVM1$/RV\xffM1/' "$root/robots/rvm1/rvm1.robot" >"$tmp/m/bad.robot"
+    run path "$tmp/m.olp" "$prog" --json
+    expect 2 "olp: $tmp/m.olp:$(line_of '^1 m/bad.robot' "$tmp/m.olp"): ROBOT MODELS: robot model 'm/bad.robot': $tmp/m/bad.robot:$(grep -an '^RV' "$tmp/m/bad.robot" | cut -d: -f1): a byte that is not UTF-8 text (0xff) at column 3"
+    odd=$(printf '%s/c\xff.olp' "$tmp")
+    cp "$cell" "$odd"
+    run path "$odd" "$prog" --json
+    [ "$rc" -eq 0 ] || fail "path --json: exit $rc: $err"
+    python3 -c 'import json,sys; j = json.load(sys.stdin); assert j["cell"].endswith("/c\ufffd.olp"), j["cell"]' <<<"$out" \
+      || fail "path --json: $(head -c 300 <<<"$out")"
+    run vet "$odd" "$prog" --no-physics --json "$tmp/r.json" --html "$tmp/r.html"
+    [ "$rc" -eq 0 ] || fail "vet: exit $rc: $err"
+    python3 -c 'import json,sys; j = json.load(open(sys.argv[1])); assert j["cell"].endswith("/c\ufffd.olp"), j["cell"]' "$tmp/r.json" \
+      || fail "vet --json: $(head -c 300 "$tmp/r.json")"
+    python3 -c 'import sys; open(sys.argv[1], encoding="utf-8").read()' "$tmp/r.html" || fail "the page is not UTF-8"
     ;;
   *)
     fail "no such case '$case_name'"

@@ -183,6 +183,34 @@ TEST(SectionGrammar, RecordBeforeAnyHeaderIsAnError) {
   EXPECT_EQ(errorOf("CAMERA 3 4\n"), "test.olp:1: expected a section header before 'CAMERA'");
 }
 
+TEST(SectionGrammar, NulAndBytesThatAreNotUtf8AreErrorsWhereTheyStand) {
+  using namespace std::string_literals;
+  EXPECT_EQ(errorOf("ROBOT NAME\nrv\0m1\n"s), "test.olp:2: a NUL byte at column 3");
+  EXPECT_EQ(errorOf("JOINTS\n# \0 in a comment\n"s), "test.olp:2: a NUL byte at column 3");
+  EXPECT_EQ(errorOf("ROBOT NAME\nR\xffM1\n"), "test.olp:2: a byte that is not UTF-8 text (0xff) at column 2");
+  EXPECT_EQ(errorOf("JOINTS\nwaist\xc3\n"), "test.olp:2: a byte that is not UTF-8 text (0xc3) at column 6");
+  // Well-formed UTF-8 is taken.
+  EXPECT_EQ(errorOf("ROBOT NAME\nR\xc3\xa9M1 # \xe2\x82\xac\n"), "(no error)");
+}
+
+TEST(Utf8, InvalidAt) {
+  EXPECT_EQ(invalidUtf8At("plain"), std::nullopt);
+  EXPECT_EQ(invalidUtf8At("\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80"), std::nullopt);
+  EXPECT_EQ(invalidUtf8At("ab\x80"), 2u);          // a stray continuation byte
+  EXPECT_EQ(invalidUtf8At("a\xc0\xaf"), 1u);      // overlong
+  EXPECT_EQ(invalidUtf8At("\xed\xa0\x80"), 0u);  // a surrogate
+  EXPECT_EQ(invalidUtf8At("\xf4\x90\x80\x80"), 0u);  // beyond U+10FFFF
+  EXPECT_EQ(invalidUtf8At("x\xe2\x82"), 1u);      // cut short
+}
+
+TEST(Clipped, AtMostEightyCharactersThenDots) {
+  EXPECT_EQ(clipped("short"), "short");
+  EXPECT_EQ(clipped(std::string(80, 'a')), std::string(80, 'a'));
+  EXPECT_EQ(clipped(std::string(1 << 20, 'a')), std::string(80, 'a') + "...");
+  // Never half a character: the cut backs up to the start of the one it would split.
+  EXPECT_EQ(clipped(std::string(79, 'a') + "\xc3\xa9" + "zz"), std::string(79, 'a') + "...");
+}
+
 TEST(SectionGrammar, OnlyKnownNamesAreHeaders) {
   // A one-word record of upper-case letters (a model named TINY) in a section that takes one.
   const SectionFile f = parse("ROBOT NAME\nTINY\nJOINTS\n1 2\n");
@@ -246,6 +274,17 @@ std::string failureOf(const std::function<void()>& f) {
     return e.what();
   }
   return "(no error)";
+}
+
+TEST(Record, InRangeAndLongTokens) {
+  const Record r = recordOf("JOINTS\n1e-9 0.5 x" + std::string(1 << 20, '9') + "\n");
+  EXPECT_EQ(r.inRange(1, "vmax", ranges::kJointSpeed), 0.5);
+  EXPECT_EQ(failureOf([&] { r.inRange(0, "vmax", ranges::kJointSpeed); }),
+            "cells/pallet.olp:2: JOINTS: vmax: expected a value in 0.1..10000 deg/s or mm/s, got 1e-9");
+  // A megabyte-long token is quoted by its first 80 characters.
+  EXPECT_EQ(failureOf([&] { r.number(2, "vmax"); }),
+            "cells/pallet.olp:2: JOINTS: vmax: expected a number, got 'x" + std::string(79, '9') +
+                "...'");
 }
 
 TEST(Record, ExpectFieldsMessage) {
@@ -319,6 +358,16 @@ TEST_F(TextFiles, WriteIntoMissingFolderFails) {
   EXPECT_EQ(failureOf([&] { writeFileAtomically(p, "x"); }),
             p.string() + ": cannot write the file (No such file or directory)");
   EXPECT_FALSE(std::filesystem::exists(p));
+}
+
+TEST_F(TextFiles, ReadsOnlyRegularFilesAndNeverWaitsOnAFifo) {
+  const auto fifo = dir_ / "cell.olp";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // Opening a FIFO that no one writes would block: it is refused before anything is read.
+  EXPECT_EQ(failureOf([&] { readTextFile(fifo); }),
+            fifo.string() + ": cannot read the file: not a regular file");
+  EXPECT_EQ(failureOf([&] { readTextFile("/dev/zero"); }),
+            "/dev/zero: cannot read the file: not a regular file");
 }
 
 TEST_F(TextFiles, ReadAFolderIsAnError) {
