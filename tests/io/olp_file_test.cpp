@@ -480,6 +480,8 @@ TEST_F(CellFile, WriterRefusesWhatNoFileCanHold) {
   EXPECT_THROW(writeCell(c), std::invalid_argument);
 }
 
+using namespace std::string_literals;
+
 struct BrokenCell {
   const char* what;
   std::string text;
@@ -540,8 +542,7 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCell{"far_robot", kRobot + "ROBOT POSITIONS\n1 BS 0 0 1e7 0 0 0\n",
                    "bad.olp:4: ROBOT POSITIONS: z: expected a value within -1e6..1e6, got 1e7"},
         BrokenCell{"huge_clearance", "CHECKS\nclearance 1e300\n",
-                   "bad.olp:2: CHECKS: clearance: expected a value within -1e6..1e6, got "
-                   "1e300"},
+                   "bad.olp:2: CHECKS: clearance: expected a value in 0..1000 mm, got 1e300"},
         BrokenCell{"byu_index_most_negative", "OBJECT GEOMETRY\n1 minint.byu\n",
                    "bad.olp:2: OBJECT GEOMETRY: mesh file 'minint.byu': {dir}/minint.byu:4: "
                    "polygon 1: vertex index 9223372036854775808 out of range 1..3"},
@@ -698,9 +699,15 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCell{"physics_kind", kBox + "OBJECT PHYSICS\n1 loose\n",
                    "bad.olp:4: OBJECT PHYSICS: expected fixed or free, got 'loose'"},
         BrokenCell{"physics_mass", kBox + "OBJECT PHYSICS\n1 free mass 0\n",
-                   "bad.olp:4: OBJECT PHYSICS: mass must be positive, got 0"},
+                   "bad.olp:4: OBJECT PHYSICS: mass: expected a value in 0.0001..10000 kg, got 0"},
+        BrokenCell{"physics_mass_subnormal", kBox + "OBJECT PHYSICS\n1 free mass 1e-310 friction 0.5\n",
+                   "bad.olp:4: OBJECT PHYSICS: mass: expected a value in 0.0001..10000 kg, got 1e-310"},
+        BrokenCell{"physics_mass_huge", kBox + "OBJECT PHYSICS\n1 free mass 1e300\n",
+                   "bad.olp:4: OBJECT PHYSICS: mass: expected a value in 0.0001..10000 kg, got 1e300"},
         BrokenCell{"physics_friction", kBox + "OBJECT PHYSICS\n1 free friction -1\n",
-                   "bad.olp:4: OBJECT PHYSICS: friction must not be negative, got -1"},
+                   "bad.olp:4: OBJECT PHYSICS: friction: expected a value in 0..10, got -1"},
+        BrokenCell{"physics_friction_huge", kBox + "OBJECT PHYSICS\n1 free friction 1e300\n",
+                   "bad.olp:4: OBJECT PHYSICS: friction: expected a value in 0..10, got 1e300"},
         BrokenCell{"physics_keyword", kBox + "OBJECT PHYSICS\n1 free weight 2\n",
                    "bad.olp:4: OBJECT PHYSICS: expected mass KG or friction MU, got 'weight'"},
         BrokenCell{"physics_missing_value", kBox + "OBJECT PHYSICS\n1 free mass\n",
@@ -735,7 +742,23 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCell{"checks_duplicate", "CHECKS\nclearance 3\nclearance 4\n",
                    "bad.olp:3: CHECKS: duplicate 'clearance' (first on line 2)"},
         BrokenCell{"checks_tolerance", "CHECKS\ntolerance 0\n",
-                   "bad.olp:2: CHECKS: tolerance must be positive, got 0"},
+                   "bad.olp:2: CHECKS: tolerance: expected a value in 0.001..100 mm, got 0"},
+        BrokenCell{"checks_tolerance_tiny", "CHECKS\ntolerance 1e-300\n",
+                   "bad.olp:2: CHECKS: tolerance: expected a value in 0.001..100 mm, got 1e-300"},
+        BrokenCell{"checks_clearance_beyond_range", "CHECKS\nclearance 1e6\n",
+                   "bad.olp:2: CHECKS: clearance: expected a value in 0..1000 mm, got 1e6"},
+        BrokenCell{"checks_grasp_tolerance_huge", "CHECKS\ngrasp_tolerance 1e5\n",
+                   "bad.olp:2: CHECKS: grasp_tolerance: expected a value in 0..100 mm, got 1e5"},
+        BrokenCell{"checks_settle_angle", "CHECKS\nsettle 2 720\n",
+                   "bad.olp:2: CHECKS: settle DEG: expected a value in 0..180 deg, got 720"},
+        BrokenCell{"nul_in_a_word", "OBJECT GEOMETRY\n1 box 1 1 1\nOBJECT NAMES\n1 blo\0ck\n"s,
+                   "bad.olp:4: a NUL byte at column 6"},
+        BrokenCell{"name_not_utf8", "OBJECT GEOMETRY\n1 box 1 1 1\nOBJECT NAMES\n1 bl\xe9ck\n",
+                   "bad.olp:4: a byte that is not UTF-8 text (0xe9) at column 5"},
+        BrokenCell{"long_token", "OBJECT GEOMETRY\n1 box 1 1 1\nOBJECT ATTRIBUTES\n1 " +
+                                      std::string(100000, 'w') + "\n",
+                   "bad.olp:4: OBJECT ATTRIBUTES: expected flat, smooth, wire or box, got '" +
+                       std::string(80, 'w') + "...'"},
         BrokenCell{"checks_allow_fields", "CHECKS\nallow a\n",
                    "bad.olp:2: CHECKS: expected 3 fields (allow A B), got 2"}),
     [](const ::testing::TestParamInfo<BrokenCell>& info) { return std::string(info.param.what); });

@@ -226,6 +226,13 @@ INSTANTIATE_TEST_SUITE_P(
                       "OBJECT STATUS)"},
         BrokenProgram{"missing_joint_angles", kOs + "1 1 0 0\n",
                       "bad.pts:2: missing section JOINT ANGLES"},
+        BrokenProgram{"nul_in_a_field", kJa + std::string("1 1 0 9 1 0 0\0 0 0 0 0 0\n", 25),
+                      "bad.pts:2: a NUL byte at column 14"},
+        BrokenProgram{"not_utf8", kJa + "1 1 0 9 1 0 0 0 0 0 0 0 # caf\xe9\n",
+                      "bad.pts:2: a byte that is not UTF-8 text (0xe9) at column 30"},
+        BrokenProgram{"long_token", kJa + "1 1 0 9 1 " + std::string(200000, '7') + "x 0 0 0 0 0 0\n",
+                      "bad.pts:2: JOINT ANGLES: j1: expected a number, got '" +
+                          std::string(80, '7') + "...'"},
         // Joint values far beyond any joint's travel: `olp path` reported no motion at 1e308
         // and ran out of memory at 1e15.
         BrokenProgram{"huge_joint", kJa + "1 1 0 9 1 1e308 0 0 0 0 0 0\n",

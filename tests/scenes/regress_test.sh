@@ -112,4 +112,53 @@ grep -q 'near-miss/expect.json: verdict: expected "pass", "warn" or "fail", got 
 mkdir "$tmp/empty"
 "$olp" regress "$tmp/empty" >/dev/null 2>&1; rc=$?
 [ "$rc" -eq 2 ] || fail "exit $rc for a folder without scenes, expected 2"
+# Each scene in a process of its own: one that does not load, one that hangs and one that
+# aborts each fail with their reason, the others still pass, and the JUnit file is written.
+# Folders that look like scenes and are not one are reported, never skipped.
+mkdir -p "$tmp/h"
+for name in slow hang abort ok; do cp -r "$scenes/faults/near-miss" "$tmp/h/$name"; done
+# A joint speed of 1e-9 deg/s: before it was refused, `vet` never finished on it.
+awk '/^JOINTS/{ s = 1; print; next } /^[A-Z]/{ s = 0 } s && $1 == 2 { $9 = "1e-9" } { print }' \
+  "$scenes/../robots/rvm1/rvm1.robot" >"$tmp/h/slow/slow.robot"
+sed -i 's/^1 RVM1$/1 slow.robot/' "$tmp/h/slow/"*.olp
+echo hang >"$tmp/h/hang/fault"
+echo abort >"$tmp/h/abort/fault"
+mkdir "$tmp/h/no-program" "$tmp/h/dangling" "$tmp/h/two-cells" "$tmp/h/loop"
+cp "$tmp/h/ok/"*.olp "$tmp/h/ok/expect.json" "$tmp/h/no-program/"
+cp "$tmp/h/ok/"*.olp "$tmp/h/ok/expect.json" "$tmp/h/dangling/"
+ln -s gone.pts "$tmp/h/dangling/p.pts"
+cp "$tmp/h/ok/"* "$tmp/h/two-cells/"
+cp "$tmp/h/ok/"*.olp "$tmp/h/two-cells/other.olp"
+cp "$tmp/h/ok/"*.pts "$tmp/h/ok/expect.json" "$tmp/h/loop/"
+ln -s c.olp "$tmp/h/loop/c.olp"
+start=$(date +%s)
+out=$(OLP_TEST_FAULT_FILE=fault timeout 120 "$olp" regress "$tmp/h" --timeout 5 --junit "$tmp/h.xml" 2>&1); rc=$?
+[ "$rc" -eq 1 ] || fail "exit $rc with broken scenes, expected 1: $out"
+[ $(( $(date +%s) - start )) -lt 60 ] || fail "the hanging scene was not stopped after 5 s"
+grep -q "^FAIL .*/slow: .*slow.robot:[0-9]*: JOINTS: vmax: expected a value in 0.1..10000 deg/s or mm/s, got 1e-9$" <<<"$out" \
+  || fail "no FAIL line for the slow scene: $out"
+grep -q '^FAIL .*/hang: timed out after 5 s (--timeout)$' <<<"$out" || fail "no FAIL line for the hang: $out"
+grep -q "^FAIL .*/abort: the scene's process ended on signal 6 (Aborted)$" <<<"$out" \
+  || fail "no FAIL line for the abort: $out"
+grep -q '^PASS .*/ok  (verdict warn, 1 finding, ' <<<"$out" || fail "the good scene did not pass: $out"
+grep -q '^FAIL .*/no-program: no program (.pts file)$' <<<"$out" || fail "no-program: $out"
+grep -q '^FAIL .*/dangling: .*/dangling/p.pts: a dangling symbolic link$' <<<"$out" || fail "dangling: $out"
+grep -q '^FAIL .*/two-cells: 2 cells (.*), expected one$' <<<"$out" || fail "two-cells: $out"
+grep -q '^FAIL .*/loop: .*/loop/c.olp: cannot be read (Too many levels of symbolic links)$' <<<"$out" \
+  || fail "a cell linked to itself: $out"
+[ "$(tail -n 1 <<<"$out")" = "1 passed, 7 failed" ] || fail "summary: $out"
+counts=$(junit_counts "$tmp/h.xml") || fail "bad JUnit XML"
+[ "$counts" = "8 7 abort dangling hang loop no-program slow two-cells" ] || fail "JUnit counts '$counts'"
+"$olp" regress "$tmp/h" --timeout 0 >/dev/null 2>&1; rc=$?
+[ "$rc" -eq 2 ] || fail "--timeout 0: exit $rc, expected 2"
+
+# The outputs are all or none: a JUnit file that cannot be written leaves every expect.json.
+python3 - "$tmp/h/ok/expect.json" <<'PY'
+import json, sys
+e = json.load(open(sys.argv[1])); e["verdict"] = "pass"; json.dump(e, open(sys.argv[1], "w"))
+PY
+cp "$tmp/h/ok/expect.json" "$tmp/ok-before.json"
+out=$("$olp" regress "$tmp/h/ok" --update --junit "$tmp/no/such/j.xml" 2>&1); rc=$?
+[ "$rc" -eq 2 ] || fail "exit $rc with an unwritable JUnit file, expected 2: $out"
+cmp -s "$tmp/h/ok/expect.json" "$tmp/ok-before.json" || fail "expect.json was rewritten though the JUnit file could not be"
 echo ok
