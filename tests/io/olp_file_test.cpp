@@ -753,7 +753,7 @@ INSTANTIATE_TEST_SUITE_P(
                    "bad.olp:2: CHECKS: settle DEG: expected a value in 0..180 deg, got 720"},
         BrokenCell{"nul_in_a_word", "OBJECT GEOMETRY\n1 box 1 1 1\nOBJECT NAMES\n1 blo\0ck\n"s,
                    "bad.olp:4: a NUL byte at column 6"},
-        BrokenCell{"name_not_utf8", "OBJECT GEOMETRY\n1 box 1 1 1\nOBJECT NAMES\n1 bl\xe9ck\n",
+        BrokenCell{"name_not_utf8", "OBJECT GEOMETRY\n1 box 1 1 1\nOBJECT NAMES\n1 bl\xe9" "ck\n",
                    "bad.olp:4: a byte that is not UTF-8 text (0xe9) at column 5"},
         BrokenCell{"long_token", "OBJECT GEOMETRY\n1 box 1 1 1\nOBJECT ATTRIBUTES\n1 " +
                                       std::string(100000, 'w') + "\n",
