@@ -44,7 +44,7 @@ Command addFk(CLI::App& parent) {
               j["controller"] = {{"x", c.x}, {"y", c.y}, {"z", c.z}, {"pitch", c.pitch},
                                  {"roll", c.roll}};
               j["tool_pose"] = poseJson(X_0T);
-              std::cout << j.dump(2) << "\n";
+              std::cout << jsonText(j, 2) << "\n";
             } else {
               fmt::print("robot: {}\n", m.name);
               fmt::print("joints: {}\n", joinFixed(q, 1));

@@ -39,7 +39,7 @@ Command addIk(CLI::App& parent) {
                                           {"in_range", s.in_range},
                                           {"branch", s.branch}});
               if (!ik.unreachable.empty()) j["unreachable"] = ik.unreachable;
-              std::cout << j.dump(2) << "\n";
+              std::cout << jsonText(j, 2) << "\n";
             } else {
               fmt::print("robot: {}\n", m.name);
               fmt::print("pose (X, Y, Z, P, R): {}\n", joinFixed(v, 1));

@@ -60,7 +60,7 @@ Command addInfo(CLI::App& parent) {
                              {"grasp_tolerance", c.checks.grasp_tolerance},
                              {"settle", {c.checks.settle_mm, c.checks.settle_deg}},
                              {"physics", c.checks.physics}};
-              std::cout << j.dump(2) << "\n";
+              std::cout << jsonText(j, 2) << "\n";
               return kOk;
             }
             fmt::print("cell: {}\n", o->cell);

@@ -72,7 +72,7 @@ Command addPath(CLI::App& parent) {
                                                   "olp path: " + o->program + " in " + o->cell));
 
             if (o->json) {
-              std::cout << pathJson(path, prog, m, o->cell, o->program).dump(2) << "\n";
+              std::cout << jsonText(pathJson(path, prog, m, o->cell, o->program), 2) << "\n";
               return kOk;
             }
             fmt::print("cell: {}\nprogram: {} ({} points, {} segments)\nrobot: {}\n", o->cell,

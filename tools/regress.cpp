@@ -418,8 +418,7 @@ Command addRegress(CLI::App& parent) {
                 testFault(*s);
                 out = runSceneHere(*s);
               }
-              std::cout << outcomeJson(out).dump(-1, ' ', false,
-                                                 nlohmann::json::error_handler_t::replace)
+              std::cout << jsonText(outcomeJson(out))
                         << "\n";
               return kOk;
             }

@@ -552,7 +552,15 @@ footer { margin-top: 2em; color: #777; font-size: 0.85em; }
 
 }  // namespace
 
-std::string htmlEscape(std::string_view s) {
+std::string htmlEscape(std::string_view text) {
+  // Bytes that are not UTF-8 (a file name of Latin-1 bytes) become U+FFFD, as in the JSON.
+  std::string s;
+  while (const auto bad = invalidUtf8At(text)) {
+    s.append(text.substr(0, *bad));
+    s += "\xEF\xBF\xBD";
+    text.remove_prefix(*bad + 1);
+  }
+  s.append(text);
   std::string out;
   out.reserve(s.size());
   for (char ch : s) {

@@ -87,7 +87,11 @@ std::string reportJson(const Report& r) {
   j["stats"] = {{"distance_queries", r.distance_queries},
                 {"pairs_swept", r.pairs_swept},
                 {"elapsed_ms", std::round(r.elapsed_ms * 10) / 10}};
-  return j.dump(2) + "\n";
+  return jsonText(j, 2) + "\n";
+}
+
+std::string jsonText(const nlohmann::json& j, int indent) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string reportText(const Report& r) {

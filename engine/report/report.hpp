@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "engine/core/names.hpp"
 #include "engine/core/pose.hpp"
 
@@ -141,6 +143,11 @@ struct Report {
 
 /// The JSON report of docs/report.md ("JSON"), as text (two-space indentation).
 std::string reportJson(const Report& r);
+
+/// JSON text as every writer of JSON writes it (`indent` as nlohmann's dump: -1 for one line):
+/// strings that are not UTF-8 (a file name of Latin-1 bytes) have each bad byte replaced by
+/// U+FFFD, so that a name never stops a report from being written.
+std::string jsonText(const nlohmann::json& j, int indent = -1);
 /// The report for people.
 std::string reportText(const Report& r);
 

@@ -14,7 +14,7 @@ namespace {
 // JSON text safe inside a <script> element and a CDATA section: '<', '>' and '&' occur only
 // within strings there, where their \u escapes mean the same.
 std::string scriptJson(const nlohmann::json& j) {
-  const std::string s = j.dump();
+  const std::string s = jsonText(j);
   std::string out;
   out.reserve(s.size() + 64);
   for (char c : s) {

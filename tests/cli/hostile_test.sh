@@ -261,7 +261,7 @@ Run 'olp --help' for usage."
     sed 's/^1 RVM1$/1 m\/nul.robot/' "$cell" >"$tmp/m.olp"
     sed 's/^rvm1-basic/rv\x00m1-basic/' "$root/robots/rvm1/rvm1.robot" >"$tmp/m/nul.robot"
     run export "$tmp/m.olp" "$prog" --dialect rvm1-basic
-    expect 2 "olp: $tmp/m.olp:$(line_of '^1 m/nul.robot' "$tmp/m.olp"): ROBOT MODELS: robot model 'm/nul.robot': $tmp/m/nul.robot:$(grep -an '^rv' "$tmp/m/nul.robot" | cut -d: -f1): a NUL byte at column 3"
+    expect 2 "olp: $tmp/m.olp:$(line_of '^1 m/nul.robot' "$tmp/m.olp"): ROBOT MODELS: robot model 'm/nul.robot': $tmp/m/nul.robot:$(( $(grep -an '^DIALECTS' "$tmp/m/nul.robot" | cut -d: -f1) + 1 )): a NUL byte at column 3"
     # A model without dialects: the message names the model's file and its last line.
     awk '/^DIALECTS/{ s = 1; next } /^[A-Z]/{ s = 0 } !s' "$root/robots/rvm1/rvm1.robot" >"$tmp/m/nul.robot"
     run export "$tmp/m.olp" "$prog" --dialect rvm1-basic --no-physics
@@ -269,13 +269,18 @@ Run 'olp --help' for usage."
     ;;
   long_token)
     # A megabyte-long word is quoted by its first 80 characters.
-    long=$(head -c 1000000 /dev/zero | tr '\0' 'x')
-    c=$(cell_with "s/^1 flat 1$/1 $long 1/")
+    long=$(printf 'x%.0s' {1..80})
+    c=$tmp/long.olp
+    python3 - "$cell" "$c" <<'PY'
+import sys
+text = open(sys.argv[1]).read().replace("\n1 flat 1\n", "\n1 " + "x" * 1000000 + " 1\n")
+open(sys.argv[2], "w").write(text.replace("\nclearance 5", "\nclearance 5" + "x" * 1000000))
+PY
     run info "$c"
-    expect 2 "olp: $c:$(line_of "^1 x" "$c"): OBJECT ATTRIBUTES: expected flat, smooth, wire or box, got '${long:0:80}...'"
-    c=$(cell_with "s/^clearance 5$/clearance 5$long/")
+    expect 2 "olp: $c:$(line_of '^clearance' "$c"): CHECKS: clearance: expected a number, got '5${long:0:79}...'"
+    sed -i 's/^clearance 5x*$/clearance 5/' "$c"
     run info "$c"
-    expect 2 "olp: $c:$(line_of "^clearance" "$c"): CHECKS: clearance: expected a number, got '5${long:0:79}...'"
+    expect 2 "olp: $c:$(grep -n '^1 x' "$c" | cut -d: -f1): OBJECT ATTRIBUTES: expected flat, smooth, wire or box, got '$long...'"
     ;;
   not_utf8)
     # Bytes that are not UTF-8 in a name are refused where they stand; a file name that is not
