@@ -567,6 +567,12 @@ DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, 
   const Geometry::Impl& gb = b.impl();
   if (ga.kind == Geometry::Kind::HalfSpace && gb.kind == Geometry::Kind::HalfSpace)
     unsupported(a, b);
+  // libccd asserts (and aborts the program) on a simplex of NaN or of points far beyond any
+  // workcell: such a pose is a broken invariant upstream, reported as one, never an abort.
+  for (const Pose* X : {&X_SA, &X_SB})
+    if (!X->matrix().allFinite() || X->translation().cwiseAbs().maxCoeff() > kMaxPoseMagnitude)
+      throw std::logic_error("collision: a pose that is not finite or lies beyond 1e9 mm, between " +
+                             a.describe() + " and " + b.describe());
   if (gb.kind == Geometry::Kind::HalfSpace)
     return halfSpaceDistance(ga, X_SA, X_SB, signed_distance);
   if (ga.kind == Geometry::Kind::HalfSpace) {

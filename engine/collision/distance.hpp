@@ -68,10 +68,15 @@ struct DistanceResult {
   bool penetration_exact = true;
 };
 
+/// mm: the farthest a pose given to distance() may lie from the origin (a workcell's
+/// coordinates lie within 1e6; physics can carry a falling part beyond them, not this far).
+constexpr double kMaxPoseMagnitude = 1e9;
+
 /// The distance between geometry A placed at X_SA and B placed at X_SB, both in {S}.
 /// With `signed_distance` false a penetrating pair reports distance 0 and skips the
-/// depth computation. Throws std::logic_error for a pair it cannot measure (two half-spaces),
-/// never a silently huge distance.
+/// depth computation. Throws std::logic_error for a pair it cannot measure (two half-spaces, a
+/// pose that is not finite or lies beyond kMaxPoseMagnitude), never a silently huge distance
+/// nor an abort in the collision library.
 DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, const Pose& X_SB,
                         bool signed_distance = true);
 

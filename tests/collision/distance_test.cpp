@@ -332,6 +332,19 @@ TEST(CollisionDistance, FloorIsExactForPrimitivesAndMeshes) {
   EXPECT_THROW(distance(floor, X_SF, floor, Pose::Identity()), std::logic_error);
 }
 
+TEST(CollisionDistance, APoseThatIsNotFiniteIsAnErrorNotAnAbort) {
+  // libccd asserted "A is not in region 1" (SIGABRT) on such poses, from physics gone wrong.
+  const Geometry box = Geometry::fromShape(Shape::makeBox(30, 30, 30));
+  const Geometry cyl = Geometry::fromShape(Shape::makeCylinder(10, 40));
+  Pose nan = Pose::Identity();
+  nan.translation() = Vec3(std::nan(""), 0, 0);
+  Pose far = Pose::Identity();
+  far.translation() = Vec3(0, 0, 1e300);
+  EXPECT_THROW(distance(box, nan, cyl, Pose::Identity()), std::logic_error);
+  EXPECT_THROW(distance(box, Pose::Identity(), cyl, far), std::logic_error);
+  EXPECT_THROW(distance(box, far, box, Pose::Identity()), std::logic_error);
+}
+
 TEST(CollisionDistance, BoxMeshMeasuresLikeTheBoxPrimitive) {
   std::mt19937 rng(99);
   int checked = 0;
