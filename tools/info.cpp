@@ -74,7 +74,7 @@ Command addInfo(CLI::App& parent) {
                              {"tip", c.checks.tip_deg},
                              {"physics", c.checks.physics},
                              {"allow", c.checks.allow}};
-              std::cout << j.dump(2) << "\n";
+              std::cout << jsonText(j, 2) << "\n";
               return kOk;
             }
             fmt::print("cell: {}\n", o->cell);

@@ -5,13 +5,15 @@
 #include <algorithm>
 #include <cctype>
 
+#include "engine/core/text.hpp"
+
 namespace olp {
 
 std::string objectNameProblem(const std::string& name) {
   const bool word = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
   });
-  if (!word) return fmt::format("name '{}' may hold only letters, digits, '_' and '-'", name);
+  if (!word) return fmt::format("name '{}' may hold only letters, digits, '_' and '-'", clipped(name));
   if (name == "floor") return "the name 'floor' is the floor plane's";
   return "";
 }

@@ -66,6 +66,7 @@ struct RobotModel {
   std::string ik;                 ///< name of the model's closed-form inverse kinematics
   int ik_line = 0;                ///< its line in `source` (0: no IK section)
   std::vector<std::string> dialects;
+  int dialects_line = 0;  ///< where DIALECTS stands in `source` (its last line if it has none)
   std::vector<LinkGeometry> links;
   /// The model's inverse kinematics for straight-line moves, attached by the robot library
   /// (robots/) when it loads a model whose `IK` it knows; null otherwise.

@@ -95,8 +95,9 @@ VetResult vetProgramTraced(const Cell& cell, const Program& program, const VetSe
 }
 
 void overrideClearance(VetSettings& settings, double mm, std::string_view what) {
-  if (!(mm >= 0 && mm <= kMaxMagnitude))  // the cell's own range
-    throw InputError(fmt::format("{}: expected a distance in 0..1e6 mm, got {}", what, mm));
+  if (!ranges::kClearance.contains(mm))  // the cell's own range (CHECKS clearance)
+    throw InputError(fmt::format("{}: {}, got {}", what, describe(ranges::kClearance),
+                                 formatNumber(mm)));
   settings.checks.clearance = mm;
 }
 

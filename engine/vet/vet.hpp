@@ -19,8 +19,8 @@ Report vetProgram(const Cell& cell, const Program& program, const VetSettings& s
                   const std::string& cell_name, const std::string& program_name);
 
 /// Sets the clearance of one vet (`olp vet --clearance`, the studio's vet) in place of the
-/// cell's: a distance in the cell's own range, 0..1e6 mm. Throws InputError
-/// "WHAT: expected a distance in 0..1e6 mm, got V" for any other value (NaN, infinite too).
+/// cell's: a distance in the cell's own range (ranges::kClearance). Throws InputError
+/// "WHAT: expected a value in 0..1000 mm, got V" for any other value (NaN, infinite too).
 void overrideClearance(VetSettings& settings, double mm, std::string_view what);
 
 }  // namespace olp::vet
