@@ -25,6 +25,7 @@
 #include <stdexcept>
 
 #include "engine/core/error.hpp"
+#include "engine/geometry/primitive_fit.hpp"
 
 namespace olp::collision {
 
@@ -38,6 +39,10 @@ struct Geometry::Impl {
   /// A mesh that is the closed surface of a convex solid (a BYU block, an STL hexagon): its
   /// penetration depth is measured as for a convex primitive, on its hull.
   bool convex_mesh = false;
+  /// A mesh that is a box or a cylinder (fitPrimitive): measured as that primitive, whose frame
+  /// lies at X_GP in the geometry (the mesh's) frame; `mesh` keeps its surface for pictures.
+  bool fitted = false;
+  Pose X_GP = Pose::Identity();
 };
 
 namespace {
@@ -48,13 +53,6 @@ using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
 constexpr double kFloorReach = 1e7;
 constexpr double kFloorDepth = 1e4;
 
-// Past this many vertex-plane tests a mesh is not examined for convexity (it is measured as
-// any mesh is); CAD parts of that size are seldom convex.
-constexpr double kMaxConvexityTests = 4e6;
-/// A vertex this far beyond a face's plane, times the mesh's diagonal (mm, at least 1), is on it.
-constexpr double kConvexitySlack = 1e-6;
-/// mm^2: a triangle whose edges' cross product is shorter is degenerate.
-constexpr double kDegenerateTriangle = 1e-12;
 /// A cylinder axis whose horizontal part is shorter than this (of a unit vector) is vertical.
 constexpr double kVerticalAxis = 1e-12;
 /// mm: FCL's GJK distance tolerance (its default, 1e-6, leaves micrometre errors); a distance
@@ -70,38 +68,6 @@ constexpr double kParallelSegments = 1e-12;
 constexpr double kSatEpsilon = 1e-12;
 /// The most triangle contacts FCL reports for a mesh pair whose depth is asked.
 constexpr int kMaxMeshContacts = 100000;
-
-// Whether `mesh` is the closed surface of a convex solid: every edge shared by exactly two
-// triangles, and every vertex on one side of (or on) every triangle's plane.
-bool closedConvex(const TriangleMesh& mesh) {
-  const double n_tests = static_cast<double>(mesh.triangles.size()) *
-                         static_cast<double>(mesh.vertices.size());
-  if (mesh.triangles.size() < 4 || n_tests > kMaxConvexityTests) return false;
-  std::map<std::pair<int, int>, int> edges;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
-      ++edges[{std::min(a, b), std::max(a, b)}];
-    }
-  for (const auto& [e, n] : edges)
-    if (n != 2) return false;
-  const double eps = kConvexitySlack * std::max(1.0, meshBounds(mesh).diagonal().norm());  // mm
-  for (const auto& t : mesh.triangles) {
-    const Vec3& a = mesh.vertices[static_cast<size_t>(t[0])];
-    const Vec3 n = (mesh.vertices[static_cast<size_t>(t[1])] - a)
-                       .cross(mesh.vertices[static_cast<size_t>(t[2])] - a);
-    if (n.norm() < kDegenerateTriangle) return false;  // leave it to the general case
-    const Vec3 u = n.normalized();
-    bool above = false, below = false;
-    for (const Vec3& v : mesh.vertices) {
-      const double d = u.dot(v - a);
-      above = above || d > eps;
-      below = below || d < -eps;
-    }
-    if (above && below) return false;
-  }
-  return true;
-}
 
 std::shared_ptr<const Geometry::Impl> makeMesh(const TriangleMesh& mesh) {
   if (mesh.empty()) throw InputError("collision: an empty mesh has no surface to measure");
@@ -184,7 +150,19 @@ DistanceResult halfSpaceDistance(const Geometry::Impl& g, const Pose& X_SG, cons
 }  // namespace
 
 Geometry Geometry::fromShape(const Shape& shape) {
-  if (shape.kind == Shape::Kind::Mesh) return Geometry(makeMesh(shapeMesh(shape)));
+  if (shape.kind == Shape::Kind::Mesh) {
+    TriangleMesh m = shapeMesh(shape);
+    if (!m.empty())
+      if (const std::optional<FittedPrimitive> f = fitPrimitive(m)) {
+        auto impl = std::make_shared<Impl>(fromShape(f->shape).impl());
+        impl->fitted = true;
+        impl->X_GP = f->X_MP;
+        impl->local_bounds = meshBounds(m);
+        impl->mesh = std::move(m);
+        return Geometry(impl);
+      }
+    return Geometry(makeMesh(m));
+  }
   auto impl = std::make_shared<Impl>();
   impl->shape = shape;
   impl->local_bounds = shapeBounds(shape);
@@ -234,6 +212,7 @@ const Eigen::AlignedBox3d& Geometry::localBounds() const {
 }
 
 TriangleMesh Geometry::surface(int segments) const {
+  if (impl_->fitted) return impl_->mesh;
   switch (impl_->kind) {
     case Kind::Mesh:
       return impl_->mesh;
@@ -248,8 +227,9 @@ bool Geometry::convex() const {
   return impl_->kind == Kind::Box || impl_->kind == Kind::Cylinder || impl_->kind == Kind::Sphere;
 }
 
-Eigen::AlignedBox3d Geometry::bounds(const Pose& X_SG) const {
+Eigen::AlignedBox3d Geometry::bounds(const Pose& X_SG_given) const {
   const Impl& g = *impl_;
+  const Pose X_SG = g.fitted ? Pose(X_SG_given * g.X_GP) : X_SG_given;
   const Mat3 R = X_SG.linear();
   switch (g.kind) {
     case Kind::Box: {
@@ -291,7 +271,7 @@ std::string Geometry::describe() const {
     case Kind::Box:
     case Kind::Cylinder:
     case Kind::Sphere:
-      return impl_->shape.describe();
+      return impl_->fitted ? impl_->shape.describe() + " (a mesh)" : impl_->shape.describe();
     case Kind::Mesh:
       return "mesh (" + std::to_string(impl_->mesh.triangles.size()) + " triangles)";
     case Kind::HalfSpace:
@@ -561,8 +541,11 @@ std::optional<DistanceResult> boxBoxDistance(const Vec3& size_a, const Pose& X_S
   return r;
 }
 
-DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, const Pose& X_SB,
-                        bool signed_distance) {
+namespace {
+
+// distance() with each fitted mesh already placed as its primitive.
+DistanceResult placedDistance(const Geometry& a, const Pose& X_SA, const Geometry& b,
+                              const Pose& X_SB, bool signed_distance) {
   const Geometry::Impl& ga = a.impl();
   const Geometry::Impl& gb = b.impl();
   if (ga.kind == Geometry::Kind::HalfSpace && gb.kind == Geometry::Kind::HalfSpace)
@@ -650,6 +633,17 @@ DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, 
   }
   if (!signed_distance) r.distance = std::max(r.distance, 0.0);
   return r;
+}
+
+}  // namespace
+
+DistanceResult distance(const Geometry& a, const Pose& X_SA, const Geometry& b, const Pose& X_SB,
+                        bool signed_distance) {
+  const Geometry::Impl& ga = a.impl();
+  const Geometry::Impl& gb = b.impl();
+  if (!ga.fitted && !gb.fitted) return placedDistance(a, X_SA, b, X_SB, signed_distance);
+  return placedDistance(a, ga.fitted ? Pose(X_SA * ga.X_GP) : X_SA, b,
+                        gb.fitted ? Pose(X_SB * gb.X_GP) : X_SB, signed_distance);
 }
 
 }  // namespace olp::collision

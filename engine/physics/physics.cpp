@@ -18,6 +18,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/geometry/mesh.hpp"
+#include "engine/geometry/primitive_fit.hpp"
 #include "engine/robot/kinematics.hpp"
 #include "engine/vet/expected.hpp"
 
@@ -85,14 +86,14 @@ Pose fromBt(const btTransform& T) {
   return X;
 }
 
-// A body: its shape, with the frame of the Bullet body at the shape's bounding-box centre
-// (the centre of mass of a primitive) offset c (mm) from the shape's own frame.
+// A body: its shape, with the frame of the Bullet body (the centre of a primitive, the centre
+// of a hull's bounding box) at X_OC (mm) in the shape's own frame.
 struct Item {
   std::unique_ptr<btTriangleMesh> triangles;
   std::unique_ptr<btCollisionShape> shape;
   std::unique_ptr<btDefaultMotionState> state;
   std::unique_ptr<btRigidBody> body;
-  Vec3 c = Vec3::Zero();
+  Pose X_OC = Pose::Identity();
   double volume = 0;  // mm^3
   double mass = 0;
   btVector3 inertia{0, 0, 0};
@@ -103,25 +104,32 @@ void makeShape(Item& it, const Shape& s, bool concave) {
   switch (s.kind) {
     case Shape::Kind::Box:
       it.shape = std::make_unique<btBoxShape>(btVector3(s.box.x(), s.box.y(), s.box.z()) * (0.5 * kM));
-      it.c = Vec3(0, 0, s.box.z() / 2);
+      it.X_OC = Eigen::Translation3d(0, 0, s.box.z() / 2);
       break;
     case Shape::Kind::Cylinder:
       it.shape = std::make_unique<btCylinderShapeZ>(
           btVector3(s.radius * kM, s.radius * kM, s.height * 0.5 * kM));
-      it.c = Vec3(0, 0, s.height / 2);
+      it.X_OC = Eigen::Translation3d(0, 0, s.height / 2);
       break;
     case Shape::Kind::Sphere:
       it.shape = std::make_unique<btSphereShape>(s.radius * kM);
-      it.c = shapeBounds(s).center();
+      it.X_OC = Eigen::Translation3d(shapeBounds(s).center());
       break;
     case Shape::Kind::Mesh: {
-      // Static meshes may be concave (trays, fixtures); moving ones are their convex hull.
       const TriangleMesh m = shapeMesh(s);
       if (m.empty()) throw InputError("mesh " + s.describe() + " has no triangles");
-      it.c = meshBounds(m).center();
+      // A mesh that is a box or a cylinder is that primitive (the sweep measures it so too).
+      if (const std::optional<FittedPrimitive> f = fitPrimitive(m)) {
+        makeShape(it, f->shape, concave);
+        it.X_OC = f->X_MP * it.X_OC;
+        return;
+      }
+      // Static meshes may be concave (trays, fixtures); moving ones are their convex hull.
+      const Vec3 c = meshBounds(m).center();
+      it.X_OC = Eigen::Translation3d(c);
       it.volume = std::abs(shapeVolume(s, &m));
       auto v = [&](int i) {
-        const Vec3 p = (m.vertices[static_cast<size_t>(i)] - it.c) * kM;
+        const Vec3 p = (m.vertices[static_cast<size_t>(i)] - c) * kM;
         return btVector3(p.x(), p.y(), p.z());
       };
       if (concave) {
@@ -185,7 +193,7 @@ class World {
         it->mass = o.physics.mass.value_or(it->volume * ObjectPhysics::kDefaultDensity);
         it->shape->calculateLocalInertia(it->mass, it->inertia);
       }
-      it->state = std::make_unique<btDefaultMotionState>(toBt(o.X_SO * Eigen::Translation3d(it->c)));
+      it->state = std::make_unique<btDefaultMotionState>(toBt(o.X_SO * it->X_OC));
       btRigidBody::btRigidBodyConstructionInfo info(0, it->state.get(), it->shape.get());
       info.m_friction = mu;
       info.m_restitution = 0;
@@ -238,7 +246,7 @@ class World {
   int objectCount() const { return static_cast<int>(objects_.size()); }
   Pose pose(int i) const {
     const Item& it = *objects_[static_cast<size_t>(i)];
-    return fromBt(it.body->getWorldTransform()) * Eigen::Translation3d(-it.c);
+    return fromBt(it.body->getWorldTransform()) * it.X_OC.inverse();
   }
 
   void makeDynamic(int i, const Pose& X_SO) {
@@ -288,7 +296,7 @@ class World {
   // Object i's bounding box, were it at X_SO.
   void objectBoxAt(int i, const Pose& X_SO, btVector3& lo, btVector3& hi) const {
     const Item& it = *objects_[static_cast<size_t>(i)];
-    it.shape->getAabb(toBt(X_SO * Eigen::Translation3d(it.c)), lo, hi);
+    it.shape->getAabb(toBt(X_SO * it.X_OC), lo, hi);
   }
   // The boxes of robot 1's links in state st, appended, and whether each is the hand's.
   void robotBoxes(const Cell& cell, const State& st, std::vector<std::pair<btVector3, btVector3>>& out,
@@ -297,7 +305,7 @@ class World {
     for (const auto& [l, it] : links_) {
       btVector3 lo, hi;
       const Pose X = geometryPose(m.links[static_cast<size_t>(l)], st.robots[0].frames, st.robots[0].grip) *
-                     Eigen::Translation3d(it->c);
+                     it->X_OC;
       it->shape->getAabb(toBt(X), lo, hi);
       out.emplace_back(lo, hi);
       if (is_hand) is_hand->push_back(std::find(hand_.begin(), hand_.end(), it) != hand_.end());
@@ -316,10 +324,10 @@ class World {
       const auto& [l, it] = links_[static_cast<size_t>(b.link)];
       return toBt(geometryPose(cell.robots.front().model.links[static_cast<size_t>(l)], st.robots[0].frames,
                                st.robots[0].grip) *
-                  Eigen::Translation3d(it->c));
+                  it->X_OC);
     }
     const Item& it = *objects_[static_cast<size_t>(b.object)];
-    return toBt(st.X_SO[static_cast<size_t>(b.object)] * Eigen::Translation3d(it.c));
+    return toBt(st.X_SO[static_cast<size_t>(b.object)] * it.X_OC);
   }
   // The nearest points of object i where it lies and body b at T_b (Bullet's GJK, and its EPA
   // for a depth, margins included: the shapes the dynamics collide). Nothing where a shape is
@@ -329,7 +337,7 @@ class World {
   }
   // The same with object i at X_SO.
   std::optional<Gap> gap(int i, const Pose& X_SO, Kinematic b, const btTransform& T_b) const {
-    return gapAt(i, toBt(X_SO * Eigen::Translation3d(objects_[static_cast<size_t>(i)]->c)), b, T_b);
+    return gapAt(i, toBt(X_SO * objects_[static_cast<size_t>(i)]->X_OC), b, T_b);
   }
   std::optional<Gap> gapAt(int i, const btTransform& T_a, Kinematic b, const btTransform& T_b) const {
     const Item& a = *objects_[static_cast<size_t>(i)];
@@ -397,7 +405,7 @@ class World {
   void moveObject(int i, const Pose& X_SO, bool jump = false) {
     Item& it = *objects_[static_cast<size_t>(i)];
     if (jump) place(it, X_SO);
-    it.state->setWorldTransform(toBt(X_SO * Eigen::Translation3d(it.c)));
+    it.state->setWorldTransform(toBt(X_SO * it.X_OC));
   }
 
   // Robot 1's links at the end of the next step; other robots stand where they stand.
@@ -410,7 +418,7 @@ class World {
       for (size_t l = 0; l < m.links.size(); ++l, ++k) {
         Item& it = *robot_items_[k];
         const Pose X = geometryPose(m.links[l], st.robots[r].frames, st.robots[r].grip) *
-                       Eigen::Translation3d(it.c);
+                       it.X_OC;
         if (r == 0 || !placed_) {
           it.state->setWorldTransform(toBt(X));
           if (!placed_) it.body->setWorldTransform(toBt(X)), it.body->setInterpolationWorldTransform(toBt(X));
@@ -467,7 +475,7 @@ class World {
     it.in_world = false;
   }
   static void place(Item& it, const Pose& X_SO) {
-    const btTransform T = toBt(X_SO * Eigen::Translation3d(it.c));
+    const btTransform T = toBt(X_SO * it.X_OC);
     it.body->setWorldTransform(T);
     it.body->setInterpolationWorldTransform(T);
     it.state->setWorldTransform(T);
