@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -365,13 +366,17 @@ class World {
   // Moves dynamic object i out of what it penetrates among the static bodies (the floor, the
   // fixed objects, frozen parts), along the contact normals: a body at rest sinks into its
   // support by the solver's slop, and a rest pose that is taken as a grasp must not.
-  void projectOut(int i) {
+  // Only a correction of at least `least` (m) is made, and none where the part lies deeper
+  // than `most` in what it penetrates.
+  void projectOut(int i, double least = kLeastCorrection,
+                  double most = std::numeric_limits<double>::infinity()) {
     Item& it = *objects_[static_cast<size_t>(i)];
     const btCollisionObject* self = it.body.get();
     it.body->activate(true);  // a sleeping body's contacts with static ones are not refreshed
     for (int iter = 0; iter < 8; ++iter) {
       world_.performDiscreteCollisionDetection();
       btVector3 c(0, 0, 0);
+      double deepest = 0;
       const int n = dispatcher_.getNumManifolds();
       for (int k = 0; k < n; ++k) {
         const btPersistentManifold* pm = dispatcher_.getManifoldByIndexInternal(k);
@@ -385,6 +390,7 @@ class World {
         for (int p = 0; p < pm->getNumContacts(); ++p) {
           const btManifoldPoint& cp = pm->getContactPoint(p);
           if (cp.getDistance() >= 0) continue;
+          deepest = std::max(deepest, -static_cast<double>(cp.getDistance()));
           // The normal points from body 1 towards body 0.
           const btVector3 dir = a == self ? cp.m_normalWorldOnB : -cp.m_normalWorldOnB;
           const btScalar need = -cp.getDistance() - c.dot(dir);
@@ -392,6 +398,7 @@ class World {
         }
       }
       if (c.length() < kLeastCorrection) break;
+      if (iter == 0 && (c.length() < least || deepest > most)) break;
       btTransform T = it.body->getWorldTransform();
       T.setOrigin(T.getOrigin() + c);
       it.body->setWorldTransform(T);
@@ -708,8 +715,12 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       if (sp.object == i && sp.spans.handOnFreePart(t)) return true;
     return false;
   };
+  // How deep kinematic body b may press into a part at rest without moving it: a held part up
+  // to the tolerance (interference within it is contact, as in the sweep), a link kWakeDepth.
+  const double held_depth = std::max(kWakeDepth, s.tolerance * kM);
+  auto pressDepth = [&](World::Kinematic b) { return b.object >= 0 ? held_depth : kWakeDepth; };
   // Whether the watched body would move its frozen part in the step from state s0 to s1: it
-  // presses into it, deeper than kWakeDepth at the step's end or by the next step's end at
+  // presses into it, deeper than pressDepth at the step's end or by the next step's end at
   // the step's pace (as Bullet pushes an awake part, one step ahead); or, since it first
   // touched it, it has slid along it in contact (dragging it) or drawn away beneath it (a
   // support taken away) by more than kWakeDepth in all. Drawing away from above, or sliding
@@ -720,7 +731,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     if (!g) return true;
     const btVector3 step = g->point - T0 * (T1.inverse() * g->point);  // its nearest point's
     const double towards = step.dot(g->normal);
-    if (g->distance - std::max(towards, 0.0) < -kWakeDepth) return true;
+    if (g->distance - std::max(towards, 0.0) < -pressDepth(wt.body)) return true;
     const auto key = std::make_tuple(wt.part, wt.body.link, wt.body.object);
     if (g->distance >= kTouchGap) {
       slid.erase(key);
@@ -741,7 +752,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       if (!m.robot || m.object == i || (m.hand && handOn(i, st.t)) || apart(m, lo, hi)) continue;
       const World::Kinematic b = kinematic(m);
       const std::optional<Gap> g = w.gap(i, X_SO, b, w.where(cell, st, b));
-      if (!g || g->distance < -kWakeDepth) return true;
+      if (!g || g->distance < -pressDepth(b)) return true;
     }
     return false;
   };
@@ -780,6 +791,9 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
         a.r.t_release = ev.t;
         a.r.X_release = motion.objectPose(hd.object, ev.t);
         w.makeDynamic(hd.object, a.r.X_release);
+        // Set into its supports within the tolerance: lifted out along their normals, never
+        // the supports pushed away (shallower interference is the solver's to resolve).
+        if (s.tolerance > 0) w.projectOut(hd.object, kWakeDepth, held_depth);
         ignoring[i] = false;
         mode[i] = Mode::Awake;
         ++awake;

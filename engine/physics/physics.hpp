@@ -29,6 +29,10 @@ struct PhysicsSettings {
   /// mm: how near a moving part's box wakes a part at rest (and how near the robot's or a held
   /// part's box has the part watched, step by step, for the moment it is pressed into)
   double wake_margin = 2.0;
+  /// mm: interference within this is contact (CHECKS tolerance; the vetter sets it): a held
+  /// part pressed this deep into a part at rest does not move it, and a part released this
+  /// deep in its supports is lifted out of them along their normals.
+  double tolerance = 0;
   /// Called now and then with the simulated time and the cycle time (s), for progress.
   std::function<void(double t, double cycle)> progress;
 };

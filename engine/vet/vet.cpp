@@ -60,6 +60,7 @@ VetResult vetProgramTraced(const Cell& cell, const Program& program, const VetSe
   physics::Outcome settled;
   if (settings.checks.physics) {
     physics::PhysicsSettings ps = settings.physics;
+    ps.tolerance = settings.checks.tolerance;
     if (settings.progress && !ps.progress)
       ps.progress = [&settings](double t, double T) { settings.progress("physics", t, T); };
     settled = physics::simulate(motion, settings.checks.settle_mm, settings.checks.settle_deg, ps);

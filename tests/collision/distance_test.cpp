@@ -23,6 +23,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/geometry/mesh.hpp"
+#include "geometry/temp_dir.hpp"
 
 namespace olp::collision {
 namespace {
@@ -366,6 +367,61 @@ TEST(CollisionDistance, BoxMeshMeasuresLikeTheBoxPrimitive) {
     }
   }
   EXPECT_EQ(checked, 60);
+}
+
+// Mesh parts that are a box and a cylinder (a BYU file, each part placed off its own frame)
+// are those primitives: on random poses, apart and in contact, they measure as the primitive
+// placed where the part lies, and, while apart, as the mesh itself does.
+TEST(CollisionDistance, MeshPartsThatAreBoxesOrCylindersMeasureAsThosePrimitives) {
+  test::TempDir dir;
+  const Shape box = Shape::makeBox(40, 79, 40), cyl = Shape::makeCylinder(20, 50);
+  const Pose X_MB = poseFromXyzRzyx(350, 80, 0, {0, 0, 0});
+  const Pose X_MC = poseFromXyzRzyx(-30, 12, 5, {20, 35, -10});
+  MeshParts file;
+  TriangleMesh b = primitiveMesh(box), c = primitiveMesh(cyl, 256);
+  for (Vec3& v : b.vertices) v = X_MB * v;
+  for (Vec3& v : c.vertices) v = X_MC * v;
+  file.parts = {b, c};
+  file.names = {"", ""};
+  const std::string path = dir.write("parts.byu", writeByu(file));
+  const Geometry mesh_box = Geometry::fromShape(Shape::makeMesh(path, "1"));
+  const Geometry mesh_cyl = Geometry::fromShape(Shape::makeMesh(path, "2"));
+  EXPECT_EQ(mesh_box.describe(), "box 40 79 40 (a mesh)");
+  EXPECT_TRUE(mesh_box.convex());
+  EXPECT_TRUE(mesh_cyl.convex());
+  EXPECT_EQ(mesh_box.surface().triangles.size(), b.triangles.size());  // pictures: the mesh
+  const Geometry prim_box = Geometry::fromShape(box), prim_cyl = Geometry::fromShape(cyl);
+  const Geometry raw_box = Geometry::fromMesh(b);
+  std::mt19937 rng(2024);
+  int apart = 0, contact = 0;
+  for (int i = 0; i < 600; ++i) {
+    const Shape other = randomConvex(rng);
+    const Geometry g = Geometry::fromShape(other);
+    // The part's frame anywhere; the other body near the part.
+    const Pose X_SM = randomPose(rng, 200);
+    const bool use_box = i % 2 == 0;
+    const Pose X_SP = X_SM * (use_box ? X_MB : X_MC);
+    const Pose X_SB = X_SP * randomPose(rng, 70);
+    SCOPED_TRACE(other.describe() + (use_box ? " / box part " : " / cylinder part ") +
+                 std::to_string(i));
+    const DistanceResult ref = distance(use_box ? prim_box : prim_cyl, X_SP, g, X_SB);
+    const DistanceResult r = distance(use_box ? mesh_box : mesh_cyl, X_SM, g, X_SB);
+    EXPECT_NEAR(r.distance, ref.distance, 1e-6);
+    EXPECT_EQ(r.penetration_exact, ref.penetration_exact);
+    EXPECT_LT((r.p_A - ref.p_A).norm(), 1e-4);
+    const DistanceResult swapped = distance(g, X_SB, use_box ? mesh_box : mesh_cyl, X_SM);
+    EXPECT_NEAR(swapped.distance, ref.distance, 1e-6);
+    (ref.distance > 0 ? apart : contact)++;
+    if (use_box && ref.distance > 0.01) {
+      EXPECT_NEAR(distance(raw_box, X_SM, g, X_SB).distance, ref.distance, 1e-6);
+    }
+    // Bounds: the primitive's, where the part lies.
+    const Eigen::AlignedBox3d bb = (use_box ? mesh_box : mesh_cyl).bounds(X_SM);
+    const Eigen::AlignedBox3d pb = (use_box ? prim_box : prim_cyl).bounds(X_SP);
+    EXPECT_LT((bb.min() - pb.min()).norm() + (bb.max() - pb.max()).norm(), 1e-6);
+  }
+  EXPECT_GT(apart, 100);
+  EXPECT_GT(contact, 100);
 }
 
 // Two 40 mm cubes 100 mm apart as one mesh: a closed surface, but not of a convex solid.

@@ -1,16 +1,19 @@
 // BYU reading and writing, meshes through assimp, primitives against their closed-form volumes.
 
 #include "engine/geometry/mesh.hpp"
+#include "engine/geometry/primitive_fit.hpp"
 
 #include <gtest/gtest.h>
 
 #include <ostream>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -371,6 +374,87 @@ TEST(Primitives, MeshShapesNeedTheirMesh) {
   const TriangleMesh empty;
   EXPECT_TRUE(shapeBounds(s, &empty).isEmpty());
   EXPECT_EQ(shapeVolume(s, &empty), 0.0);
+}
+
+}  // namespace
+}  // namespace olp
+
+namespace olp {
+namespace {
+
+TriangleMesh placed(TriangleMesh m, const Pose& X) {
+  for (Vec3& v : m.vertices) v = X * v;
+  return m;
+}
+
+// The fitted primitive's surface placed by X_MP: every one of its vertices is one of the
+// mesh's (a box's corners) or within `tol` of the mesh's hull.
+void expectCorners(const TriangleMesh& mesh, const FittedPrimitive& f, double tol) {
+  for (const Vec3& c : primitiveMesh(f.shape, 8).vertices) {
+    double best = 1e9;
+    for (const Vec3& v : mesh.vertices) best = std::min(best, (f.X_MP * c - v).norm());
+    EXPECT_LT(best, tol);
+  }
+}
+
+TEST(PrimitiveFit, ABoxMeshAnywhereIsThatBox) {
+  const Shape box = Shape::makeBox(40, 79, 40);
+  // As the mesh lies (its frame where the box's is): the box itself, its frame unmoved.
+  const TriangleMesh straight = placed(primitiveMesh(box), poseFromXyzRzyx(350, 80, 0, {0, 0, 0}));
+  const std::optional<FittedPrimitive> s = fitPrimitive(straight);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->shape.kind, Shape::Kind::Box);
+  EXPECT_EQ(s->shape.box, Vec3(40, 79, 40));
+  EXPECT_TRUE(s->X_MP.isApprox(Pose(poseFromXyzRzyx(350, 80, 0, {0, 0, 0})), 1e-12));
+  // Turned any way: the same sizes in some order, its corners on the mesh's.
+  const Pose X = poseFromXyzRzyx(-20, 35, 12, {37, -61, 123});
+  const TriangleMesh turned = placed(primitiveMesh(box), X);
+  const std::optional<FittedPrimitive> t = fitPrimitive(turned);
+  ASSERT_TRUE(t);
+  ASSERT_EQ(t->shape.kind, Shape::Kind::Box);
+  std::vector<double> sizes{t->shape.box.x(), t->shape.box.y(), t->shape.box.z()};
+  std::sort(sizes.begin(), sizes.end());
+  EXPECT_NEAR(sizes[0], 40, 1e-9);
+  EXPECT_NEAR(sizes[1], 40, 1e-9);
+  EXPECT_NEAR(sizes[2], 79, 1e-9);
+  expectCorners(turned, *t, 1e-9);
+}
+
+TEST(PrimitiveFit, AFineCylinderIsACylinderACoarseOneIsNot) {
+  const Pose X = poseFromXyzRzyx(10, -5, 3, {23, 17, -11});
+  // 256 facets around: the polygon lies within 20 (1 - cos(pi / 256)) = 0.0015 mm of the circle.
+  const TriangleMesh fine = placed(primitiveMesh(Shape::makeCylinder(20, 50), 256), X);
+  const std::optional<FittedPrimitive> f = fitPrimitive(fine);
+  ASSERT_TRUE(f);
+  ASSERT_EQ(f->shape.kind, Shape::Kind::Cylinder);
+  EXPECT_NEAR(f->shape.radius, 20, 1e-9);
+  EXPECT_NEAR(f->shape.height, 50, 1e-9);
+  EXPECT_NEAR(f->X_MP.linear().col(2).dot(X.linear().col(2)), 1, 1e-12);
+  EXPECT_LT((f->X_MP.translation() - X.translation()).norm(), 1e-9);
+  // 24 facets: 0.17 mm inside the circle between vertices; a prism, not a cylinder.
+  EXPECT_FALSE(fitPrimitive(placed(primitiveMesh(Shape::makeCylinder(20, 50), 24), X)));
+}
+
+TEST(PrimitiveFit, NearlyABoxOrNotConvexIsNoPrimitive) {
+  // One corner pulled out by 0.03 mm along its diagonal: still convex, no box within 0.01 mm.
+  TriangleMesh m = primitiveMesh(Shape::makeBox(30, 30, 30));
+  for (Vec3& v : m.vertices)
+    if (v.x() > 0 && v.y() > 0 && v.z() > 15) v += Vec3(1, 1, 1).normalized() * 0.03;
+  EXPECT_FALSE(fitPrimitive(m));
+  // Pulled out by 0.005 mm it is the box, to 0.01 mm.
+  TriangleMesh near = primitiveMesh(Shape::makeBox(30, 30, 30));
+  for (Vec3& v : near.vertices)
+    if (v.x() > 0 && v.y() > 0 && v.z() > 15) v += Vec3(1, 1, 1).normalized() * 0.005;
+  EXPECT_TRUE(fitPrimitive(near));
+  // Two cubes as one mesh: closed, not convex, though their hull is a box.
+  TriangleMesh two = primitiveMesh(Shape::makeBox(40, 40, 40));
+  const TriangleMesh one = two;
+  const int n = static_cast<int>(two.vertices.size());
+  for (const Vec3& v : one.vertices) two.vertices.push_back(v + Vec3(100, 0, 0));
+  for (const auto& t : one.triangles) two.triangles.push_back(t + Eigen::Vector3i(n, n, n));
+  EXPECT_FALSE(closedConvex(two));
+  EXPECT_FALSE(fitPrimitive(two));
+  EXPECT_FALSE(fitPrimitive(primitiveMesh(Shape::makeSphere(20), 64)));
 }
 
 }  // namespace

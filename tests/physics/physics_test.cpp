@@ -8,8 +8,10 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "engine/geometry/mesh.hpp"
+#include "engine/geometry/primitive_fit.hpp"
 #include "engine/io/olp_file.hpp"
 #include "engine/io/pts_file.hpp"
 #include "support/support.hpp"
@@ -119,13 +121,16 @@ TEST(Physics, ObjectsAreTaggedByTheirPlaceInTheCell) {
   EXPECT_EQ(o.disturbances[0].by, std::vector<int>{-1});
 }
 
-// A bundled scene's program, simulated with the default settings (settle 2 mm, 5 deg).
+// A bundled scene's program, simulated with the default settings (settle 2 mm, 5 deg), or
+// with `settings`.
 struct SceneRun {
-  explicit SceneRun(const std::string& scene)
-      : cell(sceneCell(scene)),
+  explicit SceneRun(const std::string& scene, const PhysicsSettings& settings = {})
+      : SceneRun(sceneCell(scene), scene, settings) {}
+  SceneRun(Cell c, const std::string& scene, const PhysicsSettings& settings)
+      : cell(std::move(c)),
         program(loadProgram(sceneFile(scene, ".pts"))),
         motion(cell, program, Path::build(cell.robots[0].model, program)),
-        outcome(simulate(motion, 2, 5)) {}
+        outcome(simulate(motion, 2, 5, settings)) {}
   const Cell cell;
   const Program program;
   Motion motion;
@@ -200,6 +205,56 @@ TEST(Physics, APartTheRobotOnlyComesNearCostsNoSteps) {
     EXPECT_LT(st.drift, 0.02);
   }
   EXPECT_TRUE(o.disturbances.empty());
+}
+
+// The thesis' sample in RS form: its program's joints, rounded to 0.1 deg, set each brick
+// 0.2 - 0.4 mm into the bricks below, within the cell's tolerance of 1 mm. Pressed in by the
+// hand, the bricks below do not move (with no tolerance, the hull bricks of a mesh were pushed
+// 2 mm: `disturbed`); each released brick is lifted onto its supports and rests there.
+TEST(Physics, PartsSetIntoTheirSupportsWithinTheToleranceRestOnThem) {
+  PhysicsSettings with_tolerance;
+  with_tolerance.tolerance = sceneCell("meshes/rs-sample").checks.tolerance;
+  ASSERT_EQ(with_tolerance.tolerance, 1.0);
+  const SceneRun run("meshes/rs-sample", with_tolerance);
+  EXPECT_TRUE(run.outcome.disturbances.empty());
+  ASSERT_EQ(run.outcome.settled.size(), 3u);
+  const double tops[] = {40, 40, 80};  // the supports' tops: two bricks, then two more
+  for (size_t k = 0; k < 3; ++k) {
+    const Settled& st = run.outcome.settled[k];
+    SCOPED_TRACE(run.cell.objects[static_cast<size_t>(st.object)].name);
+    EXPECT_TRUE(st.rested);
+    EXPECT_GT(tops[k] - st.X_release.translation().z(), 0.2);  // set in ...
+    EXPECT_NEAR(st.X_rest.translation().z(), tops[k], 0.01);   // ... and resting on them
+    EXPECT_LT(st.tilt, 0.2);
+  }
+}
+
+// The same stack with its bricks as box primitives (each mesh part's fitted box, placed where
+// the part lies) comes to rest where the mesh parts do.
+TEST(Physics, AMeshStackRestsAsTheSameStackInBoxes) {
+  PhysicsSettings ps;
+  ps.tolerance = 1;
+  const SceneRun meshes("meshes/rs-sample", ps);
+  Cell boxes = sceneCell("meshes/rs-sample");
+  for (Object& o : boxes.objects) {
+    const std::optional<FittedPrimitive> f = fitPrimitive(shapeMesh(o.shape));
+    ASSERT_TRUE(f);
+    ASSERT_EQ(f->shape.kind, Shape::Kind::Box);
+    o.shape = f->shape;
+    o.X_SO = o.X_SO * f->X_MP;
+  }
+  const SceneRun primitives(boxes, "meshes/rs-sample", ps);
+  ASSERT_EQ(meshes.outcome.settled.size(), primitives.outcome.settled.size());
+  EXPECT_EQ(meshes.outcome.disturbances.size(), primitives.outcome.disturbances.size());
+  for (size_t k = 0; k < meshes.outcome.settled.size(); ++k) {
+    const Settled& m = meshes.outcome.settled[k];
+    const Settled& b = primitives.outcome.settled[k];
+    const Pose X_box = m.X_rest * fitPrimitive(shapeMesh(meshes.cell.objects[static_cast<size_t>(m.object)].shape))->X_MP;
+    EXPECT_LT((X_box.translation() - b.X_rest.translation()).norm(), 1e-6);
+    EXPECT_NEAR(m.drift, b.drift, 1e-6);
+    EXPECT_NEAR(m.tilt, b.tilt, 1e-6);
+  }
+  EXPECT_EQ(meshes.outcome.steps, primitives.outcome.steps);
 }
 
 }  // namespace
