@@ -95,6 +95,10 @@ struct Item {
   std::unique_ptr<btDefaultMotionState> state;
   std::unique_ptr<btRigidBody> body;
   Pose X_OC = Pose::Identity();
+  /// Where its motion is measured (drift, tilt, drop), in the shape's frame: a primitive's own
+  /// frame; a mesh's fitted primitive's frame, or the centre of its bounding box's bottom face
+  /// (the frame the same shape in primitives has, wherever the mesh's own frame lies).
+  Pose X_OP = Pose::Identity();
   double volume = 0;  // mm^3
   double mass = 0;
   btVector3 inertia{0, 0, 0};
@@ -123,11 +127,14 @@ void makeShape(Item& it, const Shape& s, bool concave) {
       if (const std::optional<FittedPrimitive> f = fitPrimitive(m)) {
         makeShape(it, f->shape, concave);
         it.X_OC = f->X_MP * it.X_OC;
+        it.X_OP = f->X_MP;
         return;
       }
       // Static meshes may be concave (trays, fixtures); moving ones are their convex hull.
-      const Vec3 c = meshBounds(m).center();
+      const Eigen::AlignedBox3d bounds = meshBounds(m);
+      const Vec3 c = bounds.center();
       it.X_OC = Eigen::Translation3d(c);
+      it.X_OP = Eigen::Translation3d(c.x(), c.y(), bounds.min().z());
       it.volume = std::abs(shapeVolume(s, &m));
       auto v = [&](int i) {
         const Vec3 p = (m.vertices[static_cast<size_t>(i)] - c) * kM;
@@ -245,6 +252,8 @@ class World {
   }
 
   int objectCount() const { return static_cast<int>(objects_.size()); }
+  /// Object i's frame where its motion is measured (Item::X_OP), for its pose X_SO.
+  Pose measured(int i, const Pose& X_SO) const { return X_SO * objects_[static_cast<size_t>(i)]->X_OP; }
   Pose pose(int i) const {
     const Item& it = *objects_[static_cast<size_t>(i)];
     return fromBt(it.body->getWorldTransform()) * it.X_OC.inverse();
@@ -601,9 +610,10 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     r.t_rest = t;
     r.rested = rested;
     r.X_rest = w.pose(r.object);
-    r.drift = (r.X_rest.translation() - r.X_release.translation()).norm();
-    r.tilt = tiltBetween(r.X_release, r.X_rest);
-    r.drop = r.X_release.translation().z() - r.X_rest.translation().z();
+    const Pose P_release = w.measured(r.object, r.X_release), P_rest = w.measured(r.object, r.X_rest);
+    r.drift = (P_rest.translation() - P_release.translation()).norm();
+    r.tilt = tiltBetween(P_release, P_rest);
+    r.drop = P_release.translation().z() - P_rest.translation().z();
     motion.setRestPose(r.hold, r.X_rest);
     ref[static_cast<size_t>(r.object)] = r.X_rest;
     flagged[static_cast<size_t>(r.object)] = false;
@@ -635,7 +645,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
   std::vector<Watch> watch;
   // How far (m) each kinematic body has slid along or drawn away from a frozen part it
   // touches, since it first touched it: (part, link, object) -> m.
-  std::map<std::tuple<int, int, int>, double> slid;
+  std::map<std::tuple<int, int, int>, std::pair<double, double>> slid;  // (along, away)
   State st_a = st0;
   // Robot 1's link boxes at the start of the tick (those at the end of the one before).
   std::vector<std::pair<btVector3, btVector3>> boxes_a, boxes_b;
@@ -723,8 +733,10 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
   // presses into it, deeper than pressDepth at the step's end or by the next step's end at
   // the step's pace (as Bullet pushes an awake part, one step ahead); or, since it first
   // touched it, it has slid along it in contact (dragging it) or drawn away beneath it (a
-  // support taken away) by more than kWakeDepth in all. Drawing away from above, or sliding
-  // while drawing away, moves nothing.
+  // support taken away) by more than kWakeDepth in all; a held part sliding along it, by more
+  // than the tolerance (set into it within the tolerance, it is in contact, and moves
+  // along it as a program's rounding leaves it). Drawing away from above, or sliding while
+  // drawing away, moves nothing.
   auto moves = [&](const Watch& wt, const State& s0, const State& s1) {
     const btTransform T0 = w.where(cell, s0, wt.body), T1 = w.where(cell, s1, wt.body);
     const std::optional<Gap> g = w.gap(wt.part, wt.body, T1);
@@ -737,10 +749,11 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       slid.erase(key);
       return false;
     }
-    double& along = slid[key];
+    auto& [along, away] = slid[key];
     if (towards >= 0 && g->distance < kWakeDepth) along += (step - towards * g->normal).length();
-    if (towards < 0 && g->normal.z() > 0) along -= towards;  // the part lies on it
-    return along > kWakeDepth;
+    if (towards < 0 && g->normal.z() > 0) away -= towards;  // the part lies on it
+    if (wt.body.object >= 0) return along > held_depth || away > kWakeDepth;
+    return along + away > kWakeDepth;
   };
   // Whether a kinematic body of the tick (in state st) would press into part i put at X_SO:
   // a part the robot pushed less than `settle` is not put back at its reference pose into the
@@ -843,8 +856,9 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       const size_t u = static_cast<size_t>(i);
       if (mode[u] != Mode::Awake || flagged[u] || settling(i)) continue;
       const Pose X = w.pose(i);
-      const double drift = (X.translation() - ref[u].translation()).norm();
-      const double tilt = tiltBetween(ref[u], X);
+      const Pose P = w.measured(i, X), P_ref = w.measured(i, ref[u]);
+      const double drift = (P.translation() - P_ref.translation()).norm();
+      const double tilt = tiltBetween(P_ref, P);
       if (drift > settle_mm || tilt > settle_deg) {
         flagged[u] = true;
         Disturbance d;

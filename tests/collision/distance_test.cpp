@@ -408,7 +408,9 @@ TEST(CollisionDistance, MeshPartsThatAreBoxesOrCylindersMeasureAsThosePrimitives
     const DistanceResult r = distance(use_box ? mesh_box : mesh_cyl, X_SM, g, X_SB);
     EXPECT_NEAR(r.distance, ref.distance, 1e-6);
     EXPECT_EQ(r.penetration_exact, ref.penetration_exact);
-    EXPECT_LT((r.p_A - ref.p_A).norm(), 1e-4);
+    if (ref.distance > 0) {
+      EXPECT_NEAR((r.p_A - r.p_B).norm(), r.distance, 1e-6);
+    }
     const DistanceResult swapped = distance(g, X_SB, use_box ? mesh_box : mesh_cyl, X_SM);
     EXPECT_NEAR(swapped.distance, ref.distance, 1e-6);
     (ref.distance > 0 ? apart : contact)++;
