@@ -32,6 +32,7 @@ Motion::Motion(const Cell& cell, const Program& program, Path path)
   }
   rest_.assign(holds_.size(), std::nullopt);
   after_.assign(holds_.size(), Pose::Identity());
+  moved_.assign(cell.objects.size(), {});
   rebuild();
 }
 
@@ -40,13 +41,33 @@ void Motion::setRestPose(int hold, const Pose& X_SO) {
   rebuild();
 }
 
+void Motion::setMovedPose(int object, double t, const Pose& X_SO) {
+  auto& list = moved_[static_cast<size_t>(object)];
+  list.emplace_back(t, X_SO);
+  std::stable_sort(list.begin(), list.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  rebuild();
+}
+
+// Where object i lies at t having lain at X since `since` (its start, or its last release):
+// the latest move within (since, t], or X.
+Pose Motion::movedSince(int object, double since, double t, const Pose& X) const {
+  const Pose* out = &X;
+  for (const auto& [tm, Xm] : moved_[static_cast<size_t>(object)])
+    if (tm >= since && tm <= t) out = &Xm;
+  return *out;
+}
+
 void Motion::rebuild() {
   // Each grasp fixes X_TO = inverse(X_ST) * X_SO at that moment (Eq. 4.1), with X_SO where the
   // object lies then: its initial pose, or where its previous hold left it.
   for (size_t i = 0; i < holds_of_.size(); ++i) {
     Pose X_SO = cell_->objects[i].X_SO;
+    double since = -std::numeric_limits<double>::infinity();
     for (int hi : holds_of_[i]) {
       Hold& h = holds_[static_cast<size_t>(hi)];
+      X_SO = movedSince(static_cast<int>(i), since, h.t_grasp, X_SO);
+      since = h.t_release;
       h.X_TO = toolPose(h.t_grasp).inverse() * X_SO;
       if (h.release_point < 0) break;
       const auto& rest = rest_[static_cast<size_t>(hi)];
@@ -66,14 +87,16 @@ Pose Motion::objectPose(int object, double t) const { return objectPose(object, 
 Pose Motion::objectPose(int object, double t, const Pose* X_ST) const {
   const auto& list = holds_of_[static_cast<size_t>(object)];
   Pose X = cell_->objects[static_cast<size_t>(object)].X_SO;
+  double since = -std::numeric_limits<double>::infinity();
   for (int hi : list) {
     const Hold& h = holds_[static_cast<size_t>(hi)];
     if (t < h.t_grasp) break;
     if (t < h.t_release) return (X_ST ? *X_ST : toolPose(t)) * h.X_TO;  // Eq. 4.2
     // Released: it stays where the hand let it go, or where it came to rest.
     X = after_[static_cast<size_t>(hi)];
+    since = h.t_release;
   }
-  return X;
+  return moved_[static_cast<size_t>(object)].empty() ? X : movedSince(object, since, t, X);
 }
 
 JointVector Motion::otherRobotJoints(const RobotInstance& r) const {

@@ -43,12 +43,16 @@ class Motion {
   /// Replaces where the object of hold `h` lies from its release on (physics: where it came to
   /// rest); later grasps of that object are taken again from there.
   void setRestPose(int hold, const Pose& X_SO);
+  /// Object i lies at X_SO from time t on (physics: where a part that something pushed or
+  /// pulled from under it came to rest), until its next grasp, which takes it from there.
+  void setMovedPose(int object, double t, const Pose& X_SO);
 
  private:
   void rebuild();
   JointVector otherRobotJoints(const RobotInstance& r) const;
   /// Object i's pose at time t, with robot 0's tool frame at t given when already known.
   Pose objectPose(int object, double t, const Pose* X_ST) const;
+  Pose movedSince(int object, double since, double t, const Pose& X) const;
 
   const Cell* cell_;
   const Program* program_;
@@ -57,6 +61,8 @@ class Motion {
   std::vector<std::vector<int>> holds_of_;   ///< per object: its holds in time order
   std::vector<std::optional<Pose>> rest_;    ///< per hold: the pose after release, if set
   std::vector<Pose> after_;                  ///< per hold: where it lies after its release
+  /// per object: (t, X_SO) where something moved it while nobody held it, in time order
+  std::vector<std::vector<std::pair<double, Pose>>> moved_;
 };
 
 }  // namespace olp

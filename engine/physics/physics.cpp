@@ -565,6 +565,20 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
   std::vector<Mode> mode(static_cast<size_t>(n), Mode::Fixed);
   std::vector<bool> flagged(static_cast<size_t>(n), false), ignoring(static_cast<size_t>(n), false);
   std::vector<std::set<int>> touched(static_cast<size_t>(n));
+  // Per part: its disturbance (index into out.disturbances) until it has come to rest.
+  std::vector<int> restless(static_cast<size_t>(n), -1);
+  // A disturbed part comes to rest at X_SO at time t: the finding says where, and the motion
+  // has it there from then on.
+  auto rests = [&](int i, const Pose& X_SO, double t, bool rested) {
+    const size_t u = static_cast<size_t>(i);
+    if (restless[u] < 0) return;
+    Disturbance& d = out.disturbances[static_cast<size_t>(restless[u])];
+    d.X_rest = X_SO;
+    d.t_rest = t;
+    d.rested = rested;
+    restless[u] = -1;
+    motion.setMovedPose(i, t, X_SO);
+  };
   std::vector<std::pair<btVector3, btVector3>> frozen_box(static_cast<size_t>(n));
   int awake = 0;
   for (int i = 0; i < n; ++i) {
@@ -779,7 +793,11 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
   for (long k = 0;; ++k) {
     const double t_now = static_cast<double>(k) * dt;
     const double t_next = static_cast<double>(k + 1) * dt;
-    if (t_next > T && e == events.size() && active.empty()) break;
+    // Past the cycle's end: on while a disturbed part still moves, up to max_settle.
+    const bool moving_on = std::any_of(restless.begin(), restless.end(), [](int d) { return d >= 0; });
+    if (t_next > T && e == events.size() && active.empty() &&
+        (!moving_on || t_next > T + s.max_settle + kTimeSlack))
+      break;
     if (s.progress && k % kProgressSteps == 0) s.progress(std::min(t_now, T), T);
     if (k % tick_steps == 0)
       wakeNear(std::min(t_now, T), std::min(static_cast<double>(k + tick_steps) * dt, T));
@@ -795,6 +813,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
             break;
           }
         if (mode[i] == Mode::Awake) --awake;
+        rests(hd.object, w.pose(hd.object), ev.t, false);  // grasped where it lies
         w.makeKinematic(hd.object);
         mode[i] = Mode::Held;
       } else {
@@ -867,6 +886,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
         d.drift = drift;
         d.tilt = tilt;
         d.by.assign(touched[u].begin(), touched[u].end());
+        restless[u] = static_cast<int>(out.disturbances.size());
         out.disturbances.push_back(d);
       }
     }
@@ -896,8 +916,10 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
         const size_t u = static_cast<size_t>(i);
         if (mode[u] == Mode::Awake && !std::any_of(done.begin(), done.end(), [&](const Active& a) {
               return a.r.object == i;
-            }))
+            })) {
+          if (flagged[u]) rests(i, w.pose(i), t_next, true);
           freeze(i, flagged[u] || pressedAt(i, ref[u], *st_c) ? w.pose(i) : ref[u]);
+        }
       }
     }
     // The parts that came to rest, lowest first: each is moved out of what it rests on (frozen
@@ -911,6 +933,9 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       if (rested && at_rest) freeze(a.r.object, a.r.X_rest);
     }
   }
+  // Disturbed parts that still moved when the settle ran out: where they were then.
+  for (int i = 0; i < n; ++i)
+    if (restless[static_cast<size_t>(i)] >= 0) rests(i, w.pose(i), std::max(T, out.disturbances[static_cast<size_t>(restless[static_cast<size_t>(i)])].t), false);
   return out;
 }
 

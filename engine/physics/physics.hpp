@@ -57,6 +57,11 @@ struct Disturbance {
   double t = 0;             ///< s: when it first moved beyond the thresholds
   double drift = 0, tilt = 0;  ///< mm, deg at that moment
   std::vector<int> by;      ///< what touched it then: object indexes, or -1 for the robot
+  /// Where it came to rest (simulated on until everything was at rest again), at t_rest; or,
+  /// with `rested` false, where it still moved when the settle ran out after the cycle.
+  Pose X_rest = Pose::Identity();
+  double t_rest = 0;
+  bool rested = false;
 };
 
 struct Outcome {
@@ -71,7 +76,9 @@ struct Outcome {
 /// what the part rests on along the contact normals (the solver leaves resting bodies a
 /// little inside their support). A part woken at rest that was not disturbed is frozen again
 /// at its reference pose (its rest pose, or where the cell put it), where the motion has it.
-/// An object moves beyond `settle_mm` / `settle_deg` to count as disturbed. Throws InputError
+/// An object moves beyond `settle_mm` / `settle_deg` to count as disturbed; it is simulated on
+/// until it rests (up to max_settle past the cycle's end), and from then on the motion has it
+/// where it came to rest (Motion::setMovedPose). Throws InputError
 /// for geometry it cannot use.
 Outcome simulate(Motion& motion, double settle_mm, double settle_deg,
                  const PhysicsSettings& settings = {});

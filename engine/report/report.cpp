@@ -68,6 +68,10 @@ std::string reportJson(const Report& r) {
     jf["distance"] = f.distance ? json(r4(*f.distance)) : json();
     jf["points"] = json::array();
     for (const Vec3& p : f.points) jf["points"].push_back({r4(p.x()), r4(p.y()), r4(p.z())});
+    if (f.rest_pose) {
+      const XyzRzyx X = xyzRzyxFromPose(*f.rest_pose);
+      jf["rest_pose"] = {r4(X.x), r4(X.y), r4(X.z), r4(X.r.rz), r4(X.r.ry), r4(X.r.rx)};
+    }
     jf["message"] = f.message;
     j["findings"].push_back(jf);
   }

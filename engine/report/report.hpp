@@ -80,6 +80,8 @@ struct Finding {
   double t_start = 0, t_end = 0, t_worst = 0;
   std::optional<double> distance;  ///< mm at t_worst (negative: penetration depth)
   std::vector<Vec3> points;        ///< nearest or deepest points in {S}
+  /// Where a moved part came to rest (`disturbed`, `dropped`, `placement_drift`), in {S}.
+  std::optional<Pose> rest_pose;
   std::string message;
 };
 

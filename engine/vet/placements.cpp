@@ -46,6 +46,7 @@ PlacementStage judgePlacements(const VetContext& ctx, const physics::Outcome& o)
     f.segment = ctx.segmentAt(st.t_release);
     f.bodies = {ob.name};
     f.points = {st.X_release.translation(), st.X_rest.translation()};
+    f.rest_pose = st.X_rest;
     const std::string moved = fmt::format("drift {} mm, tilt {} deg", formatFixed(st.drift, 1),
                                           formatFixed(st.tilt, 1));
     if (below_floor || fell || tipped) {
@@ -73,6 +74,7 @@ PlacementStage judgePlacements(const VetContext& ctx, const physics::Outcome& o)
     Finding f;
     f.kind = FindingKind::Disturbed;
     f.t_start = f.t_end = f.t_worst = d.t;
+    f.rest_pose = d.X_rest;
     f.segment = ctx.segmentAt(d.t);
     f.bodies = {ob.name};
     std::vector<std::string> by;
