@@ -38,8 +38,9 @@ std::vector<Direction> facetDirections(const TriangleMesh& m) {
     const double len = n.norm();
     if (len < kDegenerateTriangle) continue;
     const Vec3 u = n / len;
-    auto it = std::find_if(out.begin(), out.end(),
-                           [&](const Direction& d) { return std::abs(d.u.dot(u)) > kSameDirection; });
+    auto it = std::find_if(out.begin(), out.end(), [&](const Direction& d) {
+      return std::abs(d.u.dot(u)) > kSameDirection;
+    });
     if (it == out.end())
       out.push_back({u, len / 2});
     else
@@ -128,7 +129,8 @@ std::optional<FittedPrimitive> fitCylinder(const TriangleMesh& m,
   }
   const Eigen::Vector2d c = (lo + hi) / 2;
   double r = 0;
-  for (const Vec3& v : m.vertices) r = std::max(r, (Eigen::Vector2d(v.dot(x), v.dot(y)) - c).norm());
+  for (const Vec3& v : m.vertices)
+    r = std::max(r, (Eigen::Vector2d(v.dot(x), v.dot(y)) - c).norm());
   if (!(r > tol && t1 - t0 > tol)) return std::nullopt;
   // Every vertex lies in the cylinder. Each cap's circle lies within tol of the hull where,
   // between each two neighbouring vertices on it (by angle, less than half a turn apart), the
@@ -166,8 +168,8 @@ std::optional<FittedPrimitive> fitCylinder(const TriangleMesh& m,
 }  // namespace
 
 bool closedConvex(const TriangleMesh& mesh) {
-  const double n_tests = static_cast<double>(mesh.triangles.size()) *
-                         static_cast<double>(mesh.vertices.size());
+  const double n_tests =
+      static_cast<double>(mesh.triangles.size()) * static_cast<double>(mesh.vertices.size());
   if (mesh.triangles.size() < 4 || n_tests > kMaxConvexityTests) return false;
   std::map<std::pair<int, int>, int> edges;
   for (const auto& t : mesh.triangles)

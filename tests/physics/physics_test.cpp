@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -255,6 +256,22 @@ TEST(Physics, AMeshStackRestsAsTheSameStackInBoxes) {
     EXPECT_NEAR(m.tilt, b.tilt, 1e-6);
   }
   EXPECT_EQ(meshes.outcome.steps, primitives.outcome.steps);
+}
+
+// A part the robot knocks over is simulated until it rests: the disturbance says where (the
+// 40 x 40 x 100 mm box of scenes/physics/sweep ends lying on its side on the table), and the
+// motion has it there from then on, where before it stood upright where the forearm met it.
+TEST(Physics, ADisturbedPartRestsWhereTheMotionThenHasIt) {
+  SceneRun run("physics/sweep");
+  ASSERT_EQ(run.outcome.disturbances.size(), 1u);
+  const Disturbance& d = run.outcome.disturbances[0];
+  EXPECT_TRUE(d.rested);
+  EXPECT_GT(d.t_rest, d.t);
+  EXPECT_NEAR(d.X_rest.translation().z(), 20, 0.05);                      // half its 40 mm width
+  EXPECT_NEAR(std::abs(d.X_rest.linear().col(2).z()), 0, 0.01);           // its axis level
+  const double T = run.motion.path().cycleTime();
+  EXPECT_TRUE(run.motion.objectPose(d.object, std::min(T, d.t_rest)).isApprox(d.X_rest, 1e-12));
+  EXPECT_TRUE(run.motion.objectPose(d.object, 0).isApprox(run.cell.objects[1].X_SO, 1e-12));
 }
 
 }  // namespace
