@@ -1,7 +1,8 @@
 """Fault: a part's support is pulled from under it. A 30 mm block rests on the far end of a
 160 mm bar lying on the table; the robot grasps the bar's near end and slides it 120 mm along
-the table in a straight line, the block's side of it first out from under the block, which
-falls to the table. Nothing the robot holds presses into the block: its support is taken."""
+the table in a straight line, the block's side of it first. Nothing the robot holds presses
+into the block: its support is dragged from under it, and by friction carries it along (the
+bar turning with the waist), to rest on the bar's end."""
 
 import os
 import sys
