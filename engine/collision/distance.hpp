@@ -21,7 +21,8 @@ class Geometry {
   enum class Kind { Box, Cylinder, Sphere, Mesh, HalfSpace };
 
   /// A primitive, or for a mesh shape the surface of its file's part (shapeMesh; throws
-  /// InputError naming the file when it cannot be read). Throws InputError for a primitive
+  /// InputError naming the file when it cannot be read); a part that is a box or a cylinder
+  /// (fitPrimitive) is that primitive placed where the part lies. Throws InputError for a primitive
   /// with a non-positive size and for an empty mesh.
   static Geometry fromShape(const Shape& shape);
   /// A triangle mesh in its own frame, as a bounding-volume hierarchy (concave allowed).
