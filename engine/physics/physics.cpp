@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -18,6 +19,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/geometry/mesh.hpp"
+#include "engine/geometry/primitive_fit.hpp"
 #include "engine/robot/kinematics.hpp"
 #include "engine/vet/expected.hpp"
 
@@ -85,14 +87,18 @@ Pose fromBt(const btTransform& T) {
   return X;
 }
 
-// A body: its shape, with the frame of the Bullet body at the shape's bounding-box centre
-// (the centre of mass of a primitive) offset c (mm) from the shape's own frame.
+// A body: its shape, with the frame of the Bullet body (the centre of a primitive, the centre
+// of a hull's bounding box) at X_OC (mm) in the shape's own frame.
 struct Item {
   std::unique_ptr<btTriangleMesh> triangles;
   std::unique_ptr<btCollisionShape> shape;
   std::unique_ptr<btDefaultMotionState> state;
   std::unique_ptr<btRigidBody> body;
-  Vec3 c = Vec3::Zero();
+  Pose X_OC = Pose::Identity();
+  /// Where its motion is measured (drift, tilt, drop), in the shape's frame: a primitive's own
+  /// frame; a mesh's fitted primitive's frame, or the centre of its bounding box's bottom face
+  /// (the frame the same shape in primitives has, wherever the mesh's own frame lies).
+  Pose X_OP = Pose::Identity();
   double volume = 0;  // mm^3
   double mass = 0;
   btVector3 inertia{0, 0, 0};
@@ -103,25 +109,35 @@ void makeShape(Item& it, const Shape& s, bool concave) {
   switch (s.kind) {
     case Shape::Kind::Box:
       it.shape = std::make_unique<btBoxShape>(btVector3(s.box.x(), s.box.y(), s.box.z()) * (0.5 * kM));
-      it.c = Vec3(0, 0, s.box.z() / 2);
+      it.X_OC = Eigen::Translation3d(0, 0, s.box.z() / 2);
       break;
     case Shape::Kind::Cylinder:
       it.shape = std::make_unique<btCylinderShapeZ>(
           btVector3(s.radius * kM, s.radius * kM, s.height * 0.5 * kM));
-      it.c = Vec3(0, 0, s.height / 2);
+      it.X_OC = Eigen::Translation3d(0, 0, s.height / 2);
       break;
     case Shape::Kind::Sphere:
       it.shape = std::make_unique<btSphereShape>(s.radius * kM);
-      it.c = shapeBounds(s).center();
+      it.X_OC = Eigen::Translation3d(shapeBounds(s).center());
       break;
     case Shape::Kind::Mesh: {
-      // Static meshes may be concave (trays, fixtures); moving ones are their convex hull.
       const TriangleMesh m = shapeMesh(s);
       if (m.empty()) throw InputError("mesh " + s.describe() + " has no triangles");
-      it.c = meshBounds(m).center();
+      // A mesh that is a box or a cylinder is that primitive (the sweep measures it so too).
+      if (const std::optional<FittedPrimitive> f = fitPrimitive(m)) {
+        makeShape(it, f->shape, concave);
+        it.X_OC = f->X_MP * it.X_OC;
+        it.X_OP = f->X_MP;
+        return;
+      }
+      // Static meshes may be concave (trays, fixtures); moving ones are their convex hull.
+      const Eigen::AlignedBox3d bounds = meshBounds(m);
+      const Vec3 c = bounds.center();
+      it.X_OC = Eigen::Translation3d(c);
+      it.X_OP = Eigen::Translation3d(c.x(), c.y(), bounds.min().z());
       it.volume = std::abs(shapeVolume(s, &m));
       auto v = [&](int i) {
-        const Vec3 p = (m.vertices[static_cast<size_t>(i)] - it.c) * kM;
+        const Vec3 p = (m.vertices[static_cast<size_t>(i)] - c) * kM;
         return btVector3(p.x(), p.y(), p.z());
       };
       if (concave) {
@@ -185,7 +201,7 @@ class World {
         it->mass = o.physics.massFor(it->volume);
         it->shape->calculateLocalInertia(it->mass, it->inertia);
       }
-      it->state = std::make_unique<btDefaultMotionState>(toBt(o.X_SO * Eigen::Translation3d(it->c)));
+      it->state = std::make_unique<btDefaultMotionState>(toBt(o.X_SO * it->X_OC));
       btRigidBody::btRigidBodyConstructionInfo info(0, it->state.get(), it->shape.get());
       info.m_friction = mu;
       info.m_restitution = 0;
@@ -236,9 +252,11 @@ class World {
   }
 
   int objectCount() const { return static_cast<int>(objects_.size()); }
+  /// Object i's frame where its motion is measured (Item::X_OP), for its pose X_SO.
+  Pose measured(int i, const Pose& X_SO) const { return X_SO * objects_[static_cast<size_t>(i)]->X_OP; }
   Pose pose(int i) const {
     const Item& it = *objects_[static_cast<size_t>(i)];
-    return fromBt(it.body->getWorldTransform()) * Eigen::Translation3d(-it.c);
+    return fromBt(it.body->getWorldTransform()) * it.X_OC.inverse();
   }
 
   void makeDynamic(int i, const Pose& X_SO) {
@@ -288,7 +306,7 @@ class World {
   // Object i's bounding box, were it at X_SO.
   void objectBoxAt(int i, const Pose& X_SO, btVector3& lo, btVector3& hi) const {
     const Item& it = *objects_[static_cast<size_t>(i)];
-    it.shape->getAabb(toBt(X_SO * Eigen::Translation3d(it.c)), lo, hi);
+    it.shape->getAabb(toBt(X_SO * it.X_OC), lo, hi);
   }
   // The boxes of robot 1's links in state st, appended, and whether each is the hand's.
   void robotBoxes(const Cell& cell, const State& st, std::vector<std::pair<btVector3, btVector3>>& out,
@@ -297,7 +315,7 @@ class World {
     for (const auto& [l, it] : links_) {
       btVector3 lo, hi;
       const Pose X = geometryPose(m.links[static_cast<size_t>(l)], st.robots[0].frames, st.robots[0].grip) *
-                     Eigen::Translation3d(it->c);
+                     it->X_OC;
       it->shape->getAabb(toBt(X), lo, hi);
       out.emplace_back(lo, hi);
       if (is_hand) is_hand->push_back(std::find(hand_.begin(), hand_.end(), it) != hand_.end());
@@ -316,10 +334,10 @@ class World {
       const auto& [l, it] = links_[static_cast<size_t>(b.link)];
       return toBt(geometryPose(cell.robots.front().model.links[static_cast<size_t>(l)], st.robots[0].frames,
                                st.robots[0].grip) *
-                  Eigen::Translation3d(it->c));
+                  it->X_OC);
     }
     const Item& it = *objects_[static_cast<size_t>(b.object)];
-    return toBt(st.X_SO[static_cast<size_t>(b.object)] * Eigen::Translation3d(it.c));
+    return toBt(st.X_SO[static_cast<size_t>(b.object)] * it.X_OC);
   }
   // The nearest points of object i where it lies and body b at T_b (Bullet's GJK, and its EPA
   // for a depth, margins included: the shapes the dynamics collide). Nothing where a shape is
@@ -329,7 +347,7 @@ class World {
   }
   // The same with object i at X_SO.
   std::optional<Gap> gap(int i, const Pose& X_SO, Kinematic b, const btTransform& T_b) const {
-    return gapAt(i, toBt(X_SO * Eigen::Translation3d(objects_[static_cast<size_t>(i)]->c)), b, T_b);
+    return gapAt(i, toBt(X_SO * objects_[static_cast<size_t>(i)]->X_OC), b, T_b);
   }
   std::optional<Gap> gapAt(int i, const btTransform& T_a, Kinematic b, const btTransform& T_b) const {
     const Item& a = *objects_[static_cast<size_t>(i)];
@@ -357,13 +375,17 @@ class World {
   // Moves dynamic object i out of what it penetrates among the static bodies (the floor, the
   // fixed objects, frozen parts), along the contact normals: a body at rest sinks into its
   // support by the solver's slop, and a rest pose that is taken as a grasp must not.
-  void projectOut(int i) {
+  // Only a correction of at least `least` (m) is made, and none where the part lies deeper
+  // than `most` in what it penetrates.
+  void projectOut(int i, double least = kLeastCorrection,
+                  double most = std::numeric_limits<double>::infinity()) {
     Item& it = *objects_[static_cast<size_t>(i)];
     const btCollisionObject* self = it.body.get();
     it.body->activate(true);  // a sleeping body's contacts with static ones are not refreshed
     for (int iter = 0; iter < 8; ++iter) {
       world_.performDiscreteCollisionDetection();
       btVector3 c(0, 0, 0);
+      double deepest = 0;
       const int n = dispatcher_.getNumManifolds();
       for (int k = 0; k < n; ++k) {
         const btPersistentManifold* pm = dispatcher_.getManifoldByIndexInternal(k);
@@ -377,6 +399,7 @@ class World {
         for (int p = 0; p < pm->getNumContacts(); ++p) {
           const btManifoldPoint& cp = pm->getContactPoint(p);
           if (cp.getDistance() >= 0) continue;
+          deepest = std::max(deepest, -static_cast<double>(cp.getDistance()));
           // The normal points from body 1 towards body 0.
           const btVector3 dir = a == self ? cp.m_normalWorldOnB : -cp.m_normalWorldOnB;
           const btScalar need = -cp.getDistance() - c.dot(dir);
@@ -384,6 +407,7 @@ class World {
         }
       }
       if (c.length() < kLeastCorrection) break;
+      if (iter == 0 && (c.length() < least || deepest > most)) break;
       btTransform T = it.body->getWorldTransform();
       T.setOrigin(T.getOrigin() + c);
       it.body->setWorldTransform(T);
@@ -397,7 +421,7 @@ class World {
   void moveObject(int i, const Pose& X_SO, bool jump = false) {
     Item& it = *objects_[static_cast<size_t>(i)];
     if (jump) place(it, X_SO);
-    it.state->setWorldTransform(toBt(X_SO * Eigen::Translation3d(it.c)));
+    it.state->setWorldTransform(toBt(X_SO * it.X_OC));
   }
 
   // Robot 1's links at the end of the next step; other robots stand where they stand.
@@ -410,7 +434,7 @@ class World {
       for (size_t l = 0; l < m.links.size(); ++l, ++k) {
         Item& it = *robot_items_[k];
         const Pose X = geometryPose(m.links[l], st.robots[r].frames, st.robots[r].grip) *
-                       Eigen::Translation3d(it.c);
+                       it.X_OC;
         if (r == 0 || !placed_) {
           it.state->setWorldTransform(toBt(X));
           if (!placed_) it.body->setWorldTransform(toBt(X)), it.body->setInterpolationWorldTransform(toBt(X));
@@ -467,7 +491,7 @@ class World {
     it.in_world = false;
   }
   static void place(Item& it, const Pose& X_SO) {
-    const btTransform T = toBt(X_SO * Eigen::Translation3d(it.c));
+    const btTransform T = toBt(X_SO * it.X_OC);
     it.body->setWorldTransform(T);
     it.body->setInterpolationWorldTransform(T);
     it.state->setWorldTransform(T);
@@ -541,6 +565,20 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
   std::vector<Mode> mode(static_cast<size_t>(n), Mode::Fixed);
   std::vector<bool> flagged(static_cast<size_t>(n), false), ignoring(static_cast<size_t>(n), false);
   std::vector<std::set<int>> touched(static_cast<size_t>(n));
+  // Per part: its disturbance (index into out.disturbances) until it has come to rest.
+  std::vector<int> restless(static_cast<size_t>(n), -1);
+  // A disturbed part comes to rest at X_SO at time t: the finding says where, and the motion
+  // has it there from then on.
+  auto rests = [&](int i, const Pose& X_SO, double t, bool rested) {
+    const size_t u = static_cast<size_t>(i);
+    if (restless[u] < 0) return;
+    Disturbance& d = out.disturbances[static_cast<size_t>(restless[u])];
+    d.X_rest = X_SO;
+    d.t_rest = t;
+    d.rested = rested;
+    restless[u] = -1;
+    motion.setMovedPose(i, t, X_SO);
+  };
   std::vector<std::pair<btVector3, btVector3>> frozen_box(static_cast<size_t>(n));
   int awake = 0;
   for (int i = 0; i < n; ++i) {
@@ -586,9 +624,10 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
     r.t_rest = t;
     r.rested = rested;
     r.X_rest = w.pose(r.object);
-    r.drift = (r.X_rest.translation() - r.X_release.translation()).norm();
-    r.tilt = tiltBetween(r.X_release, r.X_rest);
-    r.drop = r.X_release.translation().z() - r.X_rest.translation().z();
+    const Pose P_release = w.measured(r.object, r.X_release), P_rest = w.measured(r.object, r.X_rest);
+    r.drift = (P_rest.translation() - P_release.translation()).norm();
+    r.tilt = tiltBetween(P_release, P_rest);
+    r.drop = P_release.translation().z() - P_rest.translation().z();
     motion.setRestPose(r.hold, r.X_rest);
     ref[static_cast<size_t>(r.object)] = r.X_rest;
     flagged[static_cast<size_t>(r.object)] = false;
@@ -620,7 +659,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
   std::vector<Watch> watch;
   // How far (m) each kinematic body has slid along or drawn away from a frozen part it
   // touches, since it first touched it: (part, link, object) -> m.
-  std::map<std::tuple<int, int, int>, double> slid;
+  std::map<std::tuple<int, int, int>, std::pair<double, double>> slid;  // (along, away)
   State st_a = st0;
   // Robot 1's link boxes at the start of the tick (those at the end of the one before).
   std::vector<std::pair<btVector3, btVector3>> boxes_a, boxes_b;
@@ -700,28 +739,35 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       if (sp.object == i && sp.spans.handOnFreePart(t)) return true;
     return false;
   };
+  // How deep kinematic body b may press into a part at rest without moving it: a held part up
+  // to the tolerance (interference within it is contact, as in the sweep), a link kWakeDepth.
+  const double held_depth = std::max(kWakeDepth, s.tolerance * kM);
+  auto pressDepth = [&](World::Kinematic b) { return b.object >= 0 ? held_depth : kWakeDepth; };
   // Whether the watched body would move its frozen part in the step from state s0 to s1: it
-  // presses into it, deeper than kWakeDepth at the step's end or by the next step's end at
+  // presses into it, deeper than pressDepth at the step's end or by the next step's end at
   // the step's pace (as Bullet pushes an awake part, one step ahead); or, since it first
   // touched it, it has slid along it in contact (dragging it) or drawn away beneath it (a
-  // support taken away) by more than kWakeDepth in all. Drawing away from above, or sliding
-  // while drawing away, moves nothing.
+  // support taken away) by more than kWakeDepth in all; a held part sliding along it, by more
+  // than the tolerance (set into it within the tolerance, it is in contact, and moves
+  // along it as a program's rounding leaves it). Drawing away from above, or sliding while
+  // drawing away, moves nothing.
   auto moves = [&](const Watch& wt, const State& s0, const State& s1) {
     const btTransform T0 = w.where(cell, s0, wt.body), T1 = w.where(cell, s1, wt.body);
     const std::optional<Gap> g = w.gap(wt.part, wt.body, T1);
     if (!g) return true;
     const btVector3 step = g->point - T0 * (T1.inverse() * g->point);  // its nearest point's
     const double towards = step.dot(g->normal);
-    if (g->distance - std::max(towards, 0.0) < -kWakeDepth) return true;
+    if (g->distance - std::max(towards, 0.0) < -pressDepth(wt.body)) return true;
     const auto key = std::make_tuple(wt.part, wt.body.link, wt.body.object);
     if (g->distance >= kTouchGap) {
       slid.erase(key);
       return false;
     }
-    double& along = slid[key];
+    auto& [along, away] = slid[key];
     if (towards >= 0 && g->distance < kWakeDepth) along += (step - towards * g->normal).length();
-    if (towards < 0 && g->normal.z() > 0) along -= towards;  // the part lies on it
-    return along > kWakeDepth;
+    if (towards < 0 && g->normal.z() > 0) away -= towards;  // the part lies on it
+    if (wt.body.object >= 0) return along > held_depth || away > kWakeDepth;
+    return along + away > kWakeDepth;
   };
   // Whether a kinematic body of the tick (in state st) would press into part i put at X_SO:
   // a part the robot pushed less than `settle` is not put back at its reference pose into the
@@ -733,7 +779,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       if (!m.robot || m.object == i || (m.hand && handOn(i, st.t)) || apart(m, lo, hi)) continue;
       const World::Kinematic b = kinematic(m);
       const std::optional<Gap> g = w.gap(i, X_SO, b, w.where(cell, st, b));
-      if (!g || g->distance < -kWakeDepth) return true;
+      if (!g || g->distance < -pressDepth(b)) return true;
     }
     return false;
   };
@@ -747,7 +793,11 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
   for (long k = 0;; ++k) {
     const double t_now = static_cast<double>(k) * dt;
     const double t_next = static_cast<double>(k + 1) * dt;
-    if (t_next > T && e == events.size() && active.empty()) break;
+    // Past the cycle's end: on while a disturbed part still moves, up to max_settle.
+    const bool moving_on = std::any_of(restless.begin(), restless.end(), [](int d) { return d >= 0; });
+    if (t_next > T && e == events.size() && active.empty() &&
+        (!moving_on || t_next > T + s.max_settle + kTimeSlack))
+      break;
     if (s.progress && k % kProgressSteps == 0) s.progress(std::min(t_now, T), T);
     if (k % tick_steps == 0)
       wakeNear(std::min(t_now, T), std::min(static_cast<double>(k + tick_steps) * dt, T));
@@ -763,6 +813,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
             break;
           }
         if (mode[i] == Mode::Awake) --awake;
+        rests(hd.object, w.pose(hd.object), ev.t, false);  // grasped where it lies
         w.makeKinematic(hd.object);
         mode[i] = Mode::Held;
       } else {
@@ -772,6 +823,9 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
         a.r.t_release = ev.t;
         a.r.X_release = motion.objectPose(hd.object, ev.t);
         w.makeDynamic(hd.object, a.r.X_release);
+        // Set into its supports within the tolerance: lifted out along their normals, never
+        // the supports pushed away (shallower interference is the solver's to resolve).
+        if (s.tolerance > 0) w.projectOut(hd.object, kWakeDepth, held_depth);
         ignoring[i] = false;
         mode[i] = Mode::Awake;
         ++awake;
@@ -821,8 +875,9 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       const size_t u = static_cast<size_t>(i);
       if (mode[u] != Mode::Awake || flagged[u] || settling(i)) continue;
       const Pose X = w.pose(i);
-      const double drift = (X.translation() - ref[u].translation()).norm();
-      const double tilt = tiltBetween(ref[u], X);
+      const Pose P = w.measured(i, X), P_ref = w.measured(i, ref[u]);
+      const double drift = (P.translation() - P_ref.translation()).norm();
+      const double tilt = tiltBetween(P_ref, P);
       if (drift > settle_mm || tilt > settle_deg) {
         flagged[u] = true;
         Disturbance d;
@@ -831,6 +886,7 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
         d.drift = drift;
         d.tilt = tilt;
         d.by.assign(touched[u].begin(), touched[u].end());
+        restless[u] = static_cast<int>(out.disturbances.size());
         out.disturbances.push_back(d);
       }
     }
@@ -860,8 +916,10 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
         const size_t u = static_cast<size_t>(i);
         if (mode[u] == Mode::Awake && !std::any_of(done.begin(), done.end(), [&](const Active& a) {
               return a.r.object == i;
-            }))
+            })) {
+          if (flagged[u]) rests(i, w.pose(i), t_next, true);
           freeze(i, flagged[u] || pressedAt(i, ref[u], *st_c) ? w.pose(i) : ref[u]);
+        }
       }
     }
     // The parts that came to rest, lowest first: each is moved out of what it rests on (frozen
@@ -875,6 +933,9 @@ Outcome simulate(Motion& motion, double settle_mm, double settle_deg, const Phys
       if (rested && at_rest) freeze(a.r.object, a.r.X_rest);
     }
   }
+  // Disturbed parts that still moved when the settle ran out: where they were then.
+  for (int i = 0; i < n; ++i)
+    if (restless[static_cast<size_t>(i)] >= 0) rests(i, w.pose(i), std::max(T, out.disturbances[static_cast<size_t>(restless[static_cast<size_t>(i)])].t), false);
   return out;
 }
 
