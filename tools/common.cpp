@@ -104,10 +104,27 @@ const RobotInstance& requireRobot(const Cell& cell) {
   return cell.robots.front();
 }
 
-Program loadProgramFor(const std::string& path, const Cell& cell) {
-  Program p = loadProgram(path);
+Program loadProgramFor(const std::string& path, const Cell& cell,
+                       const movemaster::RunSettings& run) {
+  const std::string text = readTextFile(path);
+  if (movemaster::isMovemasterFile(path, text)) {
+    const movemaster::MovemasterProgram mm = movemaster::parseMovemaster(text, path);
+    for (const std::string& n : mm.notes) fmt::print(stderr, "olp: note: {}\n", n);
+    return movemaster::runProgram(mm, cell, run);
+  }
+  Program p = parseProgram(text, path);
   checkProgramForCell(p, cell);
   return p;
+}
+
+void addRunOptions(CLI::App& app, movemaster::RunSettings& s) {
+  app.add_option("--max-steps", s.max_steps,
+                 "a Movemaster program: commands run before the run is a runaway (default 100000)")
+      ->check(CLI::Range(1L, 100000000L));
+  app.add_option("--max-time", s.max_time,
+                 "a Movemaster program: seconds of robot time before the run is a runaway "
+                 "(default 3600)")
+      ->check(CLI::Range(0.0, 1e6));
 }
 
 void writeOutput(const std::string& out, const std::string& text) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/cell/cell.hpp"
+#include "engine/movemaster/run.hpp"
 #include "engine/path/path.hpp"
 #include "engine/path/program.hpp"
 #include "engine/report/report.hpp"
@@ -43,6 +44,7 @@ struct VetOptions {
   bool strict = false;
   bool no_physics = false;  ///< --no-physics: no settling after release
   unsigned jobs = 0;        ///< --jobs: threads that sweep a window's pairs (0: the cores)
+  movemaster::RunSettings run;  ///< --max-steps, --max-time: a Movemaster program's bounds
 };
 void addVetOptions(CLI::App& app, VetOptions& o);
 /// Vets a program read from `program_path` in the cell read from `cell_path` (the names
@@ -57,8 +59,13 @@ int vetExit(const Report& r, bool strict);
 Cell loadCellFile(const std::string& path);
 /// The cell's first robot; an input error at the cell's last line when it has none.
 const RobotInstance& requireRobot(const Cell& cell);
-/// Reads a program and checks it against the cell (one OBJECT STATUS flag per object).
-Program loadProgramFor(const std::string& path, const Cell& cell);
+/// Reads a program and checks it against the cell (one OBJECT STATUS flag per object): a
+/// `.pts`, or a Movemaster program (docs/movemaster.md), told by its extension or content,
+/// run in the cell within `run`'s bounds into the trace the path and vetting take.
+Program loadProgramFor(const std::string& path, const Cell& cell,
+                       const movemaster::RunSettings& run = {});
+/// --max-steps and --max-time (a Movemaster program's bounds).
+void addRunOptions(CLI::App& app, movemaster::RunSettings& s);
 
 /// Writes `text` to `out` ("-" or "" = standard output), whole or not at all.
 void writeOutput(const std::string& out, const std::string& text);

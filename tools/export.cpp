@@ -23,7 +23,7 @@ Command addExport(CLI::App& parent) {
                 "movemaster); a program whose verdict is fail is refused unless --force; the file "
                 "is written whole or not at all");
   app->add_option("CELL", o->cell, "the workcell (.olp)")->required();
-  app->add_option("PROGRAM", o->program, "the program (.pts)")->required();
+  app->add_option("PROGRAM", o->program, "the program (.pts, or a Movemaster program: .mvm, .bas)")->required();
   app->add_option("--dialect", o->dialect, "rvm1-basic or movemaster")->required();
   app->add_option("-o,--output", o->out, "output file ('-' or none: standard output)");
   app->add_flag("--force", o->force, "write the code even when vetting fails");
@@ -33,7 +33,7 @@ Command addExport(CLI::App& parent) {
   return {app, [o]() {
             const Cell cell = loadCellFile(o->cell);
             requireRobot(cell);
-            const Program prog = loadProgramFor(o->program, cell);
+            const Program prog = loadProgramFor(o->program, cell, o->vet.run);
             const Report r = runVet(cell, prog, o->cell, o->program, o->vet).report;
             const int verdict = vetExit(r, o->vet.strict);
             if (verdict != kOk) {

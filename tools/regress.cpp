@@ -42,7 +42,8 @@ struct Outcome {
   Report report;
 };
 
-// The scene in `dir`, if it is one: exactly one .olp, one .pts and an expect.json.
+// The scene in `dir`, if it is one: exactly one .olp, one program (.pts or Movemaster) and an
+// expect.json.
 std::optional<Scene> sceneIn(const fs::path& dir) {
   std::vector<fs::path> olp, pts;
   bool expect = false;
@@ -50,7 +51,7 @@ std::optional<Scene> sceneIn(const fs::path& dir) {
     if (!e.is_regular_file()) continue;
     const fs::path& p = e.path();
     if (p.extension() == ".olp") olp.push_back(p);
-    if (p.extension() == ".pts") pts.push_back(p);
+    if (p.extension() == ".pts" || movemaster::hasMovemasterExtension(p)) pts.push_back(p);
     if (p.filename() == "expect.json") expect = true;
   }
   if (olp.size() != 1 || pts.size() != 1 || !expect) return std::nullopt;

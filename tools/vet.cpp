@@ -30,6 +30,7 @@ void addVetOptions(CLI::App& app, VetOptions& o) {
                  "threads that sweep stretches of the path at once (default: the number of "
                  "cores); the report is the same for any number")
       ->check(CLI::Range(1u, 256u));
+  addRunOptions(app, o.run);
 }
 
 vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& cell_path,
@@ -57,6 +58,7 @@ vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& 
     };
   vet::VetResult r = vet::vetProgramTraced(cell, prog, s, cell_path, program_path);
   if (tty) fmt::print(stderr, "\r\033[K");
+  movemaster::annotateReport(r.report, prog);  // a Movemaster program's lines and stop
   return r;
 }
 
@@ -89,7 +91,7 @@ Command addVet(CLI::App& parent) {
              "and how released parts settle under gravity. "
              "Exit 0 pass, 1 findings (fail, or warn with --strict)");
   app->add_option("CELL", o->cell, "the workcell (.olp)")->required();
-  app->add_option("PROGRAM", o->program, "the program (.pts)")->required();
+  app->add_option("PROGRAM", o->program, "the program (.pts, or a Movemaster program: .mvm, .bas)")->required();
   addVetOptions(*app, o->vet);
   app->add_option("--json", o->json, "write the JSON report to FILE ('-': standard output)");
   app->add_option("--html", o->html,
@@ -100,7 +102,7 @@ Command addVet(CLI::App& parent) {
             if (o->json == "-" && o->html == "-")
               throw InputError("--json - and --html - cannot both write to standard output");
             const Cell cell = loadCellFile(o->cell);
-            const Program prog = loadProgramFor(o->program, cell);
+            const Program prog = loadProgramFor(o->program, cell, o->vet.run);
             const vet::VetResult v = runVet(cell, prog, o->cell, o->program, o->vet);
             const Report& r = v.report;
             // All the outputs or none of them.

@@ -208,7 +208,7 @@ Path Path::build(const RobotModel& m, const Program& p, const Pose& X_WT) {
     s.piece_time = h;
     s.motion_time = h * static_cast<double>(pieces);
     s.grip_time = s.grip_from != s.grip_to ? m.gripper.time : 0.0;
-    s.duration = std::max(s.motion_time, s.grip_time);
+    s.duration = std::max({s.motion_time, s.grip_time, p.points[static_cast<size_t>(end)].dwell});
     if (s.grip_time > s.motion_time) s.limited_by = SegmentLimit::Gripper, s.limiting_joint = -1;
 
     for (size_t k = 0; k < pieces; ++k) {

@@ -2,6 +2,7 @@
 // The program (docs/formats.md, `.pts`): the robot's points and which objects the hand holds.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,12 +22,24 @@ struct ProgramPoint {
   /// (1 .. kMaxLineSteps); 0: olp chooses the smallest that keeps the tool within
   /// kLineTolerance of the line.
   int line_steps = 0;
+  /// s the robot waits at this point after arriving, before the next move (the controller's
+  /// TI; 0 in a `.pts`): the segment to it lasts at least this long.
+  double dwell = 0;
 
   static constexpr int kMaxLineSteps = 255;
   static constexpr double kLineTolerance = 0.5;  ///< mm
 
   bool isStop() const { return via == 0; }
   bool isLine() const { return interp == 'L'; }
+};
+
+/// Where a run of robot code stopped before its end (docs/movemaster.md): an error the
+/// controller would stop on, or a run past its bounds.
+struct ProgramStop {
+  bool runaway = false;  ///< past --max-steps or --max-time; else a controller error
+  int line = 0;          ///< the line of the program file
+  std::string command;   ///< its text
+  std::string message;
 };
 
 struct Program {
@@ -39,6 +52,10 @@ struct Program {
   std::vector<int> lines;
   /// The line each OBJECT STATUS record stood on, parallel to `held` (0 when built in code).
   std::vector<int> held_lines;
+  /// A program run from robot code (docs/movemaster.md): the command of each point, parallel
+  /// to `lines` (empty for a `.pts`), and where the run stopped early, if it did.
+  std::vector<std::string> commands;
+  std::optional<ProgramStop> stop;
 };
 
 /// Why the point at `index` (0-based) cannot be reached by a straight-line move, or "" when

@@ -65,6 +65,7 @@ std::string reportJson(const Report& r) {
                {"t_end", r6(f.t_end)},
                {"t_worst", r6(f.t_worst)}};
     if (f.point) jf["point"] = f.point;
+    if (f.line) jf["line"] = f.line, jf["command"] = f.command;
     jf["distance"] = f.distance ? json(r4(*f.distance)) : json();
     jf["points"] = json::array();
     for (const Vec3& p : f.points) jf["points"].push_back({r4(p.x()), r4(p.y()), r4(p.z())});
@@ -124,7 +125,8 @@ std::string reportText(const Report& r) {
   }
   if (r.findings.empty()) out += "findings: none\n";
   for (const auto& f : r.findings)
-    out += fmt::format("{} {}: {}\n", label(f.severity), name(f.kind),
+    out += fmt::format("{} {}: {}{}\n", label(f.severity), name(f.kind),
+                       f.line ? fmt::format("{}:{}: {}: ", r.program, f.line, f.command) : "",
                        f.message);
   out += fmt::format("verdict: {} ({} distance queries, {} ms)\n", r.verdict(), r.distance_queries,
                      formatFixed(r.elapsed_ms, 1));

@@ -42,10 +42,12 @@ enum class FindingKind {
   PlacementDrift,
   Dropped,
   Disturbed,
+  ControllerError,
+  Runaway,
 };
 
 /// Each kind's name, as every report writes it and expect.json reads it (docs/report.md, "JSON").
-inline constexpr NameTable<FindingKind, 13> kFindingKinds = {{
+inline constexpr NameTable<FindingKind, 15> kFindingKinds = {{
     {FindingKind::Collision, "collision"},
     {FindingKind::NearMiss, "near_miss"},
     {FindingKind::SelfCollision, "self_collision"},
@@ -59,6 +61,8 @@ inline constexpr NameTable<FindingKind, 13> kFindingKinds = {{
     {FindingKind::PlacementDrift, "placement_drift"},
     {FindingKind::Dropped, "dropped"},
     {FindingKind::Disturbed, "disturbed"},
+    {FindingKind::ControllerError, "controller_error"},
+    {FindingKind::Runaway, "runaway"},
 }};
 static_assert(distinctNames(kFindingKinds));
 
@@ -81,6 +85,10 @@ struct Finding {
   std::optional<double> distance;  ///< mm at t_worst (negative: penetration depth)
   std::vector<Vec3> points;        ///< nearest or deepest points in {S}
   std::string message;
+  /// For a program run from robot code (docs/movemaster.md): the line of the program file the
+  /// finding concerns (0: none) and its command.
+  int line = 0;
+  std::string command;
 };
 
 struct SegmentSummary {

@@ -14,7 +14,6 @@ namespace olp::rvm1 {
 
 namespace {
 constexpr int kMaxPositions = 629;
-constexpr double kFlangeLength = 72.0;  // mm from the pitch axis to the flange
 
 std::vector<std::string> commands(const RobotInstance& robot, const Program& p,
                                   const robots::ExportOptions& o) {

@@ -24,6 +24,10 @@ std::shared_ptr<const CartesianKinematics> cartesianKinematics();
 robots::ControllerPosition controllerPosition(const RobotModel& m, const JointVector& q,
                                               const Pose& X_WT);
 
+/// mm from the pitch axis to the flange: the controller's tool length (`TL`) is the tool's
+/// z offset less this.
+constexpr double kFlangeLength = 72.0;
+
 /// How far (mm) the controller stands from the waist axis when it reads the PD values
 /// of q: the tool point closer than this leaves its waist undetermined.
 constexpr double kPdAxisDistance = 1.0;

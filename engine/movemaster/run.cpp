@@ -1,0 +1,491 @@
+#include "engine/movemaster/run.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
+#include "engine/path/path.hpp"
+#include "engine/robot/kinematics.hpp"
+#include "robots/robots.hpp"
+#include "robots/rvm1/rvm1.hpp"
+
+namespace olp::movemaster {
+
+namespace {
+
+// A controller position: X Y Z (mm) P R (deg).
+using Position = robots::ControllerPosition;
+
+Position plus(const Position& a, const Position& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z, a.pitch + b.pitch, a.roll + b.roll};
+}
+
+std::string describe(const Position& p) {
+  return fmt::format("{}, {}, {}, {}, {}", formatFixed(p.x, 1), formatFixed(p.y, 1),
+                     formatFixed(p.z, 1), formatFixed(p.pitch, 1), formatFixed(p.roll, 1));
+}
+
+// Thrown inside the run where the controller would stop; caught by the loop, never escapes.
+struct Stop {
+  bool runaway = false;
+  std::string message;
+};
+
+[[noreturn]] void controllerError(std::string message) { throw Stop{false, std::move(message)}; }
+
+// How far the hand can be from an object's surface and still close on it (mm).
+constexpr double kGraspReach = 1.0;
+
+// Whether the tool point p_O (in the object's frame) lies within the primitive `s` (grown by
+// kGraspReach), and the width the fingers close to along direction u_O (a unit vector in the
+// object's frame); nullopt when it is not between the fingers or the shape is a mesh.
+std::optional<double> closingWidth(const Shape& s, const Vec3& p_O, const Vec3& u_O) {
+  const double g = kGraspReach;
+  switch (s.kind) {
+    case Shape::Kind::Box:
+      if (std::abs(p_O.x()) > s.box.x() / 2 + g || std::abs(p_O.y()) > s.box.y() / 2 + g ||
+          p_O.z() < -g || p_O.z() > s.box.z() + g)
+        return std::nullopt;
+      return std::abs(u_O.x()) * s.box.x() + std::abs(u_O.y()) * s.box.y() +
+             std::abs(u_O.z()) * s.box.z();
+    case Shape::Kind::Cylinder:
+      if (std::hypot(p_O.x(), p_O.y()) > s.radius + g || p_O.z() < -g || p_O.z() > s.height + g)
+        return std::nullopt;
+      return 2 * s.radius * std::sqrt(std::max(0.0, 1 - u_O.z() * u_O.z())) +
+             std::abs(u_O.z()) * s.height;
+    case Shape::Kind::Sphere:
+      if ((p_O - Vec3(0, 0, s.radius)).norm() > s.radius + g) return std::nullopt;
+      return 2 * s.radius;
+    case Shape::Kind::Mesh:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+class Controller {
+ public:
+  Controller(const MovemasterProgram& prog, const Cell& cell, const RunSettings& s)
+      : prog_(prog), robot_(cell.robots.front()), m_(robot_.model), settings_(s) {
+    X_WT_ = robot_.X_WT;
+    for (const Object& o : cell.objects) {
+      objects_.push_back(&o);
+      X_SO_.push_back(o.X_SO);
+    }
+    out_.path = prog.path;
+    grip_ = m_.gripper.stroke;
+  }
+
+  Program run() {
+    try {
+      bool ran = false;
+      for (const Statement& st : prog_.direct) {
+        if (st.spec->name == "RN") {
+          ran = true;
+          const int from = st.has(0) ? st.integer(0) : 0;
+          const int to = st.has(1) ? st.integer(1) : kMaxLine;
+          runStored(st, from, to);
+        } else {
+          step(st);
+          execute(st, nullptr);
+        }
+      }
+      if (!ran && !prog_.stored.empty()) runStored(prog_.stored.front(), 0, kMaxLine);
+    } catch (const Stop& stop) {
+      out_.stop = ProgramStop{stop.runaway, current_ ? current_->file_line : 0,
+                              current_ ? current_->text : std::string(), stop.message};
+    }
+    return std::move(out_);
+  }
+
+ private:
+  // Counts a command; past the bounds the run stops.
+  void step(const Statement& st) {
+    current_ = &st;
+    if (++steps_ > settings_.max_steps)
+      throw Stop{true, fmt::format("more than {} commands run{}", settings_.max_steps, loopText())};
+  }
+
+  std::string loopText() const {
+    if (!loop_to_) return "";
+    return fmt::format(": the loop of lines {}..{} (stored lines {}..{}) does not end",
+                       loop_to_->file_line, loop_from_->file_line, loop_to_->number,
+                       loop_from_->number);
+  }
+
+  // The index of stored line `number`, or a controller error.
+  size_t indexOf(int number) const {
+    const auto& s = prog_.stored;
+    const auto it = std::lower_bound(s.begin(), s.end(), number,
+                                     [](const Statement& a, int n) { return a.number < n; });
+    if (it == s.end() || it->number != number)
+      controllerError(fmt::format("line {} does not exist", number));
+    return static_cast<size_t>(it - s.begin());
+  }
+
+  void runStored(const Statement& rn, int from, int to) {
+    const auto& s = prog_.stored;
+    if (s.empty()) {
+      current_ = &rn;
+      controllerError("RN: no program is stored");
+    }
+    size_t pc = from ? indexOf(from) : 0;
+    while (pc < s.size() && s[pc].number <= to) {
+      const Statement& st = s[pc];
+      step(st);
+      size_t next = pc + 1;
+      if (!execute(st, &next)) return;
+      if (next <= pc) loop_from_ = &st, loop_to_ = &s[next];
+      pc = next;
+    }
+  }
+
+  int counter(const Statement& st, size_t i) { return counters_[static_cast<size_t>(st.integer(i))]; }
+  void setCounter(int c, long v) {
+    if (v < -32768 || v > 32767)
+      controllerError(fmt::format("counter {} out of -32768..32767 ({})", c, v));
+    counters_[static_cast<size_t>(c)] = static_cast<int>(v);
+  }
+
+  const Position& position(int a) const {
+    const auto& p = positions_[static_cast<size_t>(a)];
+    if (!p) controllerError(fmt::format("position {} is not defined", a));
+    return *p;
+  }
+
+  // Pose X_0T the controller reads from a position with the current tool length.
+  Pose toolPose(const Position& p) const { return robots::toolPoseFromController(m_, p, X_WT_); }
+
+  // The joints the controller moves to for tool pose X_0T: the solution with the waist toward
+  // the tool point, in range, nearest to where the arm is.
+  JointVector solve(const Pose& X_0T, const std::string& what) const {
+    const JointVector hint = q_ ? *q_ : JointVector::Zero(m_.dof());
+    const robots::IkResult r = robots::solveIk(m_, X_0T, X_WT_, &hint);
+    const robots::IkSolution* best = nullptr;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (const auto& s : r.solutions) {
+      if (!s.in_range || !s.branch.starts_with("front")) continue;
+      const double d = (s.q - hint).norm();
+      if (d < best_d) best = &s, best_d = d;
+    }
+    if (!best)
+      controllerError(fmt::format("{} cannot be reached{}", what,
+                                  r.unreachable.empty() ? std::string(" within the joint ranges")
+                                                        : ": " + r.unreachable));
+    return best->q;
+  }
+
+  JointVector solve(const Position& p, const std::string& what) const {
+    return solve(toolPose(p), fmt::format("{} ({})", what, describe(p)));
+  }
+
+  Pose X_ST(const JointVector& q) const {
+    return forwardKinematics(m_, q, robot_.X_SB, robot_.X_WT).X_ST;
+  }
+
+  // The hand state at joints q after it is set to `closed`: the opening, the object it holds.
+  void setHand(bool closed, const JointVector& q) {
+    if (closed && !closed_) {
+      const Pose X = X_ST(q);
+      grip_ = 0;
+      for (size_t i = 0; i < objects_.size(); ++i) {
+        if (objects_[i]->physics.fixed) continue;
+        const Pose X_OS = X_SO_[i].inverse();
+        const Vec3 p_O = X_OS * X.translation();
+        const Vec3 u_O = X_OS.linear() * X.linear().col(0);
+        if (const auto w = closingWidth(objects_[i]->shape, p_O, u_O)) {
+          held_ = static_cast<int>(i);
+          X_TO_ = X.inverse() * X_SO_[i];
+          grip_ = std::min(*w, m_.gripper.stroke);
+          break;
+        }
+      }
+    } else if (!closed && closed_) {
+      if (held_ >= 0) X_SO_[static_cast<size_t>(held_)] = X_ST(q) * X_TO_;
+      held_ = -1;
+      grip_ = m_.gripper.stroke;
+    }
+    closed_ = closed;
+  }
+
+  // A point of the trace at joints q.
+  void addPoint(const Statement& st, const JointVector& q, bool line = false, int k = 0,
+                double dwell = 0) {
+    ProgramPoint pt;
+    pt.number = static_cast<int>(out_.points.size()) + 1;
+    pt.segment = pt.number;
+    pt.speed = speed_;
+    pt.accel_high = high_;
+    for (int j = 0; j < m_.dof(); ++j) pt.joints[static_cast<size_t>(j)] = q[j];
+    pt.grip = grip_;
+    pt.interp = line && q_ ? 'L' : 'J';
+    pt.line_steps = line && q_ ? k : 0;
+    pt.dwell = dwell;
+    std::vector<bool> held(objects_.size(), false);
+    if (held_ >= 0) held[static_cast<size_t>(held_)] = true;
+    // The robot time of the move to this point.
+    if (!out_.points.empty()) {
+      Program two;
+      two.path = out_.path;
+      two.points = {out_.points.back(), pt};
+      two.points[0].number = two.points[0].segment = 1;
+      two.points[1].number = two.points[1].segment = 2;
+      two.lines = {out_.lines.back(), st.file_line};
+      time_ += Path::build(robot_, two).cycleTime();
+    }
+    out_.points.push_back(pt);
+    out_.lines.push_back(st.file_line);
+    out_.commands.push_back(st.text);
+    out_.held.push_back(std::move(held));
+    q_ = q;
+    if (time_ > settings_.max_time)
+      throw Stop{true, fmt::format("more than {} s of robot time{}", formatNumber(settings_.max_time),
+                                   loopText())};
+  }
+
+  // A move to joints q, the hand set on the way when the command says O or C.
+  void moveTo(const Statement& st, const JointVector& q, std::optional<char> hand, bool line = false,
+              int k = 0) {
+    if (hand) setHand(*hand == 'C', q);
+    addPoint(st, q, line, k);
+  }
+
+  std::optional<char> handArg(const Statement& st, size_t i) const {
+    if (!st.has(i)) return std::nullopt;
+    return st.args[i].letter;
+  }
+
+  const JointVector& here(const Statement& st) const {
+    if (!q_)
+      controllerError(fmt::format("{} needs the arm's position, and no absolute move has set it yet",
+                                  st.spec->name));
+    return *q_;
+  }
+
+  void jump(size_t* next, int number) { *next = indexOf(number); }
+
+  // Runs one command; false at ED.
+  bool execute(const Statement& st, size_t* next) {
+    const std::string_view n = st.spec->name;
+    auto I = [&](size_t i) { return st.integer(i); };
+    auto V = [&](size_t i) { return st.args[i].value; };
+    if (n == "MO" || n == "MS") {
+      const Position& p = position(I(0));
+      const JointVector q = solve(p, fmt::format("position {}", I(0)));
+      last_position_ = I(0);
+      if (n == "MO") moveTo(st, q, handArg(st, 1));
+      else moveTo(st, q, handArg(st, 2), true, I(1));
+    } else if (n == "MJ") {
+      JointVector q = here(st);
+      // Waist, shoulder, elbow, wrist pitch; the controller's roll R is -theta5.
+      for (int j = 0; j < std::min(4, m_.dof()); ++j) q[j] += V(static_cast<size_t>(j));
+      if (m_.dof() > 4) q[4] -= V(4);
+      for (int j = 0; j < m_.dof(); ++j) {
+        const Joint& jt = m_.joints[static_cast<size_t>(j)];
+        if (q[j] < jt.min || q[j] > jt.max)
+          controllerError(fmt::format("MJ takes {} to {} deg, outside {}..{}", jt.name,
+                                      formatFixed(q[j], 1), formatNumber(jt.min), formatNumber(jt.max)));
+      }
+      moveTo(st, q, std::nullopt);
+    } else if (n == "MP") {
+      const Position p{V(0), V(1), V(2), V(3), V(4)};
+      moveTo(st, solve(p, "the position"), std::nullopt);
+    } else if (n == "MA") {
+      const Position p = plus(position(I(0)), position(I(1)));
+      last_position_ = I(0);
+      moveTo(st, solve(p, fmt::format("position {} + {}", I(0), I(1))), handArg(st, 2));
+    } else if (n == "MT") {
+      Pose X = toolPose(position(I(0)));
+      // The approach axis: the tool frame's z points from the tool point back to the wrist.
+      X.translation() -= V(1) * X.linear().col(2);
+      last_position_ = I(0);
+      moveTo(st, solve(X, fmt::format("position {} moved {} mm along the tool", I(0), formatNumber(V(1)))),
+             handArg(st, 2));
+    } else if (n == "DW") {
+      const Position c = robots::controllerPosition(m_, here(st), X_WT_);
+      const Position p = plus(c, {V(0), V(1), V(2), 0, 0});
+      moveTo(st, solve(p, "the position"), std::nullopt);
+    } else if (n == "IP" || n == "DP") {
+      int a = last_position_;
+      do a += n == "IP" ? 1 : -1;
+      while (a >= 1 && a <= kMaxPosition && !positions_[static_cast<size_t>(a)]);
+      if (a < 1 || a > kMaxPosition)
+        controllerError(fmt::format("no defined position {} position {}", n == "IP" ? "after" : "before",
+                                    last_position_));
+      last_position_ = a;
+      moveTo(st, solve(position(a), fmt::format("position {}", a)), std::nullopt);
+    } else if (n == "TI") {
+      if (q_) addPoint(st, *q_, false, 0, 0.1 * I(0));
+    } else if (n == "GO" || n == "GC") {
+      if (q_) {
+        setHand(n == "GC", *q_);
+        addPoint(st, *q_);
+      } else {
+        closed_ = n == "GC";
+        grip_ = closed_ ? 0 : m_.gripper.stroke;
+      }
+    } else if (n == "PD") {
+      positions_[static_cast<size_t>(I(0))] = Position{V(1), V(2), V(3), V(4), V(5)};
+    } else if (n == "HE") {
+      positions_[static_cast<size_t>(I(0))] = robots::controllerPosition(m_, here(st), X_WT_);
+    } else if (n == "PL") {
+      positions_[static_cast<size_t>(I(0))] = position(I(1));
+    } else if (n == "PX") {
+      std::swap(positions_[static_cast<size_t>(I(0))], positions_[static_cast<size_t>(I(1))]);
+    } else if (n == "SF") {
+      positions_[static_cast<size_t>(I(0))] = plus(position(I(0)), position(I(1)));
+    } else if (n == "PC") {
+      const int a = I(0), b = st.has(1) ? I(1) : I(0);
+      for (int k = std::min(a, b); k <= std::max(a, b); ++k) positions_[static_cast<size_t>(k)].reset();
+    } else if (n == "PA") {
+      pallets_[static_cast<size_t>(I(0))] = {I(1), I(2)};
+    } else if (n == "PT") {
+      pallet(I(0));
+    } else if (n == "GT") {
+      jump(next, I(0));
+    } else if (n == "GS") {
+      if (calls_.size() >= kMaxNesting)
+        controllerError(fmt::format("GS nested deeper than {} calls", kMaxNesting));
+      calls_.push_back(*next);
+      jump(next, I(0));
+    } else if (n == "RT") {
+      if (calls_.empty()) controllerError("RT without GS");
+      *next = calls_.back();
+      calls_.pop_back();
+    } else if (n == "RC") {
+      if (loops_.size() >= kMaxNesting)
+        controllerError(fmt::format("RC nested deeper than {} loops", kMaxNesting));
+      loops_.push_back({*next, I(0)});
+    } else if (n == "NX") {
+      if (loops_.empty()) controllerError("NX without RC");
+      if (--loops_.back().second > 0) *next = loops_.back().first;
+      else loops_.pop_back();
+    } else if (n == "ED") {
+      return false;
+    } else if (n == "CP") {
+      register_ = counter(st, 0);
+    } else if (n == "EQ" || n == "NE" || n == "LG" || n == "SM") {
+      const int v = I(0);
+      const bool go = n == "EQ" ? register_ == v : n == "NE" ? register_ != v
+                    : n == "LG" ? register_ > v : register_ < v;
+      if (go) jump(next, I(1));
+    } else if (n == "SC") {
+      setCounter(I(0), st.has(1) ? I(1) : 0);
+    } else if (n == "IC" || n == "DC") {
+      setCounter(I(0), static_cast<long>(counter(st, 0)) + (n == "IC" ? 1 : -1));
+    } else if (n == "TB") {
+      const bool on = (inputs_ >> I(0)) & 1;
+      if (on == (st.args[0].letter == '+')) jump(next, I(1));
+    } else if (n == "ID") {
+      register_ = inputs_;
+    } else if (n == "OB") {
+      if (st.args[0].letter == '+') outputs_ |= 1 << I(0);
+      else outputs_ &= ~(1 << I(0));
+    } else if (n == "OD") {
+      outputs_ = I(0);
+    } else if (n == "TL") {
+      X_WT_.translation().z() = rvm1::kFlangeLength + V(0);
+    } else if (n == "SP") {
+      speed_ = I(0);
+      high_ = !st.has(1) || st.args[1].letter == 'H';
+    }
+    // NW: the reader has taken it before every stored line; queries answer nothing in a run.
+    return true;
+  }
+
+  // PT i: pallet i's grid point (docs/movemaster.md, "Pallets").
+  void pallet(int i) {
+    const auto [cols, rows] = pallets_[static_cast<size_t>(i)];
+    if (cols == 0) controllerError(fmt::format("pallet {} is not assigned (PA {}, j, k)", i, i));
+    const int c = counters_[static_cast<size_t>(10 * i + 1)];
+    const int r = counters_[static_cast<size_t>(10 * i + 2)];
+    if (c < 1 || c > cols || r < 1 || r > rows)
+      controllerError(fmt::format("pallet {}: counters {} and {} hold {} and {}, outside 1..{} and 1..{}",
+                                  i, 10 * i + 1, 10 * i + 2, c, r, cols, rows));
+    const Position& start = position(10 * i + 1);
+    const Position& end_col = position(10 * i + 2);
+    const Position& end_row = position(10 * i + 3);
+    const Position& corner = position(10 * i + 4);
+    const double u = cols > 1 ? (c - 1.0) / (cols - 1.0) : 0.0;
+    const double v = rows > 1 ? (r - 1.0) / (rows - 1.0) : 0.0;
+    auto mix = [&](double Position::*f) {
+      return (1 - u) * (1 - v) * start.*f + u * (1 - v) * end_col.*f + (1 - u) * v * end_row.*f +
+             u * v * corner.*f;
+    };
+    positions_[static_cast<size_t>(10 * i)] =
+        Position{mix(&Position::x), mix(&Position::y), mix(&Position::z), mix(&Position::pitch),
+                 mix(&Position::roll)};
+  }
+
+  const MovemasterProgram& prog_;
+  const RobotInstance& robot_;
+  const RobotModel& m_;
+  RunSettings settings_;
+  Pose X_WT_;
+  Program out_;
+  const Statement* current_ = nullptr;
+  const Statement* loop_from_ = nullptr;  // the last jump back: from this line ...
+  const Statement* loop_to_ = nullptr;    // ... to this one
+  long steps_ = 0;
+  double time_ = 0;
+  std::array<std::optional<Position>, kMaxPosition + 1> positions_{};
+  std::array<int, kMaxCounter + 1> counters_{};
+  std::array<std::pair<int, int>, kMaxPallet + 1> pallets_{};
+  int register_ = 0;
+  int inputs_ = 0;  // every input bit 0 (docs/movemaster.md, "Inputs")
+  int outputs_ = 0;
+  int speed_ = 4;
+  bool high_ = true;
+  bool closed_ = false;
+  double grip_ = 0;
+  int held_ = -1;
+  Pose X_TO_ = Pose::Identity();
+  std::optional<JointVector> q_;
+  int last_position_ = 0;
+  std::vector<size_t> calls_;
+  std::vector<std::pair<size_t, int>> loops_;  // first line's index, passes left
+  std::vector<const Object*> objects_;
+  std::vector<Pose> X_SO_;
+};
+
+}  // namespace
+
+Program runProgram(const MovemasterProgram& prog, const Cell& cell, const RunSettings& s) {
+  if (cell.robots.empty())
+    throw InputError(cell.path, cell.last_line, "the cell has no robot (no ROBOT MODELS section)");
+  Program p = Controller(prog, cell, s).run();
+  if (p.points.empty() && !p.stop)
+    throw InputError(prog.path, 0, "expected a program that moves the robot; this one makes no move");
+  return p;
+}
+
+Program loadAndRun(const std::string& path, const Cell& cell, const RunSettings& s) {
+  return runProgram(loadMovemaster(path), cell, s);
+}
+
+void annotateReport(Report& r, const Program& p) {
+  if (p.commands.empty() && !p.stop) return;
+  auto tag = [&](Finding& f, int point) {
+    if (point < 1 || point > static_cast<int>(p.commands.size())) return;
+    f.line = p.lines[static_cast<size_t>(point - 1)];
+    f.command = p.commands[static_cast<size_t>(point - 1)];
+  };
+  for (Finding& f : r.findings) tag(f, f.point ? f.point : f.segment ? f.segment + 1 : 1);
+  if (!p.stop) return;
+  Finding f;
+  f.kind = p.stop->runaway ? FindingKind::Runaway : FindingKind::ControllerError;
+  f.severity = Severity::Fail;
+  f.segment = static_cast<int>(r.segments.size());
+  f.t_start = f.t_end = f.t_worst = r.cycle_time;
+  f.line = p.stop->line;
+  f.command = p.stop->command;
+  f.message = p.stop->runaway ? "the run does not end: " + p.stop->message
+                              : "the controller stops: " + p.stop->message;
+  r.findings.push_back(std::move(f));
+}
+
+}  // namespace olp::movemaster
