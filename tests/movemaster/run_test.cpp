@@ -1,0 +1,245 @@
+// Running Movemaster programs (docs/movemaster.md): the controller's state, its errors, the
+// bounds, and the round trip of the exported device code.
+
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "engine/core/error.hpp"
+#include "engine/io/olp_file.hpp"
+#include "engine/io/pts_file.hpp"
+#include "engine/movemaster/run.hpp"
+#include "engine/path/path.hpp"
+#include "engine/robot/kinematics.hpp"
+#include "engine/vet/vet.hpp"
+#include "robots/robots.hpp"
+
+namespace olp::movemaster {
+namespace {
+
+const std::string kPickPlaceDir = std::string(OLP_SOURCE_DIR) + "/scenes/pick-place/";
+
+const Cell& pickPlaceCell() {
+  static const Cell c = loadCell(kPickPlaceDir + "pick-place.olp",
+                                 [](const std::string& model, const std::string& d) {
+                                   return robots::loadModel(model, {std::filesystem::path(d)});
+                                 });
+  return c;
+}
+
+Program runText(const std::string& text, const RunSettings& s = {}) {
+  return runProgram(parseMovemaster(text, "p.mvm"), pickPlaceCell(), s);
+}
+
+// Two positions over the table and one beside them.
+const std::string kPositions =
+    "PD 1, 0.0, 300.0, 150.0, -90.0, 0.0\n"
+    "PD 2, 100.0, 300.0, 150.0, -90.0, 0.0\n"
+    "PD 3, 0.0, 0.0, 0.0, 0.0, 0.0\n";
+
+TEST(MovemasterRun, EachMoveIsAPointTaggedWithItsLine) {
+  const Program p = runText(kPositions + "SP 5, L\nMO 1, O\nMS 2, 10, O\nTI 15\nGC\n");
+  ASSERT_FALSE(p.stop);
+  ASSERT_EQ(p.points.size(), 4u);
+  EXPECT_EQ(p.lines, (std::vector<int>{5, 6, 7, 8}));
+  EXPECT_EQ(p.commands[1], "MS 2, 10, O");
+  EXPECT_EQ(p.points[1].interp, 'L');
+  EXPECT_EQ(p.points[1].line_steps, 10);
+  EXPECT_EQ(p.points[0].speed, 5);
+  EXPECT_FALSE(p.points[0].accel_high);
+  EXPECT_DOUBLE_EQ(p.points[2].dwell, 1.5);
+  EXPECT_DOUBLE_EQ(p.points[3].grip, 0.0);  // closed on nothing
+  // The tool point is where PD 2 put it (the controller frame is {S} in this cell).
+  const RobotInstance& r = pickPlaceCell().robots.front();
+  JointVector q(5);
+  for (int j = 0; j < 5; ++j) q[j] = p.points[1].joints[static_cast<size_t>(j)];
+  const Vec3 t = forwardKinematics(r.model, q, r.X_SB, r.X_WT).X_ST.translation();
+  EXPECT_NEAR(t.x(), 100.0, 1e-6);
+  EXPECT_NEAR(t.y(), 300.0, 1e-6);
+  EXPECT_NEAR(t.z(), 150.0, 1e-6);
+  // The dwell is robot time: the segment to the TI point lasts 1.5 s.
+  const Path path = Path::build(r, p);
+  EXPECT_DOUBLE_EQ(path.segments()[2].duration, 1.5);
+}
+
+TEST(MovemasterRun, AnRcLoopWithSfShiftsStepsThePosition) {
+  const Program p = runText(kPositions +
+                            "PD 4, 0.0, 0.0, 20.0, 0.0, 0.0\n"
+                            "10 RC 3\n20 MO 1\n30 SF 1, 4\n40 NX\n50 ED\n60 MO 2\n");
+  ASSERT_FALSE(p.stop);
+  ASSERT_EQ(p.points.size(), 3u);  // ED stops before line 60
+  const RobotInstance& r = pickPlaceCell().robots.front();
+  for (size_t k = 0; k < 3; ++k) {
+    JointVector q(5);
+    for (int j = 0; j < 5; ++j) q[j] = p.points[k].joints[static_cast<size_t>(j)];
+    EXPECT_NEAR(forwardKinematics(r.model, q, r.X_SB, r.X_WT).X_ST.translation().z(),
+                150.0 + 20.0 * static_cast<double>(k), 1e-6);
+  }
+}
+
+TEST(MovemasterRun, CountersRegisterAndJumps) {
+  // Counter 1 counts 1..3; the register compares it; GS/RT call the move.
+  const Program p = runText(kPositions +
+                            "10 SC 1, 0\n20 IC 1\n30 GS 100\n40 CP 1\n50 SM 3, 20\n60 ED\n"
+                            "100 MO 1\n110 MO 2\n120 RT\n");
+  ASSERT_FALSE(p.stop);
+  EXPECT_EQ(p.points.size(), 6u);
+}
+
+TEST(MovemasterRun, InputsAreZeroSoTbTakesTheOffBranch) {
+  const Program p = runText(kPositions + "10 TB -0, 40\n20 MO 1\n30 ED\n40 MO 2\n");
+  ASSERT_FALSE(p.stop);
+  ASSERT_EQ(p.points.size(), 1u);
+  EXPECT_EQ(p.lines[0], 7);
+}
+
+struct Stopped {
+  const char* name;
+  std::string program;
+  bool runaway;
+  int line;
+  std::string message;
+};
+
+const Stopped kStopped[] = {
+    {"undefined_position", "MO 1\n10 MO 9\n", false, 5, "position 9 is not defined"},
+    {"unreachable", "MO 1\nMO 3\n", false, 5,
+     "position 3 (0.0, 0.0, 0.0, 0.0, 0.0) cannot be reached within the joint ranges"},
+    {"nx_without_rc", "10 MO 1\n20 NX\n", false, 5, "NX without RC"},
+    {"rt_without_gs", "10 MO 1\n20 RT\n", false, 5, "RT without GS"},
+    {"missing_line", "10 MO 1\n20 GT 15\n", false, 5, "line 15 does not exist"},
+    {"counter_overflow", "10 SC 5, 32767\n20 IC 5\n", false, 5, "counter 5 out of -32768..32767 (32768)"},
+    {"gs_too_deep", "10 GS 10\n", false, 4, "GS nested deeper than 9 calls"},
+    {"rc_too_deep", "10 RC 2\n20 GT 10\n", false, 4, "RC nested deeper than 9 loops"},
+    {"relative_first", "DW 0, 0, 10\n", false, 4,
+     "DW needs the arm's position, and no absolute move has set it yet"},
+    {"pallet_unassigned", "10 MO 1\n20 PT 1\n", false, 5, "pallet 1 is not assigned (PA 1, j, k)"},
+    {"jump_into_itself", "10 MO 1\n20 GT 20\n", true, 5,
+     "more than 100000 commands run: the loop of lines 5..5 (stored lines 20..20) does not end"},
+    {"waits_forever", "10 MO 1\n20 ID\n30 EQ 1, 50\n40 GT 20\n50 ED\n", true, 7,
+     "more than 100000 commands run: the loop of lines 5..7 (stored lines 20..40) does not end"},
+};
+
+class StoppedRun : public ::testing::TestWithParam<Stopped> {};
+
+TEST_P(StoppedRun, StopsWhereTheControllerWouldWithItsLine) {
+  const Program p = runText(kPositions + GetParam().program);
+  ASSERT_TRUE(p.stop);
+  EXPECT_EQ(p.stop->runaway, GetParam().runaway);
+  EXPECT_EQ(p.stop->line, GetParam().line);
+  EXPECT_EQ(p.stop->message, GetParam().message);
+}
+
+INSTANTIATE_TEST_SUITE_P(Rows, StoppedRun, ::testing::ValuesIn(kStopped),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(MovemasterRun, RobotTimePastTheBoundIsARunaway) {
+  RunSettings s;
+  s.max_time = 10;
+  const Program p = runText(kPositions + "10 MO 1\n20 MO 2\n30 GT 10\n", s);
+  ASSERT_TRUE(p.stop);
+  EXPECT_TRUE(p.stop->runaway);
+  EXPECT_EQ(p.stop->message,
+            "more than 10 s of robot time: the loop of lines 4..6 (stored lines 10..30) does not end");
+  const Path path = Path::build(pickPlaceCell().robots.front(), p);
+  EXPECT_GT(path.cycleTime(), 10.0);
+  // One move past the bound, not more.
+  EXPECT_LT(path.cycleTime() - path.segments().back().duration, 10.0);
+}
+
+TEST(MovemasterRun, ReportFindingsNameTheirLineAndTheStopIsAFinding) {
+  Program p = runText(kPositions + "MO 1\nMO 2\n10 MO 7\n");
+  ASSERT_TRUE(p.stop);
+  Report r;
+  r.program = "p.mvm";
+  r.cycle_time = 2.0;
+  Finding f;
+  f.kind = FindingKind::NearMiss;
+  f.severity = Severity::Warn;
+  f.segment = 1;  // from point 1 to 2: the move of line 5
+  f.message = "close";
+  r.findings.push_back(f);
+  annotateReport(r, p);
+  ASSERT_EQ(r.findings.size(), 2u);
+  EXPECT_EQ(r.findings[0].line, 5);
+  EXPECT_EQ(r.findings[0].command, "MO 2");
+  EXPECT_EQ(r.findings[1].kind, FindingKind::ControllerError);
+  EXPECT_EQ(r.findings[1].line, 6);
+  EXPECT_EQ(r.findings[1].message, "the controller stops: position 7 is not defined");
+  EXPECT_EQ(r.verdict(), "fail");
+  const std::string text = reportText(r);
+  EXPECT_NE(text.find("FAIL controller_error: p.mvm:6: MO 7: the controller stops: position 7 is not defined\n"),
+            std::string::npos) << text;
+  const std::string json = reportJson(r);
+  EXPECT_NE(json.find("\"line\": 6"), std::string::npos);
+  EXPECT_NE(json.find("\"command\": \"MO 7\""), std::string::npos);
+}
+
+// The largest distance (mm) between the tool points and the largest angle (deg) between the
+// tool frames of two programs' points.
+std::pair<double, double> frameDifference(const Program& a, const Program& b) {
+  const RobotInstance& r = pickPlaceCell().robots.front();
+  double dp = 0, da = 0;
+  for (size_t k = 0; k < a.points.size(); ++k) {
+    JointVector qa(5), qb(5);
+    for (int j = 0; j < 5; ++j) {
+      qa[j] = a.points[k].joints[static_cast<size_t>(j)];
+      qb[j] = b.points[k].joints[static_cast<size_t>(j)];
+    }
+    const Pose Xa = forwardKinematics(r.model, qa, r.X_SB, r.X_WT).X_ST;
+    const Pose Xb = forwardKinematics(r.model, qb, r.X_SB, r.X_WT).X_ST;
+    dp = std::max(dp, (Xa.translation() - Xb.translation()).norm());
+    const Eigen::AngleAxisd d(Xa.linear().transpose() * Xb.linear());
+    da = std::max(da, std::abs(d.angle()) * 180.0 / M_PI);
+  }
+  return {dp, da};
+}
+
+class RoundTrip : public ::testing::TestWithParam<const char*> {};
+
+// The exported device code, read back and run, is the `.pts` path within the PD values'
+// rounding, holds the same objects at the same points, and vets to the same findings.
+TEST_P(RoundTrip, ThePickPlaceSceneReadBackIsItsPath) {
+  const Cell& cell = pickPlaceCell();
+  const Program pts = loadProgram(kPickPlaceDir + "pick-place.pts");
+  const std::string code = robots::exportProgram(cell.robots.front(), pts, GetParam());
+  const Program back = runProgram(parseMovemaster(code, "pick-place.out"), cell);
+  ASSERT_FALSE(back.stop) << back.stop->message;
+  ASSERT_EQ(back.points.size(), pts.points.size());
+  const auto [dp, da] = frameDifference(pts, back);
+  EXPECT_LE(dp, 0.1);
+  EXPECT_LE(da, 0.1);
+  for (size_t k = 0; k < pts.points.size(); ++k) {
+    EXPECT_NEAR(back.points[k].grip, pts.points[k].grip, 1e-9) << "point " << k + 1;
+    EXPECT_EQ(back.held[k], pts.held[k]) << "point " << k + 1;
+    EXPECT_EQ(back.points[k].speed, pts.points[k].speed);
+    EXPECT_EQ(back.points[k].accel_high, pts.points[k].accel_high);
+  }
+  vet::VetSettings s;
+  s.checks = cell.checks;
+  const Report a = vet::vetProgram(cell, pts, s, "pick-place.olp", "pick-place.pts");
+  const Report b = vet::vetProgram(cell, back, s, "pick-place.olp", "pick-place.out");
+  EXPECT_EQ(a.verdict(), b.verdict());
+  ASSERT_EQ(a.findings.size(), b.findings.size());
+  for (size_t i = 0; i < a.findings.size(); ++i) EXPECT_EQ(a.findings[i].kind, b.findings[i].kind);
+  ASSERT_EQ(a.grasps.size(), b.grasps.size());
+  for (size_t i = 0; i < a.grasps.size(); ++i) {
+    EXPECT_EQ(a.grasps[i].point, b.grasps[i].point);
+    EXPECT_EQ(a.grasps[i].object, b.grasps[i].object);
+    EXPECT_EQ(a.grasps[i].ok, b.grasps[i].ok);
+  }
+  EXPECT_NEAR(a.cycle_time, b.cycle_time, 0.05 * a.cycle_time);
+}
+
+INSTANTIATE_TEST_SUITE_P(Dialects, RoundTrip, ::testing::Values("movemaster", "rvm1-basic"),
+                         [](const auto& info) {
+                           return std::string(info.param) == "movemaster" ? "movemaster"
+                                                                          : "rvm1_basic";
+                         });
+
+}  // namespace
+}  // namespace olp::movemaster
