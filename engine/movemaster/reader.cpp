@@ -235,8 +235,8 @@ MovemasterProgram parseMovemaster(std::string_view text, const std::string& disp
       p.direct.push_back(readCommand(l, 0, display_name, line));
       if (p.direct.back().spec->name == "NW" && !stored.empty())
         throw InputError(display_name, line,
-                         fmt::format("expected NW before the numbered lines: here it would clear "
-                                     "the {} stored before it", stored.size()));
+                         "expected NW before the numbered lines (here it would clear the lines "
+                         "stored above it)");
       continue;
     }
     if (number < 1 || number > kMaxLine)

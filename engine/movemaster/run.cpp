@@ -233,6 +233,7 @@ class Controller {
       two.path = out_.path;
       two.points = {out_.points.back(), pt};
       two.points[0].number = two.points[0].segment = 1;
+      two.points[0].interp = 'J', two.points[0].line_steps = 0, two.points[0].dwell = 0;
       two.points[1].number = two.points[1].segment = 2;
       two.lines = {out_.lines.back(), st.file_line};
       time_ += Path::build(robot_, two).cycleTime();
