@@ -80,6 +80,7 @@ set(OLP_CLI_CASES
   vet_exit_codes
   studio_serves_and_stops
   vet_html_stdout
+  movemaster_programs
 )
 foreach(case ${OLP_CLI_CASES})
   add_test(NAME cli.${case}

@@ -81,9 +81,14 @@ nlohmann::json pathJson(const Path& path, const Program& prog, const RobotModel&
                                                            : nlohmann::json(name(s.limited_by))}});
   }
   j["points"] = nlohmann::json::array();
-  for (int k = 0; k < path.pointCount(); ++k)
-    j["points"].push_back({{"point", prog.points[static_cast<size_t>(k)].number},
-                           {"t_arrive", path.arrivalTime(k)}});
+  for (int k = 0; k < path.pointCount(); ++k) {
+    nlohmann::json pt = {{"point", prog.points[static_cast<size_t>(k)].number},
+                         {"t_arrive", path.arrivalTime(k)}};
+    // A Movemaster program's point names the line and command of its motion.
+    if (static_cast<size_t>(k) < prog.commands.size())
+      pt["line"] = prog.lines[static_cast<size_t>(k)], pt["command"] = prog.commands[static_cast<size_t>(k)];
+    j["points"].push_back(pt);
+  }
   return j;
 }
 

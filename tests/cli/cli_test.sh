@@ -144,6 +144,43 @@ PY
     [ "$rc" -eq 0 ] || fail "--force: exit $rc: $err"
     [ "$(grep -c '^PD ' "$tmp/pd.txt")" -eq 4 ] || fail "--force: not one PD per point: $(cat "$tmp/pd.txt")"
     ;;
+  movemaster_programs)
+    # The exported code, read back, vets as the .pts it came from (docs/movemaster.md).
+    for d in movemaster rvm1-basic; do
+      ext=mvm; [ $d = rvm1-basic ] && ext=bas
+      run export "$cell" "$prog" --dialect $d -o "$tmp/p.$ext"
+      [ "$rc" -eq 0 ] || fail "export $d: exit $rc: $err"
+      run vet "$cell" "$tmp/p.$ext"
+      [ "$rc" -eq 0 ] || fail "vet $d read back: exit $rc: $out $err"
+      grep -q '^verdict: pass' <<<"$out" || fail "$d read back: $out"
+      run path "$cell" "$tmp/p.$ext"
+      [ "$rc" -eq 0 ] || fail "path $d read back: exit $rc: $err"
+      grep -q '(26 points, 25 segments)' <<<"$out" || fail "$d read back path: $out"
+    done
+    # A controller error names its line in the text report and the JSON report.
+    mm=$root/scenes/movemaster/undefined-position
+    run vet "$mm/undefined-position.olp" "$mm/undefined-position.mvm" --json "$tmp/u.json"
+    [ "$rc" -eq 1 ] || fail "undefined position: exit $rc, expected 1: $err"
+    grep -qF "FAIL controller_error: $mm/undefined-position.mvm:18: MO 5, C: the controller stops: position 5 is not defined" <<<"$out" \
+      || fail "no line in the text report: $out"
+    python3 -c 'import json,sys; f=json.load(open(sys.argv[1]))["findings"][-1]; assert (f["kind"], f["line"], f["command"]) == ("controller_error", 18, "MO 5, C"), f' "$tmp/u.json" \
+      || fail "no line in the JSON report"
+    # A loop that never ends stops at --max-steps.
+    mm=$root/scenes/movemaster/waits-forever
+    run vet "$mm/waits-forever.olp" "$mm/waits-forever.mvm" --max-steps 10
+    [ "$rc" -eq 1 ] || fail "runaway: exit $rc, expected 1: $err"
+    grep -qF "FAIL runaway: $mm/waits-forever.mvm:11: EQ 1, 60: the run does not end: more than 10 commands run: the loop of lines 10..12 (stored lines 30..50) does not end" <<<"$out" \
+      || fail "runaway: $out"
+    # A syntax error is exit 2 with the file and line, before anything runs.
+    printf "MO 1\nMO 700\n" > "$tmp/bad.mvm"
+    run vet "$cell" "$tmp/bad.mvm"
+    [ "$rc" -eq 2 ] || fail "bad program: exit $rc, expected 2"
+    [ "$err" = "olp: $tmp/bad.mvm:2: MO operand a: expected a whole number in 1..629, got '700'" ] || fail "message: $err"
+    printf "MC 1, 2\n" > "$tmp/mc.mvm"
+    run export "$cell" "$tmp/mc.mvm" --dialect movemaster
+    [ "$rc" -eq 2 ] || fail "unsupported command: exit $rc, expected 2"
+    [ "$err" = "olp: $tmp/mc.mvm:1: MC (continuous move through positions a..b) is not supported yet" ] || fail "message: $err"
+    ;;
   vet_exit_codes)
     run vet "$cell" "$prog" --json "$tmp/r.json"
     [ "$rc" -eq 0 ] || fail "pick-place: exit $rc: $out $err"
