@@ -1,5 +1,5 @@
 // olp regress: vets every scene under the given folders and compares each outcome with the
-// scene's expect.json (a scene: a folder with one .olp, one .pts and an expect.json).
+// scene's expect.json (a scene: a folder with one .olp, one program (.pts, .mvm or .bas) and an expect.json).
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -77,7 +77,7 @@ std::vector<Scene> findScenes(const std::vector<std::string>& dirs) {
               [](const Scene& a, const Scene& b) { return a.dir < b.dir; });
     scenes.insert(scenes.end(), found.begin(), found.end());
   }
-  if (scenes.empty()) throw InputError("no scenes found (a folder with one .olp, one .pts and an expect.json)");
+  if (scenes.empty()) throw InputError("no scenes found (a folder with one .olp, one program (.pts, .mvm or .bas) and an expect.json)");
   return scenes;
 }
 
