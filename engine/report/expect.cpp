@@ -15,19 +15,21 @@ namespace {
 
 using nlohmann::json;
 
-// A finding as a scene's expectation sees it: bodies sorted so that the pair is unordered.
-using Key = std::tuple<FindingKind, std::vector<std::string>, int>;
+// A finding as a scene's expectation sees it: bodies sorted so that the pair is unordered; the
+// program line of a Movemaster program's finding (0 for a `.pts`).
+using Key = std::tuple<FindingKind, std::vector<std::string>, int, int>;
 
-Key keyOf(FindingKind kind, std::vector<std::string> bodies, int segment) {
+Key keyOf(FindingKind kind, std::vector<std::string> bodies, int segment, int line) {
   std::sort(bodies.begin(), bodies.end());
-  return {kind, std::move(bodies), segment};
+  return {kind, std::move(bodies), segment, line};
 }
 
 std::string describe(const Key& k) {
-  const auto& [kind, bodies, segment] = k;
+  const auto& [kind, bodies, segment, line] = k;
   std::string b;
   for (size_t i = 0; i < bodies.size(); ++i) b += (i ? ", " : "") + bodies[i];
-  return fmt::format("{} [{}] in segment {}", name(kind), b, segment);
+  return fmt::format("{} [{}] in segment {}{}", name(kind), b, segment,
+                     line ? fmt::format(" at line {}", line) : "");
 }
 
 // "collision, near_miss, ..., disturbed".
@@ -67,6 +69,8 @@ void check(const json& e, const std::string& file) {
         if (!b.is_string()) bad(file, at + ": bodies: expected strings");
       if (!f.contains("segment") || !f["segment"].is_number_integer())
         bad(file, at + ": expected \"segment\": an integer");
+      if (f.contains("line") && (!f["line"].is_number_integer() || f["line"].get<long>() < 1))
+        bad(file, at + ": expected \"line\": a program line, an integer from 1");
     }
   }
   if (e.contains("grasps")) {
@@ -98,12 +102,13 @@ std::vector<std::string> compareExpectation(const Report& r, const json& expect,
   if (expect.contains("findings"))
     for (const json& f : expect["findings"]) {
       Key k = keyOf(*parseFindingKind(f["kind"].get<std::string>()),
-                    f["bodies"].get<std::vector<std::string>>(), f["segment"].get<int>());
+                    f["bodies"].get<std::vector<std::string>>(), f["segment"].get<int>(),
+                    f.value("line", 0));
       if (expected[k]++ == 0) expected_order.push_back(k);
     }
   std::vector<std::string> unexpected;
   for (const Finding& f : r.findings) {
-    Key k = keyOf(f.kind, f.bodies, f.segment);
+    Key k = keyOf(f.kind, f.bodies, f.segment, f.line);
     auto it = expected.find(k);
     if (it != expected.end() && it->second > 0)
       --it->second;
@@ -145,7 +150,9 @@ json expectationFromReport(const Report& r) {
   for (const Finding& f : r.findings) {
     std::vector<std::string> bodies = f.bodies;
     std::sort(bodies.begin(), bodies.end());
-    e["findings"].push_back({{"kind", name(f.kind)}, {"bodies", bodies}, {"segment", f.segment}});
+    json ef = {{"kind", name(f.kind)}, {"bodies", bodies}, {"segment", f.segment}};
+    if (f.line) ef["line"] = f.line;  // a Movemaster program's line
+    e["findings"].push_back(ef);
   }
   e["grasps"] = json::array();
   for (const GraspOutcome& g : r.grasps)

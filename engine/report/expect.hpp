@@ -1,7 +1,8 @@
 #pragma once
 // A scene's expected outcome (expect.json beside its cell and program): the verdict, the
-// findings as (kind, bodies, segment), the grasp outcomes. Compared with a vet report, it
-// says what changed; written from a report, it records what was found.
+// findings as (kind, bodies, segment and, for a Movemaster program, line), the grasp outcomes.
+// Compared with a vet report, it says what changed; written from a report, it records what
+// was found.
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -13,8 +14,9 @@ namespace olp {
 
 /// The differences between `r` and `expect`, one human-readable line each; empty when the
 /// report matches. Findings compare as a multiset of (kind, bodies as an unordered set,
-/// segment); grasps by point and object. Throws InputError (naming `file`, "expect.json" when
-/// empty) when `expect` is not of the expected shape.
+/// segment, program line: absent and 0 for a `.pts`); grasps by point and object. Throws
+/// InputError (naming `file`, "expect.json" when empty) when `expect` is not of the expected
+/// shape.
 std::vector<std::string> compareExpectation(const Report& r, const nlohmann::json& expect,
                                             const std::string& file = "");
 

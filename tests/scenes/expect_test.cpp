@@ -82,6 +82,22 @@ TEST(Expect, SegmentAndKindMatter) {
   EXPECT_TRUE(mentions(compareExpectation(twoCollisions(), e), "missing finding: near_miss"));
 }
 
+// A Movemaster program's finding names its line, and the expectation keeps it.
+TEST(Expect, AProgramLineMatters) {
+  Report r;
+  r.findings = {finding(FindingKind::ControllerError, {}, 5)};
+  r.findings[0].line = 18;
+  json e = expectationFromReport(r);
+  EXPECT_EQ(e["findings"][0]["line"], 18);
+  EXPECT_TRUE(compareExpectation(r, e).empty());
+  e["findings"][0]["line"] = 17;
+  const auto d = compareExpectation(r, e);
+  EXPECT_TRUE(mentions(d, "missing finding: controller_error [] in segment 5 at line 17"));
+  EXPECT_TRUE(mentions(d, "unexpected finding: controller_error [] in segment 5 at line 18"));
+  // A `.pts` finding has no line, and its expectation none.
+  EXPECT_FALSE(expectationFromReport(twoCollisions())["findings"][0].contains("line"));
+}
+
 TEST(Expect, VerdictAndGraspDifferences) {
   Report r = twoCollisions();
   json e = expectationFromReport(r);
@@ -128,11 +144,14 @@ TEST(Expect, BadExpectationsNameTheFileAndWhatWasExpected) {
           R"({"verdict": "pass", "findings": [{"kind": "crash", "bodies": [], "segment": 1}]})")),
       "scenes/x/expect.json: findings[0]: kind: expected one of collision, near_miss, "
       "self_collision, joint_limit, unreachable, pd_ambiguous, missed_grasp, grasp_crush, "
-      "open_grasp, release_closed, placement_drift, dropped, disturbed, got \"crash\"");
+      "open_grasp, release_closed, placement_drift, dropped, disturbed, controller_error, "
+      "runaway, got \"crash\"");
   EXPECT_EQ(errorOf(json::parse(R"({"verdict": "pass", "findings": [{"kind": "collision", "segment": 1}]})")),
             "scenes/x/expect.json: findings[0]: expected \"bodies\": an array of body names");
   EXPECT_EQ(errorOf(json::parse(R"({"verdict": "pass", "findings": [{"kind": "collision", "bodies": [], "segment": "1"}]})")),
             "scenes/x/expect.json: findings[0]: expected \"segment\": an integer");
+  EXPECT_EQ(errorOf(json::parse(R"({"verdict": "pass", "findings": [{"kind": "runaway", "bodies": [], "segment": 1, "line": 0}]})")),
+            "scenes/x/expect.json: findings[0]: expected \"line\": a program line, an integer from 1");
   EXPECT_EQ(errorOf(json::parse(R"({"verdict": "pass", "grasps": [{"point": 1, "object": "a"}]})")),
             "scenes/x/expect.json: grasps[0]: expected \"ok\": true or false");
 }
