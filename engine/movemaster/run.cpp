@@ -232,11 +232,14 @@ class Controller {
       Program two;
       two.path = out_.path;
       two.points = {out_.points.back(), pt};
-      two.points[0].number = two.points[0].segment = 1;
       two.points[0].interp = 'J', two.points[0].line_steps = 0, two.points[0].dwell = 0;
-      two.points[1].number = two.points[1].segment = 2;
       two.lines = {out_.lines.back(), st.file_line};
-      time_ += Path::build(robot_, two).cycleTime();
+      try {
+        time_ += Path::build(robot_, two).cycleTime();
+      } catch (const InputError& e) {
+        // A straight line the arm cannot run: the controller stops on it.
+        controllerError(e.message());
+      }
     }
     out_.points.push_back(pt);
     out_.lines.push_back(st.file_line);

@@ -117,6 +117,8 @@ const Stopped kStopped[] = {
     {"rc_too_deep", "10 RC 2\n20 GT 10\n", false, 4, "RC nested deeper than 9 loops"},
     {"relative_first", "DW 0, 0, 10\n", false, 4,
      "DW needs the arm's position, and no absolute move has set it yet"},
+    {"line_out_of_range", "PD 5, -200.0, -150.0, 150.0, -90.0, 0.0\nPD 6, 200.0, 200.0, 150.0, -90.0, 0.0\nMO 1\nMO 6\nMS 5, 5\n", false, 8,
+     "point 3: the straight line from point 2 leaves the range of joint 3 (elbow) at 7.2 % of its length (range -110..0)"},
     {"pallet_unassigned", "10 MO 1\n20 PT 1\n", false, 5, "pallet 1 is not assigned (PA 1, j, k)"},
     {"jump_into_itself", "10 MO 1\n20 GT 20\n", true, 5,
      "more than 100000 commands run: the loop of lines 5..5 (stored lines 20..20) does not end"},
