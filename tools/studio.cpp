@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
 #include "engine/studio/studio.hpp"
 #include "tools/common.hpp"
 #include "tools/studio/api.hpp"
@@ -78,6 +79,13 @@ Command addStudio(CLI::App& parent) {
             const std::string token = o->token.empty() ? randomToken() : o->token;
             Cell cell = loadCellFile(o->cell);
             if (cell.robots.empty()) throw InputError(o->cell, 0, "the cell has no robot");
+            // The studio edits points; a Movemaster program is not opened as its trace, which
+            // a save would write over it.
+            if (!o->program.empty() &&
+                movemaster::isMovemasterFile(o->program, readTextFile(o->program)))
+              throw InputError(o->program, 0,
+                               "the studio does not open Movemaster programs yet (olp path, vet "
+                               "and export do)");
             Program prog = o->program.empty() ? Program{} : loadProgramFor(o->program, cell);
             studio::Studio studio(std::move(cell), std::move(prog));
 

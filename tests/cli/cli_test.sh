@@ -176,6 +176,9 @@ PY
     run vet "$cell" "$tmp/bad.mvm"
     [ "$rc" -eq 2 ] || fail "bad program: exit $rc, expected 2"
     [ "$err" = "olp: $tmp/bad.mvm:2: MO operand a: expected a whole number in 1..629, got '700'" ] || fail "message: $err"
+    run studio "$cell" "$tmp/p.mvm" --no-open
+    [ "$rc" -eq 2 ] || fail "studio on a program: exit $rc, expected 2"
+    [ "$err" = "olp: $tmp/p.mvm: the studio does not open Movemaster programs yet (olp path, vet and export do)" ] || fail "studio: $err"
     printf "MC 1, 2\n" > "$tmp/mc.mvm"
     run export "$cell" "$tmp/mc.mvm" --dialect movemaster
     [ "$rc" -eq 2 ] || fail "unsupported command: exit $rc, expected 2"
