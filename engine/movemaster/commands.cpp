@@ -8,31 +8,69 @@ namespace {
 
 using F = Field;
 // Operand fields, by what they hold.
-constexpr Operand pos(std::string_view n, bool opt = false) { return {n, F::Integer, 1, kMaxPosition, opt}; }
-constexpr Operand line(std::string_view n, bool opt = false) { return {n, F::Integer, 1, kMaxLine, opt}; }
-constexpr Operand counter(std::string_view n) { return {n, F::Integer, 1, kMaxCounter, false}; }
-constexpr Operand mm(std::string_view n) { return {n, F::Real, -9999.9, 9999.9, false}; }
-constexpr Operand deg(std::string_view n) { return {n, F::Real, -360, 360, false}; }
-constexpr Operand value(std::string_view n, bool opt = false) { return {n, F::Integer, -32768, 32767, opt}; }
-constexpr Operand hand() { return {"O|C", F::Hand, 0, 0, true}; }
-constexpr Operand bit(std::string_view n) { return {n, F::Bit, 0, kPortBits - 1, false}; }
+constexpr Operand pos(std::string_view n, bool opt = false) {
+  return {n, F::Integer, 1, kMaxPosition, opt};
+}
+constexpr Operand line(std::string_view n, bool opt = false) {
+  return {n, F::Integer, 1, kMaxLine, opt};
+}
+constexpr Operand counter(std::string_view n) {
+  return {n, F::Integer, 1, kMaxCounter, false};
+}
+constexpr Operand mm(std::string_view n) {
+  return {n, F::Real, -9999.9, 9999.9, false};
+}
+constexpr Operand deg(std::string_view n) {
+  return {n, F::Real, -360, 360, false};
+}
+constexpr Operand value(std::string_view n, bool opt = false) {
+  return {n, F::Integer, -32768, 32767, opt};
+}
+constexpr Operand hand() {
+  return {"O|C", F::Hand, 0, 0, true};
+}
+constexpr Operand bit(std::string_view n) {
+  return {n, F::Bit, 0, kPortBits - 1, false};
+}
 
 const std::vector<CommandSpec>& table() {
   static const std::vector<CommandSpec> t = {
       // Motion
-      {"MO", Group::Motion, {pos("a"), hand()}, "joint move to position a, the hand opened or closed on the way", true},
-      {"MS", Group::Motion, {pos("a"), {"n", F::Integer, 1, kMaxLineSteps, false}, hand()},
-       "straight line to position a through n intermediate positions", true},
-      {"MJ", Group::Motion, {deg("w"), deg("s"), deg("e"), deg("p"), deg("r")},
-       "joint move by relative angles of waist, shoulder, elbow, pitch and roll (deg)", true},
-      {"MP", Group::Motion, {mm("x"), mm("y"), mm("z"), deg("p"), deg("r")},
-       "joint move to the position given by its values", true},
-      {"MA", Group::Motion, {pos("a"), pos("b"), hand()},
-       "joint move to position a plus position b's values as increments", true},
-      {"MT", Group::Motion, {pos("a"), mm("b"), hand()},
-       "joint move to position a moved b mm along the tool's approach axis", true},
-      {"DW", Group::Motion, {mm("x"), mm("y"), mm("z")},
-       "joint move to the current position plus x, y, z (mm)", true},
+      {"MO",
+       Group::Motion,
+       {pos("a"), hand()},
+       "joint move to position a, the hand opened or closed on the way",
+       true},
+      {"MS",
+       Group::Motion,
+       {pos("a"), {"n", F::Integer, 1, kMaxLineSteps, false}, hand()},
+       "straight line to position a through n intermediate positions",
+       true},
+      {"MJ",
+       Group::Motion,
+       {deg("w"), deg("s"), deg("e"), deg("p"), deg("r")},
+       "joint move by relative angles of waist, shoulder, elbow, pitch and roll (deg)",
+       true},
+      {"MP",
+       Group::Motion,
+       {mm("x"), mm("y"), mm("z"), deg("p"), deg("r")},
+       "joint move to the position given by its values",
+       true},
+      {"MA",
+       Group::Motion,
+       {pos("a"), pos("b"), hand()},
+       "joint move to position a plus position b's values as increments",
+       true},
+      {"MT",
+       Group::Motion,
+       {pos("a"), mm("b"), hand()},
+       "joint move to position a moved b mm along the tool's approach axis",
+       true},
+      {"DW",
+       Group::Motion,
+       {mm("x"), mm("y"), mm("z")},
+       "joint move to the current position plus x, y, z (mm)",
+       true},
       {"IP", Group::Motion, {}, "joint move to the next defined position number", true},
       {"DP", Group::Motion, {}, "joint move to the previous defined position number", true},
       {"MC", Group::Motion, {pos("a"), pos("b")}, "continuous move through positions a..b", false},
@@ -42,46 +80,110 @@ const std::vector<CommandSpec>& table() {
       // Hand
       {"GO", Group::Hand, {}, "open the hand", true},
       {"GC", Group::Hand, {}, "close the hand", true},
-      {"GF", Group::Hand, {{"f", F::Integer, 0, 1, false}}, "set the grip flag that PD stores", false},
-      {"GP", Group::Hand, {{"s", F::Integer, 0, 15, false}, {"r", F::Integer, 0, 15, false}, {"t", F::Integer, 0, 99, false}},
-       "set the grip pressure (start, retained) and its time", false},
+      {"GF",
+       Group::Hand,
+       {{"f", F::Integer, 0, 1, false}},
+       "set the grip flag that PD stores",
+       false},
+      {"GP",
+       Group::Hand,
+       {{"s", F::Integer, 0, 15, false},
+        {"r", F::Integer, 0, 15, false},
+        {"t", F::Integer, 0, 99, false}},
+       "set the grip pressure (start, retained) and its time",
+       false},
       // Positions
-      {"PD", Group::Position, {pos("a"), mm("x"), mm("y"), mm("z"), deg("p"), deg("r")},
-       "define position a as X, Y, Z (mm), P, R (deg)", true},
+      {"PD",
+       Group::Position,
+       {pos("a"), mm("x"), mm("y"), mm("z"), deg("p"), deg("r")},
+       "define position a as X, Y, Z (mm), P, R (deg)",
+       true},
       {"HE", Group::Position, {pos("a")}, "store the current position as position a", true},
       {"PL", Group::Position, {pos("a"), pos("b")}, "copy position b to position a", true},
       {"PX", Group::Position, {pos("a"), pos("b")}, "exchange positions a and b", true},
-      {"SF", Group::Position, {pos("a"), pos("b")}, "shift position a by position b's values", true},
-      {"PC", Group::Position, {pos("a"), pos("b", true)}, "clear positions a..b (a alone: only a)", true},
-      {"PA", Group::Position, {{"i", F::Integer, 1, kMaxPallet, false}, {"j", F::Integer, 1, 255, false}, {"k", F::Integer, 1, 255, false}},
-       "pallet i has j grid points along its column and k along its row", true},
-      {"PT", Group::Position, {{"i", F::Integer, 1, kMaxPallet, false}},
-       "compute pallet i's grid point from its counters into its position", true},
+      {"SF",
+       Group::Position,
+       {pos("a"), pos("b")},
+       "shift position a by position b's values",
+       true},
+      {"PC",
+       Group::Position,
+       {pos("a"), pos("b", true)},
+       "clear positions a..b (a alone: only a)",
+       true},
+      {"PA",
+       Group::Position,
+       {{"i", F::Integer, 1, kMaxPallet, false},
+        {"j", F::Integer, 1, 255, false},
+        {"k", F::Integer, 1, 255, false}},
+       "pallet i has j grid points along its column and k along its row",
+       true},
+      {"PT",
+       Group::Position,
+       {{"i", F::Integer, 1, kMaxPallet, false}},
+       "compute pallet i's grid point from its counters into its position",
+       true},
       // Flow
       {"GT", Group::Flow, {line("a")}, "go to line a", true},
       {"GS", Group::Flow, {line("a")}, "call the subroutine at line a", true},
       {"RT", Group::Flow, {}, "return from the subroutine", true},
-      {"RC", Group::Flow, {{"n", F::Integer, 1, 32767, false}}, "repeat the lines up to NX n times", true},
+      {"RC",
+       Group::Flow,
+       {{"n", F::Integer, 1, 32767, false}},
+       "repeat the lines up to NX n times",
+       true},
       {"NX", Group::Flow, {}, "end of the RC loop", true},
       {"ED", Group::Flow, {}, "end of the program", true},
-      {"RN", Group::Flow, {line("a", true), line("b", true)}, "run the stored program from line a to b", true},
+      {"RN",
+       Group::Flow,
+       {line("a", true), line("b", true)},
+       "run the stored program from line a to b",
+       true},
       {"CP", Group::Flow, {counter("c")}, "load counter c into the internal register", true},
       {"EQ", Group::Flow, {value("v"), line("a")}, "go to line a if the register equals v", true},
       {"NE", Group::Flow, {value("v"), line("a")}, "go to line a if the register is not v", true},
-      {"LG", Group::Flow, {value("v"), line("a")}, "go to line a if the register is larger than v", true},
-      {"SM", Group::Flow, {value("v"), line("a")}, "go to line a if the register is smaller than v", true},
+      {"LG",
+       Group::Flow,
+       {value("v"), line("a")},
+       "go to line a if the register is larger than v",
+       true},
+      {"SM",
+       Group::Flow,
+       {value("v"), line("a")},
+       "go to line a if the register is smaller than v",
+       true},
       {"SC", Group::Flow, {counter("c"), value("v", true)}, "set counter c to v (default 0)", true},
       {"IC", Group::Flow, {counter("c")}, "add 1 to counter c", true},
       {"DC", Group::Flow, {counter("c")}, "subtract 1 from counter c", true},
-      {"TB", Group::Flow, {bit("+-b"), line("a")}, "go to line a if input bit b is on (+b) or off (-b)", true},
-      {"EA", Group::Flow, {bit("+-b"), line("a")}, "jump to line a when input bit b changes (interrupt)", false},
-      {"DA", Group::Flow, {{"b", F::Integer, 0, kPortBits - 1, false}}, "disable the interrupt of input bit b", false},
+      {"TB",
+       Group::Flow,
+       {bit("+-b"), line("a")},
+       "go to line a if input bit b is on (+b) or off (-b)",
+       true},
+      {"EA",
+       Group::Flow,
+       {bit("+-b"), line("a")},
+       "jump to line a when input bit b changes (interrupt)",
+       false},
+      {"DA",
+       Group::Flow,
+       {{"b", F::Integer, 0, kPortBits - 1, false}},
+       "disable the interrupt of input bit b",
+       false},
       // I/O
       {"ID", Group::Io, {}, "read the input port into the register", true},
       {"IN", Group::Io, {}, "read the input port with handshake", false},
       {"OB", Group::Io, {bit("+-b")}, "set output bit b on (+b) or off (-b)", true},
-      {"OD", Group::Io, {{"n", F::Integer, 0, (1 << kPortBits) - 1, false}}, "write n to the output port", true},
-      {"OT", Group::Io, {{"n", F::Integer, 0, (1 << kPortBits) - 1, false}}, "write n to the output port with handshake", false},
+      {"OD",
+       Group::Io,
+       {{"n", F::Integer, 0, (1 << kPortBits) - 1, false}},
+       "write n to the output port",
+       true},
+      {"OT",
+       Group::Io,
+       {{"n", F::Integer, 0, (1 << kPortBits) - 1, false}},
+       "write n to the output port with handshake",
+       false},
       // Queries (answered by a controller; ignored by a simulation)
       {"WH", Group::Query, {}, "where: the current position (ignored by a run)", true},
       {"ER", Group::Query, {}, "the error state (ignored by a run)", true},
@@ -90,9 +192,16 @@ const std::vector<CommandSpec>& table() {
       {"DR", Group::Query, {}, "read the register (ignored by a run)", true},
       {"LR", Group::Query, {line("a")}, "read line a (ignored by a run)", true},
       // Setup
-      {"TL", Group::Setup, {{"l", F::Real, 0, 300, false}}, "the hand's length from the flange (mm)", true},
-      {"SP", Group::Setup, {{"n", F::Integer, 0, 9, false}, {"H|L", F::Accel, 0, 0, true}},
-       "speed level n and high or low acceleration (default H)", true},
+      {"TL",
+       Group::Setup,
+       {{"l", F::Real, 0, 300, false}},
+       "the hand's length from the flange (mm)",
+       true},
+      {"SP",
+       Group::Setup,
+       {{"n", F::Integer, 0, 9, false}, {"H|L", F::Accel, 0, 0, true}},
+       "speed level n and high or low acceleration (default H)",
+       true},
       {"HO", Group::Setup, {}, "set the reference origin", false},
       {"NW", Group::Setup, {}, "clear the stored program", true},
       {"RS", Group::Setup, {}, "reset the error state", false},
@@ -103,11 +212,14 @@ const std::vector<CommandSpec>& table() {
 
 }  // namespace
 
-std::span<const CommandSpec> commandTable() { return table(); }
+std::span<const CommandSpec> commandTable() {
+  return table();
+}
 
 const CommandSpec* findCommand(std::string_view name) {
   const auto& t = table();
-  const auto it = std::find_if(t.begin(), t.end(), [&](const CommandSpec& c) { return c.name == name; });
+  const auto it =
+      std::find_if(t.begin(), t.end(), [&](const CommandSpec& c) { return c.name == name; });
   return it == t.end() ? nullptr : &*it;
 }
 

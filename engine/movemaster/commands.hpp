@@ -33,7 +33,7 @@ struct CommandSpec {
   std::string_view name;  ///< two capital letters
   Group group = Group::Motion;
   std::vector<Operand> operands;
-  std::string_view help;  ///< what it does, in one line
+  std::string_view help;   ///< what it does, in one line
   bool supported = false;  ///< olp runs it; the reader refuses the others as not supported yet
 };
 
@@ -49,8 +49,8 @@ inline constexpr int kMaxPosition = 629;
 inline constexpr int kMaxCounter = 99;
 inline constexpr int kMaxLine = 2048;
 inline constexpr int kMaxLineSteps = 255;
-inline constexpr int kPortBits = 8;       ///< input and output bits 0..7
-inline constexpr int kMaxNesting = 9;     ///< RC loops and GS calls open at once
+inline constexpr int kPortBits = 8;    ///< input and output bits 0..7
+inline constexpr int kMaxNesting = 9;  ///< RC loops and GS calls open at once
 inline constexpr int kMaxPallet = 9;
 
 }  // namespace olp::movemaster

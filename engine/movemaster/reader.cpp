@@ -14,9 +14,12 @@ namespace olp::movemaster {
 
 std::string_view name(Form f) {
   switch (f) {
-    case Form::Stream: return "command stream";
-    case Form::Stored: return "stored program";
-    case Form::Basic: return "GW-BASIC sender";
+    case Form::Stream:
+      return "command stream";
+    case Form::Stored:
+      return "stored program";
+    case Form::Basic:
+      return "GW-BASIC sender";
   }
   return "";
 }
@@ -35,7 +38,9 @@ std::string upper(std::string_view s) {
   return u;
 }
 
-bool isComment(std::string_view s) { return s.empty() || s.front() == '\'' || s.front() == ';'; }
+bool isComment(std::string_view s) {
+  return s.empty() || s.front() == '\'' || s.front() == ';';
+}
 
 // A leading decimal number and the rest; no number: -1 and the whole.
 std::pair<long, std::string_view> leadingNumber(std::string_view s) {
@@ -55,11 +60,12 @@ std::string rangeText(const Operand& o) {
 }
 
 // One operand of `c`, or an InputError.
-Arg readOperand(const CommandSpec& c, const Operand& o, std::string_view text, const std::string& file,
-                int line) {
+Arg readOperand(const CommandSpec& c, const Operand& o, std::string_view text,
+                const std::string& file, int line) {
   auto fail = [&](const std::string& what) {
-    throw InputError(file, line, fmt::format("{} operand {}: expected {}, got {}", c.name, o.name,
-                                             what, quoted(text)));
+    throw InputError(
+        file, line,
+        fmt::format("{} operand {}: expected {}, got {}", c.name, o.name, what, quoted(text)));
   };
   const std::string u = upper(text);
   Arg a;
@@ -117,16 +123,19 @@ Statement readCommand(std::string_view text, int number, const std::string& file
   if (!c)
     throw InputError(file, line,
                      fmt::format("expected a Movemaster command (two letters: MO, MS, PD, ...), "
-                                 "got {}", quoted(text.substr(0, std::max<size_t>(n, 1)))));
+                                 "got {}",
+                                 quoted(text.substr(0, std::max<size_t>(n, 1)))));
   if (!c->supported)
     throw InputError(file, line, fmt::format("{} ({}) is not supported yet", c->name, c->help));
   if (number == 0 && storedOnly(c->name))
     throw InputError(file, line,
                      fmt::format("{} is for a stored program: expected it in a numbered line "
-                                 "(10 {} ...)", c->name, c->name));
+                                 "(10 {} ...)",
+                                 c->name, c->name));
   if (number != 0 && (c->name == "RN" || c->name == "NW"))
-    throw InputError(file, line,
-                     fmt::format("{} is a direct command: expected it without a line number", c->name));
+    throw InputError(
+        file, line,
+        fmt::format("{} is a direct command: expected it without a line number", c->name));
   Statement s;
   s.file_line = line;
   s.number = number;
@@ -142,14 +151,15 @@ Statement readCommand(std::string_view text, int number, const std::string& file
     if (trim(rest).empty()) fields.push_back({});  // a trailing comma: an empty operand
   }
   const size_t most = c->operands.size();
-  const size_t least = static_cast<size_t>(
-      std::count_if(c->operands.begin(), c->operands.end(), [](const Operand& o) { return !o.optional; }));
+  const size_t least = static_cast<size_t>(std::count_if(
+      c->operands.begin(), c->operands.end(), [](const Operand& o) { return !o.optional; }));
   if (fields.size() < least || fields.size() > most) {
-    const std::string count = least == most ? std::to_string(least)
-                                            : fmt::format("{} to {}", least, most);
-    throw InputError(file, line,
-                     fmt::format("{}: expected {} operand{} ({}), got {}", c->name, count,
-                                 most == 1 && least == most ? "" : "s", synopsis(*c), fields.size()));
+    const std::string count =
+        least == most ? std::to_string(least) : fmt::format("{} to {}", least, most);
+    throw InputError(
+        file, line,
+        fmt::format("{}: expected {} operand{} ({}), got {}", c->name, count,
+                    most == 1 && least == most ? "" : "s", synopsis(*c), fields.size()));
   }
   for (size_t i = 0; i < fields.size(); ++i)
     s.args.push_back(readOperand(*c, c->operands[i], fields[i], file, line));
@@ -168,8 +178,10 @@ std::optional<std::string_view> basicPrint(std::string_view s, const std::string
     throw InputError(file, line, "expected the closing quote of PRINT #1, \"COMMAND\"");
   const std::string_view after = trim(s.substr(close + 1));
   if (!after.empty() && after != ";")
-    throw InputError(file, line, fmt::format("expected the line to end after the quoted command, "
-                                             "got {}", quoted(after)));
+    throw InputError(file, line,
+                     fmt::format("expected the line to end after the quoted command, "
+                                 "got {}",
+                                 quoted(after)));
   return s.substr(open + 1, close - open - 1);
 }
 
@@ -242,13 +254,15 @@ MovemasterProgram parseMovemaster(std::string_view text, const std::string& disp
     if (number < 1 || number > kMaxLine)
       throw InputError(display_name, line,
                        fmt::format("expected a line number in 1..{}, got {}", kMaxLine,
-                                   number > kMaxLine * 1000L ? std::string(l.substr(0, l.find_first_not_of("0123456789")))
-                                                             : std::to_string(number)));
+                                   number > kMaxLine * 1000L
+                                       ? std::string(l.substr(0, l.find_first_not_of("0123456789")))
+                                       : std::to_string(number)));
     const int n = static_cast<int>(number);
     if (const auto it = first_line.find(n); it != first_line.end())
-      throw InputError(display_name, line,
-                       fmt::format("expected each line number once, got {} again (first on line {})",
-                                   n, it->second));
+      throw InputError(
+          display_name, line,
+          fmt::format("expected each line number once, got {} again (first on line {})", n,
+                      it->second));
     first_line[n] = line;
     stored[n] = readCommand(body, n, display_name, line);
   }

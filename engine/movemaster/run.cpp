@@ -36,7 +36,9 @@ struct Stop {
   std::string message;
 };
 
-[[noreturn]] void controllerError(std::string message) { throw Stop{false, std::move(message)}; }
+[[noreturn]] void controllerError(std::string message) {
+  throw Stop{false, std::move(message)};
+}
 
 // How far the hand can be from an object's surface and still close on it (mm).
 constexpr double kGraspReach = 1.0;
@@ -144,7 +146,9 @@ class Controller {
     }
   }
 
-  int counter(const Statement& st, size_t i) { return counters_[static_cast<size_t>(st.integer(i))]; }
+  int counter(const Statement& st, size_t i) {
+    return counters_[static_cast<size_t>(st.integer(i))];
+  }
   void setCounter(int c, long v) {
     if (v < -32768 || v > 32767)
       controllerError(fmt::format("counter {} out of -32768..32767 ({})", c, v));
@@ -173,9 +177,9 @@ class Controller {
       if (d < best_d) best = &s, best_d = d;
     }
     if (!best)
-      controllerError(fmt::format("{} cannot be reached{}", what,
-                                  r.unreachable.empty() ? std::string(" within the joint ranges")
-                                                        : ": " + r.unreachable));
+      controllerError(fmt::format(
+          "{} cannot be reached{}", what,
+          r.unreachable.empty() ? std::string(" within the joint ranges") : ": " + r.unreachable));
     return best->q;
   }
 
@@ -247,13 +251,13 @@ class Controller {
     out_.held.push_back(std::move(held));
     q_ = q;
     if (time_ > settings_.max_time)
-      throw Stop{true, fmt::format("more than {} s of robot time{}", formatNumber(settings_.max_time),
-                                   loopText())};
+      throw Stop{true, fmt::format("more than {} s of robot time{}",
+                                   formatNumber(settings_.max_time), loopText())};
   }
 
   // A move to joints q, the hand set on the way when the command says O or C.
-  void moveTo(const Statement& st, const JointVector& q, std::optional<char> hand, bool line = false,
-              int k = 0) {
+  void moveTo(const Statement& st, const JointVector& q, std::optional<char> hand,
+              bool line = false, int k = 0) {
     if (hand) setHand(*hand == 'C', q);
     addPoint(st, q, line, k);
   }
@@ -265,8 +269,8 @@ class Controller {
 
   const JointVector& here(const Statement& st) const {
     if (!q_)
-      controllerError(fmt::format("{} needs the arm's position, and no absolute move has set it yet",
-                                  st.spec->name));
+      controllerError(fmt::format(
+          "{} needs the arm's position, and no absolute move has set it yet", st.spec->name));
     return *q_;
   }
 
@@ -281,8 +285,10 @@ class Controller {
       const Position& p = position(I(0));
       const JointVector q = solve(p, fmt::format("position {}", I(0)));
       last_position_ = I(0);
-      if (n == "MO") moveTo(st, q, handArg(st, 1));
-      else moveTo(st, q, handArg(st, 2), true, I(1));
+      if (n == "MO")
+        moveTo(st, q, handArg(st, 1));
+      else
+        moveTo(st, q, handArg(st, 2), true, I(1));
     } else if (n == "MJ") {
       JointVector q = here(st);
       // Waist, shoulder, elbow, wrist pitch; the controller's roll R is -theta5.
@@ -292,7 +298,8 @@ class Controller {
         const Joint& jt = m_.joints[static_cast<size_t>(j)];
         if (q[j] < jt.min || q[j] > jt.max)
           controllerError(fmt::format("MJ takes {} to {} deg, outside {}..{}", jt.name,
-                                      formatFixed(q[j], 1), formatNumber(jt.min), formatNumber(jt.max)));
+                                      formatFixed(q[j], 1), formatNumber(jt.min),
+                                      formatNumber(jt.max)));
       }
       moveTo(st, q, std::nullopt);
     } else if (n == "MP") {
@@ -307,8 +314,10 @@ class Controller {
       // The approach axis: the tool frame's z points from the tool point back to the wrist.
       X.translation() -= V(1) * X.linear().col(2);
       last_position_ = I(0);
-      moveTo(st, solve(X, fmt::format("position {} moved {} mm along the tool", I(0), formatNumber(V(1)))),
-             handArg(st, 2));
+      moveTo(
+          st,
+          solve(X, fmt::format("position {} moved {} mm along the tool", I(0), formatNumber(V(1)))),
+          handArg(st, 2));
     } else if (n == "DW") {
       const Position c = robots::controllerPosition(m_, here(st), X_WT_);
       const Position p = plus(c, {V(0), V(1), V(2), 0, 0});
@@ -318,8 +327,8 @@ class Controller {
       do a += n == "IP" ? 1 : -1;
       while (a >= 1 && a <= kMaxPosition && !positions_[static_cast<size_t>(a)]);
       if (a < 1 || a > kMaxPosition)
-        controllerError(fmt::format("no defined position {} position {}", n == "IP" ? "after" : "before",
-                                    last_position_));
+        controllerError(fmt::format("no defined position {} position {}",
+                                    n == "IP" ? "after" : "before", last_position_));
       last_position_ = a;
       moveTo(st, solve(position(a), fmt::format("position {}", a)), std::nullopt);
     } else if (n == "TI") {
@@ -344,7 +353,8 @@ class Controller {
       positions_[static_cast<size_t>(I(0))] = plus(position(I(0)), position(I(1)));
     } else if (n == "PC") {
       const int a = I(0), b = st.has(1) ? I(1) : I(0);
-      for (int k = std::min(a, b); k <= std::max(a, b); ++k) positions_[static_cast<size_t>(k)].reset();
+      for (int k = std::min(a, b); k <= std::max(a, b); ++k)
+        positions_[static_cast<size_t>(k)].reset();
     } else if (n == "PA") {
       pallets_[static_cast<size_t>(I(0))] = {I(1), I(2)};
     } else if (n == "PT") {
@@ -366,16 +376,20 @@ class Controller {
       loops_.push_back({*next, I(0)});
     } else if (n == "NX") {
       if (loops_.empty()) controllerError("NX without RC");
-      if (--loops_.back().second > 0) *next = loops_.back().first;
-      else loops_.pop_back();
+      if (--loops_.back().second > 0)
+        *next = loops_.back().first;
+      else
+        loops_.pop_back();
     } else if (n == "ED") {
       return false;
     } else if (n == "CP") {
       register_ = counter(st, 0);
     } else if (n == "EQ" || n == "NE" || n == "LG" || n == "SM") {
       const int v = I(0);
-      const bool go = n == "EQ" ? register_ == v : n == "NE" ? register_ != v
-                    : n == "LG" ? register_ > v : register_ < v;
+      const bool go = n == "EQ"   ? register_ == v
+                      : n == "NE" ? register_ != v
+                      : n == "LG" ? register_ > v
+                                  : register_ < v;
       if (go) jump(next, I(1));
     } else if (n == "SC") {
       setCounter(I(0), st.has(1) ? I(1) : 0);
@@ -387,8 +401,10 @@ class Controller {
     } else if (n == "ID") {
       register_ = inputs_;
     } else if (n == "OB") {
-      if (st.args[0].letter == '+') outputs_ |= 1 << I(0);
-      else outputs_ &= ~(1 << I(0));
+      if (st.args[0].letter == '+')
+        outputs_ |= 1 << I(0);
+      else
+        outputs_ &= ~(1 << I(0));
     } else if (n == "OD") {
       outputs_ = I(0);
     } else if (n == "TL") {
@@ -408,8 +424,9 @@ class Controller {
     const int c = counters_[static_cast<size_t>(10 * i + 1)];
     const int r = counters_[static_cast<size_t>(10 * i + 2)];
     if (c < 1 || c > cols || r < 1 || r > rows)
-      controllerError(fmt::format("pallet {}: counters {} and {} hold {} and {}, outside 1..{} and 1..{}",
-                                  i, 10 * i + 1, 10 * i + 2, c, r, cols, rows));
+      controllerError(
+          fmt::format("pallet {}: counters {} and {} hold {} and {}, outside 1..{} and 1..{}", i,
+                      10 * i + 1, 10 * i + 2, c, r, cols, rows));
     const Position& start = position(10 * i + 1);
     const Position& end_col = position(10 * i + 2);
     const Position& end_row = position(10 * i + 3);
@@ -463,7 +480,8 @@ Program runProgram(const MovemasterProgram& prog, const Cell& cell, const RunSet
     throw InputError(cell.path, cell.last_line, "the cell has no robot (no ROBOT MODELS section)");
   Program p = Controller(prog, cell, s).run();
   if (p.points.empty() && !p.stop)
-    throw InputError(prog.path, 0, "expected a program that moves the robot; this one makes no move");
+    throw InputError(prog.path, 0,
+                     "expected a program that moves the robot; this one makes no move");
   return p;
 }
 

@@ -33,9 +33,10 @@ BENCHMARK(MovemasterParse)->Unit(benchmark::kMillisecond);
 
 void MovemasterRun(benchmark::State& state) {
   const std::string dir = std::string(OLP_SOURCE_DIR) + "/scenes/pick-place/";
-  const olp::Cell cell = olp::loadCell(dir + "pick-place.olp", [](const std::string& m, const std::string& d) {
-    return olp::robots::loadModel(m, {std::filesystem::path(d)});
-  });
+  const olp::Cell cell =
+      olp::loadCell(dir + "pick-place.olp", [](const std::string& m, const std::string& d) {
+        return olp::robots::loadModel(m, {std::filesystem::path(d)});
+      });
   const std::string text = tenThousandLines();
   for (auto _ : state)
     benchmark::DoNotOptimize(

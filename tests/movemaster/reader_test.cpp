@@ -76,44 +76,76 @@ struct Broken {
   std::string message;
 };
 
-std::string longLine() { return "PD 1, 0" + std::string(300, '0') + ", 0, 0, 0, 0"; }
+std::string longLine() {
+  return "PD 1, 0" + std::string(300, '0') + ", 0, 0, 0, 0";
+}
 
 // Each broken program and the whole message it gets, before anything runs.
 const Broken kBroken[] = {
-    {"unknown_command", "MO 1\nXY 3\n", "p.mvm:2: expected a Movemaster command (two letters: MO, MS, PD, ...), got 'XY'"},
-    {"not_a_command", "MO 1\n12.5\n", "p.mvm:2: expected a Movemaster command (two letters: MO, MS, PD, ...), got '.'"},
-    {"three_letters", "MOV 1\n", "p.mvm:1: expected a Movemaster command (two letters: MO, MS, PD, ...), got 'MOV'"},
-    {"not_supported", "MC 1, 5\n", "p.mvm:1: MC (continuous move through positions a..b) is not supported yet"},
+    {"unknown_command", "MO 1\nXY 3\n",
+     "p.mvm:2: expected a Movemaster command (two letters: MO, MS, PD, ...), got 'XY'"},
+    {"not_a_command", "MO 1\n12.5\n",
+     "p.mvm:2: expected a Movemaster command (two letters: MO, MS, PD, ...), got '.'"},
+    {"three_letters", "MOV 1\n",
+     "p.mvm:1: expected a Movemaster command (two letters: MO, MS, PD, ...), got 'MOV'"},
+    {"not_supported", "MC 1, 5\n",
+     "p.mvm:1: MC (continuous move through positions a..b) is not supported yet"},
     {"missing_operand", "MS 1\n", "p.mvm:1: MS: expected 2 to 3 operands (MS a, n[, O|C]), got 1"},
     {"extra_operand", "GC 1\n", "p.mvm:1: GC: expected 0 operands (GC), got 1"},
-    {"trailing_comma", "MO 1,\n", "p.mvm:1: MO operand O|C: expected O (open) or C (closed), got ''"},
-    {"position_out_of_range", "MO 630\n", "p.mvm:1: MO operand a: expected a whole number in 1..629, got '630'"},
-    {"position_zero", "MO 0\n", "p.mvm:1: MO operand a: expected a whole number in 1..629, got '0'"},
-    {"fraction_for_integer", "MO 1.5\n", "p.mvm:1: MO operand a: expected a whole number in 1..629, got '1.5'"},
-    {"huge_number", "PD 1, 1e300, 0, 0, 0, 0\n", "p.mvm:1: PD operand x: expected a number in -9999.9..9999.9, got '1e300'"},
-    {"huge_integer", "SC 1, 99999999999999999999\n", "p.mvm:1: SC operand v: expected a whole number in -32768..32767, got '99999999999999999999'"},
-    {"not_a_number", "PD 1, x, 0, 0, 0, 0\n", "p.mvm:1: PD operand x: expected a number in -9999.9..9999.9, got 'x'"},
-    {"nan", "PD 1, nan, 0, 0, 0, 0\n", "p.mvm:1: PD operand x: expected a number in -9999.9..9999.9, got 'nan'"},
+    {"trailing_comma", "MO 1,\n",
+     "p.mvm:1: MO operand O|C: expected O (open) or C (closed), got ''"},
+    {"position_out_of_range", "MO 630\n",
+     "p.mvm:1: MO operand a: expected a whole number in 1..629, got '630'"},
+    {"position_zero", "MO 0\n",
+     "p.mvm:1: MO operand a: expected a whole number in 1..629, got '0'"},
+    {"fraction_for_integer", "MO 1.5\n",
+     "p.mvm:1: MO operand a: expected a whole number in 1..629, got '1.5'"},
+    {"huge_number", "PD 1, 1e300, 0, 0, 0, 0\n",
+     "p.mvm:1: PD operand x: expected a number in -9999.9..9999.9, got '1e300'"},
+    {"huge_integer", "SC 1, 99999999999999999999\n",
+     "p.mvm:1: SC operand v: expected a whole number in -32768..32767, got '99999999999999999999'"},
+    {"not_a_number", "PD 1, x, 0, 0, 0, 0\n",
+     "p.mvm:1: PD operand x: expected a number in -9999.9..9999.9, got 'x'"},
+    {"nan", "PD 1, nan, 0, 0, 0, 0\n",
+     "p.mvm:1: PD operand x: expected a number in -9999.9..9999.9, got 'nan'"},
     {"bad_hand", "MO 1, X\n", "p.mvm:1: MO operand O|C: expected O (open) or C (closed), got 'X'"},
-    {"bad_accel", "SP 3, M\n", "p.mvm:1: SP operand H|L: expected H (high acceleration) or L (low), got 'M'"},
-    {"bit_without_sign", "10 TB 3, 20\n", "p.mvm:1: TB operand +-b: expected a bit number with its sign, +b (on) or -b (off), b in 0..7, got '3'"},
-    {"bit_out_of_range", "OB +8\n", "p.mvm:1: OB operand +-b: expected a bit number with its sign, +b (on) or -b (off), b in 0..7, got '+8'"},
+    {"bad_accel", "SP 3, M\n",
+     "p.mvm:1: SP operand H|L: expected H (high acceleration) or L (low), got 'M'"},
+    {"bit_without_sign", "10 TB 3, 20\n",
+     "p.mvm:1: TB operand +-b: expected a bit number with its sign, +b (on) or -b (off), b in "
+     "0..7, got '3'"},
+    {"bit_out_of_range", "OB +8\n",
+     "p.mvm:1: OB operand +-b: expected a bit number with its sign, +b (on) or -b (off), b in "
+     "0..7, got '+8'"},
     {"nul_byte", std::string("MO 1\nMO\0 2\n", 11), "p.mvm:2: expected text, got a NUL byte"},
-    {"very_long_line", "MO 1\n" + longLine() + "\n", "p.mvm:2: expected a line of at most 255 characters, got 319"},
+    {"very_long_line", "MO 1\n" + longLine() + "\n",
+     "p.mvm:2: expected a line of at most 255 characters, got 319"},
     {"line_number_zero", "0 MO 1\n", "p.mvm:1: expected a line number in 1..2048, got 0"},
-    {"line_number_too_large", "10 MO 1\n2049 ED\n", "p.mvm:2: expected a line number in 1..2048, got 2049"},
-    {"line_number_huge", "99999999999999999999 ED\n", "p.mvm:1: expected a line number in 1..2048, got 99999999999999999999"},
-    {"line_number_twice", "10 MO 1\n20 MO 2\n10 ED\n", "p.mvm:3: expected each line number once, got 10 again (first on line 1)"},
+    {"line_number_too_large", "10 MO 1\n2049 ED\n",
+     "p.mvm:2: expected a line number in 1..2048, got 2049"},
+    {"line_number_huge", "99999999999999999999 ED\n",
+     "p.mvm:1: expected a line number in 1..2048, got 99999999999999999999"},
+    {"line_number_twice", "10 MO 1\n20 MO 2\n10 ED\n",
+     "p.mvm:3: expected each line number once, got 10 again (first on line 1)"},
     {"line_number_alone", "10\n", "p.mvm:1: expected a command after line number 10"},
-    {"jump_target_out_of_range", "10 GT 3000\n", "p.mvm:1: GT operand a: expected a whole number in 1..2048, got '3000'"},
-    {"jump_in_a_stream", "MO 1\nGT 10\n", "p.mvm:2: GT is for a stored program: expected it in a numbered line (10 GT ...)"},
-    {"loop_in_a_stream", "RC 3\n", "p.mvm:1: RC is for a stored program: expected it in a numbered line (10 RC ...)"},
-    {"run_in_a_line", "10 RN\n", "p.mvm:1: RN is a direct command: expected it without a line number"},
-    {"new_after_lines", "10 MO 1\nNW\n", "p.mvm:2: expected NW before the numbered lines (here it would clear the lines stored above it)"},
+    {"jump_target_out_of_range", "10 GT 3000\n",
+     "p.mvm:1: GT operand a: expected a whole number in 1..2048, got '3000'"},
+    {"jump_in_a_stream", "MO 1\nGT 10\n",
+     "p.mvm:2: GT is for a stored program: expected it in a numbered line (10 GT ...)"},
+    {"loop_in_a_stream", "RC 3\n",
+     "p.mvm:1: RC is for a stored program: expected it in a numbered line (10 RC ...)"},
+    {"run_in_a_line", "10 RN\n",
+     "p.mvm:1: RN is a direct command: expected it without a line number"},
+    {"new_after_lines", "10 MO 1\nNW\n",
+     "p.mvm:2: expected NW before the numbered lines (here it would clear the lines stored above "
+     "it)"},
     {"basic_unquoted", "PRINT #1, MO 1\n", "p.mvm:1: expected PRINT #1, \"COMMAND\""},
-    {"basic_unterminated", "PRINT #1, \"MO 1\n", "p.mvm:1: expected the closing quote of PRINT #1, \"COMMAND\""},
-    {"basic_trailing", "PRINT #1, \"MO 1\" + A$\n", "p.mvm:1: expected the line to end after the quoted command, got '+ A$'"},
-    {"basic_bad_command", "PRINT #1, \"MO 700\"\n", "p.mvm:1: MO operand a: expected a whole number in 1..629, got '700'"},
+    {"basic_unterminated", "PRINT #1, \"MO 1\n",
+     "p.mvm:1: expected the closing quote of PRINT #1, \"COMMAND\""},
+    {"basic_trailing", "PRINT #1, \"MO 1\" + A$\n",
+     "p.mvm:1: expected the line to end after the quoted command, got '+ A$'"},
+    {"basic_bad_command", "PRINT #1, \"MO 700\"\n",
+     "p.mvm:1: MO operand a: expected a whole number in 1..629, got '700'"},
 };
 
 class BrokenProgram : public ::testing::TestWithParam<Broken> {};
@@ -133,8 +165,8 @@ TEST(MovemasterCommands, TheDocsListEveryCommandOfTheTable) {
     // A bar inside a table cell is written \| (O\|C).
     std::string syn;
     for (char ch : synopsis(c)) syn += ch == '|' ? std::string("\\|") : std::string(1, ch);
-    const std::string row = fmt::format("| `{}` | {} | {} |", syn, c.help,
-                                        c.supported ? "yes" : "not yet");
+    const std::string row =
+        fmt::format("| `{}` | {} | {} |", syn, c.help, c.supported ? "yes" : "not yet");
     EXPECT_NE(docs.find(row), std::string::npos) << "docs/movemaster.md lacks the row\n" << row;
   }
 }

@@ -112,13 +112,18 @@ const Stopped kStopped[] = {
     {"nx_without_rc", "10 MO 1\n20 NX\n", false, 5, "NX without RC"},
     {"rt_without_gs", "10 MO 1\n20 RT\n", false, 5, "RT without GS"},
     {"missing_line", "10 MO 1\n20 GT 15\n", false, 5, "line 15 does not exist"},
-    {"counter_overflow", "10 SC 5, 32767\n20 IC 5\n", false, 5, "counter 5 out of -32768..32767 (32768)"},
+    {"counter_overflow", "10 SC 5, 32767\n20 IC 5\n", false, 5,
+     "counter 5 out of -32768..32767 (32768)"},
     {"gs_too_deep", "10 GS 10\n", false, 4, "GS nested deeper than 9 calls"},
     {"rc_too_deep", "10 RC 2\n20 GT 10\n", false, 4, "RC nested deeper than 9 loops"},
     {"relative_first", "DW 0, 0, 10\n", false, 4,
      "DW needs the arm's position, and no absolute move has set it yet"},
-    {"line_out_of_range", "PD 5, -200.0, -150.0, 150.0, -90.0, 0.0\nPD 6, 200.0, 200.0, 150.0, -90.0, 0.0\nMO 1\nMO 6\nMS 5, 5\n", false, 8,
-     "point 3: the straight line from point 2 leaves the range of joint 3 (elbow) at 7.2 % of its length (range -110..0)"},
+    {"line_out_of_range",
+     "PD 5, -200.0, -150.0, 150.0, -90.0, 0.0\nPD 6, 200.0, 200.0, 150.0, -90.0, 0.0\nMO 1\nMO "
+     "6\nMS 5, 5\n",
+     false, 8,
+     "point 3: the straight line from point 2 leaves the range of joint 3 (elbow) at 7.2 % of its "
+     "length (range -110..0)"},
     {"pallet_unassigned", "10 MO 1\n20 PT 1\n", false, 5, "pallet 1 is not assigned (PA 1, j, k)"},
     {"jump_into_itself", "10 MO 1\n20 GT 20\n", true, 5,
      "more than 100000 commands run: the loop of lines 5..5 (stored lines 20..20) does not end"},
@@ -145,8 +150,9 @@ TEST(MovemasterRun, RobotTimePastTheBoundIsARunaway) {
   const Program p = runText(kPositions + "10 MO 1\n20 MO 2\n30 GT 10\n", s);
   ASSERT_TRUE(p.stop);
   EXPECT_TRUE(p.stop->runaway);
-  EXPECT_EQ(p.stop->message,
-            "more than 10 s of robot time: the loop of lines 4..6 (stored lines 10..30) does not end");
+  EXPECT_EQ(
+      p.stop->message,
+      "more than 10 s of robot time: the loop of lines 4..6 (stored lines 10..30) does not end");
   const Path path = Path::build(pickPlaceCell().robots.front(), p);
   EXPECT_GT(path.cycleTime(), 10.0);
   // One move past the bound, not more.
@@ -174,8 +180,10 @@ TEST(MovemasterRun, ReportFindingsNameTheirLineAndTheStopIsAFinding) {
   EXPECT_EQ(r.findings[1].message, "the controller stops: position 7 is not defined");
   EXPECT_EQ(r.verdict(), "fail");
   const std::string text = reportText(r);
-  EXPECT_NE(text.find("FAIL controller_error: p.mvm:6: MO 7: the controller stops: position 7 is not defined\n"),
-            std::string::npos) << text;
+  EXPECT_NE(text.find("FAIL controller_error: p.mvm:6: MO 7: the controller stops: position 7 is "
+                      "not defined\n"),
+            std::string::npos)
+      << text;
   const std::string json = reportJson(r);
   EXPECT_NE(json.find("\"line\": 6"), std::string::npos);
   EXPECT_NE(json.find("\"command\": \"MO 7\""), std::string::npos);
