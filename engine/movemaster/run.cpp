@@ -9,6 +9,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
+#include "engine/geometry/mesh.hpp"
 #include "engine/path/path.hpp"
 #include "engine/robot/kinematics.hpp"
 #include "robots/robots.hpp"
@@ -43,10 +44,11 @@ struct Stop {
 // How far the hand can be from an object's surface and still close on it (mm).
 constexpr double kGraspReach = 1.0;
 
-// Whether the tool point p_O (in the object's frame) lies within the primitive `s` (grown by
-// kGraspReach), and the width the fingers close to along direction u_O (a unit vector in the
-// object's frame); nullopt when it is not between the fingers or the shape is a mesh.
-std::optional<double> closingWidth(const Shape& s, const Vec3& p_O, const Vec3& u_O) {
+// Whether the tool point p_O (in the object's frame) lies within the shape `s` (grown by
+// kGraspReach; a mesh by its bounds `mesh_bounds`), and the width the fingers close to along
+// direction u_O (a unit vector in the object's frame); nullopt when it is not between them.
+std::optional<double> closingWidth(const Shape& s, const Eigen::AlignedBox3d& mesh_bounds,
+                                   const Vec3& p_O, const Vec3& u_O) {
   const double g = kGraspReach;
   switch (s.kind) {
     case Shape::Kind::Box:
@@ -63,8 +65,15 @@ std::optional<double> closingWidth(const Shape& s, const Vec3& p_O, const Vec3& 
     case Shape::Kind::Sphere:
       if ((p_O - Vec3(0, 0, s.radius)).norm() > s.radius + g) return std::nullopt;
       return 2 * s.radius;
-    case Shape::Kind::Mesh:
-      return std::nullopt;
+    case Shape::Kind::Mesh: {
+      // A mesh part by its bounding box in its own frame.
+      if (mesh_bounds.isEmpty()) return std::nullopt;
+      Eigen::AlignedBox3d b = mesh_bounds;
+      b.min().array() -= g;
+      b.max().array() += g;
+      if (!b.contains(p_O)) return std::nullopt;
+      return u_O.cwiseAbs().dot(mesh_bounds.sizes());
+    }
   }
   return std::nullopt;
 }
@@ -77,6 +86,9 @@ class Controller {
     for (const Object& o : cell.objects) {
       objects_.push_back(&o);
       X_SO_.push_back(o.X_SO);
+      mesh_bounds_.push_back(o.shape.kind == Shape::Kind::Mesh && !o.physics.fixed
+                                 ? meshBounds(shapeMesh(o.shape))
+                                 : Eigen::AlignedBox3d());
     }
     out_.path = prog.path;
     grip_ = m_.gripper.stroke;
@@ -201,7 +213,7 @@ class Controller {
         const Pose X_OS = X_SO_[i].inverse();
         const Vec3 p_O = X_OS * X.translation();
         const Vec3 u_O = X_OS.linear() * X.linear().col(0);
-        if (const auto w = closingWidth(objects_[i]->shape, p_O, u_O)) {
+        if (const auto w = closingWidth(objects_[i]->shape, mesh_bounds_[i], p_O, u_O)) {
           held_ = static_cast<int>(i);
           X_TO_ = X.inverse() * X_SO_[i];
           grip_ = std::min(*w, m_.gripper.stroke);
@@ -471,6 +483,7 @@ class Controller {
   std::vector<std::pair<size_t, int>> loops_;  // first line's index, passes left
   std::vector<const Object*> objects_;
   std::vector<Pose> X_SO_;
+  std::vector<Eigen::AlignedBox3d> mesh_bounds_;  // a free mesh part's bounds in its frame
 };
 
 }  // namespace
