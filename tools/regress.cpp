@@ -1,7 +1,8 @@
 // olp regress: vets every scene under the given folders and compares each outcome with the
-// scene's expect.json (a scene: a folder with one .olp, one .pts and an expect.json). Each scene
-// is vetted in a process of its own (this program, run again on that one scene), so that a scene
-// that aborts or hangs is that scene's failure and the others still run.
+// scene's expect.json (a scene: a folder with one .olp, one program (.pts, .mvm or .bas) and an
+// expect.json). Each scene is vetted in a process of its own (this program, run again on that
+// one scene), so that a scene that aborts or hangs is that scene's failure and the others still
+// run.
 
 #include <fmt/format.h>
 #include <fcntl.h>
@@ -71,7 +72,7 @@ std::string listed(const std::vector<fs::path>& files) {
   return out;
 }
 
-// The scene in `dir`, if the folder looks like one: it holds a .olp, a .pts or an expect.json
+// The scene in `dir`, if the folder looks like one: it holds a .olp, a program (.pts, .mvm, .bas) or an expect.json
 // (of any kind: a link that dangles or loops counts). A scene is exactly one of each, each a
 // regular file; a folder that looks like a scene and is not one comes back with its problem.
 std::optional<Scene> sceneIn(const fs::path& dir) {
@@ -81,7 +82,7 @@ std::optional<Scene> sceneIn(const fs::path& dir) {
        !ec && it != end; it.increment(ec)) {
     const fs::path& p = it->path();
     if (p.extension() == ".olp") olp.push_back(p);
-    if (p.extension() == ".pts") pts.push_back(p);
+    if (p.extension() == ".pts" || movemaster::hasMovemasterExtension(p)) pts.push_back(p);
     if (p.filename() == "expect.json") expect.push_back(p);
   }
   if (olp.empty() && pts.empty() && expect.empty()) return std::nullopt;
@@ -124,7 +125,7 @@ std::vector<Scene> findScenes(const std::vector<std::string>& dirs) {
               [](const Scene& a, const Scene& b) { return a.dir < b.dir; });
     scenes.insert(scenes.end(), found.begin(), found.end());
   }
-  if (scenes.empty()) throw InputError("no scenes found (a folder with one .olp, one .pts and an expect.json)");
+  if (scenes.empty()) throw InputError("no scenes found (a folder with one .olp, one program (.pts, .mvm or .bas) and an expect.json)");
   return scenes;
 }
 

@@ -44,10 +44,12 @@ enum class FindingKind {
   PlacementDrift,
   Dropped,
   Disturbed,
+  ControllerError,
+  Runaway,
 };
 
 /// Each kind's name, as every report writes it and expect.json reads it (docs/report.md, "JSON").
-inline constexpr NameTable<FindingKind, 13> kFindingKinds = {{
+inline constexpr NameTable<FindingKind, 15> kFindingKinds = {{
     {FindingKind::Collision, "collision"},
     {FindingKind::NearMiss, "near_miss"},
     {FindingKind::SelfCollision, "self_collision"},
@@ -61,6 +63,8 @@ inline constexpr NameTable<FindingKind, 13> kFindingKinds = {{
     {FindingKind::PlacementDrift, "placement_drift"},
     {FindingKind::Dropped, "dropped"},
     {FindingKind::Disturbed, "disturbed"},
+    {FindingKind::ControllerError, "controller_error"},
+    {FindingKind::Runaway, "runaway"},
 }};
 static_assert(distinctNames(kFindingKinds));
 
@@ -85,6 +89,10 @@ struct Finding {
   /// Where a moved part came to rest (`disturbed`, `dropped`, `placement_drift`), in {S}.
   std::optional<Pose> rest_pose;
   std::string message;
+  /// For a program run from robot code (docs/movemaster.md): the line of the program file the
+  /// finding concerns (0: none) and its command.
+  int line = 0;
+  std::string command;
 };
 
 struct SegmentSummary {
