@@ -111,6 +111,7 @@ set(OLP_HOSTILE_CASES
   nul_in_a_word
   long_token
   not_utf8
+  sweep_bounded
 )
 foreach(case ${OLP_HOSTILE_CASES})
   add_test(NAME cli.hostile.${case}

@@ -180,6 +180,14 @@ double Record::inRange(size_t i, std::string_view what, const Range& range) cons
   return v;
 }
 
+double Record::shapeSize(size_t i, std::string_view what) const {
+  const double v = number(i, what);
+  if (v <= 0) fail(fmt::format("{} must be positive, got {}", what, clipped(fields[i])));
+  if (!ranges::kShapeSize.contains(v))
+    fail(fmt::format("{}: {}, got {}", what, describe(ranges::kShapeSize), clipped(fields[i])));
+  return v;
+}
+
 long Record::integer(size_t i, std::string_view what, long lo, long hi) const {
   auto v = i < fields.size() ? parseInt(fields[i]) : std::nullopt;
   if (!v)

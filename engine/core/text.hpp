@@ -62,7 +62,14 @@ inline constexpr Range kFriction{0, 10, ""};                   ///< OBJECT PHYSI
 inline constexpr Range kJointSpeed{0.1, 1e4, "deg/s or mm/s"};  ///< JOINTS vmax
 inline constexpr Range kAccelTime{1e-3, 60, "s"};             ///< ACCELERATION high, low
 inline constexpr Range kGripperTime{1e-3, 60, "s"};           ///< GRIPPER time
-inline constexpr Range kClearance{0, 1000, "mm"};             ///< CHECKS clearance, --clearance
+/// The sweep measures every pair within the clearance over the whole path, each to the sweep's
+/// accuracy: its work grows with the clearance (pallet: 22,462 distance queries at 5 mm,
+/// 473,743 at 50 mm), so the range ends where the check still answers in seconds.
+inline constexpr Range kClearance{0, 50, "mm"};               ///< CHECKS clearance, --clearance
+/// A shape's size (a box's sides, a cylinder's radius and height, a sphere's radius) and the
+/// extent of a mesh's vertices about its origin. The sweep's motion bound grows with the size
+/// of what the robot carries, and its samples with the bound: a workcell's parts span metres.
+inline constexpr Range kShapeSize{0, 2000, "mm"};             ///< shape sizes, mesh vertices
 inline constexpr Range kTolerance{1e-3, 100, "mm"};           ///< CHECKS tolerance
 inline constexpr Range kGraspTolerance{0, 100, "mm"};         ///< CHECKS grasp_tolerance
 inline constexpr Range kSettleDistance{0, 1e6, "mm"};         ///< CHECKS settle MM
@@ -93,6 +100,8 @@ struct Record {
   double bounded(size_t i, std::string_view what) const;
   /// Field i as a number within `range` (a mass, a speed, a time, a tolerance).
   double inRange(size_t i, std::string_view what, const Range& range) const;
+  /// Field i as a shape's size: positive, within ranges::kShapeSize.
+  double shapeSize(size_t i, std::string_view what) const;
   /// Field i as an integer in [lo, hi].
   long integer(size_t i, std::string_view what, long lo, long hi) const;
 };

@@ -162,9 +162,9 @@ class ByuReader {
         const Token& t = rest_[3 * v + k];
         auto x = parseDouble(t.text);
         if (!x) fail(t.line, fmt::format("vertex {}: expected a number, got '{}'", v + 1, clipped(t.text)));
-        if (std::abs(*x) > kMaxMagnitude)
-          fail(t.line, fmt::format("vertex {}: expected a coordinate within -1e6..1e6, got {}",
-                                   v + 1, t.text));
+        if (const double most = ranges::kShapeSize.hi; std::abs(*x) > most)
+          fail(t.line, fmt::format("vertex {}: expected a coordinate within -{}..{} mm, got {}",
+                                   v + 1, formatNumber(most), formatNumber(most), clipped(t.text)));
         c[k] = *x;
       }
       vertices_.emplace_back(c[0], c[1], c[2]);

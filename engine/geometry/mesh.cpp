@@ -123,14 +123,16 @@ MeshParts loadMeshFile(const std::string& path) {
   MeshParts out;
   collect(*scene, *scene->mRootNode, aiMatrix4x4(), out);
   if (out.parts.empty()) throw InputError(path, 0, "the file holds no triangles");
-  // The same range as the text formats' coordinates (assimp's files have no lines to name).
+  // A shape's size bounds its vertices' coordinates, as in BYU files (assimp's files have no
+  // lines to name).
+  const double most = ranges::kShapeSize.hi;
   for (size_t p = 0; p < out.parts.size(); ++p)
     for (size_t v = 0; v < out.parts[p].vertices.size(); ++v)
       if (!out.parts[p].vertices[v].allFinite() ||
-          out.parts[p].vertices[v].cwiseAbs().maxCoeff() > kMaxMagnitude)
+          out.parts[p].vertices[v].cwiseAbs().maxCoeff() > most)
         throw InputError(path, 0,
-                         fmt::format("part {}, vertex {}: expected coordinates within -1e6..1e6",
-                                     p + 1, v + 1));
+                         fmt::format("part {}, vertex {}: expected coordinates within -{}..{} mm",
+                                     p + 1, v + 1, formatNumber(most), formatNumber(most)));
   return out;
 }
 

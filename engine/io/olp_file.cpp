@@ -446,13 +446,16 @@ class CellReader {
       Shape shape;
       if (kind == "box") {
         r.expectFields(5, "n box LX LY LZ");
-        shape = Shape::makeBox(positive(r, 2, "LX"), positive(r, 3, "LY"), positive(r, 4, "LZ"));
+        // One at a time, so that the first bad size is the one named.
+        const double lx = r.shapeSize(2, "LX"), ly = r.shapeSize(3, "LY"), lz = r.shapeSize(4, "LZ");
+        shape = Shape::makeBox(lx, ly, lz);
       } else if (kind == "cylinder") {
         r.expectFields(4, "n cylinder R H");
-        shape = Shape::makeCylinder(positive(r, 2, "R"), positive(r, 3, "H"));
+        const double radius = r.shapeSize(2, "R"), height = r.shapeSize(3, "H");
+        shape = Shape::makeCylinder(radius, height);
       } else if (kind == "sphere") {
         r.expectFields(3, "n sphere R");
-        shape = Shape::makeSphere(positive(r, 2, "R"));
+        shape = Shape::makeSphere(r.shapeSize(2, "R"));
       } else {
         r.expectFields(2, 3, "n PATH [PART]");
         const std::string path = resolve(kind);

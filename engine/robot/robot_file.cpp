@@ -28,12 +28,6 @@ const Record& single(const Section& s, const SectionFile& f) {
   return s.records.front();
 }
 
-double positive(const Record& r, size_t i, std::string_view what) {
-  const double v = r.bounded(i, what);
-  if (v <= 0) r.fail(fmt::format("{} must be positive, got {}", what, clipped(r[i])));
-  return v;
-}
-
 // A shape from fields [i, end): "box LX LY LZ", "cylinder R H", "sphere R" or "PATH [PART]".
 // Returns the index after the shape's fields.
 size_t readShape(const Record& r, size_t i, size_t end, const std::string& base_dir, Shape& out) {
@@ -45,18 +39,21 @@ size_t readShape(const Record& r, size_t i, size_t end, const std::string& base_
   };
   if (kind == "box") {
     need(3, "LX LY LZ");
-    out = Shape::makeBox(positive(r, i + 1, "LX"), positive(r, i + 2, "LY"),
-                         positive(r, i + 3, "LZ"));
+    // One at a time, so that the first bad size is the one named.
+    const double lx = r.shapeSize(i + 1, "LX"), ly = r.shapeSize(i + 2, "LY"),
+                 lz = r.shapeSize(i + 3, "LZ");
+    out = Shape::makeBox(lx, ly, lz);
     return i + 4;
   }
   if (kind == "cylinder") {
     need(2, "R H");
-    out = Shape::makeCylinder(positive(r, i + 1, "R"), positive(r, i + 2, "H"));
+    const double radius = r.shapeSize(i + 1, "R"), height = r.shapeSize(i + 2, "H");
+    out = Shape::makeCylinder(radius, height);
     return i + 3;
   }
   if (kind == "sphere") {
     need(1, "R");
-    out = Shape::makeSphere(positive(r, i + 1, "R"));
+    out = Shape::makeSphere(r.shapeSize(i + 1, "R"));
     return i + 2;
   }
   std::filesystem::path p(kind);

@@ -91,10 +91,10 @@ case $case_name in
     [ ! -e "$tmp/ok.json" ] || fail "ok.json was written though r.html could not be"
     ;;
   clearance_not_finite)
-    for v in inf nan 1e308 -1 1e6 1001; do
+    for v in inf nan 1e308 -1 1e6 51; do
       run vet "$cell" "$prog" --clearance "$v"
       [ "$rc" -eq 2 ] || fail "--clearance $v: exit $rc: $err"
-      [[ $err == "olp: --clearance: expected a value in 0..1000 mm, got "* ]] \
+      [[ $err == "olp: --clearance: expected a value in 0..50 mm, got "* ]] \
         || fail "--clearance $v: $err"
     done
     ;;
@@ -136,7 +136,7 @@ Run 'olp --help' for usage."
     expect 2 "olp: $c:$(line_of '^2 1e160' "$c"): OBJECT POSITIONS: x: expected a value within -1e6..1e6, got 1e160"
     c=$(cell_with 's/^3 box 30 30 30$/3 box 1e308 30 30/')
     run info "$c"
-    expect 2 "olp: $c:$(line_of '^3 box 1e308' "$c"): OBJECT GEOMETRY: LX: expected a value within -1e6..1e6, got 1e308"
+    expect 2 "olp: $c:$(line_of '^3 box 1e308' "$c"): OBJECT GEOMETRY: LX: expected a value in 0..2000 mm, got 1e308"
     c=$(cell_with 's/^-20$/-2e200/')
     run info "$c"
     expect 2 "olp: $c:$(line_of '^-2e200' "$c"): FLOOR: Z: expected a value within -1e6..1e6, got -2e200"
@@ -301,6 +301,24 @@ PY
     python3 -c 'import json,sys; j = json.load(open(sys.argv[1])); assert j["cell"].endswith("/c\ufffd.olp"), j["cell"]' "$tmp/r.json" \
       || fail "vet --json: $(head -c 300 "$tmp/r.json")"
     python3 -c 'import sys; open(sys.argv[1], encoding="utf-8").read()' "$tmp/r.html" || fail "the page is not UTF-8"
+    ;;
+  sweep_bounded)
+    # The sweep's work grows with the clearance and with the size of what the robot carries:
+    # beyond the ranges (a block of 1e6 mm carried, a clearance of 1000 mm) the check ran for
+    # minutes; within them it answers in seconds. Each run is given 20 s.
+    within() { timeout 20 "$olp" "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; err=$(<"$tmp/err"); }
+    c=$(cell_with 's/^3 box 30 30 30$/3 box 1e6 1e6 1e6/')
+    within vet "$c" "$prog" --no-physics
+    [ "$rc" -ne 124 ] || fail "a carried block of 1e6 mm: no answer in 20 s"
+    expect 2 "olp: $c:$(line_of '^3 box 1e6' "$c"): OBJECT GEOMETRY: LX: expected a value in 0..2000 mm, got 1e6"
+    pallet=$root/scenes/pallet
+    within vet "$pallet/pallet.olp" "$pallet/pallet.pts" --no-physics --clearance 1000
+    [ "$rc" -ne 124 ] || fail "--clearance 1000: no answer in 20 s"
+    expect 2 "olp: --clearance: expected a value in 0..50 mm, got 1000"
+    # The top of the range is answered, findings and all.
+    within vet "$cell" "$prog" --no-physics --clearance 50
+    [ "$rc" -eq 0 ] || fail "--clearance 50: exit $rc: $err"
+    grep -q 'near_miss' "$tmp/out" || fail "--clearance 50 found no near miss: $(tail -n 3 "$tmp/out")"
     ;;
   *)
     fail "no such case '$case_name'"

@@ -239,7 +239,9 @@ INSTANTIATE_TEST_SUITE_P(
                    "bad.byu:2: expected 9223372036854775807 part lines (first_polygon "
                    "last_polygon) after the header, the file ends after 1"},
         BrokenFile{"far_vertex", "1 4 4 12\n1 4\n0 0 0  1 0 0  0 1e200 0  0 0 1\n" + kPolys,
-                   "bad.byu:3: vertex 3: expected a coordinate within -1e6..1e6, got 1e200"},
+                   "bad.byu:3: vertex 3: expected a coordinate within -2000..2000 mm, got 1e200"},
+        BrokenFile{"vertex_past_the_sweep", "1 4 4 12\n1 4\n0 0 0  1 0 0  0 1 0  0 0 -2001\n" + kPolys,
+                   "bad.byu:3: vertex 4: expected a coordinate within -2000..2000 mm, got -2001"},
         // Found by the fuzzer: a part of repeated vertices read, and its own text did not.
         BrokenFile{"part_without_area",
                    "2 6 2 6\n1 1\n2 2\n0 0 0 1 0 0 0 1 0\n5 5 5 6 5 5 5 6 5\n2 2 -2\n5 5 -5\n",

@@ -467,6 +467,14 @@ TEST_F(CellFile, SubnormalNumbersReadAndWriteBack) {
   EXPECT_EQ(back.checks.clearance, 1e-320);
 }
 
+TEST_F(CellFile, ShapesAtTheSizeLimitAreRead) {
+  const Cell c = parse("OBJECT GEOMETRY\n1 box 2000 2000 2000\n2 cylinder 2000 2000\nCHECKS\n"
+                       "clearance 50\n");
+  EXPECT_EQ(c.objects[0].shape.describe(), "box 2000 2000 2000");
+  EXPECT_EQ(c.objects[1].shape.describe(), "cylinder 2000 2000");
+  EXPECT_EQ(c.checks.clearance, 50);
+}
+
 TEST_F(CellFile, LastLineIsKept) {
   EXPECT_EQ(parse("FLOOR\n0\n\n# end\n").last_line, 4);
 }
@@ -532,17 +540,25 @@ INSTANTIATE_TEST_SUITE_P(
                    "bad.olp:4: OBJECT POSITIONS: rx: expected a value within -1e6..1e6, got "
                    "-2e200"},
         BrokenCell{"huge_box", "OBJECT GEOMETRY\n1 box 1 1e308 1\n",
-                   "bad.olp:2: OBJECT GEOMETRY: LY: expected a value within -1e6..1e6, got "
+                   "bad.olp:2: OBJECT GEOMETRY: LY: expected a value in 0..2000 mm, got "
                    "1e308"},
+        BrokenCell{"box_past_the_sweep", "OBJECT GEOMETRY\n1 box 30 30 2001\n",
+                   "bad.olp:2: OBJECT GEOMETRY: LZ: expected a value in 0..2000 mm, got 2001"},
+        BrokenCell{"first_bad_size_named", "OBJECT GEOMETRY\n1 box 1e6 1e6 1e6\n",
+                   "bad.olp:2: OBJECT GEOMETRY: LX: expected a value in 0..2000 mm, got 1e6"},
+        BrokenCell{"cylinder_past_the_sweep", "OBJECT GEOMETRY\n1 cylinder 10 2001\n",
+                   "bad.olp:2: OBJECT GEOMETRY: H: expected a value in 0..2000 mm, got 2001"},
         BrokenCell{"huge_sphere", "OBJECT GEOMETRY\n1 sphere 1000001\n",
-                   "bad.olp:2: OBJECT GEOMETRY: R: expected a value within -1e6..1e6, got "
+                   "bad.olp:2: OBJECT GEOMETRY: R: expected a value in 0..2000 mm, got "
                    "1000001"},
         BrokenCell{"far_floor", "FLOOR\n-1e200\n",
                    "bad.olp:2: FLOOR: Z: expected a value within -1e6..1e6, got -1e200"},
         BrokenCell{"far_robot", kRobot + "ROBOT POSITIONS\n1 BS 0 0 1e7 0 0 0\n",
                    "bad.olp:4: ROBOT POSITIONS: z: expected a value within -1e6..1e6, got 1e7"},
         BrokenCell{"huge_clearance", "CHECKS\nclearance 1e300\n",
-                   "bad.olp:2: CHECKS: clearance: expected a value in 0..1000 mm, got 1e300"},
+                   "bad.olp:2: CHECKS: clearance: expected a value in 0..50 mm, got 1e300"},
+        BrokenCell{"clearance_past_the_sweep", "CHECKS\nclearance 51\n",
+                   "bad.olp:2: CHECKS: clearance: expected a value in 0..50 mm, got 51"},
         BrokenCell{"byu_index_most_negative", "OBJECT GEOMETRY\n1 minint.byu\n",
                    "bad.olp:2: OBJECT GEOMETRY: mesh file 'minint.byu': {dir}/minint.byu:4: "
                    "polygon 1: vertex index 9223372036854775808 out of range 1..3"},
@@ -746,7 +762,7 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCell{"checks_tolerance_tiny", "CHECKS\ntolerance 1e-300\n",
                    "bad.olp:2: CHECKS: tolerance: expected a value in 0.001..100 mm, got 1e-300"},
         BrokenCell{"checks_clearance_beyond_range", "CHECKS\nclearance 1e6\n",
-                   "bad.olp:2: CHECKS: clearance: expected a value in 0..1000 mm, got 1e6"},
+                   "bad.olp:2: CHECKS: clearance: expected a value in 0..50 mm, got 1e6"},
         BrokenCell{"checks_grasp_tolerance_huge", "CHECKS\ngrasp_tolerance 1e5\n",
                    "bad.olp:2: CHECKS: grasp_tolerance: expected a value in 0..100 mm, got 1e5"},
         BrokenCell{"checks_settle_angle", "CHECKS\nsettle 2 720\n",

@@ -180,7 +180,7 @@ std::vector<BrokenCase> brokenCases() {
       {"far link", kGood + "LINKS\nbase 0 0 0 1e200 0 0 0 box 1 1 1\n",
        "test.robot:10: LINKS: z: expected a value within -1e6..1e6, got 1e200"},
       {"huge link box", kGood + "LINKS\nbase 0 0 0 0 0 0 0 box 1 1e308 1\n",
-       "test.robot:10: LINKS: LY: expected a value within -1e6..1e6, got 1e308"},
+       "test.robot:10: LINKS: LY: expected a value in 0..2000 mm, got 1e308"},
       {"huge joint offset", kName + "JOINTS\n1 0 1e160 300 0 R -150 150 120 waist\n" + kAccel,
        "test.robot:4: JOINTS: a: expected a value within -1e6..1e6, got 1e160"},
       {"empty ROBOT NAME", "ROBOT NAME\n" + kJoints + kAccel,
