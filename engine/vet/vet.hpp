@@ -20,7 +20,7 @@ Report vetProgram(const Cell& cell, const Program& program, const VetSettings& s
 
 /// Sets the clearance of one vet (`olp vet --clearance`, the studio's vet) in place of the
 /// cell's: a distance in the cell's own range (ranges::kClearance). Throws InputError
-/// "WHAT: expected a value in 0..1000 mm, got V" for any other value (NaN, infinite too).
+/// "WHAT: expected a value in 0..50 mm, got V" for any other value (NaN, infinite too).
 void overrideClearance(VetSettings& settings, double mm, std::string_view what);
 
 }  // namespace olp::vet

@@ -493,11 +493,11 @@ TEST_F(Server, PipelinedRequestsAndTwoLengthsFollowHttp11) {
 TEST_F(Server, LongWorkRunsAsideAndTheRestIsAnswered) {
   const Answer huge = request(port_, "POST", "/api/vet", R"({"clearance":1e308})");
   EXPECT_EQ(huge.status, 400) << huge.body;
-  EXPECT_EQ(json::parse(huge.body)["error"], "vet: \"clearance\": expected a value in 0..1000 mm, got 1e+308");
+  EXPECT_EQ(json::parse(huge.body)["error"], "vet: \"clearance\": expected a value in 0..50 mm, got 1e+308");
   EXPECT_EQ(request(port_, "POST", "/api/vet", R"({"clearance":-1})").status, 400);
   const json typed = json::parse(request(port_, "POST", "/api/command", R"({"line":"vet 2000000"})").body);
   EXPECT_FALSE(typed["ok"].get<bool>());
-  EXPECT_EQ(typed["output"], "clearance: expected a value in 0..1000 mm, got 2e+06");
+  EXPECT_EQ(typed["output"], "clearance: expected a value in 0..50 mm, got 2e+06");
 
   // The vet runs aside: its answer is work for another thread; a second one meanwhile is
   // told the studio is busy, and jogs and the state are answered.

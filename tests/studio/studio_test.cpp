@@ -374,7 +374,7 @@ TEST(Studio, SavesRegularFilesOnlyBothOrNoneEachReadBackFirst) {
   was << in.rdbuf();
   const Result r = t.saveCell(good);
   EXPECT_EQ(r.message,
-            fmt::format("nothing written: {}:70: CHECKS: clearance: expected a value in 0..1000 mm, got -1", good));
+            fmt::format("nothing written: {}:70: CHECKS: clearance: expected a value in 0..50 mm, got -1", good));
   std::ifstream again(good);
   std::stringstream now;
   now << again.rdbuf();
