@@ -5,3 +5,9 @@ foreach(kind olp pts robot byu)
   target_link_libraries(olp_fuzz_${kind} PRIVATE olp::io olp::robots olp_warnings)
   target_link_options(olp_fuzz_${kind} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The Movemaster reader and the controller's run, in the bundled pick-and-place cell.
+add_executable(olp_fuzz_movemaster fuzz_movemaster.cpp)
+target_link_libraries(olp_fuzz_movemaster PRIVATE olp::io olp::robots olp::movemaster olp_warnings)
+target_compile_definitions(olp_fuzz_movemaster PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_options(olp_fuzz_movemaster PRIVATE -fsanitize=fuzzer)
