@@ -37,6 +37,10 @@ list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp vet/expec
 # engine/movemaster: the robot's own programs read, run and read back from the exported code.
 list(APPEND OLP_TEST_SOURCES movemaster/reader_test.cpp movemaster/run_test.cpp)
 
+# engine/serial and engine/controller: the serial port over real pseudo-terminals, the
+# controller twin.
+list(APPEND OLP_TEST_SOURCES serial/serial_port_test.cpp controller/twin_test.cpp)
+
 # Scene expectations (engine/report/expect).
 list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
 
@@ -58,7 +62,7 @@ set_target_properties(olp_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE
 # Tests that open the bundled scenes find them here.
 target_compile_definitions(olp_tests PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(olp_tests PRIVATE olp::movemaster olp::robots olp::io olp::collision
+target_link_libraries(olp_tests PRIVATE olp::movemaster olp::controller olp::serial olp::robots olp::io olp::collision
                       olp::collision_bullet_reference olp::vet olp::report_html olp::scene
                       olp::studio olp_studio_api GTest::gtest_main
                       fcl olp_warnings)

@@ -116,6 +116,40 @@ class Controller {
     return std::move(out_);
   }
 
+  // For a controller that takes commands as they come (Interpreter): one direct command, RN
+  // running the stored lines; the controller's stop, if it stops. Each command starts with no
+  // loop or call open, as RN does.
+  std::optional<ProgramStop> runOne(const Statement& st) {
+    steps_ = 0;
+    loop_from_ = loop_to_ = nullptr;
+    calls_.clear();
+    loops_.clear();
+    try {
+      if (st.spec->name == "RN")
+        runStored(st, st.has(0) ? st.integer(0) : 0, st.has(1) ? st.integer(1) : kMaxLine);
+      else {
+        step(st);
+        execute(st, nullptr);
+      }
+    } catch (const Stop& stop) {
+      return ProgramStop{stop.runaway, current_ ? current_->file_line : 0,
+                         current_ ? current_->text : std::string(), stop.message};
+    }
+    return std::nullopt;
+  }
+  const Program& trace() const { return out_; }
+  double robotTime() const { return time_; }
+  std::optional<Position> where() const {
+    if (!q_) return std::nullopt;
+    return robots::controllerPosition(m_, *q_, X_WT_);
+  }
+  const std::optional<Position>& positionAt(int a) const {
+    return positions_[static_cast<size_t>(a)];
+  }
+  int counterAt(int c) const { return counters_[static_cast<size_t>(c)]; }
+  int internalRegister() const { return register_; }
+  bool handClosed() const { return closed_; }
+
  private:
   // Counts a command; past the bounds the run stops.
   void step(const Statement& st) {
@@ -496,6 +530,67 @@ Program runProgram(const MovemasterProgram& prog, const Cell& cell, const RunSet
     throw InputError(prog.path, 0,
                      "expected a program that moves the robot; this one makes no move");
   return p;
+}
+
+struct Interpreter::Impl {
+  Impl(const Cell& cell, const RunSettings& s) : controller(prog, cell, s) {}
+  MovemasterProgram prog;  // its stored lines; the controller reads them at RN
+  Controller controller;
+};
+
+Interpreter::Interpreter(const Cell& cell, const RunSettings& s) {
+  if (cell.robots.empty())
+    throw InputError(cell.path, cell.last_line, "the cell has no robot (no ROBOT MODELS section)");
+  impl_ = std::make_unique<Impl>(cell, s);
+}
+
+Interpreter::~Interpreter() = default;
+
+void Interpreter::store(Statement st) {
+  auto& s = impl_->prog.stored;
+  const auto it = std::lower_bound(s.begin(), s.end(), st.number,
+                                   [](const Statement& a, int n) { return a.number < n; });
+  if (it != s.end() && it->number == st.number)
+    *it = std::move(st);
+  else
+    s.insert(it, std::move(st));
+}
+
+void Interpreter::clearProgram() {
+  impl_->prog.stored.clear();
+}
+
+std::optional<ProgramStop> Interpreter::execute(const Statement& st) {
+  return impl_->controller.runOne(st);
+}
+
+const Statement* Interpreter::storedLine(int number) const {
+  const auto& s = impl_->prog.stored;
+  const auto it = std::lower_bound(s.begin(), s.end(), number,
+                                   [](const Statement& a, int n) { return a.number < n; });
+  return it != s.end() && it->number == number ? &*it : nullptr;
+}
+
+std::optional<robots::ControllerPosition> Interpreter::where() const {
+  return impl_->controller.where();
+}
+std::optional<robots::ControllerPosition> Interpreter::position(int a) const {
+  return impl_->controller.positionAt(a);
+}
+int Interpreter::counter(int c) const {
+  return impl_->controller.counterAt(c);
+}
+int Interpreter::internalRegister() const {
+  return impl_->controller.internalRegister();
+}
+bool Interpreter::handClosed() const {
+  return impl_->controller.handClosed();
+}
+double Interpreter::robotTime() const {
+  return impl_->controller.robotTime();
+}
+const Program& Interpreter::trace() const {
+  return impl_->controller.trace();
 }
 
 Program loadAndRun(const std::string& path, const Cell& cell, const RunSettings& s) {

@@ -1,0 +1,3 @@
+olp_library(olp_controller olp::controller
+  SOURCES twin.cpp
+  DEPS olp::movemaster)
