@@ -532,22 +532,38 @@ Program runProgram(const MovemasterProgram& prog, const Cell& cell, const RunSet
   return p;
 }
 
+// The interpreter's state: its stored lines, which the controller reads at RN, and the
+// controller. Held through a pointer without its type, since the controller's type is this
+// file's own.
 struct Interpreter::Impl {
-  Impl(const Cell& cell, const RunSettings& s) : controller(prog, cell, s) {}
-  MovemasterProgram prog;  // its stored lines; the controller reads them at RN
+  std::shared_ptr<void> state;
+};
+
+namespace {
+
+struct InterpreterState {
+  InterpreterState(const Cell& cell, const RunSettings& s) : controller(prog, cell, s) {}
+  MovemasterProgram prog;
   Controller controller;
 };
+
+InterpreterState& stateOf(const std::shared_ptr<void>& state) {
+  return *static_cast<InterpreterState*>(state.get());
+}
+
+}  // namespace
 
 Interpreter::Interpreter(const Cell& cell, const RunSettings& s) {
   if (cell.robots.empty())
     throw InputError(cell.path, cell.last_line, "the cell has no robot (no ROBOT MODELS section)");
-  impl_ = std::make_unique<Impl>(cell, s);
+  impl_ = std::make_unique<Impl>();
+  impl_->state = std::make_shared<InterpreterState>(cell, s);
 }
 
 Interpreter::~Interpreter() = default;
 
 void Interpreter::store(Statement st) {
-  auto& s = impl_->prog.stored;
+  auto& s = stateOf(impl_->state).prog.stored;
   const auto it = std::lower_bound(s.begin(), s.end(), st.number,
                                    [](const Statement& a, int n) { return a.number < n; });
   if (it != s.end() && it->number == st.number)
@@ -557,40 +573,40 @@ void Interpreter::store(Statement st) {
 }
 
 void Interpreter::clearProgram() {
-  impl_->prog.stored.clear();
+  stateOf(impl_->state).prog.stored.clear();
 }
 
 std::optional<ProgramStop> Interpreter::execute(const Statement& st) {
-  return impl_->controller.runOne(st);
+  return stateOf(impl_->state).controller.runOne(st);
 }
 
 const Statement* Interpreter::storedLine(int number) const {
-  const auto& s = impl_->prog.stored;
+  const auto& s = stateOf(impl_->state).prog.stored;
   const auto it = std::lower_bound(s.begin(), s.end(), number,
                                    [](const Statement& a, int n) { return a.number < n; });
   return it != s.end() && it->number == number ? &*it : nullptr;
 }
 
 std::optional<robots::ControllerPosition> Interpreter::where() const {
-  return impl_->controller.where();
+  return stateOf(impl_->state).controller.where();
 }
 std::optional<robots::ControllerPosition> Interpreter::position(int a) const {
-  return impl_->controller.positionAt(a);
+  return stateOf(impl_->state).controller.positionAt(a);
 }
 int Interpreter::counter(int c) const {
-  return impl_->controller.counterAt(c);
+  return stateOf(impl_->state).controller.counterAt(c);
 }
 int Interpreter::internalRegister() const {
-  return impl_->controller.internalRegister();
+  return stateOf(impl_->state).controller.internalRegister();
 }
 bool Interpreter::handClosed() const {
-  return impl_->controller.handClosed();
+  return stateOf(impl_->state).controller.handClosed();
 }
 double Interpreter::robotTime() const {
-  return impl_->controller.robotTime();
+  return stateOf(impl_->state).controller.robotTime();
 }
 const Program& Interpreter::trace() const {
-  return impl_->controller.trace();
+  return stateOf(impl_->state).controller.trace();
 }
 
 Program loadAndRun(const std::string& path, const Cell& cell, const RunSettings& s) {

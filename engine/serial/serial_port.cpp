@@ -178,9 +178,9 @@ ReadResult SerialPort::readLine(std::chrono::milliseconds timeout, size_t max_le
       pending_.erase(0, end + 1);
       if (!line.empty()) return {ReadStatus::Line, std::move(line)};
     }
-    const auto left =
-        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-    if (left <= 0) return {ReadStatus::Timeout, pending_};
+    const auto now = Clock::now();
+    if (now >= deadline) return {ReadStatus::Timeout, pending_};
+    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - now).count();
     pollfd p{fd_, POLLIN, 0};
     const int n = ::poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
     if (n < 0) {

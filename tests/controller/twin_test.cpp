@@ -131,7 +131,9 @@ TEST(Twin, OneCommandAtATimeRunsAsTheWholeProgram) {
   const Program whole = movemaster::runProgram(mm, cell);
   Twin t(cell);
   for (const movemaster::Statement& s : mm.direct)
-    if (s.spec->name != "RN") ASSERT_TRUE(t.receive(s.text).ran) << s.text;
+    if (s.spec->name != "RN") {
+      ASSERT_TRUE(t.receive(s.text).ran) << s.text;
+    }
   for (const movemaster::Statement& s : mm.stored)
     ASSERT_TRUE(t.receive(std::to_string(s.number) + " " + s.text).ran);
   const LineResult rn = t.receive("RN");
