@@ -37,6 +37,8 @@ Command addExport(CLI::App& app);
 Command addVet(CLI::App& app);
 Command addRegress(CLI::App& app);
 Command addStudio(CLI::App& app);
+Command addSend(CLI::App& app);
+Command addController(CLI::App& app);
 
 /// The vetting options `vet` and `export` share.
 struct VetOptions {

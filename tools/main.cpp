@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<Command> commands = {addFk(app),   addIk(app),    addInfo(app),
                                    addPath(app), addExport(app), addVet(app),
-                                   addRegress(app), addStudio(app)};
+                                   addRegress(app), addStudio(app),
+                                   addSend(app), addController(app)};
   // CLI11 takes a word that names no subcommand for a stray argument and then says only that
   // a subcommand is required: name the word and the nearest subcommand instead.
   if (argc > 1 && argv[1][0] != '-') {

@@ -164,28 +164,34 @@ bool SerialPort::write(std::string_view bytes) {
 ReadResult SerialPort::readLine(std::chrono::milliseconds timeout, size_t max_length) {
   using Clock = std::chrono::steady_clock;
   const auto deadline = Clock::now() + timeout;
+  std::string raw;
+  auto take = [&](size_t n) {
+    raw += pending_.substr(0, n);
+    pending_.erase(0, n);
+  };
   for (;;) {
     // A whole line already read?
     while (!pending_.empty()) {
       const size_t end = pending_.find_first_of("\r\n");
       if (end == std::string::npos) {
         if (pending_.size() < max_length) break;
-        ReadResult r{ReadStatus::Line, pending_.substr(0, max_length)};
-        pending_.erase(0, max_length);
-        return r;
+        std::string line = pending_.substr(0, max_length);
+        take(max_length);
+        return {ReadStatus::Line, std::move(line), std::move(raw)};
       }
       std::string line = pending_.substr(0, std::min(end, max_length));
-      pending_.erase(0, end + 1);
-      if (!line.empty()) return {ReadStatus::Line, std::move(line)};
+      // The line end: CR, LF or CR LF.
+      take(end + (pending_.compare(end, 2, "\r\n") == 0 ? 2 : 1));
+      if (!line.empty()) return {ReadStatus::Line, std::move(line), std::move(raw)};
     }
     const auto now = Clock::now();
-    if (now >= deadline) return {ReadStatus::Timeout, pending_};
+    if (now >= deadline) return {ReadStatus::Timeout, pending_, raw + pending_};
     const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - now).count();
     pollfd p{fd_, POLLIN, 0};
     const int n = ::poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
     if (n < 0) {
       if (errno == EINTR) continue;  // a signal: keep waiting for the answer
-      return {ReadStatus::Closed, pending_};
+      return {ReadStatus::Closed, pending_, raw + pending_};
     }
     if (n == 0) continue;
     char buf[256];
@@ -195,10 +201,10 @@ ReadResult SerialPort::readLine(std::chrono::milliseconds timeout, size_t max_le
       continue;
     }
     if (got < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) {
-      if (p.revents & (POLLHUP | POLLERR)) return {ReadStatus::Closed, pending_};
+      if (p.revents & (POLLHUP | POLLERR)) return {ReadStatus::Closed, pending_, raw + pending_};
       continue;
     }
-    return {ReadStatus::Closed, pending_};  // EOF or EIO: the other end is gone
+    return {ReadStatus::Closed, pending_, raw + pending_};  // EOF or EIO: the other end is gone
   }
 }
 

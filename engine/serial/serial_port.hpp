@@ -44,6 +44,7 @@ enum class ReadStatus {
 struct ReadResult {
   ReadStatus status = ReadStatus::Timeout;
   std::string line;  ///< the line; for Timeout or Closed, the bytes of an unfinished one
+  std::string raw;   ///< every byte this read took off the line, line ends included
 };
 
 /// An open serial device (a USB adapter's /dev/ttyUSB0, a pseudo-terminal). Move-only; closes
