@@ -91,6 +91,15 @@ foreach(case ${OLP_CLI_CASES})
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:olp> ${case})
 endforeach()
 
+# `olp send` against `olp controller` over pseudo-terminals (cli/send_test.sh), one a case.
+set(OLP_SEND_CASES pick_place stored_programs refuses_failing error_at_command dropped_answer
+    late_answer garbage_answer twin_killed robot_elsewhere interrupted)
+foreach(case ${OLP_SEND_CASES})
+  add_test(NAME cli.send.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/send_test.sh $<TARGET_FILE:olp> ${case})
+  set_tests_properties(cli.send.${case} PROPERTIES TIMEOUT 60)
+endforeach()
+
 # Bad input and hostile use of the command (cli/hostile_test.sh), one ctest test a case.
 set(OLP_HOSTILE_CASES
   output_keeps_mode
