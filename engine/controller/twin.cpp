@@ -45,10 +45,9 @@ std::string formatPosition(const robots::ControllerPosition& p) {
                      signedFixed(p.pitch), signedFixed(p.roll));
 }
 
-Twin::Twin(const Cell& cell, const TwinFaults& faults)
-    // A twin runs for as long as it is left running: no bound on its robot time; each command
-    // (an RN included) is bounded by the run's default number of steps.
-    : interp_(cell, movemaster::RunSettings{100000, 1e300}), faults_(faults) {}
+Twin::Twin(const Cell& cell, const TwinFaults& faults, long max_steps)
+    // A twin runs for as long as it is left running: no bound on its robot time.
+    : interp_(cell, movemaster::RunSettings{max_steps, 1e300}), faults_(faults) {}
 
 void Twin::answer(LineResult& r, std::string text) {
   ++answers_;

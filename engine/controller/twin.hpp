@@ -38,8 +38,9 @@ struct LineResult {
 
 class Twin {
  public:
-  /// A twin of the cell's first robot's controller. Throws InputError without a robot.
-  explicit Twin(const Cell& cell, const TwinFaults& faults = {});
+  /// A twin of the cell's first robot's controller; each command (an RN included) stops as a
+  /// runaway after `max_steps` commands. Throws InputError without a robot.
+  explicit Twin(const Cell& cell, const TwinFaults& faults = {}, long max_steps = 100000);
 
   /// One line as received, its CR or LF taken off. Never throws for what is on the line.
   LineResult receive(std::string_view line);

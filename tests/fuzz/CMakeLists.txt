@@ -11,3 +11,9 @@ add_executable(olp_fuzz_movemaster fuzz_movemaster.cpp)
 target_link_libraries(olp_fuzz_movemaster PRIVATE olp::io olp::robots olp::movemaster olp_warnings)
 target_compile_definitions(olp_fuzz_movemaster PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_options(olp_fuzz_movemaster PRIVATE -fsanitize=fuzzer)
+
+# The controller twin's line parser and its run, line by line (engine/controller).
+add_executable(olp_fuzz_twin fuzz_twin.cpp)
+target_link_libraries(olp_fuzz_twin PRIVATE olp::io olp::robots olp::controller olp_warnings)
+target_compile_definitions(olp_fuzz_twin PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_options(olp_fuzz_twin PRIVATE -fsanitize=fuzzer)

@@ -25,6 +25,7 @@ seed pts scenes/*/*.pts scenes/*/*/*.pts
 seed robot robots/*/*.robot
 seed byu tests/fuzz/seeds/byu/*.byu
 seed movemaster scenes/movemaster/*/*.mvm
+seed twin scenes/movemaster/*/*.mvm
 
 # The targets run side by side, as many at a time as there are cores (OLP_FUZZ_JOBS), each for
 # the whole time given; their results are printed in a fixed order once all have finished.
@@ -33,13 +34,14 @@ run_one() {  # run_one KIND: writes $work/KIND.log and $work/KIND.rc
   local kind=$1 dict=tests/fuzz/readers.dict rc=0
   [ "$kind" = byu ] && dict=tests/fuzz/byu.dict
   [ "$kind" = movemaster ] && dict=tests/fuzz/movemaster.dict
+  [ "$kind" = twin ] && dict=tests/fuzz/movemaster.dict
   mkdir -p "$work/corpus-$kind"
   "$build/tests/fuzz/olp_fuzz_$kind" "$work/corpus-$kind" "$work/seeds-$kind" \
       -dict="$dict" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
       -artifact_prefix="$artifacts/$kind-" -print_final_stats=1 >"$work/$kind.log" 2>&1 || rc=$?
   echo "$rc" >"$work/$kind.rc"
 }
-kinds=(olp pts robot byu movemaster)
+kinds=(olp pts robot byu movemaster twin)
 running=0
 for kind in "${kinds[@]}"; do
   if [ "$running" -ge "$jobs" ]; then
