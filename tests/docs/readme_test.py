@@ -11,8 +11,12 @@ there), and the lines under it, up to the next prompt, are its output on standar
 command must exit 0 and print those lines, where
   - a line of only `...` stands for any number of lines left out,
   - a wall-clock time (a number followed by ` ms`) may be any number.
-Blocks without a prompt are commands to type, not examples (installing, building, running the
-tests, CI) and are not run; nor is `olp studio`, which serves until it is stopped. A block with
+A prompt line that ends in ` &` (`olp controller`, which serves until it is stopped) starts in
+the background: the next command runs once it has printed its first line, and it is stopped
+(SIGINT) after the block's last command; the lines under it are what it printed by then, where
+a pseudo-terminal's path (/dev/pts/N) may be any number. Blocks without a prompt are commands
+to type, not examples (installing, building, running the tests, CI) and are not run; nor is
+`olp studio`, which serves until it is stopped. A block with
 a prompt that is not build/tools/olp is an error: the rule would skip it silently.
 
 scenes: each row of the table under "## Scenes" names a scene folder and its outcome, "pass",
@@ -25,6 +29,7 @@ import os
 import pathlib
 import re
 import shlex
+import signal
 import subprocess
 import sys
 import tempfile
@@ -33,6 +38,7 @@ PROMPT = "$ "
 OLP = "build/tools/olp"
 ELIDED = "..."
 TIME = re.compile(r"\d+(?:\.\d+)? ms\b")
+PTY = re.compile(r"/dev/pts/\d+")
 NOT_RUN = {"studio": "it serves until it is stopped"}
 
 
@@ -51,7 +57,8 @@ def sh_blocks(lines):
 
 
 def examples(lines):
-    """(line number, command, [(line number, shown output line)]) of each example."""
+    """(line number, command, [(line number, shown output line)]) of each example; None after
+    the last example of each block."""
     for first, block in sh_blocks(lines):
         if not any(l.startswith(PROMPT) for l in block):
             continue  # commands to type
@@ -71,10 +78,11 @@ def examples(lines):
                 current[2].append((n, line))
         if current:
             yield current
+            yield None
 
 
 def masked(line):
-    return TIME.sub("# ms", line.rstrip())
+    return PTY.sub("/dev/pts/#", TIME.sub("# ms", line.rstrip()))
 
 
 def compare(shown, printed):
@@ -128,14 +136,42 @@ def compare(shown, printed):
 
 def run_examples(olp, root, lines):
     failures, count = [], 0
+    background = []  # (line number, command, shown, process, its first line) of ` &` commands
+
+    def stop_background():
+        for n, command, shown, p, first in background:
+            p.send_signal(signal.SIGINT)
+            try:
+                out, err = p.communicate(timeout=30)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                out, err = p.communicate()
+            if p.returncode != 0:
+                failures.append(f"README.md:{n}: `{command}` exits {p.returncode}: {err.strip()}")
+                continue
+            wrong = compare(shown, (first + out).splitlines())
+            if wrong:
+                failures.append(f"README.md:{wrong[0]}: {wrong[1]} (`{command}`, README.md:{n})")
+        background.clear()
+
     with tempfile.TemporaryDirectory() as scratch:
         os.symlink(root / "scenes", pathlib.Path(scratch) / "scenes")
-        for n, command, shown in examples(lines):
+        for example in examples(lines):
+            if example is None:
+                stop_background()
+                continue
+            n, command, shown = example
             words = shlex.split(command)
             if words[1] in NOT_RUN:
                 print(f"README.md:{n}: not run, {NOT_RUN[words[1]]}: {command}")
                 continue
             count += 1
+            if words[-1] == "&":
+                p = subprocess.Popen([olp, *words[1:-1]], cwd=scratch, stdout=subprocess.PIPE,
+                                     stderr=subprocess.PIPE, text=True)
+                # Ready once it has printed its first line, which is part of its output.
+                background.append((n, command, shown, p, p.stdout.readline()))
+                continue
             p = subprocess.run([olp, *words[1:]], cwd=scratch, capture_output=True, text=True,
                                timeout=120)
             if p.returncode != 0:
@@ -145,6 +181,7 @@ def run_examples(olp, root, lines):
             wrong = compare(shown, p.stdout.splitlines())
             if wrong:
                 failures.append(f"README.md:{wrong[0]}: {wrong[1]} (`{command}`, README.md:{n})")
+        stop_background()
     return count, failures
 
 
