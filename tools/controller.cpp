@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -120,8 +121,16 @@ Command addController(CLI::App& parent) {
                              r.note.empty() ? std::string() : "  (" + r.note + ")");
                   std::fflush(stdout);
                 }
-                if (o->realtime && r.robot_time > 0)
-                  std::this_thread::sleep_for(std::chrono::duration<double>(r.robot_time));
+                if (o->realtime && r.robot_time > 0) {
+                  // The robot's time, in slices so that Ctrl-C stops a long run at once.
+                  const auto until =
+                      std::chrono::steady_clock::now() +
+                      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>(r.robot_time));
+                  while (!g_stop && std::chrono::steady_clock::now() < until)
+                    std::this_thread::sleep_until(std::min<std::chrono::steady_clock::time_point>(
+                        until, std::chrono::steady_clock::now() + std::chrono::milliseconds(100)));
+                }
                 for (const std::string& a : r.answers) {
                   if (o->delay_ms > 0)
                     std::this_thread::sleep_for(std::chrono::milliseconds(o->delay_ms));
