@@ -123,7 +123,7 @@ case $case_name in
     ;;
   unknown_subcommand)
     run vte "$cell" "$prog"
-    expect 2 "olp: unknown subcommand 'vte' (the nearest is vet; subcommands: fk, ik, info, path, export, vet, regress, studio)
+    expect 2 "olp: unknown subcommand 'vte' (the nearest is vet; subcommands: fk, ik, info, path, export, vet, regress, studio, send, controller)
 Run 'olp --help' for usage."
     ;;
   folder_as_cell)
