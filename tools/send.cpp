@@ -157,8 +157,8 @@ Command addSend(CLI::App& parent) {
       "Vet the program, then download it to the robot's controller over a serial port "
       "(9600 baud, 7E2, RTS/CTS): one command at a time, ER after each, WH after each move "
       "compared with the vetted position. Exit 0 sent, 1 refused by vetting, stopped by the "
-      "controller's error (RS sent), the robot elsewhere or Ctrl-C; 2 bad input or no answer "
-      "in time");
+      "controller's error (RS sent), the robot elsewhere or Ctrl-C; 2 bad input, no answer "
+      "in time or one that is not the controller's");
   app->add_option("CELL", o->cell, "the workcell (.olp)")->required();
   app->add_option("PROGRAM", o->program, "the program (.pts, or a Movemaster program: .mvm, .bas)")->required();
   app->add_option("--port", o->port, "the serial device (/dev/ttyUSB0, or the twin's pseudo-terminal)");

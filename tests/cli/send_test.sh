@@ -186,7 +186,9 @@ PY
     start_twin "$cell" --realtime
     "$olp" send "$cell" "$prog" --port "$tmp/rvm1.tty" --log "$tmp/send.log" >"$tmp/out" 2>"$tmp/err" &
     send_pid=$!
-    sleep 1.5
+    # Killed once the download is under way (the second move takes robot time).
+    for _ in $(seq 200); do grep -q '> MO 2, O' "$tmp/send.log" 2>/dev/null && break; sleep 0.05; done
+    sleep 0.2
     kill -KILL "$twin_pid"
     wait "$twin_pid" 2>/dev/null
     twin_pid=
