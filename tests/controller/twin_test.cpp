@@ -149,6 +149,34 @@ TEST(Twin, OneCommandAtATimeRunsAsTheWholeProgram) {
   EXPECT_EQ(answers(t, {"WH"}), std::vector<std::string>{"+0.0,+300.0,+150.0,-90.0,+0.0"});
 }
 
+TEST(Twin, APalletLoopLineByLineEndsAtThePalletsLastCorner) {
+  // A 3 x 2 pallet walked by two counters (PA, PT, SM loops), stored line by line and run with
+  // RN: the same trace as the whole program's run (six grid points), the last one the corner
+  // opposite the first, the counters past the grid.
+  const std::string text =
+      "PD 11, -100, 250, 50, -90, 0\nPD 12, 100, 250, 50, -90, 0\n"
+      "PD 13, -100, 350, 50, -90, 0\nPD 14, 100, 350, 50, -90, 0\n"
+      "10 PA 1, 3, 2\n20 SC 12, 1\n30 SC 11, 1\n40 PT 1\n50 MO 10, O\n60 IC 11\n70 CP 11\n"
+      "80 SM 4, 40\n90 IC 12\n100 CP 12\n110 SM 3, 30\n120 ED\nRN\n";
+  const movemaster::MovemasterProgram mm = movemaster::parseMovemaster(text, "pallet.mvm");
+  const Program whole = movemaster::runProgram(mm, pickPlaceCell());
+  ASSERT_FALSE(whole.stop);
+  Twin t(pickPlaceCell());
+  for (const movemaster::Statement& s : mm.direct)
+    if (s.spec->name != "RN") t.receive(s.text);
+  for (const movemaster::Statement& s : mm.stored)
+    t.receive(std::to_string(s.number) + " " + s.text);
+  ASSERT_TRUE(t.receive("RN").ran);
+  const Program& p = t.interpreter().trace();
+  ASSERT_EQ(p.points.size(), 6u);
+  ASSERT_EQ(whole.points.size(), 6u);
+  for (size_t k = 0; k < 6; ++k)
+    for (size_t j = 0; j < 5; ++j) EXPECT_NEAR(p.points[k].joints[j], whole.points[k].joints[j], 1e-9);
+  EXPECT_EQ(answers(t, {"WH", "PR 10", "CR 11", "CR 12"}),
+            (std::vector<std::string>{"+100.0,+350.0,+50.0,-90.0,+0.0",
+                                      "+100.0,+350.0,+50.0,-90.0,+0.0", "4", "3"}));
+}
+
 TEST(Twin, LastLineReplacesAndNwClears) {
   Twin t(pickPlaceCell());
   answers(t, {"10 MO 1", "10 MO 2", "20 ED"});
