@@ -35,7 +35,8 @@ list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp vet/expec
   vet/stages_test.cpp vet/mesh_vet_test.cpp vet/controller_test.cpp vet/parallel_sweep_test.cpp)
 
 # engine/movemaster: the robot's own programs read, run and read back from the exported code.
-list(APPEND OLP_TEST_SOURCES movemaster/reader_test.cpp movemaster/run_test.cpp)
+list(APPEND OLP_TEST_SOURCES movemaster/io_test.cpp movemaster/reader_test.cpp
+  movemaster/run_test.cpp)
 
 # Scene expectations (engine/report/expect).
 list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)

@@ -109,20 +109,30 @@ const RobotInstance& requireRobot(const Cell& cell) {
   return cell.robots.front();
 }
 
-Program loadProgramFor(const std::string& path, const Cell& cell,
-                       const movemaster::RunSettings& run) {
+Program loadProgramFor(const std::string& path, const Cell& cell, const RunOptions& run) {
   const std::string text = readTextFile(path);
   if (movemaster::isMovemasterFile(path, text)) {
     const movemaster::MovemasterProgram mm = movemaster::parseMovemaster(text, path);
+    movemaster::InputSchedule inputs;
+    movemaster::RunSettings s = run.settings;
+    if (!run.inputs.empty()) {
+      inputs = movemaster::loadInputs(run.inputs);
+      s.io = &inputs;
+    }
     for (const std::string& n : mm.notes) fmt::print(stderr, "olp: note: {}\n", n);
-    return movemaster::runProgram(mm, cell, run);
+    return movemaster::runProgram(mm, cell, s);
   }
+  if (!run.inputs.empty())
+    throw InputError(fmt::format("--inputs {}: input bits are for a Movemaster program (.mvm, "
+                                 ".bas), and {} is a points file",
+                                 run.inputs, path));
   Program p = parseProgram(text, path);
   checkProgramForCell(p, cell);
   return p;
 }
 
-void addRunOptions(CLI::App& app, movemaster::RunSettings& s) {
+void addRunOptions(CLI::App& app, RunOptions& o) {
+  movemaster::RunSettings& s = o.settings;
   app.add_option("--max-steps", s.max_steps,
                  "a Movemaster program: commands run before the run is a runaway (default 100000)")
       ->check(CLI::Range(1L, 100000000L));
@@ -130,6 +140,9 @@ void addRunOptions(CLI::App& app, movemaster::RunSettings& s) {
                  "a Movemaster program: seconds of robot time before the run is a runaway "
                  "(default 3600)")
       ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--inputs", o.inputs,
+                 "a Movemaster program: input bits over time from FILE (lines 'TIME BIT=0|1 ...', "
+                 "docs/movemaster.md); bits it does not give read 0");
 }
 
 void writeOutput(const std::string& out, const std::string& text) {

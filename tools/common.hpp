@@ -38,13 +38,19 @@ Command addVet(CLI::App& app);
 Command addRegress(CLI::App& app);
 Command addStudio(CLI::App& app);
 
+/// How a Movemaster program runs: its bounds and where its input bits come from.
+struct RunOptions {
+  movemaster::RunSettings settings;  ///< --max-steps, --max-time
+  std::string inputs;                ///< --inputs FILE: input bits over time ("" none)
+};
+
 /// The vetting options `vet` and `export` share.
 struct VetOptions {
   std::optional<double> clearance;
   bool strict = false;
   bool no_physics = false;  ///< --no-physics: no settling after release
   unsigned jobs = 0;        ///< --jobs: threads that sweep a window's pairs (0: the cores)
-  movemaster::RunSettings run;  ///< --max-steps, --max-time: a Movemaster program's bounds
+  RunOptions run;  ///< a Movemaster program's bounds and inputs
 };
 void addVetOptions(CLI::App& app, VetOptions& o);
 /// Vets a program read from `program_path` in the cell read from `cell_path` (the names
@@ -61,11 +67,11 @@ Cell loadCellFile(const std::string& path);
 const RobotInstance& requireRobot(const Cell& cell);
 /// Reads a program and checks it against the cell (one OBJECT STATUS flag per object): a
 /// `.pts`, or a Movemaster program (docs/movemaster.md), told by its extension or content,
-/// run in the cell within `run`'s bounds into the trace the path and vetting take.
-Program loadProgramFor(const std::string& path, const Cell& cell,
-                       const movemaster::RunSettings& run = {});
-/// --max-steps and --max-time (a Movemaster program's bounds).
-void addRunOptions(CLI::App& app, movemaster::RunSettings& s);
+/// run in the cell within `run`'s bounds, its input bits from `run.inputs`, into the trace
+/// the path and vetting take. `--inputs` with a `.pts` is an input error.
+Program loadProgramFor(const std::string& path, const Cell& cell, const RunOptions& run = {});
+/// --max-steps, --max-time and --inputs (a Movemaster program's bounds and inputs).
+void addRunOptions(CLI::App& app, RunOptions& o);
 
 /// Writes `text` to `out` ("-" or "" = standard output), whole or not at all.
 void writeOutput(const std::string& out, const std::string& text);

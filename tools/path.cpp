@@ -21,6 +21,7 @@ Command addPath(CLI::App& parent) {
     std::string cell, program, csv, html;
     double fps = 30;
     bool json = false;
+    RunOptions run;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* app = parent.add_subcommand(
@@ -29,13 +30,15 @@ Command addPath(CLI::App& parent) {
               "between the segment's ends, and the limiting joint; the cycle time; --csv writes "
               "one row per frame: t,j1..j6,grip");
   app->add_option("CELL", o->cell, "the workcell (.olp)")->required();
-  app->add_option("PROGRAM", o->program, "the program (.pts)")->required();
+  app->add_option("PROGRAM", o->program, "the program (.pts, or a Movemaster program: .mvm, .bas)")
+      ->required();
   app->add_option("--fps", o->fps, "frames per second of the --csv output (default 30)");
   app->add_option("--csv", o->csv, "write the sampled path to FILE ('-': standard output)");
   app->add_flag("--json", o->json, "machine-readable output on standard output");
   app->add_option("--html", o->html,
                   "write a self-contained HTML page with a 3D view that plays the path (WebGL) "
                   "to FILE ('-': standard output); the path is not vetted");
+  addRunOptions(*app, o->run);
   return {app, [o]() {
             if (o->csv == "-" && o->html == "-")
               throw InputError("--csv - and --html - cannot both write to standard output");
@@ -43,7 +46,7 @@ Command addPath(CLI::App& parent) {
               throw InputError(fmt::format("--fps: expected a rate in (0, 10000], got {}", o->fps));
             const Cell cell = loadCellFile(o->cell);
             requireRobot(cell);
-            const Program prog = loadProgramFor(o->program, cell);
+            const Program prog = loadProgramFor(o->program, cell, o->run);
             const RobotModel& m = cell.robots.front().model;
             const Path path = Path::build(cell.robots.front(), prog);
 
@@ -75,7 +78,13 @@ Command addPath(CLI::App& parent) {
             if (o->csv == "-" || o->html == "-") return kOk;
 
             if (o->json) {
-              std::cout << jsonText(pathJson(path, prog, m, o->cell, o->program), 2) << "\n";
+              nlohmann::json j = pathJson(path, prog, m, o->cell, o->program);
+              if (prog.stop)
+                j["stop"] = {{"kind", prog.stop->runaway ? "runaway" : "controller_error"},
+                             {"line", prog.stop->line},
+                             {"command", prog.stop->command},
+                             {"message", prog.stop->message}};
+              std::cout << jsonText(j, 2) << "\n";
               return kOk;
             }
             fmt::print("cell: {}\nprogram: {} ({} points, {} segments)\nrobot: {}\n", o->cell,
@@ -96,6 +105,12 @@ Command addPath(CLI::App& parent) {
                              : fmt::format("{} ({})", lim, name(s.limited_by)));
             }
             fmt::print("cycle time: {} s\n", formatFixed(path.cycleTime(), 3));
+            // A Movemaster run that stopped early: the path is what ran before the stop.
+            if (prog.stop)
+              fmt::print("stopped: {}:{}: {}: {}: {}\n", o->program, prog.stop->line,
+                         prog.stop->command,
+                         prog.stop->runaway ? "the run does not end" : "the controller stops",
+                         prog.stop->message);
             return kOk;
           }};
 }

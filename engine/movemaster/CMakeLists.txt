@@ -1,3 +1,3 @@
 olp_library(olp_movemaster olp::movemaster
-  SOURCES commands.cpp reader.cpp run.cpp
+  SOURCES commands.cpp io.cpp reader.cpp run.cpp
   DEPS olp::robots olp::path olp::cell olp::report)

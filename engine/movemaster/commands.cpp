@@ -172,7 +172,7 @@ const std::vector<CommandSpec>& table() {
        false},
       // I/O
       {"ID", Group::Io, {}, "read the input port into the register", true},
-      {"IN", Group::Io, {}, "read the input port with handshake", false},
+      {"IN", Group::Io, {}, "read the input port with handshake", true},
       {"OB", Group::Io, {bit("+-b")}, "set output bit b on (+b) or off (-b)", true},
       {"OD",
        Group::Io,
@@ -183,7 +183,7 @@ const std::vector<CommandSpec>& table() {
        Group::Io,
        {{"n", F::Integer, 0, (1 << kPortBits) - 1, false}},
        "write n to the output port with handshake",
-       false},
+       true},
       // Queries (answered by a controller; ignored by a simulation)
       {"WH", Group::Query, {}, "where: the current position (ignored by a run)", true},
       {"ER", Group::Query, {}, "the error state (ignored by a run)", true},

@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <array>
+#include <bitset>
 #include <cmath>
+#include <deque>
+#include <functional>
 #include <limits>
 
 #include "engine/core/error.hpp"
@@ -78,10 +81,24 @@ std::optional<double> closingWidth(const Shape& s, const Eigen::AlignedBox3d& me
   return std::nullopt;
 }
 
+// The values the open input bits (those no source gives) may take in a run: bit p of the set
+// is the port value p. A run without branches has them all 0; a run of --branches all starts
+// with every value and narrows the set at each open test to the outcome it takes.
+using OpenValues = std::bitset<PortBits{1} << kPortBits>;
+
 class Controller {
  public:
-  Controller(const MovemasterProgram& prog, const Cell& cell, const RunSettings& s)
-      : prog_(prog), robot_(cell.robots.front()), m_(robot_.model), settings_(s) {
+  /// `choices`: for a run of --branches all, the outcome to take at each open input test
+  /// met, in order (false: the outcome of the lowest open value, true: the other); a test
+  /// past its end takes false. nullptr: no branches, every open bit 0.
+  Controller(const MovemasterProgram& prog, const Cell& cell, const RunSettings& s,
+             const std::vector<bool>* choices = nullptr)
+      : prog_(prog), robot_(cell.robots.front()), m_(robot_.model), settings_(s),
+        choices_(choices) {
+    if (choices_)
+      open_.set();
+    else
+      open_.set(0);
     X_WT_ = robot_.X_WT;
     for (const Object& o : cell.objects) {
       objects_.push_back(&o);
@@ -92,6 +109,7 @@ class Controller {
     }
     out_.path = prog.path;
     grip_ = m_.gripper.stroke;
+    if (settings_.io) settings_.io->start();
   }
 
   Program run() {
@@ -115,6 +133,10 @@ class Controller {
     }
     return std::move(out_);
   }
+
+  /// The outcome taken at each open input test met (BranchRun::outcomes), and the choice.
+  const std::vector<std::string>& outcomes() const { return outcomes_; }
+  const std::vector<bool>& taken() const { return taken_; }
 
  private:
   // Counts a command; past the bounds the run stops.
@@ -288,6 +310,48 @@ class Controller {
 
   void jump(size_t* next, int number) { *next = indexOf(number); }
 
+  // The input port as the command now running reads it.
+  InputPort readInputs() {
+    if (!settings_.io) return {};
+    InputPort in = settings_.io->inputs(time_, out_);
+    in.known &= kAllBits;
+    in.value &= in.known;
+    return in;
+  }
+
+  // The port's value for open bits p.
+  static PortBits portValue(const InputPort& in, size_t p) {
+    return in.value | (static_cast<PortBits>(p) & ~in.known & kAllBits);
+  }
+
+  // Whether an input test holds, `holds(p)` for each value p the open bits may have. Where
+  // both outcomes are possible the run branches: it takes its choice and narrows the open
+  // values to it, and says which it took (`yes`/`no`: the outcome in words).
+  bool test(const Statement& st, const std::function<bool(size_t)>& holds, std::string_view yes,
+            std::string_view no) {
+    OpenValues when_true, when_false;
+    for (size_t p = open_._Find_first(); p < open_.size(); p = open_._Find_next(p))
+      (holds(p) ? when_true : when_false).set(p);
+    if (when_false.none()) return true;
+    if (when_true.none()) return false;
+    // The first outcome is the lowest open value's, so that run 1 is the run without branches.
+    const bool first = when_true.test(open_._Find_first());
+    const size_t k = taken_.size();
+    const bool other = choices_ && k < choices_->size() && (*choices_)[k];
+    taken_.push_back(other);
+    const bool result = other ? !first : first;
+    open_ = result ? when_true : when_false;
+    outcomes_.push_back(
+        fmt::format("{}:{}: {}: {}", prog_.path, st.file_line, st.text, result ? yes : no));
+    return result;
+  }
+
+  void setOutputs(PortBits bits) {
+    const PortBits changed = (bits ^ outputs_) & kAllBits;
+    outputs_ = bits & kAllBits;
+    if (settings_.io) settings_.io->outputs(time_, outputs_, changed, out_);
+  }
+
   // Runs one command; false at ED.
   bool execute(const Statement& st, size_t* next) {
     const std::string_view n = st.spec->name;
@@ -396,29 +460,53 @@ class Controller {
       return false;
     } else if (n == "CP") {
       register_ = counter(st, 0);
+      register_port_ = false;
     } else if (n == "EQ" || n == "NE" || n == "LG" || n == "SM") {
       const int v = I(0);
-      const bool go = n == "EQ"   ? register_ == v
-                      : n == "NE" ? register_ != v
-                      : n == "LG" ? register_ > v
-                                  : register_ < v;
+      auto holds = [&](long r) {
+        return n == "EQ" ? r == v : n == "NE" ? r != v : n == "LG" ? r > v : r < v;
+      };
+      bool go = false;
+      if (!register_port_) {
+        go = holds(register_);
+      } else {
+        // The register holds the input port ID or IN read: its open bits may branch.
+        const InputPort in = register_in_;
+        const std::string w = std::to_string(v);
+        const auto [yes, no] =
+            n == "EQ"   ? std::pair{"the input port reads " + w, "the input port does not read " + w}
+            : n == "NE" ? std::pair{"the input port does not read " + w, "the input port reads " + w}
+            : n == "LG" ? std::pair{"the input port reads more than " + w,
+                                    "the input port reads " + w + " or less"}
+                        : std::pair{"the input port reads less than " + w,
+                                    "the input port reads " + w + " or more"};
+        go = test(st, [&](size_t p) { return holds(static_cast<long>(portValue(in, p))); }, yes,
+                  no);
+      }
       if (go) jump(next, I(1));
     } else if (n == "SC") {
       setCounter(I(0), st.has(1) ? I(1) : 0);
     } else if (n == "IC" || n == "DC") {
       setCounter(I(0), static_cast<long>(counter(st, 0)) + (n == "IC" ? 1 : -1));
     } else if (n == "TB") {
-      const bool on = (inputs_ >> I(0)) & 1;
-      if (on == (st.args[0].letter == '+')) jump(next, I(1));
-    } else if (n == "ID") {
-      register_ = inputs_;
+      const InputPort in = readInputs();
+      const PortBits b = PortBits{1} << I(0);
+      const bool want_on = st.args[0].letter == '+';
+      const std::string bit = fmt::format("input bit {} ", I(0));
+      const bool on = test(
+          st, [&](size_t p) { return (portValue(in, p) & b) != 0; }, bit + "on", bit + "off");
+      if (on == want_on) jump(next, I(1));
+    } else if (n == "ID" || n == "IN") {
+      // IN's handshake with the device (its strobe) is not simulated: it reads as ID does.
+      register_in_ = readInputs();
+      register_port_ = true;
+      register_ = static_cast<int>(portValue(register_in_, open_._Find_first()));
     } else if (n == "OB") {
-      if (st.args[0].letter == '+')
-        outputs_ |= 1 << I(0);
-      else
-        outputs_ &= ~(1 << I(0));
-    } else if (n == "OD") {
-      outputs_ = I(0);
+      const PortBits b = PortBits{1} << I(0);
+      setOutputs(st.args[0].letter == '+' ? outputs_ | b : outputs_ & ~b);
+    } else if (n == "OD" || n == "OT") {
+      // OT's handshake (its strobe) is not simulated: it writes as OD does.
+      setOutputs(static_cast<PortBits>(I(0)));
     } else if (n == "TL") {
       X_WT_.translation().z() = rvm1::kFlangeLength + V(0);
     } else if (n == "SP") {
@@ -458,6 +546,12 @@ class Controller {
   const RobotInstance& robot_;
   const RobotModel& m_;
   RunSettings settings_;
+  const std::vector<bool>* choices_ = nullptr;
+  OpenValues open_;
+  std::vector<bool> taken_;
+  std::vector<std::string> outcomes_;
+  InputPort register_in_;       // the port ID or IN last read ...
+  bool register_port_ = false;  // ... and whether the register holds it (not CP's counter)
   Pose X_WT_;
   Program out_;
   const Statement* current_ = nullptr;
@@ -469,8 +563,7 @@ class Controller {
   std::array<int, kMaxCounter + 1> counters_{};
   std::array<std::pair<int, int>, kMaxPallet + 1> pallets_{};
   int register_ = 0;
-  int inputs_ = 0;  // every input bit 0 (docs/movemaster.md, "Inputs")
-  int outputs_ = 0;
+  PortBits outputs_ = 0;
   int speed_ = 4;
   bool high_ = true;
   bool closed_ = false;
@@ -496,6 +589,35 @@ Program runProgram(const MovemasterProgram& prog, const Cell& cell, const RunSet
     throw InputError(prog.path, 0,
                      "expected a program that moves the robot; this one makes no move");
   return p;
+}
+
+Branches runBranches(const MovemasterProgram& prog, const Cell& cell, const RunSettings& s,
+                     int max_branches) {
+  if (cell.robots.empty())
+    throw InputError(cell.path, cell.last_line, "the cell has no robot (no ROBOT MODELS section)");
+  Branches b;
+  // Each run to make is the choices that lead to it; the earliest differences first.
+  std::deque<std::vector<bool>> todo = {{}};
+  while (!todo.empty() && static_cast<int>(b.runs.size()) < max_branches) {
+    const std::vector<bool> choices = std::move(todo.front());
+    todo.pop_front();
+    Controller c(prog, cell, s, &choices);
+    BranchRun r{c.run(), {}};
+    r.outcomes = c.outcomes();
+    if (r.trace.points.empty() && !r.trace.stop)
+      throw InputError(prog.path, 0,
+                       "expected a program that moves the robot; this one makes no move");
+    // The other outcome of every open test this run met past the choices it was given.
+    const std::vector<bool>& taken = c.taken();
+    for (size_t j = choices.size(); j < taken.size(); ++j) {
+      std::vector<bool> alt(taken.begin(), taken.begin() + static_cast<long>(j));
+      alt.push_back(!taken[j]);
+      todo.push_back(std::move(alt));
+    }
+    b.runs.push_back(std::move(r));
+  }
+  b.left = todo.size();
+  return b;
 }
 
 Program loadAndRun(const std::string& path, const Cell& cell, const RunSettings& s) {
