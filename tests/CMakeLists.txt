@@ -82,6 +82,7 @@ set(OLP_CLI_CASES
   studio_serves_and_stops
   vet_html_stdout
   movemaster_programs
+  movemaster_io
 )
 foreach(case ${OLP_CLI_CASES})
   add_test(NAME cli.${case}

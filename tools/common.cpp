@@ -131,6 +131,29 @@ Program loadProgramFor(const std::string& path, const Cell& cell, const RunOptio
   return p;
 }
 
+movemaster::Branches loadBranchesFor(const std::string& path, const Cell& cell,
+                                     const RunOptions& run, int max_branches) {
+  const std::string text = readTextFile(path);
+  if (!movemaster::isMovemasterFile(path, text))
+    throw InputError(fmt::format("--branches: {} is a points file, which has no input tests (a "
+                                 "Movemaster program has: .mvm, .bas)",
+                                 path));
+  const movemaster::MovemasterProgram mm = movemaster::parseMovemaster(text, path);
+  movemaster::InputSchedule inputs;
+  movemaster::RunSettings s = run.settings;
+  if (!run.inputs.empty()) {
+    inputs = movemaster::loadInputs(run.inputs);
+    s.io = &inputs;
+  }
+  for (const std::string& n : mm.notes) fmt::print(stderr, "olp: note: {}\n", n);
+  return movemaster::runBranches(mm, cell, s, max_branches);
+}
+
+std::string worseVerdict(const std::string& a, const std::string& b) {
+  auto rank = [](const std::string& v) { return v == "fail" ? 2 : v == "warn" ? 1 : 0; };
+  return rank(b) > rank(a) ? b : a;
+}
+
 void addRunOptions(CLI::App& app, RunOptions& o) {
   movemaster::RunSettings& s = o.settings;
   app.add_option("--max-steps", s.max_steps,

@@ -70,6 +70,12 @@ const RobotInstance& requireRobot(const Cell& cell);
 /// run in the cell within `run`'s bounds, its input bits from `run.inputs`, into the trace
 /// the path and vetting take. `--inputs` with a `.pts` is an input error.
 Program loadProgramFor(const std::string& path, const Cell& cell, const RunOptions& run = {});
+/// Each outcome of a Movemaster program's open input tests run, up to `max_branches` runs
+/// (movemaster::runBranches), its inputs from `run.inputs`. A `.pts` is an input error.
+movemaster::Branches loadBranchesFor(const std::string& path, const Cell& cell,
+                                     const RunOptions& run, int max_branches);
+/// "pass" < "warn" < "fail": the worse of two verdicts.
+std::string worseVerdict(const std::string& a, const std::string& b);
 /// --max-steps, --max-time and --inputs (a Movemaster program's bounds and inputs).
 void addRunOptions(CLI::App& app, RunOptions& o);
 

@@ -129,12 +129,89 @@ std::vector<Scene> findScenes(const std::vector<std::string>& dirs) {
   return scenes;
 }
 
+// A scene whose expect.json holds "runs" is a Movemaster program vetted with --branches all
+// (docs/movemaster.md): {"verdict": the worst, "runs": [{"outcomes": [...], "verdict",
+// "findings", "grasps"}, ...]}, one entry per run in the order runBranches makes them, each
+// outcome naming the program by its file name.
+bool hasRuns(const std::string& expect_path) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(readTextFile(expect_path));
+    return j.is_object() && j.contains("runs");
+  } catch (const nlohmann::json::exception&) {
+    return false;  // loadExpectation says what is wrong with it
+  }
+}
+
+void runBranchesHere(const Scene& s, const Cell& cell, Outcome& o) {
+  const nlohmann::json expect = nlohmann::json::parse(readTextFile(s.expect));
+  auto bad = [&](const std::string& what) { throw InputError(s.expect, 0, what); };
+  for (const auto& [k, v] : expect.items())
+    if (k != "verdict" && k != "runs")
+      bad(fmt::format("unexpected key \"{}\" beside \"runs\" (expected \"verdict\", \"runs\")",
+                      k));
+  if (!expect.contains("verdict") || !expect["verdict"].is_string())
+    bad("expected \"verdict\": \"pass\", \"warn\" or \"fail\"");
+  if (!expect["runs"].is_array() || expect["runs"].empty())
+    bad("expected \"runs\": an array of runs, each {\"outcomes\": [...], \"verdict\", ...}");
+  constexpr int kMaxSceneBranches = 64;
+  const movemaster::Branches b = loadBranchesFor(s.program, cell, {}, kMaxSceneBranches);
+  const std::string file = fs::path(s.program).filename().string();
+  VetOptions vo;
+  vo.jobs = 1;  // the scenes run in parallel, each on one thread
+  nlohmann::json found = {{"verdict", "pass"}, {"runs", nlohmann::json::array()}};
+  const nlohmann::json& want_runs = expect["runs"];
+  if (want_runs.size() != b.runs.size())
+    o.differences.push_back(
+        fmt::format("expected {} runs, got {}", want_runs.size(), b.runs.size()));
+  if (b.left)
+    o.differences.push_back(fmt::format("{} outcomes not run: past {} runs", b.left,
+                                        kMaxSceneBranches));
+  for (size_t k = 0; k < b.runs.size(); ++k) {
+    const Report report = runVet(cell, b.runs[k].trace, s.cell, s.program, vo).report;
+    std::vector<std::string> outcomes;
+    for (const std::string& out : b.runs[k].outcomes)
+      outcomes.push_back(out.starts_with(s.program + ":") ? file + out.substr(s.program.size())
+                                                          : out);
+    o.findings += report.findings.size();
+    o.elapsed_ms += report.elapsed_ms;
+    nlohmann::json run = expectationFromReport(report);
+    run["outcomes"] = outcomes;
+    found["runs"].push_back(run);
+    found["verdict"] = worseVerdict(found["verdict"].get<std::string>(), report.verdict());
+    if (k >= want_runs.size()) continue;
+    nlohmann::json want = want_runs[k];
+    if (!want.is_object() || !want.contains("outcomes") || !want["outcomes"].is_array())
+      bad(fmt::format("runs[{}]: expected an object with \"outcomes\": [...]", k));
+    const nlohmann::json want_outcomes = want["outcomes"];
+    want.erase("outcomes");
+    if (want_outcomes != nlohmann::json(outcomes))
+      o.differences.push_back(fmt::format("run {}: expected the outcomes {}, got {}", k + 1,
+                                          want_outcomes.dump(), nlohmann::json(outcomes).dump()));
+    for (const std::string& d :
+         compareExpectation(report, want, fmt::format("{} (runs[{}])", s.expect, k)))
+      o.differences.push_back(fmt::format("run {}: {}", k + 1, d));
+  }
+  o.loaded = true;
+  o.verdict = found["verdict"].get<std::string>();
+  if (o.verdict != expect["verdict"].get<std::string>())
+    o.differences.insert(o.differences.begin(),
+                         fmt::format("expected the verdict {}, got {}",
+                                     expect["verdict"].get<std::string>(), o.verdict));
+  o.passed = o.differences.empty();
+  if (!o.passed) o.expectation = found;
+}
+
 // Vets the scene here, in this process (the child's side).
 Outcome runSceneHere(const Scene& s) {
   Outcome o;
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const Cell cell = loadCellFile(s.cell);
+    if (hasRuns(s.expect)) {
+      runBranchesHere(s, cell, o);
+      o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return o;
+    }
     const Program prog = loadProgramFor(s.program, cell);
     VetOptions vo;
     vo.jobs = 1;  // the scenes run in parallel, each on one thread

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <unistd.h>
 
@@ -74,9 +75,59 @@ std::string pageHtml(const Cell& cell, const vet::VetResult& v, const std::strin
 
 }  // namespace
 
+// olp vet --branches all: each outcome of the open input tests run and vetted.
+template <typename Opts>
+int vetBranches(const Opts& o) {
+  const Cell cell = loadCellFile(o.cell);
+  requireRobot(cell);
+  const movemaster::Branches b = loadBranchesFor(o.program, cell, o.vet.run, o.max_branches);
+  const size_t n = b.runs.size();
+  std::string text, worst = "pass";
+  nlohmann::json runs = nlohmann::json::array();
+  std::optional<vet::VetResult> shown;  // the first run with the worst verdict, for --html
+  size_t counts[3] = {0, 0, 0};
+  for (size_t k = 0; k < n; ++k) {
+    const movemaster::BranchRun& run = b.runs[k];
+    vet::VetResult v = runVet(cell, run.trace, o.cell, o.program, o.vet);
+    const std::string verdict = v.report.verdict();
+    ++counts[verdict == "fail" ? 2 : verdict == "warn" ? 1 : 0];
+    std::string outcomes;
+    for (const std::string& s : run.outcomes) outcomes += "\n  " + s;
+    text += fmt::format("run {} of {}: {}{}\n", k + 1, n,
+                        run.outcomes.empty() ? "no open input test" : "outcomes:", outcomes);
+    text += reportText(v.report) + "\n";
+    runs.push_back({{"run", k + 1},
+                    {"outcomes", run.outcomes},
+                    {"verdict", verdict},
+                    {"report", nlohmann::json::parse(reportJson(v.report))}});
+    if (!shown || worseVerdict(worst, verdict) != worst) shown = std::move(v);
+    worst = worseVerdict(worst, verdict);
+  }
+  // Outcomes not run leave the program's verdict unproven: a warning.
+  const std::string program_verdict = b.left ? worseVerdict(worst, "warn") : worst;
+  text += fmt::format("runs: {} ({} pass, {} warn, {} fail)\n", n, counts[0], counts[1], counts[2]);
+  if (b.left)
+    text += fmt::format("WARN {} outcome{} of open input tests not run: past --max-branches {}\n",
+                        b.left, b.left == 1 ? "" : "s", o.max_branches);
+  text += fmt::format("program verdict: {}\n", program_verdict);
+  nlohmann::json j = {{"format", "olp-vet-branches"},
+                      {"cell", o.cell},
+                      {"program", o.program},
+                      {"verdict", program_verdict},
+                      {"runs", runs},
+                      {"not_run", b.left}};
+  writeOutputs(
+      {{o.json, o.json.empty() ? std::string() : jsonText(j, 2) + "\n"},
+       {o.html, o.html.empty() ? std::string() : pageHtml(cell, *shown, o.cell, o.program)}});
+  if (o.json != "-" && o.html != "-") std::cout << text;
+  if (program_verdict == "fail" || (o.vet.strict && program_verdict == "warn")) return kNegative;
+  return kOk;
+}
+
 Command addVet(CLI::App& parent) {
   struct Opts {
-    std::string cell, program, json, html;
+    std::string cell, program, json, html, branches;
+    int max_branches = 64;
     VetOptions vet;
   };
   auto o = std::make_shared<Opts>();
@@ -93,9 +144,20 @@ Command addVet(CLI::App& parent) {
                   "write the report to FILE as one self-contained HTML page: a 3D view that "
                   "plays the program (WebGL), the clearance chart and flat views of the cell "
                   "('-': standard output)");
+  app->add_option("--branches", o->branches,
+                  "a Movemaster program: 'all' runs and vets each outcome of every input test "
+                  "that no input source decides (docs/movemaster.md): one verdict per run with "
+                  "the outcomes that led to it; the program's verdict is the worst; --html shows "
+                  "the first run with that verdict")
+      ->check(CLI::IsMember({"all"}));
+  app->add_option("--max-branches", o->max_branches,
+                  "with --branches all: the most runs made (default 64); outcomes left over are "
+                  "a warning")
+      ->check(CLI::Range(1, 4096));
   return {app, [o]() {
             if (o->json == "-" && o->html == "-")
               throw InputError("--json - and --html - cannot both write to standard output");
+            if (!o->branches.empty()) return vetBranches(*o);
             const Cell cell = loadCellFile(o->cell);
             const Program prog = loadProgramFor(o->program, cell, o->vet.run);
             const vet::VetResult v = runVet(cell, prog, o->cell, o->program, o->vet);

@@ -60,14 +60,14 @@ InputSchedule parseInputs(std::string_view text, const std::string& display_name
     c.line = line;
     const auto t = parseDouble(f[0]);
     if (!t || !std::isfinite(*t) || *t < 0 || *t > kMaxInputsTime)
-      throw InputError(display_name, line,
-                       fmt::format("expected a time in s within 0..1e6 first, got '{}'",
-                                   clipped(f[0])));
+      throw InputError(
+          display_name, line,
+          fmt::format("expected a time in s within 0..1e6 first, got '{}'", clipped(f[0])));
     if (!changes.empty() && *t < changes.back().t)
-      throw InputError(display_name, line,
-                       fmt::format("expected times in order: {} s comes after {} s (line {})",
-                                   formatNumber(*t), formatNumber(changes.back().t),
-                                   changes.back().line));
+      throw InputError(
+          display_name, line,
+          fmt::format("expected times in order: {} s comes after {} s (line {})", formatNumber(*t),
+                      formatNumber(changes.back().t), changes.back().line));
     c.t = *t;
     if (f.size() == 1)
       throw InputError(display_name, line,
@@ -78,10 +78,9 @@ InputSchedule parseInputs(std::string_view text, const std::string& display_name
       const auto b = eq == std::string::npos ? std::nullopt : parseInt(f[i].substr(0, eq));
       const std::string v = eq == std::string::npos ? std::string() : f[i].substr(eq + 1);
       if (!b || *b < 0 || *b >= kPortBits || (v != "0" && v != "1"))
-        throw InputError(
-            display_name, line,
-            fmt::format("expected BIT=0 or BIT=1 with BIT in 0..{}, got '{}'", kPortBits - 1,
-                        clipped(f[i])));
+        throw InputError(display_name, line,
+                         fmt::format("expected BIT=0 or BIT=1 with BIT in 0..{}, got '{}'",
+                                     kPortBits - 1, clipped(f[i])));
       const PortBits m = PortBits{1} << *b;
       if (c.mask & m)
         throw InputError(display_name, line,

@@ -232,6 +232,62 @@ PY
     [ "$rc" -eq 2 ] || fail "unsupported command: exit $rc, expected 2"
     [ "$err" = "olp: $tmp/mc.mvm:1: MC (continuous move through positions a..b) is not supported yet" ] || fail "message: $err"
     ;;
+  movemaster_io)
+    # Input bits from --inputs, each outcome of an open test with --branches all, and a path
+    # that says where its run stopped (docs/movemaster.md).
+    mm=$root/scenes/movemaster/tb-branch
+    run vet "$mm/tb-branch.olp" "$mm/tb-branch.mvm"
+    [ "$rc" -eq 0 ] || fail "bit 0 open (0): exit $rc, expected 0: $out $err"
+    printf '; the reject signal\n0 0=1\n' > "$tmp/in.txt"
+    run vet "$mm/tb-branch.olp" "$mm/tb-branch.mvm" --inputs "$tmp/in.txt"
+    [ "$rc" -eq 1 ] || fail "bit 0 on: exit $rc, expected 1: $out $err"
+    grep -qF "FAIL collision: $mm/tb-branch.mvm:32: MO 7, C: rvm1.finger_right collides with block_c" <<<"$out" \
+      || fail "bit 0 on: $out"
+    printf '0 0=1\n1 9=1\n' > "$tmp/bad.txt"
+    run vet "$mm/tb-branch.olp" "$mm/tb-branch.mvm" --inputs "$tmp/bad.txt"
+    [ "$rc" -eq 2 ] || fail "bad inputs: exit $rc, expected 2"
+    [ "$err" = "olp: $tmp/bad.txt:2: expected BIT=0 or BIT=1 with BIT in 0..7, got '9=1'" ] || fail "bad inputs: $err"
+    run vet "$cell" "$prog" --inputs "$tmp/in.txt"
+    [ "$rc" -eq 2 ] || fail "inputs for a .pts: exit $rc, expected 2"
+    [ "$err" = "olp: --inputs $tmp/in.txt: input bits are for a Movemaster program (.mvm, .bas), and $prog is a points file" ] || fail "inputs for a .pts: $err"
+    run vet "$mm/tb-branch.olp" "$mm/tb-branch.mvm" --branches all --json "$tmp/b.json"
+    [ "$rc" -eq 1 ] || fail "branches: exit $rc, expected 1: $out $err"
+    grep -qxF "run 2 of 2: outcomes:" <<<"$out" || fail "branches: $out"
+    grep -qxF "  $mm/tb-branch.mvm:21: TB +0, 200: input bit 0 on" <<<"$out" || fail "branches: $out"
+    grep -qxF "runs: 2 (1 pass, 0 warn, 1 fail)" <<<"$out" || fail "branches: $out"
+    [ "$(tail -n 1 <<<"$out")" = "program verdict: fail" ] || fail "branches: $out"
+    python3 -c '
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["format"] == "olp-vet-branches" and j["verdict"] == "fail" and j["not_run"] == 0, j["verdict"]
+assert [r["verdict"] for r in j["runs"]] == ["pass", "fail"], [r["verdict"] for r in j["runs"]]
+assert j["runs"][1]["outcomes"] == [sys.argv[2] + ":21: TB +0, 200: input bit 0 on"], j["runs"][1]["outcomes"]
+assert j["runs"][1]["report"]["verdict"] == "fail"' "$tmp/b.json" "$mm/tb-branch.mvm" || fail "branches json"
+    run vet "$mm/tb-branch.olp" "$mm/tb-branch.mvm" --branches all --max-branches 1
+    [ "$rc" -eq 0 ] || fail "one branch: exit $rc, expected 0: $out $err"
+    grep -qxF "WARN 1 outcome of open input tests not run: past --max-branches 1" <<<"$out" || fail "one branch: $out"
+    [ "$(tail -n 1 <<<"$out")" = "program verdict: warn" ] || fail "one branch: $out"
+    run vet "$mm/tb-branch.olp" "$mm/tb-branch.mvm" --branches all --max-branches 1 --strict
+    [ "$rc" -eq 1 ] || fail "one branch, strict: exit $rc, expected 1"
+    run vet "$cell" "$prog" --branches all
+    [ "$rc" -eq 2 ] || fail "branches of a .pts: exit $rc, expected 2"
+    [ "$err" = "olp: --branches: $prog is a points file, which has no input tests (a Movemaster program has: .mvm, .bas)" ] || fail "branches of a .pts: $err"
+    run vet "$mm/tb-branch.olp" "$mm/tb-branch.mvm" --branches some
+    [ "$rc" -eq 2 ] || fail "--branches some: exit $rc, expected 2"
+    # olp path of a run that stopped says where.
+    mm=$root/scenes/movemaster/undefined-position
+    run path "$mm/undefined-position.olp" "$mm/undefined-position.mvm"
+    [ "$rc" -eq 0 ] || fail "path of a stopped run: exit $rc: $err"
+    [ "$(tail -n 1 <<<"$out")" = "stopped: $mm/undefined-position.mvm:18: MO 5, C: the controller stops: position 5 is not defined" ] \
+      || fail "path of a stopped run: $out"
+    run path "$mm/undefined-position.olp" "$mm/undefined-position.mvm" --json
+    python3 -c 'import json,sys; s=json.loads(sys.argv[1])["stop"]; assert s == {"kind": "controller_error", "line": 18, "command": "MO 5, C", "message": "position 5 is not defined"}, s' "$out" \
+      || fail "path --json of a stopped run: $out"
+    mm=$root/scenes/movemaster/waits-forever
+    run path "$mm/waits-forever.olp" "$mm/waits-forever.mvm" --max-steps 10
+    [ "$(tail -n 1 <<<"$out")" = "stopped: $mm/waits-forever.mvm:11: EQ 1, 60: the run does not end: more than 10 commands run: the loop of lines 10..12 (stored lines 30..50) does not end" ] \
+      || fail "path of a runaway: $out"
+    ;;
   vet_exit_codes)
     run vet "$cell" "$prog" --json "$tmp/r.json"
     [ "$rc" -eq 0 ] || fail "pick-place: exit $rc: $out $err"

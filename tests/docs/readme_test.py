@@ -171,7 +171,9 @@ def run_scenes(root, lines):
         e = json.loads(expect.read_text())
         verdict = re.match(r"(pass|warn|fail)\b", outcome)
         kinds = set(re.findall(r"`([a-z_]+)`", outcome))
-        want = {f["kind"] for f in e["findings"]}
+        # A Movemaster scene vetted run by run (--branches all): the kinds of all its runs.
+        runs = e["runs"] if "runs" in e else [e]
+        want = {f["kind"] for r in runs for f in r.get("findings", [])}
         if not verdict or verdict.group(1) != e["verdict"]:
             failures.append(f"README.md:{n}: {s}: the table says {outcome!r}, expect.json's "
                             f"verdict is {e['verdict']}")

@@ -65,14 +65,14 @@ const BadInputs kBadInputs[] = {
     {"time_not_a_number", "soon 1=1\n",
      "in.txt:1: expected a time in s within 0..1e6 first, got 'soon'"},
     {"negative_time", "-1 1=1\n", "in.txt:1: expected a time in s within 0..1e6 first, got '-1'"},
-    {"huge_time", "1e300 1=1\n",
-     "in.txt:1: expected a time in s within 0..1e6 first, got '1e300'"},
+    {"huge_time", "1e300 1=1\n", "in.txt:1: expected a time in s within 0..1e6 first, got '1e300'"},
     {"not_finite", "nan 1=1\n", "in.txt:1: expected a time in s within 0..1e6 first, got 'nan'"},
     {"out_of_order", "2 1=1\n1 1=0\n",
      "in.txt:2: expected times in order: 1 s comes after 2 s (line 1)"},
     {"no_bits", "1\n",
      "in.txt:1: expected the bits after the time: BIT=0 or BIT=1, e.g. '1.5 0=1 3=0'"},
-    {"bit_out_of_range", "0 8=1\n", "in.txt:1: expected BIT=0 or BIT=1 with BIT in 0..7, got '8=1'"},
+    {"bit_out_of_range", "0 8=1\n",
+     "in.txt:1: expected BIT=0 or BIT=1 with BIT in 0..7, got '8=1'"},
     {"value_not_a_bit", "0 1=2\n", "in.txt:1: expected BIT=0 or BIT=1 with BIT in 0..7, got '1=2'"},
     {"no_equals", "0 +1\n", "in.txt:1: expected BIT=0 or BIT=1 with BIT in 0..7, got '+1'"},
     {"bit_twice", "0 1=1 1=0\n", "in.txt:1: expected each bit once a line, got bit 1 again"},
@@ -120,9 +120,10 @@ TEST(MovemasterIo, ARunReadsItsSourceOnTheProgramClockAndTellsItTheOutputs) {
   // Wait for bit 0 between moves, then set outputs by bit and by port.
   Recorder io;
   io.t_on = 2.0;
-  const Program p = run("10 MO 1\n20 OB +1\n30 TI 10\n40 TB -0, 30\n50 MO 2\n60 OD 5\n70 OT 0\n"
-                        "80 ED\n",
-                        &io);
+  const Program p =
+      run("10 MO 1\n20 OB +1\n30 TI 10\n40 TB -0, 30\n50 MO 2\n60 OD 5\n70 OT 0\n"
+          "80 ED\n",
+          &io);
   ASSERT_FALSE(p.stop) << p.stop->message;
   EXPECT_EQ(io.starts, 1);
   // TI 10 waits 1 s a pass: the bit is read at 1 s and 2 s.
@@ -188,21 +189,22 @@ TEST(MovemasterBranches, AnOpenBitKeepsItsValueForTheRun) {
   ASSERT_EQ(b.runs.size(), 4u);
   std::vector<std::vector<std::string>> seen;
   for (const BranchRun& r : b.runs) seen.push_back(r.outcomes);
-  EXPECT_EQ(seen, (std::vector<std::vector<std::string>>{
-                      {"p.mvm:3: TB +0, 40: input bit 0 off", "p.mvm:8: TB +1, 80: input bit 1 off"},
-                      {"p.mvm:3: TB +0, 40: input bit 0 on", "p.mvm:8: TB +1, 80: input bit 1 off"},
-                      {"p.mvm:3: TB +0, 40: input bit 0 off", "p.mvm:8: TB +1, 80: input bit 1 on"},
-                      {"p.mvm:3: TB +0, 40: input bit 0 on", "p.mvm:8: TB +1, 80: input bit 1 on"},
-                  }));
+  EXPECT_EQ(seen,
+            (std::vector<std::vector<std::string>>{
+                {"p.mvm:3: TB +0, 40: input bit 0 off", "p.mvm:8: TB +1, 80: input bit 1 off"},
+                {"p.mvm:3: TB +0, 40: input bit 0 on", "p.mvm:8: TB +1, 80: input bit 1 off"},
+                {"p.mvm:3: TB +0, 40: input bit 0 off", "p.mvm:8: TB +1, 80: input bit 1 on"},
+                {"p.mvm:3: TB +0, 40: input bit 0 on", "p.mvm:8: TB +1, 80: input bit 1 on"},
+            }));
   EXPECT_EQ(b.runs[0].trace.lines, (std::vector<int>{4, 9}));
   EXPECT_EQ(b.runs[3].trace.lines, (std::vector<int>{6}));
 }
 
 TEST(MovemasterBranches, RegisterTestsOnThePortNarrowTheValues) {
   // ID then EQ 3 and EQ 5: the port reads 3, 5 or neither; EQ 5 after "reads 3" cannot hold.
-  const Branches b =
-      branches("10 ID\n20 EQ 3, 60\n30 EQ 5, 80\n40 MO 1\n50 ED\n60 MO 2\n70 EQ 5, 40\n"
-               "75 ED\n80 MO 1\n90 MO 2\n");
+  const Branches b = branches(
+      "10 ID\n20 EQ 3, 60\n30 EQ 5, 80\n40 MO 1\n50 ED\n60 MO 2\n70 EQ 5, 40\n"
+      "75 ED\n80 MO 1\n90 MO 2\n");
   ASSERT_EQ(b.runs.size(), 3u);
   EXPECT_EQ(b.runs[0].outcomes,
             (std::vector<std::string>{"p.mvm:4: EQ 3, 60: the input port does not read 3",
