@@ -255,3 +255,37 @@ INSTANTIATE_TEST_SUITE_P(Dialects, RoundTrip, ::testing::Values("movemaster", "r
 
 }  // namespace
 }  // namespace olp::movemaster
+
+namespace olp::movemaster {
+namespace {
+
+// The pallet scene's program puts each plate where scenes/pallet/generate.py's places are
+// (its reference: pitch 64 mm about the pallet's centre (0, 308), row by row along X), in that
+// order, and picks each from one plate lower in the magazine: PT's numbering and the GS/RT pick.
+TEST(MovemasterRun, ThePalletSceneFillsThePlacesOfTheGeneratedTaskInItsOrder) {
+  const std::string dir = std::string(OLP_SOURCE_DIR) + "/scenes/movemaster/pallet/";
+  const Cell cell = loadCell(dir + "pallet.olp", [](const std::string& m, const std::string& d) {
+    return robots::loadModel(m, {std::filesystem::path(d)});
+  });
+  const Program p = loadAndRun(dir + "pallet.mvm", cell);
+  ASSERT_FALSE(p.stop);
+  ASSERT_EQ(p.points.size(), 98u);
+  const RobotInstance& r = cell.robots.front();
+  auto tool = [&](size_t k) {
+    JointVector q(5);
+    for (int j = 0; j < 5; ++j) q[j] = p.points[k].joints[static_cast<size_t>(j)];
+    return Vec3(forwardKinematics(r.model, q, r.X_SB, r.X_WT).X_ST.translation());
+  };
+  for (int j = 0; j < 12; ++j) {
+    const size_t pick = static_cast<size_t>(8 * j + 2), place = static_cast<size_t>(8 * j + 6);
+    EXPECT_EQ(p.commands[pick], "MO 2, O");
+    EXPECT_EQ(p.commands[place], "MO 10, C");
+    const Vec3 want_place((j % 4 - 1.5) * 64.0, 308.0 + (j / 4 - 1) * 64.0, 15.5);
+    EXPECT_LT((tool(place) - want_place).norm(), 1e-6) << "plate " << j + 1;
+    const Vec3 want_pick(-200.0, 250.0, 125.5 - 10.0 * j);
+    EXPECT_LT((tool(pick) - want_pick).norm(), 1e-6) << "plate " << j + 1;
+  }
+}
+
+}  // namespace
+}  // namespace olp::movemaster
