@@ -645,4 +645,36 @@ void annotateReport(Report& r, const Program& p) {
   r.findings.push_back(std::move(f));
 }
 
+std::vector<std::string> roundingCloser(const Report& original, const Report& rounded,
+                                        double tolerance) {
+  static constexpr double kClear = std::numeric_limits<double>::infinity();
+  auto gap = [](const SegmentSummary& s) { return s.min_clearance.value_or(kClear); };
+  auto pair = [](const SegmentSummary& s) { return s.closest[0] + " / " + s.closest[1]; };
+  auto mm = [](double d) { return std::isinf(d) ? std::string("nothing within reach")
+                                                : formatFixed(d, 2) + " mm"; };
+  std::vector<std::string> out;
+  if (original.segments.size() == rounded.segments.size()) {
+    for (size_t k = 0; k < rounded.segments.size(); ++k) {
+      const SegmentSummary &a = original.segments[k], &b = rounded.segments[k];
+      if (gap(b) < gap(a) - tolerance)
+        out.push_back(fmt::format("segment {} (points {} -> {}): {}, {} -> {}", b.index,
+                                  b.from_point, b.to_point, pair(b), mm(gap(a)), mm(gap(b))));
+    }
+    return out;
+  }
+  // The runs differ in their segments (via points exported as stops): the closest of each.
+  auto closest = [&](const Report& r) {
+    const SegmentSummary* best = nullptr;
+    for (const SegmentSummary& s : r.segments)
+      if (!best || gap(s) < gap(*best)) best = &s;
+    return best;
+  };
+  const SegmentSummary *a = closest(original), *b = closest(rounded);
+  if (b && gap(*b) < (a ? gap(*a) : kClear) - tolerance)
+    out.push_back(fmt::format("segment {} (points {} -> {}): {}, {} (the closest before) -> {}",
+                              b->index, b->from_point, b->to_point, pair(*b), mm(gap(*a)),
+                              mm(gap(*b))));
+  return out;
+}
+
 }  // namespace olp::movemaster

@@ -57,4 +57,13 @@ Program loadAndRun(const std::string& path, const Cell& cell, const RunSettings&
 /// (`controller_error` or `runaway`, fail) at the end of the trace. No change for a `.pts`.
 void annotateReport(Report& r, const Program& p);
 
+/// Where the run of exported device code (its PD values rounded to 0.1 mm and 0.1 deg) comes
+/// closer to something than the program it was exported from, by more than `tolerance` mm
+/// (docs/movemaster.md, "Round trip"): one line each, "segment 2 (points 2 -> 3):
+/// rvm1.finger_left / block_b, 5.08 mm -> 4.78 mm". The segments are compared one to one where
+/// both reports have as many, else the closest approach of the whole run; a segment with
+/// nothing within reach counts as infinitely clear.
+std::vector<std::string> roundingCloser(const Report& original, const Report& rounded,
+                                        double tolerance);
+
 }  // namespace olp::movemaster

@@ -274,6 +274,16 @@ assert j["runs"][1]["report"]["verdict"] == "fail"' "$tmp/b.json" "$mm/tb-branch
     [ "$err" = "olp: --branches: $prog is a points file, which has no input tests (a Movemaster program has: .mvm, .bas)" ] || fail "branches of a .pts: $err"
     run vet "$mm/tb-branch.olp" "$mm/tb-branch.mvm" --branches some
     [ "$rc" -eq 2 ] || fail "--branches some: exit $rc, expected 2"
+    # olp export warns where the exported code, as the robot runs it, comes closer than the
+    # program; pick-place's does not. (missed-grasp's .pts claims a grasp the closing hand does
+    # not make, so its code carries nothing and the hand passes closer to the block.)
+    run export "$cell" "$prog" --dialect movemaster -o "$tmp/pp.mvm"
+    [ "$rc" -eq 0 ] && [ -z "$err" ] || fail "pick-place export: exit $rc: $err"
+    mg=$root/scenes/faults/missed-grasp
+    run export "$mg/missed-grasp.olp" "$mg/missed-grasp.pts" --dialect movemaster --force -o "$tmp/mg.mvm"
+    [ "$rc" -eq 0 ] || fail "missed-grasp export: exit $rc: $err"
+    grep -qxF "olp: warning: the exported code as the robot runs it (PD values rounded to 0.1) comes closer than the program, by more than the tolerance 0.1 mm: segment 3 (points 3 -> 4): rvm1.finger_left / block, 20.00 mm -> 5.00 mm" <<<"$err" \
+      || fail "missed-grasp export: $err"
     # olp path of a run that stopped says where.
     mm=$root/scenes/movemaster/undefined-position
     run path "$mm/undefined-position.olp" "$mm/undefined-position.mvm"

@@ -289,3 +289,35 @@ TEST(MovemasterRun, ThePalletSceneFillsThePlacesOfTheGeneratedTaskInItsOrder) {
 
 }  // namespace
 }  // namespace olp::movemaster
+
+namespace olp::movemaster {
+namespace {
+
+SegmentSummary segment(int k, std::optional<double> clearance) {
+  SegmentSummary s;
+  s.index = k, s.from_point = k, s.to_point = k + 1;
+  s.min_clearance = clearance;
+  s.closest = {"rvm1.hand", "block"};
+  return s;
+}
+
+TEST(MovemasterRoundTrip, RoundingCloserThanTheToleranceIsNamedBySegment) {
+  Report a, b;
+  a.segments = {segment(1, 5.0), segment(2, 5.0), segment(3, std::nullopt), segment(4, 8.0)};
+  b.segments = {segment(1, 4.95), segment(2, 4.85), segment(3, 30.0), segment(4, 9.0)};
+  EXPECT_EQ(roundingCloser(a, b, 0.1),
+            (std::vector<std::string>{
+                "segment 2 (points 2 -> 3): rvm1.hand / block, 5.00 mm -> 4.85 mm",
+                "segment 3 (points 3 -> 4): rvm1.hand / block, nothing within reach -> 30.00 mm"}));
+  // Runs of different segments (vias exported as stops): the closest approach of each.
+  b.segments.push_back(segment(5, 4.0));
+  EXPECT_EQ(roundingCloser(a, b, 0.1),
+            (std::vector<std::string>{"segment 5 (points 5 -> 6): rvm1.hand / block, 5.00 mm (the "
+                                      "closest before) -> 4.00 mm"}));
+  b.segments.back().min_clearance = 4.95;
+  b.segments[1].min_clearance = 4.95;
+  EXPECT_TRUE(roundingCloser(a, b, 0.1).empty());
+}
+
+}  // namespace
+}  // namespace olp::movemaster
