@@ -93,7 +93,10 @@ class Controller {
   /// past its end takes false. nullptr: no branches, every open bit 0.
   Controller(const MovemasterProgram& prog, const Cell& cell, const RunSettings& s,
              const std::vector<bool>* choices = nullptr)
-      : prog_(prog), robot_(cell.robots.front()), m_(robot_.model), settings_(s),
+      : prog_(prog),
+        robot_(cell.robots.front()),
+        m_(robot_.model),
+        settings_(s),
         choices_(choices) {
     if (choices_)
       open_.set();
@@ -474,14 +477,15 @@ class Controller {
         const InputPort in = register_in_;
         const std::string w = std::to_string(v);
         const auto [yes, no] =
-            n == "EQ"   ? std::pair{"the input port reads " + w, "the input port does not read " + w}
-            : n == "NE" ? std::pair{"the input port does not read " + w, "the input port reads " + w}
+            n == "EQ" ? std::pair{"the input port reads " + w, "the input port does not read " + w}
+            : n == "NE"
+                ? std::pair{"the input port does not read " + w, "the input port reads " + w}
             : n == "LG" ? std::pair{"the input port reads more than " + w,
                                     "the input port reads " + w + " or less"}
                         : std::pair{"the input port reads less than " + w,
                                     "the input port reads " + w + " or more"};
-        go = test(st, [&](size_t p) { return holds(static_cast<long>(portValue(in, p))); }, yes,
-                  no);
+        go = test(
+            st, [&](size_t p) { return holds(static_cast<long>(portValue(in, p))); }, yes, no);
       }
       if (go) jump(next, I(1));
     } else if (n == "SC") {
@@ -650,8 +654,9 @@ std::vector<std::string> roundingCloser(const Report& original, const Report& ro
   static constexpr double kClear = std::numeric_limits<double>::infinity();
   auto gap = [](const SegmentSummary& s) { return s.min_clearance.value_or(kClear); };
   auto pair = [](const SegmentSummary& s) { return s.closest[0] + " / " + s.closest[1]; };
-  auto mm = [](double d) { return std::isinf(d) ? std::string("nothing within reach")
-                                                : formatFixed(d, 2) + " mm"; };
+  auto mm = [](double d) {
+    return std::isinf(d) ? std::string("nothing within reach") : formatFixed(d, 2) + " mm";
+  };
   std::vector<std::string> out;
   if (original.segments.size() == rounded.segments.size()) {
     for (size_t k = 0; k < rounded.segments.size(); ++k) {
