@@ -204,7 +204,11 @@ const std::vector<CommandSpec>& table() {
        true},
       {"HO", Group::Setup, {}, "set the reference origin", false},
       {"NW", Group::Setup, {}, "clear the stored program", true},
-      {"RS", Group::Setup, {}, "reset the error state", false},
+      {"RS",
+       Group::Setup,
+       {},
+       "reset the error state (a run has none to reset: it stops at the first error)",
+       true},
       {"DL", Group::Setup, {line("a"), line("b", true)}, "delete lines a..b", false},
   };
   return t;

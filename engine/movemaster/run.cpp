@@ -518,6 +518,7 @@ class Controller {
       high_ = !st.has(1) || st.args[1].letter == 'H';
     }
     // NW: the reader has taken it before every stored line; queries answer nothing in a run.
+    // RS: a run stops at the controller's first error, so there is never one to reset.
     return true;
   }
 

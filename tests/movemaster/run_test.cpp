@@ -90,6 +90,12 @@ TEST(MovemasterRun, CountersRegisterAndJumps) {
   EXPECT_EQ(p.points.size(), 6u);
 }
 
+TEST(MovemasterRun, RsHasNoErrorToResetAndTheRunGoesOn) {
+  const Program p = runText(kPositions + "MO 1\nRS\nMO 2\n");
+  ASSERT_FALSE(p.stop);
+  EXPECT_EQ(p.lines, (std::vector<int>{4, 6}));
+}
+
 TEST(MovemasterRun, InputsAreZeroSoTbTakesTheOffBranch) {
   const Program p = runText(kPositions + "10 TB -0, 40\n20 MO 1\n30 ED\n40 MO 2\n");
   ASSERT_FALSE(p.stop);
