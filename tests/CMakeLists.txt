@@ -35,7 +35,8 @@ list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp vet/expec
   vet/stages_test.cpp vet/mesh_vet_test.cpp vet/controller_test.cpp vet/parallel_sweep_test.cpp)
 
 # engine/movemaster: the robot's own programs read, run and read back from the exported code.
-list(APPEND OLP_TEST_SOURCES movemaster/reader_test.cpp movemaster/run_test.cpp)
+list(APPEND OLP_TEST_SOURCES movemaster/io_test.cpp movemaster/reader_test.cpp
+  movemaster/run_test.cpp)
 
 # engine/serial and engine/controller: the serial port over real pseudo-terminals, the
 # controller twin.
@@ -85,6 +86,7 @@ set(OLP_CLI_CASES
   studio_serves_and_stops
   vet_html_stdout
   movemaster_programs
+  movemaster_io
 )
 foreach(case ${OLP_CLI_CASES})
   add_test(NAME cli.${case}

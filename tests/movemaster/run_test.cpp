@@ -90,6 +90,12 @@ TEST(MovemasterRun, CountersRegisterAndJumps) {
   EXPECT_EQ(p.points.size(), 6u);
 }
 
+TEST(MovemasterRun, RsHasNoErrorToResetAndTheRunGoesOn) {
+  const Program p = runText(kPositions + "MO 1\nRS\nMO 2\n");
+  ASSERT_FALSE(p.stop);
+  EXPECT_EQ(p.lines, (std::vector<int>{4, 6}));
+}
+
 TEST(MovemasterRun, InputsAreZeroSoTbTakesTheOffBranch) {
   const Program p = runText(kPositions + "10 TB -0, 40\n20 MO 1\n30 ED\n40 MO 2\n");
   ASSERT_FALSE(p.stop);
@@ -252,6 +258,72 @@ INSTANTIATE_TEST_SUITE_P(Dialects, RoundTrip, ::testing::Values("movemaster", "r
                            return std::string(info.param) == "movemaster" ? "movemaster"
                                                                           : "rvm1_basic";
                          });
+
+}  // namespace
+}  // namespace olp::movemaster
+
+namespace olp::movemaster {
+namespace {
+
+// The pallet scene's program puts each plate where scenes/pallet/generate.py's places are
+// (its reference: pitch 64 mm about the pallet's centre (0, 308), row by row along X), in that
+// order, and picks each from one plate lower in the magazine: PT's numbering and the GS/RT pick.
+TEST(MovemasterRun, ThePalletSceneFillsThePlacesOfTheGeneratedTaskInItsOrder) {
+  const std::string dir = std::string(OLP_SOURCE_DIR) + "/scenes/movemaster/pallet/";
+  const Cell cell = loadCell(dir + "pallet.olp", [](const std::string& m, const std::string& d) {
+    return robots::loadModel(m, {std::filesystem::path(d)});
+  });
+  const Program p = loadAndRun(dir + "pallet.mvm", cell);
+  ASSERT_FALSE(p.stop);
+  ASSERT_EQ(p.points.size(), 98u);
+  const RobotInstance& r = cell.robots.front();
+  auto tool = [&](size_t k) {
+    JointVector q(5);
+    for (int j = 0; j < 5; ++j) q[j] = p.points[k].joints[static_cast<size_t>(j)];
+    return Vec3(forwardKinematics(r.model, q, r.X_SB, r.X_WT).X_ST.translation());
+  };
+  for (int j = 0; j < 12; ++j) {
+    const size_t pick = static_cast<size_t>(8 * j + 2), place = static_cast<size_t>(8 * j + 6);
+    EXPECT_EQ(p.commands[pick], "MO 2, O");
+    EXPECT_EQ(p.commands[place], "MO 10, C");
+    const Vec3 want_place((j % 4 - 1.5) * 64.0, 308.0 + (j / 4 - 1) * 64.0, 15.5);
+    EXPECT_LT((tool(place) - want_place).norm(), 1e-6) << "plate " << j + 1;
+    const Vec3 want_pick(-200.0, 250.0, 125.5 - 10.0 * j);
+    EXPECT_LT((tool(pick) - want_pick).norm(), 1e-6) << "plate " << j + 1;
+  }
+}
+
+}  // namespace
+}  // namespace olp::movemaster
+
+namespace olp::movemaster {
+namespace {
+
+SegmentSummary segment(int k, std::optional<double> clearance) {
+  SegmentSummary s;
+  s.index = k, s.from_point = k, s.to_point = k + 1;
+  s.min_clearance = clearance;
+  s.closest = {"rvm1.hand", "block"};
+  return s;
+}
+
+TEST(MovemasterRoundTrip, RoundingCloserThanTheToleranceIsNamedBySegment) {
+  Report a, b;
+  a.segments = {segment(1, 5.0), segment(2, 5.0), segment(3, std::nullopt), segment(4, 8.0)};
+  b.segments = {segment(1, 4.95), segment(2, 4.85), segment(3, 30.0), segment(4, 9.0)};
+  EXPECT_EQ(roundingCloser(a, b, 0.1),
+            (std::vector<std::string>{
+                "segment 2 (points 2 -> 3): rvm1.hand / block, 5.00 mm -> 4.85 mm",
+                "segment 3 (points 3 -> 4): rvm1.hand / block, nothing within reach -> 30.00 mm"}));
+  // Runs of different segments (vias exported as stops): the closest approach of each.
+  b.segments.push_back(segment(5, 4.0));
+  EXPECT_EQ(roundingCloser(a, b, 0.1),
+            (std::vector<std::string>{"segment 5 (points 5 -> 6): rvm1.hand / block, 5.00 mm (the "
+                                      "closest before) -> 4.00 mm"}));
+  b.segments.back().min_clearance = 4.95;
+  b.segments[1].min_clearance = 4.95;
+  EXPECT_TRUE(roundingCloser(a, b, 0.1).empty());
+}
 
 }  // namespace
 }  // namespace olp::movemaster
