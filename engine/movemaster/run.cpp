@@ -704,6 +704,8 @@ double Interpreter::robotTime() const {
 }
 const Program& Interpreter::trace() const {
   return stateOf(impl_->state).controller.trace();
+}
+
 Branches runBranches(const MovemasterProgram& prog, const Cell& cell, const RunSettings& s,
                      int max_branches) {
   if (cell.robots.empty())
