@@ -31,7 +31,7 @@ list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/line_test.cpp path/motion_t
 
 # engine/vet: the continuous check against dense sampling, expected contact, each stage, the
 # controller's reading of the points, the sweep on several threads.
-list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp vet/expected_test.cpp
+list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp contact/expected_test.cpp
   vet/stages_test.cpp vet/mesh_vet_test.cpp vet/controller_test.cpp vet/parallel_sweep_test.cpp)
 
 # engine/movemaster: the robot's own programs read, run and read back from the exported code.
@@ -40,8 +40,8 @@ list(APPEND OLP_TEST_SOURCES movemaster/reader_test.cpp movemaster/run_test.cpp)
 # Scene expectations (engine/report/expect).
 list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
 
-# engine/report/html: the HTML report, parsed.
-list(APPEND OLP_TEST_SOURCES report/html_test.cpp report/report_test.cpp)
+# engine/scene/html: the HTML report, parsed.
+list(APPEND OLP_TEST_SOURCES scene/html_test.cpp report/report_test.cpp)
 
 # engine/physics: settling after release.
 list(APPEND OLP_TEST_SOURCES physics/physics_test.cpp)
@@ -59,7 +59,7 @@ set_target_properties(olp_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE
 target_compile_definitions(olp_tests PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(olp_tests PRIVATE olp::movemaster olp::robots olp::io olp::collision
-                      olp::collision_bullet_reference olp::vet olp::report_html olp::scene
+                      olp::collision_bullet_reference olp::vet olp::scene olp::viewer
                       olp::studio olp_studio_api GTest::gtest_main
                       fcl olp_warnings)
 gtest_discover_tests(olp_tests DISCOVERY_TIMEOUT 60)

@@ -13,4 +13,4 @@ target_compile_definitions(olp PRIVATE OLP_VERSION="${PROJECT_VERSION}")
 # few files at a time, they are parsed and their inline functions generated once per batch.
 set_target_properties(olp PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
 target_link_libraries(olp PRIVATE olp_cli_common olp_studio_api olp::robots olp::io olp::vet
-                      olp::report_html olp::scene CLI11::CLI11 nlohmann_json::nlohmann_json olp_warnings)
+                      olp::scene olp::viewer CLI11::CLI11 nlohmann_json::nlohmann_json olp_warnings)

@@ -10,7 +10,7 @@
 #include "engine/core/text.hpp"
 #include "engine/path/path.hpp"
 #include "engine/scene/scene.hpp"
-#include "engine/scene/viewer_assets.hpp"
+#include "engine/viewer/viewer_assets.hpp"
 #include "tools/common.hpp"
 #include "tools/view.hpp"
 

@@ -11,8 +11,8 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
-#include "engine/report/html.hpp"
-#include "engine/scene/viewer_assets.hpp"
+#include "engine/scene/html.hpp"
+#include "engine/viewer/viewer_assets.hpp"
 #include "engine/vet/vet.hpp"
 #include "tools/common.hpp"
 #include "tools/view.hpp"

@@ -21,7 +21,7 @@
 #include "engine/geometry/mesh.hpp"
 #include "engine/geometry/primitive_fit.hpp"
 #include "engine/robot/kinematics.hpp"
-#include "engine/vet/expected.hpp"
+#include "engine/contact/expected.hpp"
 
 namespace olp::physics {
 

@@ -23,7 +23,7 @@
 #include "engine/physics/physics.hpp"
 #include "engine/report/report.hpp"
 #include "engine/vet/bounds.hpp"
-#include "engine/vet/expected.hpp"
+#include "engine/contact/expected.hpp"
 #include "engine/vet/settings.hpp"
 #include "engine/vet/sweep.hpp"
 #include "engine/vet/trace.hpp"

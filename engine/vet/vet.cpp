@@ -13,7 +13,7 @@
 #include "engine/path/motion.hpp"
 #include "engine/physics/physics.hpp"
 #include "engine/vet/controller.hpp"
-#include "engine/vet/expected.hpp"
+#include "engine/contact/expected.hpp"
 #include "engine/vet/stages.hpp"
 
 namespace olp::vet {

@@ -13,6 +13,6 @@ add_executable(olp_bench kinematics_bench.cpp vet_bench.cpp studio_bench.cpp den
 target_compile_definitions(olp_bench PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(olp_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 # The package names its library but exports no target; link it by that name.
-target_link_libraries(olp_bench PRIVATE olp::movemaster olp::robots olp::io olp::vet olp::studio olp_studio_api olp::scene fcl
+target_link_libraries(olp_bench PRIVATE olp::movemaster olp::robots olp::io olp::vet olp::studio olp_studio_api olp::scene olp::viewer fcl
                       benchmark::benchmark ${orocos_kdl_LIBRARIES}
                       olp_warnings)

@@ -9,9 +9,9 @@
 
 #include "engine/io/olp_file.hpp"
 #include "engine/io/pts_file.hpp"
-#include "engine/report/html.hpp"
+#include "engine/scene/html.hpp"
 #include "engine/scene/scene.hpp"
-#include "engine/scene/viewer_assets.hpp"
+#include "engine/viewer/viewer_assets.hpp"
 #include "engine/vet/vet.hpp"
 #include "robots/robots.hpp"
 

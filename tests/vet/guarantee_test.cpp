@@ -12,7 +12,7 @@
 
 #include "engine/collision/model.hpp"
 #include "engine/path/motion.hpp"
-#include "engine/vet/expected.hpp"
+#include "engine/contact/expected.hpp"
 #include "engine/vet/vet.hpp"
 #include "support/support.hpp"
 

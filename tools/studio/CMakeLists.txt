@@ -17,5 +17,5 @@ file(READ ${_page} OLP_STUDIO_PAGE)
 configure_file(page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/page.cpp @ONLY)
 add_library(olp_studio_api STATIC api.cpp ${CMAKE_CURRENT_BINARY_DIR}/page.cpp)
 target_include_directories(olp_studio_api PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(olp_studio_api PUBLIC olp::studio olp::scene olp::web_server olp_cli_common
+target_link_libraries(olp_studio_api PUBLIC olp::studio olp::scene olp::viewer olp::web_server olp_cli_common
                       PRIVATE olp_warnings)

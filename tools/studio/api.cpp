@@ -17,7 +17,7 @@
 #include "engine/path/motion.hpp"
 #include "engine/report/report.hpp"
 #include "engine/scene/scene.hpp"
-#include "engine/scene/viewer_assets.hpp"
+#include "engine/viewer/viewer_assets.hpp"
 #include "engine/vet/vet.hpp"
 #include "tools/common.hpp"
 

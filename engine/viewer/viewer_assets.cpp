@@ -1,9 +1,9 @@
-#include "engine/scene/viewer_assets.hpp"
+#include "engine/viewer/viewer_assets.hpp"
 
 #include <fmt/format.h>
 
 #include "engine/core/text.hpp"
-#include "engine/report/html.hpp"
+#include "engine/scene/html.hpp"
 
 namespace olp::scene {
 

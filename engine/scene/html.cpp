@@ -1,4 +1,4 @@
-#include "engine/report/html.hpp"
+#include "engine/scene/html.hpp"
 
 #include <fmt/format.h>
 

@@ -3,7 +3,7 @@
 // and bodies, the clearance chart has its curve, threshold and markers, and the views draw
 // the finding's two bodies highlighted. The page is parsed, not searched for words.
 
-#include "engine/report/html.hpp"
+#include "engine/scene/html.hpp"
 
 #include <gtest/gtest.h>
 

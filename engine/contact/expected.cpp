@@ -1,4 +1,4 @@
-#include "engine/vet/expected.hpp"
+#include "engine/contact/expected.hpp"
 
 #include <algorithm>
 #include <cstdlib>

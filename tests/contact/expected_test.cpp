@@ -1,9 +1,9 @@
-// Expected contact (engine/vet/expected) on the fixture scene, worked by hand from
+// Expected contact (engine/contact/expected) on the fixture scene, worked by hand from
 // docs/vetting.md ("Expected contact"): the block is picked at point 4 (over at 2, down to 3,
 // close at 4, up to 5) and set down over the pin at point 8 (over at 6, down to 7, open at 8, up
 // to 9).
 
-#include "engine/vet/expected.hpp"
+#include "engine/contact/expected.hpp"
 
 #include <gtest/gtest.h>
 

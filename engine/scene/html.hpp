@@ -20,7 +20,7 @@ struct HtmlSettings {
   /// Findings that get a pair of views, in time order; a pass gets one pair at t = 0.
   int max_views = 4;
   /// Markup put at the top of the page, under the verdict (the 3D view's section, see
-  /// engine/scene/viewer_assets.hpp); empty: none.
+  /// engine/viewer/viewer_assets.hpp); empty: none.
   std::string view;
 };
 

@@ -8,7 +8,7 @@ foreach(bad ")olpjs\"" "</script" "]]>")
     message(FATAL_ERROR "embed.cmake: ${IN} contains '${bad}' at ${at}; it cannot be inlined")
   endif()
 endforeach()
-file(WRITE "${OUT}.tmp" "// Generated from the web bundle by engine/scene/embed.cmake; do not edit.\n"
+file(WRITE "${OUT}.tmp" "// Generated from the web bundle by engine/viewer/embed.cmake; do not edit.\n"
   "#include <string_view>\n"
   "namespace olp::scene {\n"
   "extern const std::string_view kViewerBundle;\n"
