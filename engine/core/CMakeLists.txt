@@ -1,3 +1,3 @@
 olp_library(olp_core olp::core
-  SOURCES error.cpp pose.cpp text.cpp
+  SOURCES error.cpp html_escape.cpp pose.cpp text.cpp
   DEPS Eigen3::Eigen fmt::fmt)

@@ -11,6 +11,7 @@
 
 #include "engine/collision/model.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/html_escape.hpp"
 #include "engine/core/text.hpp"
 #include "engine/path/motion.hpp"
 #include "engine/path/path.hpp"
@@ -551,41 +552,6 @@ footer { margin-top: 2em; color: #777; font-size: 0.85em; }
 )";
 
 }  // namespace
-
-std::string htmlEscape(std::string_view text) {
-  // Bytes that are not UTF-8 (a file name of Latin-1 bytes) become U+FFFD, as in the JSON.
-  std::string s;
-  while (const auto bad = invalidUtf8At(text)) {
-    s.append(text.substr(0, *bad));
-    s += "\xEF\xBF\xBD";
-    text.remove_prefix(*bad + 1);
-  }
-  s.append(text);
-  std::string out;
-  out.reserve(s.size());
-  for (char ch : s) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
-}
 
 std::string reportHtml(const Report& r, const vet::Trace& trace, const HtmlSettings& settings) {
   const Motion& motion = trace.motion;

@@ -28,7 +28,4 @@ struct HtmlSettings {
 /// the trace's, the bodies stand where trace.motion has them. Nothing is measured again.
 std::string reportHtml(const Report& r, const vet::Trace& trace, const HtmlSettings& settings = {});
 
-/// `s` with & < > " ' replaced by their character references.
-std::string htmlEscape(std::string_view s);
-
 }  // namespace olp

@@ -34,4 +34,4 @@ set_source_files_properties(${OLP_VIEWER_CPP} PROPERTIES COMPILE_OPTIONS -Wno-ov
 
 olp_library(olp_viewer olp::viewer
   SOURCES viewer_assets.cpp ${OLP_VIEWER_CPP}
-  DEPS olp::core olp::scene nlohmann_json::nlohmann_json)
+  DEPS olp::core nlohmann_json::nlohmann_json)

@@ -2,8 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "engine/core/html_escape.hpp"
 #include "engine/core/text.hpp"
-#include "engine/scene/html.hpp"
+#include "engine/report/report.hpp"
 
 namespace olp::scene {
 

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/html_escape.hpp"
 #include "engine/core/text.hpp"
 #include "engine/io/olp_file.hpp"
 #include "engine/io/pts_file.hpp"
