@@ -142,6 +142,18 @@ add_test(NAME docs.readme_scenes
 add_test(NAME docs.markdown
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/markdown_check.py
                  ${PROJECT_SOURCE_DIR})
+# The layers (docs/layers.md): every #include of engine/, robots/ and tools/ into its own or a
+# lower layer, no cycle; and the checker itself on trees with known faults.
+add_test(NAME docs.layers
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/layers_test.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.layers_self_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/layers_test.py --self-test)
+
+# Configuring without node: only the viewer's bundle needs it (engine/viewer/CMakeLists.txt).
+add_test(NAME build.no_node
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/no_node_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/no_node)
 
 # The studio's page in Debian's chromium, driven over the DevTools protocol by node (no npm
 # package): teach the pick-and-place by hand, vet, save, two tabs in step.
