@@ -11,6 +11,6 @@ endforeach()
 configure_file(builtin_models.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp @ONLY)
 
 olp_library(olp_robots olp::robots
-  SOURCES robots.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp
-          rvm1/ik.cpp rvm1/pd.cpp rvm1/dialects.cpp jog.cpp
+  SOURCES robots.cpp registry.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_models.cpp
+          rvm1/model.cpp rvm1/ik.cpp rvm1/pd.cpp rvm1/dialects.cpp jog.cpp
   DEPS olp::robot olp::path)

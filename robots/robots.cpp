@@ -8,7 +8,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
-#include "robots/rvm1/rvm1.hpp"
+#include "robots/registry.hpp"
 
 namespace olp::robots {
 namespace detail {
@@ -33,14 +33,26 @@ std::string lower(std::string_view s) {
 // kinematics only); one that names an IK the library lacks, or whose joints that IK cannot
 // drive, is refused where its file says so.
 RobotModel withCode(RobotModel m) {
-  if (m.ik == "rvm1") {
-    rvm1::checkStructure(m);
-    m.cartesian = rvm1::cartesianKinematics();
-  } else if (!m.ik.empty()) {
+  if (m.ik.empty()) return m;
+  const ModelCode* code = findModelCode(m.ik);
+  if (!code) {
+    std::string known;
+    for (std::string_view n : registeredModelCodes())
+      known += (known.empty() ? "" : ", ") + std::string(n);
     throw InputError(m.source, m.ik_line,
-                     fmt::format("IK: '{}' is not an inverse kinematics olp knows (rvm1)", m.ik));
+                     fmt::format("IK: '{}' is not an inverse kinematics olp knows ({})", m.ik,
+                                 known));
   }
+  code->check_structure(m);
+  m.cartesian = code->cartesian();
   return m;
+}
+
+// The code of model `m`, or an InputError saying it has no `what`.
+const ModelCode& codeOf(const RobotModel& m, std::string_view what) {
+  const ModelCode* code = m.ik.empty() ? nullptr : findModelCode(m.ik);
+  if (!code) noCode(m, what);
+  return *code;
 }
 }  // namespace
 
@@ -92,8 +104,7 @@ const IkSolution* IkResult::nearestInRange(const JointVector& q) const {
 }
 
 IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT, const JointVector* q_hint) {
-  if (m.ik != "rvm1") noCode(m, "inverse kinematics");
-  IkResult r = rvm1::solveIk(m, X_0T, X_WT, q_hint ? (*q_hint)[0] : 0.0);
+  IkResult r = codeOf(m, "inverse kinematics").solve_ik(m, X_0T, X_WT, q_hint);
   // Joint values that are not finite (a pose of 1e308) are never a solution.
   std::erase_if(r.solutions, [](const IkSolution& s) { return !s.q.allFinite(); });
   if (r.solutions.empty() && r.unreachable.empty())
@@ -102,13 +113,11 @@ IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT, const 
 }
 
 ControllerPosition controllerPosition(const RobotModel& m, const JointVector& q, const Pose& X_WT) {
-  if (m.ik == "rvm1") return rvm1::controllerPosition(m, q, X_WT);
-  noCode(m, "controller coordinates");
+  return codeOf(m, "controller coordinates").controller_position(m, q, X_WT);
 }
 
 Pose toolPoseFromController(const RobotModel& m, const ControllerPosition& p, const Pose& X_WT) {
-  if (m.ik == "rvm1") return rvm1::toolPoseFromController(m, p, X_WT);
-  noCode(m, "controller coordinates");
+  return codeOf(m, "controller coordinates").tool_pose_from_controller(m, p, X_WT);
 }
 
 std::string exportProgram(const RobotInstance& robot, const Program& p, const std::string& dialect,
@@ -121,8 +130,7 @@ std::string exportProgram(const RobotInstance& robot, const Program& p, const st
                      fmt::format("model {} has no dialect '{}' (it has: {})", m.name,
                                  clipped(dialect), known.empty() ? "none" : known));
   }
-  if (m.ik == "rvm1") return rvm1::writeDialect(robot, p, dialect, o);
-  noCode(m, "device-code writer");
+  return codeOf(m, "device-code writer").write_dialect(robot, p, dialect, o);
 }
 
 }  // namespace olp::robots

@@ -1,7 +1,8 @@
 #pragma once
 // The robot library: finding a model by name and the code each model brings (its closed-form
-// inverse kinematics, its controller coordinates). One dispatch point, keyed by the model's
-// `IK` name, so that adding a model means adding a folder and a line here.
+// inverse kinematics, its controller coordinates, its device code). Each call asks the
+// registry (registry.hpp) for the code of the model's `IK` name, so that adding a model means
+// adding its folder and its line in registry.cpp.
 
 #include <filesystem>
 #include <string>

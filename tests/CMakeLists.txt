@@ -13,6 +13,7 @@ set(OLP_TEST_SOURCES
   robot/robot_file_test.cpp
   robot/robot_model_test.cpp
   robots/jog_test.cpp
+  robots/registry_test.cpp
   robots/robots_test.cpp
   robots/rvm1_ik_test.cpp
   robots/rvm1_pd_test.cpp

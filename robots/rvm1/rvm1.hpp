@@ -7,7 +7,14 @@
 #include "engine/robot/cartesian.hpp"
 #include "robots/robots.hpp"
 
+namespace olp::robots {
+struct ModelCode;
+}  // namespace olp::robots
+
 namespace olp::rvm1 {
+
+/// The RV-M1's code as the registry holds it (model.cpp), under IK name "rvm1".
+const robots::ModelCode& modelCode();
 
 /// Every solution for tool pose X_0T: waist toward the wrist or turned 180 degrees (shoulder
 /// over the top), elbow up or down. Each is checked by forward kinematics; a pose outside the
