@@ -58,8 +58,7 @@ vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& 
 }
 
 int vetExit(const Report& r, bool strict) {
-  if (r.hasFailures() || (strict && r.hasWarnings())) return kNegative;
-  return kOk;
+  return r.passes(strict) ? kOk : kNegative;
 }
 
 namespace {

@@ -14,6 +14,10 @@ bool Report::hasFailures() const {
                      [](const Finding& f) { return f.severity == Severity::Fail; });
 }
 
+bool Report::passes(bool strict) const {
+  return !hasFailures() && !(strict && hasWarnings());
+}
+
 bool Report::hasWarnings() const {
   return std::any_of(findings.begin(), findings.end(),
                      [](const Finding& f) { return f.severity == Severity::Warn; });

@@ -149,6 +149,9 @@ struct Report {
   std::string verdict() const;
   bool hasFailures() const;
   bool hasWarnings() const;
+  /// The gate every user of a verdict applies (`olp vet`'s exit, `olp export`'s refusal, the
+  /// studio's export and its "passes"): no failure, and with `strict` no warning either.
+  bool passes(bool strict) const;
 };
 
 /// The JSON report of docs/report.md ("JSON"), as text (two-space indentation).

@@ -487,8 +487,7 @@ ExportResult exportCode(const Cell& cell, const Program& program, const std::str
     return out;
   }
   out.report = vetTraced(cell, program).report;
-  const bool fails = out.report.hasFailures() || (strict && out.report.hasWarnings());
-  if (fails && !force) {
+  if (!out.report.passes(strict) && !force) {
     out.message = fmt::format("vetting says {}: no device code (force writes it anyway)",
                               out.report.verdict());
     return out;

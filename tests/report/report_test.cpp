@@ -45,6 +45,26 @@ TEST(ReportText, VerdictFollowsTheWorstFinding) {
 
 // Every kind has a name, and the name reads back as its kind (that the table lists each kind
 // once under a name of its own is checked where it is defined, distinctNames).
+// The one gate: a row per verdict, with and without --strict.
+TEST(ReportGate, FailsOnFailuresAndWithStrictOnWarnings) {
+  struct Row {
+    std::vector<Severity> severities;
+    const char* verdict;
+    bool passes, passes_strict;
+  };
+  const Row rows[] = {{{}, "pass", true, true},
+                      {{Severity::Warn}, "warn", true, false},
+                      {{Severity::Fail}, "fail", false, false},
+                      {{Severity::Warn, Severity::Fail}, "fail", false, false}};
+  for (const Row& row : rows) {
+    Report r;
+    for (Severity s : row.severities) r.findings.push_back(finding(FindingKind::NearMiss, s, 0, "x"));
+    EXPECT_EQ(r.verdict(), row.verdict);
+    EXPECT_EQ(r.passes(false), row.passes) << row.verdict;
+    EXPECT_EQ(r.passes(true), row.passes_strict) << row.verdict;
+  }
+}
+
 TEST(FindingKinds, EachHasItsOwnNameThatReadsBack) {
   static_assert(distinctNames(kFindingKinds));
   for (const auto& [kind, kind_name] : kFindingKinds) {

@@ -608,7 +608,7 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
           const Report& rep = *j.reply.report;
           j.out = {{"report", json::parse(reportJson(rep))},
                    {"verdict", rep.verdict()},
-                   {"passes", !(rep.hasFailures() || (strict && rep.hasWarnings()))},
+                   {"passes", rep.passes(strict)},
                    {"scene", motionScene(j.cell, j.program, j.reply.trace->motion, &rep, &j.reply.trace->curve)}};
         },
         [](Job& j) { return j.reply.ok ? answer(200, j.out) : error(409, j.reply.text); });
