@@ -99,14 +99,6 @@ Pose Motion::objectPose(int object, double t, const Pose* X_ST) const {
   return moved_[static_cast<size_t>(object)].empty() ? X : movedSince(object, since, t, X);
 }
 
-JointVector Motion::otherRobotJoints(const RobotInstance& r) const {
-  JointVector q = JointVector::Zero(r.model.dof());
-  for (int j = 0; j < r.model.dof(); ++j)
-    q[j] = std::clamp(0.0, r.model.joints[static_cast<size_t>(j)].min,
-                      r.model.joints[static_cast<size_t>(j)].max);
-  return q;
-}
-
 State Motion::stateAt(double t) const {
   t = std::clamp(t, 0.0, path_.cycleTime());
   State s;
@@ -114,7 +106,7 @@ State Motion::stateAt(double t) const {
   for (size_t r = 0; r < cell_->robots.size(); ++r) {
     const RobotInstance& inst = cell_->robots[r];
     RobotState rs;
-    rs.q = r == 0 ? path_.q(t) : otherRobotJoints(inst);
+    rs.q = r == 0 ? path_.q(t) : inst.model.zeroInRange();
     rs.grip = r == 0 ? path_.grip(t) : 0.0;
     rs.frames = forwardKinematics(inst.model, rs.q, inst.X_SB, inst.X_WT);
     s.robots.push_back(std::move(rs));

@@ -49,7 +49,6 @@ class Motion {
 
  private:
   void rebuild();
-  JointVector otherRobotJoints(const RobotInstance& r) const;
   /// Object i's pose at time t, with robot 0's tool frame at t given when already known.
   Pose objectPose(int object, double t, const Pose* X_ST) const;
   Pose movedSince(int object, double since, double t, const Pose& X) const;

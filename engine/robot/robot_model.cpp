@@ -1,5 +1,6 @@
 #include "engine/robot/robot_model.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 namespace olp {
@@ -8,6 +9,13 @@ int RobotModel::firstOutOfRange(const JointVector& q, double tol) const {
   for (int i = 0; i < dof() && i < q.size(); ++i)
     if (q[i] < joints[i].min - tol || q[i] > joints[i].max + tol) return i;
   return -1;
+}
+
+JointVector RobotModel::zeroInRange() const {
+  JointVector q = JointVector::Zero(dof());
+  for (int j = 0; j < dof(); ++j)
+    q[j] = std::clamp(0.0, joints[static_cast<size_t>(j)].min, joints[static_cast<size_t>(j)].max);
+  return q;
 }
 
 bool RobotModel::inRange(const JointVector& q, double tol) const {

@@ -77,6 +77,9 @@ struct RobotModel {
   bool inRange(const JointVector& q, double tol = kJointRangeSlack) const;
   /// Index of the first joint out of range, or -1.
   int firstOutOfRange(const JointVector& q, double tol = kJointRangeSlack) const;
+  /// The joints of a robot nothing moves (a cell's other robots, the studio's start): each at
+  /// zero, clamped into its range.
+  JointVector zeroInRange() const;
   /// The link geometry's name as reports use it: "<model>.<link>" in lower case.
   std::string bodyName(const LinkGeometry& link) const;
 };

@@ -38,13 +38,6 @@ constexpr double kFarthest = 2000;
 /// mm: a radius this close past kFarthest is still looked at (the steps' rounding).
 constexpr double kRadiusSlack = 1e-9;
 
-JointVector zeroInRange(const RobotModel& m) {
-  JointVector q = JointVector::Zero(m.dof());
-  for (int j = 0; j < m.dof(); ++j)
-    q[j] = std::clamp(0.0, m.joints[static_cast<size_t>(j)].min, m.joints[static_cast<size_t>(j)].max);
-  return q;
-}
-
 std::string rangeRefusal(const RobotModel& m, const JointVector& q) {
   const int j = m.firstOutOfRange(q);
   const Joint& jt = m.joints[static_cast<size_t>(j)];
@@ -67,7 +60,7 @@ Studio::Studio(Cell cell, Program program) : cell_(std::move(cell)), program_(st
   if (cell_.robots.empty()) throw InputError(cell_.path, 0, "the cell has no robot");
   checkProgramForCell(program_, cell_);
   const RobotModel& m = robot().model;
-  state_.q = zeroInRange(m);
+  state_.q = m.zeroInRange();
   state_.grip = m.gripper.stroke;
   state_.X_SO.reserve(cell_.objects.size());
   for (const Object& o : cell_.objects) state_.X_SO.push_back(o.X_SO);
@@ -103,7 +96,7 @@ State Studio::cellState() const {
   for (size_t r = 0; r < cell_.robots.size(); ++r) {
     const RobotInstance& inst = cell_.robots[r];
     RobotState rs;
-    rs.q = r == 0 ? state_.q : zeroInRange(inst.model);
+    rs.q = r == 0 ? state_.q : inst.model.zeroInRange();
     rs.grip = r == 0 ? state_.grip : 0.0;
     rs.frames = forwardKinematics(inst.model, rs.q, inst.X_SB, inst.X_WT);
     s.robots.push_back(std::move(rs));

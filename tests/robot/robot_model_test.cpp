@@ -36,6 +36,17 @@ TEST(RobotModel, InRangeAndFirstOutOfRange) {
   EXPECT_FALSE(m.inRange(joints({0, 0, 0, 90})));
 }
 
+// The one rule for a robot nothing moves (a cell's other robots in Motion, the studio's start).
+TEST(RobotModel, ZeroInRangeClampsZeroIntoEachRange) {
+  RobotModel m = test::rvm1();
+  EXPECT_EQ(m.zeroInRange(), joints({0, 0, 0, 0, 0}));
+  m.joints[1].min = 10;   // a range above zero: its low end
+  m.joints[2].max = -5;   // below zero: its high end
+  m.joints[3].min = -0.0;
+  EXPECT_EQ(m.zeroInRange(), joints({0, 10, -5, 0, 0}));
+  EXPECT_TRUE(m.inRange(m.zeroInRange()));
+}
+
 TEST(RobotModel, BodyName) {
   const RobotModel& m = test::rvm1();
   ASSERT_FALSE(m.links.empty());
