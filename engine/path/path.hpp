@@ -147,8 +147,9 @@ class Path {
 /// "gripper", or "" (nothing moves).
 std::string limitName(const PathSegment& s, const RobotModel& m);
 
-/// The program with each straight-line point's k as the path chose it (what a program is saved
-/// with, so that the controller is told the k that was vetted).
+/// The program with each straight-line point's k as the path chose it: the one rule for the k a
+/// saved program keeps and the device code tells the controller (robots/rvm1/dialects.cpp),
+/// so that both carry the k that was vetted.
 Program withLineSteps(Program p, const Path& path);
 
 }  // namespace olp

@@ -47,23 +47,21 @@ std::vector<std::string> commands(const RobotInstance& robot, const Program& p,
                               formatFixed(c.y, 1), formatFixed(c.z, 1), formatFixed(c.pitch, 1),
                               formatFixed(c.roll, 1)));
   }
-  // A straight-line point is told the k that its path, the one vetted, runs through.
-  std::vector<int> steps(p.points.size(), 0);
-  if (std::any_of(p.points.begin(), p.points.end(), [](const ProgramPoint& pt) { return pt.isLine(); })) {
-    const Path path = Path::build(robot, p);
-    for (const PathSegment& s : path.segments())
-      if (s.line) steps[static_cast<size_t>(s.to_point - 1)] = s.line_steps;
-  }
+  // A straight-line point is told the k that its path, the one vetted, runs through (the one
+  // rule of withLineSteps, which a saved program keeps too).
+  const bool lines =
+      std::any_of(p.points.begin(), p.points.end(), [](const ProgramPoint& pt) { return pt.isLine(); });
+  const Program told = lines ? withLineSteps(p, Path::build(robot, p)) : p;
   int speed = -1;
   bool high = false;
-  for (const ProgramPoint& pt : p.points) {
+  for (const ProgramPoint& pt : told.points) {
     if (pt.speed != speed || pt.accel_high != high) {
       speed = pt.speed, high = pt.accel_high;
       out.push_back(fmt::format("SP {}, {}", speed, high ? "H" : "L"));
     }
     const char* hand = pt.grip >= m.gripper.open_at ? "O" : "C";
     if (pt.isLine())
-      out.push_back(fmt::format("MS {}, {}, {}", pt.number, steps[static_cast<size_t>(pt.number - 1)], hand));
+      out.push_back(fmt::format("MS {}, {}, {}", pt.number, pt.line_steps, hand));
     else
       out.push_back(fmt::format("MO {}, {}", pt.number, hand));
   }

@@ -114,6 +114,13 @@ TEST(Rvm1Dialects, StraightLinePointsAreMovedWithMsAndTheirK) {
                                    k)),
             std::string::npos)
       << basic;
+  // One rule for a line's k: the code tells the k a saved program keeps (withLineSteps), and
+  // the saved program exports to the same code.
+  const Program saved = withLineSteps(p, path);
+  EXPECT_EQ(saved.points[4].line_steps, k);
+  EXPECT_EQ(saved.points[5].line_steps, 5);
+  EXPECT_EQ(robots::exportProgram(r, saved, "movemaster"), mm);
+  EXPECT_EQ(robots::exportProgram(r, saved, "rvm1-basic"), basic);
 }
 
 TEST(Rvm1Dialects, AProgramOf630PointsIsRefused) {
