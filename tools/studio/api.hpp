@@ -1,8 +1,10 @@
 #pragma once
-// The studio's JSON API (docs/studio.md): a thin adapter from HTTP requests to the Studio and
-// its command window. Every request but the page itself carries the token; bad requests are
-// 400 and change nothing; refused actions are 409 with the reason. Each change is pushed to
-// every open page as a snapshot (state, program, log).
+// The studio's JSON API (docs/studio.md): HTTP requests checked and turned into actions of the
+// Studio and its command window, with the long work (compute, vet, export) on a thread of its
+// own and the scene documents and the viewer's script served for the page. Every request but
+// the page itself carries the token; bad requests are 400 and change nothing; refused actions
+// are 409 with the reason. Each change is pushed to every open page as a snapshot (state,
+// program, log).
 
 #include <cstddef>
 #include <cstdint>
