@@ -152,9 +152,12 @@ add_test(NAME docs.layers_self_test
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/layers_test.py --self-test)
 
 # Configuring without node: only the viewer's bundle needs it (engine/viewer/CMakeLists.txt).
-add_test(NAME build.no_node
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/no_node_test.sh ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/no_node)
+# It checks CMake, not compiled code: the sanitizers' run of the suite leaves it out.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME build.no_node
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/no_node_test.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/no_node)
+endif()
 
 # The studio's page in Debian's chromium, driven over the DevTools protocol by node (no npm
 # package): teach the pick-and-place by hand, vet, save, two tabs in step.
