@@ -13,6 +13,7 @@ set(OLP_TEST_SOURCES
   robot/robot_file_test.cpp
   robot/robot_model_test.cpp
   robots/jog_test.cpp
+  robots/registry_test.cpp
   robots/robots_test.cpp
   robots/rvm1_ik_test.cpp
   robots/rvm1_pd_test.cpp
@@ -31,7 +32,7 @@ list(APPEND OLP_TEST_SOURCES path/path_test.cpp path/line_test.cpp path/motion_t
 
 # engine/vet: the continuous check against dense sampling, expected contact, each stage, the
 # controller's reading of the points, the sweep on several threads.
-list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp vet/expected_test.cpp
+list(APPEND OLP_TEST_SOURCES vet/guarantee_test.cpp vet/trace_test.cpp contact/expected_test.cpp
   vet/stages_test.cpp vet/mesh_vet_test.cpp vet/controller_test.cpp vet/parallel_sweep_test.cpp)
 
 # engine/movemaster: the robot's own programs read, run and read back from the exported code.
@@ -45,8 +46,8 @@ list(APPEND OLP_TEST_SOURCES serial/serial_port_test.cpp controller/twin_test.cp
 # Scene expectations (engine/report/expect).
 list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
 
-# engine/report/html: the HTML report, parsed.
-list(APPEND OLP_TEST_SOURCES report/html_test.cpp report/report_test.cpp)
+# engine/scene/html: the HTML report, parsed.
+list(APPEND OLP_TEST_SOURCES scene/html_test.cpp report/report_test.cpp)
 
 # engine/physics: settling after release.
 list(APPEND OLP_TEST_SOURCES physics/physics_test.cpp)
@@ -64,7 +65,7 @@ set_target_properties(olp_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE
 target_compile_definitions(olp_tests PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(olp_tests PRIVATE olp::movemaster olp::controller olp::serial olp::robots olp::io olp::collision
-                      olp::collision_bullet_reference olp::vet olp::report_html olp::scene
+                      olp::collision_bullet_reference olp::vet olp::scene olp::viewer
                       olp::studio olp_studio_api GTest::gtest_main
                       fcl olp_warnings)
 gtest_discover_tests(olp_tests DISCOVERY_TIMEOUT 60)
@@ -157,6 +158,21 @@ add_test(NAME docs.readme_scenes
 add_test(NAME docs.markdown
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/markdown_check.py
                  ${PROJECT_SOURCE_DIR})
+# The layers (docs/layers.md): every #include of engine/, robots/ and tools/ into its own or a
+# lower layer, no cycle; and the checker itself on trees with known faults.
+add_test(NAME docs.layers
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/layers_test.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.layers_self_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/layers_test.py --self-test)
+
+# Configuring without node: only the viewer's bundle needs it (engine/viewer/CMakeLists.txt).
+# It checks CMake, not compiled code: the sanitizers' run of the suite leaves it out.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME build.no_node
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/no_node_test.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/no_node)
+endif()
 
 # The studio's page in Debian's chromium, driven over the DevTools protocol by node (no npm
 # package): teach the pick-and-place by hand, vet, save, two tabs in step.

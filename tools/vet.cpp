@@ -12,8 +12,8 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
-#include "engine/report/html.hpp"
-#include "engine/scene/viewer_assets.hpp"
+#include "engine/scene/html.hpp"
+#include "engine/viewer/viewer_assets.hpp"
 #include "engine/vet/vet.hpp"
 #include "tools/common.hpp"
 #include "tools/view.hpp"
@@ -59,8 +59,7 @@ vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& 
 }
 
 int vetExit(const Report& r, bool strict) {
-  if (r.hasFailures() || (strict && r.hasWarnings())) return kNegative;
-  return kOk;
+  return r.passes(strict) ? kOk : kNegative;
 }
 
 namespace {

@@ -20,15 +20,12 @@ struct HtmlSettings {
   /// Findings that get a pair of views, in time order; a pass gets one pair at t = 0.
   int max_views = 4;
   /// Markup put at the top of the page, under the verdict (the 3D view's section, see
-  /// engine/scene/viewer_assets.hpp); empty: none.
+  /// engine/viewer/viewer_assets.hpp); empty: none.
   std::string view;
 };
 
 /// The page for report `r` drawn from the same run's trace (vetProgramTraced): the curve is
 /// the trace's, the bodies stand where trace.motion has them. Nothing is measured again.
 std::string reportHtml(const Report& r, const vet::Trace& trace, const HtmlSettings& settings = {});
-
-/// `s` with & < > " ' replaced by their character references.
-std::string htmlEscape(std::string_view s);
 
 }  // namespace olp

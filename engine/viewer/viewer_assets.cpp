@@ -1,9 +1,10 @@
-#include "engine/scene/viewer_assets.hpp"
+#include "engine/viewer/viewer_assets.hpp"
 
 #include <fmt/format.h>
 
+#include "engine/core/html_escape.hpp"
 #include "engine/core/text.hpp"
-#include "engine/report/html.hpp"
+#include "engine/report/report.hpp"
 
 namespace olp::scene {
 
