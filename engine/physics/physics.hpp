@@ -70,18 +70,22 @@ struct Outcome {
   long steps = 0;  ///< the steps simulated (spans where nothing can move take none)
 };
 
-/// Runs the whole cycle (and up to max_settle beyond it) and, at the end of each settle,
-/// moves the released object's pose in `motion` to where it came to rest
-/// (Motion::setRestPose), so that later grasps take it from there. A rest pose is moved out of
-/// what the part rests on along the contact normals (the solver leaves resting bodies a
-/// little inside their support). A part woken at rest that was not disturbed is frozen again
-/// at its reference pose (its rest pose, or where the cell put it), where the motion has it.
-/// An object moves beyond `settle_mm` / `settle_deg` to count as disturbed; it is simulated on
-/// until it rests (up to max_settle past the cycle's end), and from then on the motion has it
-/// where it came to rest (Motion::setMovedPose). Throws InputError
-/// for geometry it cannot use.
-Outcome simulate(Motion& motion, double settle_mm, double settle_deg,
+/// Runs the whole cycle (and up to max_settle beyond it) through the Settler (settler.hpp) and
+/// gives where each release and each disturbed part came to rest, as data: `motion` is read,
+/// not written (applyRestPoses puts the rest poses into a Motion). The settler itself reads
+/// the motion with the rest poses found so far, so that later grasps take a part from where
+/// it came to rest. A rest pose is moved out of what the part rests on along the contact
+/// normals (the solver leaves resting bodies a little inside their support). A part woken at
+/// rest that was not disturbed is frozen again at its reference pose (its rest pose, or where
+/// the cell put it), where the motion has it. An object moves beyond `settle_mm` /
+/// `settle_deg` to count as disturbed; it is simulated on until it rests (up to max_settle
+/// past the cycle's end). Throws InputError for geometry it cannot use.
+Outcome simulate(const Motion& motion, double settle_mm, double settle_deg,
                  const PhysicsSettings& settings = {});
+
+/// Puts an outcome's rest poses into `motion`: each release's (Motion::setRestPose) and each
+/// disturbed part's from when it came to rest (Motion::setMovedPose).
+void applyRestPoses(const Outcome& outcome, Motion& motion);
 
 /// Lets the cell's free objects, placed at `X_SO` (one pose per object), settle without
 /// the robot until every one rests or max_settle passes; gives their final poses.

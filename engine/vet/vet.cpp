@@ -58,8 +58,9 @@ VetResult vetProgramTraced(const Cell& cell, const Program& program, const VetSe
   r.physics = settings.checks.physics;
   r.cycle_time = motion.path().cycleTime();
 
-  // Physics first: settled poses move later grasps, and the sweep sees the real stacks. It is
-  // the one stage that changes the motion; everything after reads it as it then stands.
+  // Physics first: settled poses move later grasps, and the sweep sees the real stacks. Its
+  // rest poses are the one change made to the motion; everything after reads it as it then
+  // stands.
   physics::Outcome settled;
   if (settings.checks.physics) {
     physics::PhysicsSettings ps = settings.physics;
@@ -67,6 +68,7 @@ VetResult vetProgramTraced(const Cell& cell, const Program& program, const VetSe
     if (settings.progress && !ps.progress)
       ps.progress = [&settings](double t, double T) { settings.progress("physics", t, T); };
     settled = physics::simulate(motion, settings.checks.settle_mm, settings.checks.settle_deg, ps);
+    physics::applyRestPoses(settled, motion);
   }
   const ExpectedContact expected(motion, bodies, settings.checks);
   const VetContext ctx(cell, program, settings, motion, bodies, expected);

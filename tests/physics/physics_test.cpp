@@ -131,7 +131,9 @@ struct SceneRun {
       : cell(std::move(c)),
         program(loadProgram(sceneFile(scene, ".pts"))),
         motion(cell, program, Path::build(cell.robots[0].model, program)),
-        outcome(simulate(motion, 2, 5, settings)) {}
+        outcome(simulate(motion, 2, 5, settings)) {
+    applyRestPoses(outcome, motion);
+  }
   const Cell cell;
   const Program program;
   Motion motion;

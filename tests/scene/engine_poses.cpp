@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
     std::vector<double> times;
     for (int i = 3; i < argc; ++i) {
       const std::string a = argv[i];
-      if (a == "--physics") physics::simulate(motion, cell.checks.settle_mm, cell.checks.settle_deg);
+      if (a == "--physics")
+        physics::applyRestPoses(physics::simulate(motion, cell.checks.settle_mm, cell.checks.settle_deg), motion);
       else times.push_back(std::stod(a));
     }
     auto rows = [](const Pose& X) {

@@ -223,6 +223,7 @@ TEST(SceneDocument, AReleasedPartLiesWherePhysicsSettledIt) {
   Motion motion = fx.motion();
   const Pose released = motion.objectPose(1, motion.holds()[0].t_release);
   const physics::Outcome out = physics::simulate(motion, 2, 5);
+  physics::applyRestPoses(out, motion);
   ASSERT_EQ(out.settled.size(), 1u);
   const physics::Settled& s = out.settled[0];
   ASSERT_GT(s.drop, 5.0) << "the block should fall to the table";
