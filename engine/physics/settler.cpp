@@ -126,6 +126,12 @@ struct Settler::Run {
   bool moves(const Watched& wt, const State& s0, const State& s1);
   bool pressedAt(int i, const Pose& X_SO, const State& st) const;
 
+  // Statics (docs/vetting.md, Physics): part i, let go at rest at X at time t, set on its
+  // supports where statics decide (World::restOnSupports), and nothing that moves (the tick's
+  // movers; at the start robot 1's `links` boxes) comes near it: where it rests.
+  std::optional<Pose> statics(int i, const Pose& X, double t,
+                              const std::vector<std::pair<btVector3, btVector3>>* links = nullptr);
+
   void wakeNear(double t0, double t1);
   void doEvents(double t);
   void wakePressed(double t0, double t1);
@@ -170,18 +176,58 @@ Settler::Run::Run(const Motion& m, double mm, double deg, const PhysicsSettings&
   restless.assign(un, -1);
   frozen_box.resize(un);
   const State st0 = motion.stateAt(0);
-  for (int i = 0; i < n; ++i) {
-    const size_t u = static_cast<size_t>(i);
-    ref[u] = st0.X_SO[u];
-    if (cell.objects[u].physics.fixed) continue;
-    // At the start every free part settles where the cell puts it (a part put in the air falls).
-    w.makeDynamic(i, st0.X_SO[u]);
-    mode[u] = PartMode::Awake;
-    ++awake;
-  }
   if (s.robot) w.moveRobot(cell, st0);
   st_a = st0;
   if (s.robot && w.hasRobot()) w.robotBoxes(cell, st_a, boxes_a, &hand);
+  // At the start each free part, lowest first, is at rest where the cell puts it where statics
+  // say so (frozen there, at no step); the others settle (a part put in the air falls).
+  std::vector<int> order;
+  for (int i = 0; i < n; ++i) {
+    const size_t u = static_cast<size_t>(i);
+    ref[u] = st0.X_SO[u];
+    if (!cell.objects[u].physics.fixed) order.push_back(i);
+  }
+  std::vector<double> bottom(un, 0);
+  for (int i : order) {
+    btVector3 lo, hi;
+    w.objectBoxAt(i, ref[static_cast<size_t>(i)], lo, hi);
+    bottom[static_cast<size_t>(i)] = lo.z();
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return bottom[static_cast<size_t>(a)] < bottom[static_cast<size_t>(b)]; });
+  for (int i : order) {
+    const size_t u = static_cast<size_t>(i);
+    w.makeDynamic(i, ref[u]);
+    mode[u] = PartMode::Awake;
+    ++awake;
+    if (statics(i, ref[u], 0, &boxes_a)) freeze(i, ref[u]);
+  }
+}
+
+std::optional<Pose> Settler::Run::statics(int i, const Pose& X, double t,
+                                          const std::vector<std::pair<btVector3, btVector3>>* links) {
+  btVector3 lo, hi;
+  w.objectBoxAt(i, X, lo, hi);
+  const Mover part{lo, hi, i, -1, false, false};
+  // Nothing that moves comes near: the robot (but the hand where it passes through the part),
+  // what it holds, an awake part.
+  if (links) {
+    for (size_t j = 0; j < links->size(); ++j) {
+      if (hand[j] && handOn(i, t)) continue;
+      if (!apart(part, (*links)[j].first, (*links)[j].second)) return std::nullopt;
+    }
+  }
+  for (const Mover& m : movers) {
+    if (m.object == i || (m.hand && handOn(i, t))) continue;
+    if (!apart(m, lo, hi)) return std::nullopt;
+  }
+  for (int j = 0; j < n; ++j) {
+    if (j == i || mode[static_cast<size_t>(j)] != PartMode::Awake) continue;
+    btVector3 lo2, hi2;
+    w.objectBox(j, lo2, hi2);
+    if (!apart(part, lo2, hi2)) return std::nullopt;
+  }
+  return w.restOnSupports(i, X, held_depth, margin);
 }
 
 const State& Settler::Run::stateAt(double t) {
@@ -391,12 +437,19 @@ void Settler::Run::doEvents(double t) {
       a.r.t_release = ev.t;
       a.r.X_release = motion.objectPose(hd.object, ev.t);
       w.makeDynamic(hd.object, a.r.X_release);
-      // Set into its supports within the tolerance: lifted out along their normals, never the
-      // supports pushed away (shallower interference is the solver's to resolve).
-      if (s.tolerance > 0) w.projectOut(hd.object, kWakeDepth, held_depth);
       ignoring[i] = false;
       mode[i] = PartMode::Awake;
       ++awake;
+      // Let go at rest on static supports, its centre well within them: set on them, no step.
+      if (motion.program().points[static_cast<size_t>(hd.release_point)].isStop() &&
+          statics(hd.object, a.r.X_release, ev.t)) {
+        finish(a, ev.t, true);
+        freeze(hd.object, a.r.X_rest);
+        continue;
+      }
+      // Set into its supports within the tolerance: lifted out along their normals, never the
+      // supports pushed away (shallower interference is the solver's to resolve).
+      if (s.tolerance > 0) w.projectOut(hd.object, kWakeDepth, held_depth);
       active.push_back(a);
     }
   }

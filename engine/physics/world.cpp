@@ -2,7 +2,9 @@
 
 #include <LinearMath/btConvexHullComputer.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "engine/core/error.hpp"
 #include "engine/geometry/mesh.hpp"
@@ -96,6 +98,38 @@ void makeShape(Item& it, const Shape& s, bool concave) {
   }
   if (s.kind != Shape::Kind::Mesh) it.volume = shapeVolume(s);
   if (s.kind != Shape::Kind::Sphere) it.shape->setMargin(kMargin);
+}
+
+bool insideBy(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& p, double margin) {
+  if (points.size() < 3) return false;
+  // The hull by Andrew's monotone chain, counter-clockwise.
+  std::vector<Eigen::Vector2d> pts(points);
+  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
+  });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> hull(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) --k;
+    hull[k++] = pts[i - 1];
+  }
+  hull.resize(k - 1);
+  if (hull.size() < 3) return false;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d& a = hull[i];
+    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
+    const Eigen::Vector2d e = b - a;
+    // The signed distance of p to the left of edge a -> b.
+    if (cross(a, b, p) / e.norm() < margin) return false;
+  }
+  return true;
 }
 
 }  // namespace olp::physics

@@ -10,6 +10,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -52,6 +53,19 @@ constexpr double kWakeDepth = 1e-5;
 /// m (0.05 mm): a kinematic body nearer than this to a part touches it (it may drag it along or
 /// hold it up).
 constexpr double kTouchGap = 5e-5;
+/// Statics (restOnSupports): a face tilted at most this much (rad, 1 deg) from its support may be
+/// set flat on it; ...
+constexpr double kStaticsTilt = M_PI / 180;
+/// ... its samples a side (a grid over a box's face, a polar one over a cylinder's end) ...
+constexpr int kStaticsSamples = 5;
+/// ... spread over this fraction of it ...
+constexpr double kStaticsInset = 0.999;
+/// ... those that lie this near (m, 0.01 mm) to the highest support beneath it support it ...
+constexpr double kStaticsBand = 1e-5;
+/// ... and its centre of mass lies within their hull by this fraction of the face's least width,
+constexpr double kStaticsMarginFraction = 0.1;
+/// at least this much (m, 1 mm).
+constexpr double kStaticsMargin = 1e-3;
 /// Steps between two progress reports (one simulated second at the default step).
 constexpr long kProgressSteps = 480;
 
@@ -81,6 +95,9 @@ struct Item {
   btVector3 inertia{0, 0, 0};
   bool in_world = false;
 };
+
+/// Whether point p lies inside the convex hull of `points` (in the plane) by at least `margin`.
+bool insideBy(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& p, double margin);
 
 /// Fills `it` with the Bullet shape of `s` (a mesh that is a box or a cylinder as that
 /// primitive; a moving mesh as its convex hull, a `concave` one as its triangles).
@@ -326,6 +343,131 @@ class World {
       it.body->setInterpolationWorldTransform(T);
       it.state->setWorldTransform(T);
     }
+  }
+
+  // Statics (docs/vetting.md, Physics): object i, a box or a cylinder at X_SO with a face
+  // within kStaticsTilt of lying flat, set on the static bodies beneath that face (the floor,
+  // the fixed objects, frozen parts) within `gap` (m) above or below it: turned to lie flat and
+  // lowered or lifted onto the highest of them. Its support points are the face's samples
+  // (kStaticsSamples a side) that rest on a level surface there; the centre of mass must lie
+  // inside their convex hull by `margin_fraction` of the face's least width (at least
+  // kStaticsMargin). Nothing static may reach into the part above `gap`. And set there, it must reach no deeper than kStaticsBand into any body
+  // but the robot's and come no nearer than `clear` (m) to a dynamic one. The pose where it
+  // rests; nothing (and the part left where it was) where statics do not decide.
+  std::optional<Pose> restOnSupports(int i, const Pose& X_SO, double gap, double clear,
+                                     double margin_fraction = kStaticsMarginFraction) {
+    Item& it = *objects_[static_cast<size_t>(i)];
+    const Pose X_SC = X_SO * it.X_OC;
+    const Eigen::Matrix3d R = X_SC.linear();
+    const Vec3 p_C = X_SC.translation() * kM;
+    // The face nearest to lying flat: its axis, outward normal and half thickness; the face's
+    // two in-plane axes with their half extents (a cylinder: its radius on both).
+    int axis = 2;
+    bool round = false;
+    btVector3 half;
+    if (const auto* box = dynamic_cast<const btBoxShape*>(it.shape.get())) {
+      half = box->getHalfExtentsWithMargin();
+    } else if (const auto* cyl = dynamic_cast<const btCylinderShapeZ*>(it.shape.get())) {
+      half = cyl->getHalfExtentsWithMargin();
+      round = true;
+    } else {
+      return std::nullopt;
+    }
+    double best = 0;
+    Vec3 n = Vec3::UnitZ();
+    for (int a = 0; a < 3; ++a) {
+      if (round && a != 2) continue;
+      for (double sign : {-1.0, 1.0}) {
+        const Vec3 na = sign * R.col(a);
+        if (na.z() < best) best = na.z(), axis = a, n = na;
+      }
+    }
+    if (best > -std::cos(kStaticsTilt)) return std::nullopt;
+    const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(n, -Vec3::UnitZ());
+    const Eigen::Matrix3d R_flat = q.toRotationMatrix() * R;
+    const Vec3 c_face = p_C + n * half[axis];
+    const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+    const double hb = half[b], hc = half[c];
+    // The face's samples in {S} once it lies flat at the height of its centre.
+    std::vector<Vec3> samples;
+    const int k = kStaticsSamples;
+    for (int u = 0; u < k; ++u)
+      for (int v = 0; v < k; ++v) {
+        // (just inside the face's edges: a ray down a support's edge finds no level face)
+        const double su = kStaticsInset * (2.0 * u / (k - 1) - 1), sv = kStaticsInset * (2.0 * v / (k - 1) - 1);
+        if (round) {  // the disc: a polar grid, rings at the radius's steps
+          const double r = std::max(std::abs(su), std::abs(sv));
+          const double phi = std::atan2(sv, su);
+          samples.push_back(c_face + r * hb * (std::cos(phi) * R_flat.col(0) + std::sin(phi) * R_flat.col(1)));
+        } else {
+          samples.push_back(c_face + su * hb * R_flat.col(b) + sv * hc * R_flat.col(c));
+        }
+      }
+    // What lies beneath each sample, from the part's far face to `gap` below the face: static
+    // bodies only.
+    std::vector<std::pair<double, double>> hits;  // (z, normal z), NaN z: nothing
+    double top = -std::numeric_limits<double>::infinity();
+    for (const Vec3& p : samples) {
+      // From the part's far face down: a static body reaching into the part is found too.
+      const btVector3 from(p.x(), p.y(), p.z() + 2 * half[axis] + kStaticsBand),
+          to(p.x(), p.y(), p.z() - gap - kStaticsBand);
+      btCollisionWorld::ClosestRayResultCallback ray(from, to);
+      ray.m_collisionFilterGroup = kDynamic;
+      ray.m_collisionFilterMask = kStatic;
+      world_.rayTest(from, to, ray);
+      if (!ray.hasHit() || ray.m_collisionObject == it.body.get()) {
+        hits.emplace_back(std::numeric_limits<double>::quiet_NaN(), 0);
+        continue;
+      }
+      hits.emplace_back(ray.m_hitPointWorld.z(), ray.m_hitNormalWorld.z());
+      top = std::max(top, static_cast<double>(ray.m_hitPointWorld.z()));
+    }
+    if (!(top > -std::numeric_limits<double>::infinity()) || top > c_face.z() + gap) return std::nullopt;
+    // The support points: samples over a level surface at the top height.
+    std::vector<Eigen::Vector2d> support;
+    for (size_t j = 0; j < samples.size(); ++j) {
+      const auto [z, nz] = hits[j];
+      if (!(z >= top - kStaticsBand)) continue;
+      // An edge or a slope it touches there holds nothing up (a level support elsewhere does).
+      if (nz < std::cos(kStaticsTilt)) continue;
+      support.emplace_back(samples[j].x(), samples[j].y());
+    }
+    const Vec3 p_C_rest = c_face + Vec3(0, 0, half[axis] + top - c_face.z());
+    const double margin = std::max(kStaticsMargin, margin_fraction * 2 * std::min(hb, hc));
+    if (!insideBy(support, Eigen::Vector2d(p_C_rest.x(), p_C_rest.y()), margin)) return std::nullopt;
+    Pose X_SC_rest = Pose::Identity();
+    X_SC_rest.linear() = R_flat;
+    X_SC_rest.translation() = p_C_rest / kM;
+    const Pose X_rest = X_SC_rest * it.X_OC.inverse();
+    // Set there, it touches what it rests on and reaches into nothing.
+    const btTransform T_was = it.body->getWorldTransform();
+    place(it, X_rest);
+    struct Contacts : btCollisionWorld::ContactResultCallback {
+      double deepest = 0;
+      bool moving_near = false;
+      btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
+                               const btCollisionObjectWrapper* b, int, int) override {
+        const btCollisionObject* o = self == a->getCollisionObject() ? b->getCollisionObject() : a->getCollisionObject();
+        if (o->getUserIndex() == kRobotTag) return 0;
+        if (!o->getBroadphaseHandle() || o->getBroadphaseHandle()->m_collisionFilterGroup != kStatic)
+          moving_near = true;
+        deepest = std::max(deepest, -static_cast<double>(cp.getDistance()));
+        return 0;
+      }
+      const btCollisionObject* self = nullptr;
+    } contacts;
+    contacts.self = it.body.get();
+    contacts.m_collisionFilterGroup = kDynamic;
+    contacts.m_collisionFilterMask = kStatic | kDynamic | kKinematic;
+    contacts.m_closestDistanceThreshold = clear;
+    world_.contactTest(it.body.get(), contacts);
+    if (contacts.moving_near || contacts.deepest > kStaticsBand) {
+      it.body->setWorldTransform(T_was);
+      it.body->setInterpolationWorldTransform(T_was);
+      it.state->setWorldTransform(T_was);
+      return std::nullopt;
+    }
+    return X_rest;
   }
 
   // Where a kinematic object is at the end of the next step; `jump`: put it there now (after a
