@@ -44,7 +44,7 @@ list(APPEND OLP_TEST_SOURCES scenes/expect_test.cpp)
 list(APPEND OLP_TEST_SOURCES report/html_test.cpp report/report_test.cpp)
 
 # engine/physics: settling after release.
-list(APPEND OLP_TEST_SOURCES physics/physics_test.cpp)
+list(APPEND OLP_TEST_SOURCES physics/physics_test.cpp physics/settler_test.cpp)
 
 # engine/scene: the 3D view's scene document against the engine's poses.
 list(APPEND OLP_TEST_SOURCES scene/scene_test.cpp)
