@@ -327,12 +327,29 @@ bool Settler::Run::handOn(int i, double t) const {
 // leaves it). Drawing away from above, or sliding while drawing away, moves nothing.
 bool Settler::Run::moves(const Watched& wt, const State& s0, const State& s1) {
   const btTransform T0 = w.where(cell, s0, wt.body), T1 = w.where(cell, s1, wt.body);
+  const auto key = std::make_tuple(wt.part, wt.body.link, wt.body.object);
+  {
+    // Farther from the part's box than the touch gap plus the most any of its points moves in
+    // the step: it neither touches the part nor reaches into it by the next step's end (what
+    // the nearest points below would say, at the cost of a box).
+    btVector3 lo, hi;
+    double radius = 0;
+    w.kinematicBox(wt.body, T1, lo, hi, radius);
+    const btMatrix3x3 turn = T0.getBasis().transposeTimes(T1.getBasis());
+    const double cos_angle = std::clamp((turn[0][0] + turn[1][1] + turn[2][2] - 1) / 2, -1.0, 1.0);
+    const double reach = (T1.getOrigin() - T0.getOrigin()).length() + std::acos(cos_angle) * radius + kTouchGap;
+    const auto& [flo, fhi] = frozen_box[static_cast<size_t>(wt.part)];
+    for (int d = 0; d < 3; ++d)
+      if (lo[d] - reach > fhi[d] || hi[d] + reach < flo[d]) {
+        slid.erase(key);
+        return false;
+      }
+  }
   const std::optional<Gap> g = w.gap(wt.part, wt.body, T1);
   if (!g) return true;
   const btVector3 step = g->point - T0 * (T1.inverse() * g->point);  // its nearest point's
   const double towards = step.dot(g->normal);
   if (g->distance - std::max(towards, 0.0) < -pressDepth(wt.body)) return true;
-  const auto key = std::make_tuple(wt.part, wt.body.link, wt.body.object);
   if (g->distance >= kTouchGap) {
     slid.erase(key);
     return false;

@@ -268,6 +268,16 @@ class World {
     const Item& it = *objects_[static_cast<size_t>(b.object)];
     return toBt(st.X_SO[static_cast<size_t>(b.object)] * it.X_OC);
   }
+  // Kinematic body b's bounding box at T_b (margins included), and the radius about its frame's
+  // origin of a sphere that holds it.
+  void kinematicBox(Kinematic b, const btTransform& T_b, btVector3& lo, btVector3& hi, double& radius) const {
+    const Item& m = b.link >= 0 ? *links_[static_cast<size_t>(b.link)].second : *objects_[static_cast<size_t>(b.object)];
+    m.shape->getAabb(T_b, lo, hi);
+    btVector3 c;
+    btScalar r;
+    m.shape->getBoundingSphere(c, r);
+    radius = c.length() + r;
+  }
   // The nearest points of object i where it lies and body b at T_b (Bullet's GJK, and its EPA
   // for a depth, margins included: the shapes the dynamics collide). Nothing where a shape is
   // not convex or GJK finds nothing.

@@ -4,7 +4,8 @@
 // broadphase against FCL's own (DynamicAABBTreeCollisionManager) over the states of a whole
 // program.
 //
-// The cases: the thesis-style blocks task (pick-place, 26 points), the pallet task (98), the
+// The cases: the thesis' sample (meshes/rs-sample), and the same cell with its bricks as box
+// objects (built here); the thesis-style blocks task (pick-place, 26 points), the pallet task (98), the
 // pallet task four times over (back and forth, built here from the pallet program), and the
 // pallet task with 200 small fixed boxes on the table beyond the pallet (built here); each
 // with physics on and off.
@@ -15,8 +16,12 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
+#include "engine/geometry/mesh.hpp"
+#include "engine/geometry/primitive_fit.hpp"
 #include "engine/io/olp_file.hpp"
 #include "engine/io/pts_file.hpp"
 #include "engine/collision/world.hpp"
@@ -37,10 +42,10 @@ struct Scene {
 Scene loadScene(const std::string& name) {
   const std::string dir = std::string(OLP_SOURCE_DIR) + "/scenes/" + name + "/";
   Scene s;
-  s.cell = olp::loadCell(dir + name + ".olp", [](const std::string& model, const std::string& d) {
+  const std::string base = name.substr(name.find_last_of('/') + 1);
+  s.cell = olp::loadCell(dir + base + ".olp", [](const std::string& model, const std::string& d) {
     return olp::robots::loadModel(model, {std::filesystem::path(d)});
   });
-  const std::string base = name.substr(name.find_last_of('/') + 1);
   s.program = olp::loadProgram(dir + base + ".pts");
   return s;
 }
@@ -83,7 +88,16 @@ const Scene& scene(const std::string& name) {
   auto it = cache.find(name);
   if (it != cache.end()) return it->second;
   Scene s;
-  if (name == "pallet-x4") {
+  if (name == "rs-sample-boxes") {
+    // The thesis' sample with its six bricks as box objects where the BYU file's parts lie.
+    s = loadScene("meshes/rs-sample");
+    for (olp::Object& o : s.cell.objects) {
+      const std::optional<olp::FittedPrimitive> f = olp::fitPrimitive(olp::shapeMesh(o.shape));
+      if (!f) throw std::runtime_error(o.name + " is not a box");
+      o.shape = f->shape;
+      o.X_SO = o.X_SO * f->X_MP;
+    }
+  } else if (name == "pallet-x4") {
     s = loadScene("pallet");
     const olp::Program back = reversed(s.program);
     s.program = concatenated({s.program, back, s.program, back});
@@ -145,10 +159,12 @@ void BM_VetContinuous(benchmark::State& state, const std::string& name, bool phy
 void BM_Physics(benchmark::State& state, const std::string& name) {
   const Scene& s = scene(name);
   const auto v = settings(s);
+  olp::physics::PhysicsSettings ps = v.physics;
+  ps.tolerance = v.checks.tolerance;  // as the vetter sets it
   olp::physics::Outcome o;
   for (auto _ : state) {
-    olp::Motion motion(s.cell, s.program, olp::Path::build(s.cell.robots.front().model, s.program));
-    o = olp::physics::simulate(motion, v.checks.settle_mm, v.checks.settle_deg, v.physics);
+    const olp::Motion motion(s.cell, s.program, olp::Path::build(s.cell.robots.front().model, s.program));
+    o = olp::physics::simulate(motion, v.checks.settle_mm, v.checks.settle_deg, ps);
     benchmark::DoNotOptimize(o.settled.size());
   }
   state.counters["steps"] = static_cast<double>(o.steps);
@@ -213,6 +229,18 @@ BENCHMARK_CAPTURE(BM_VetContinuous, blocks_physics, std::string("pick-place"), t
 BENCHMARK_CAPTURE(BM_VetContinuous, blocks_physics_step_all, std::string("pick-place"), true, true)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Physics, blocks, std::string("pick-place"))->Unit(benchmark::kMillisecond);
+// The thesis' sample (18.2 s of motion), its bricks one BYU file's parts, beside the same cell
+// with the bricks as boxes: the sweep alone and the whole check, one thread.
+BENCHMARK_CAPTURE(BM_VetContinuous, rs_sample_mesh_nophysics, std::string("meshes/rs-sample"), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetContinuous, rs_sample_boxes_nophysics, std::string("rs-sample-boxes"), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetContinuous, rs_sample_mesh_physics, std::string("meshes/rs-sample"), true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_VetContinuous, rs_sample_boxes_physics, std::string("rs-sample-boxes"), true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Physics, rs_sample_mesh, std::string("meshes/rs-sample"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Physics, rs_sample_boxes, std::string("rs-sample-boxes"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Physics, pallet, std::string("pallet"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_VetFrames30, blocks, std::string("pick-place"))
     ->Unit(benchmark::kMillisecond);
