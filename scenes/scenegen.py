@@ -112,6 +112,7 @@ class Cell:
     def __init__(self, title):
         self.title = title
         self.objects = []  # (name, shape, fixed, (x, y, z), yaw); shape None: a part of a bare PATH
+        self.friction = {}  # object number -> a free object's friction, where not 0.5
         self.bare = {}  # object number -> the bare PATH record that defines it and those after it
         self.floor = "0"
         self.checks = ["clearance 5", "tolerance 0.1", "grasp_tolerance 1"]
@@ -163,7 +164,7 @@ class Cell:
         out.append("OBJECT NAMES")
         out += [f"{i} {o[0]}" for i, o in enumerate(self.objects, 1)]
         out.append("OBJECT PHYSICS")
-        out += [f"{i} {'fixed' if o[2] else 'free friction 0.5'}"
+        out += [f"{i} {'fixed' if o[2] else f'free friction {self.friction.get(i, 0.5):g}'}"
                 for i, o in enumerate(self.objects, 1)]
         out.append("OBJECT POSITIONS")
         out += [f"{i} {o[3][0]:g} {o[3][1]:g} {o[3][2]:g} {o[4]:g} 0 0"
