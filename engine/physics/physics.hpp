@@ -3,10 +3,12 @@
 // gravity. Fixed objects and the floor are static bodies, free objects dynamic (mass and
 // friction from OBJECT PHYSICS), robot 1's links kinematic bodies driven along the path, so
 // that they push what they meet. Fixed time step, no wall time: a run repeats bit for bit.
-// Only what can move is simulated: a part at rest is frozen where it lies (a static body: it
-// neither creeps nor costs a step) until a falling or pushed part comes near it, or the robot
-// or a held part presses into it, drags it or is drawn from under it; spans in which nothing
-// is awake are not stepped at all.
+// A part let go at rest on static supports, its centre of mass well within them and nothing
+// moving near, is set on them by statics with no solver step (World::restOnSupports); so is a
+// part the cell puts at rest. Only what can move is simulated: a part at rest is frozen where
+// it lies (a static body: it neither creeps nor costs a step) until a falling or pushed part
+// comes near it, or the robot or a held part presses into it, drags it or is drawn from under
+// it; spans in which nothing is awake are not stepped at all.
 // Lengths in mm and poses in {S} at this interface.
 
 #include <functional>
