@@ -76,9 +76,9 @@ struct Settler::Run {
 
   // --- data
   Outcome out;
-  long k = 0;     // the next step
-  size_t e = 0;   // the next event
-  std::vector<Pose> ref;          // where each part lies when not disturbed (the motion's)
+  long k = 0;             // the next step
+  size_t e = 0;           // the next event
+  std::vector<Pose> ref;  // where each part lies when not disturbed (the motion's)
   std::vector<PartMode> mode;
   std::vector<bool> flagged, ignoring;
   std::vector<std::set<int>> touched;
@@ -193,8 +193,9 @@ Settler::Run::Run(const Motion& m, double mm, double deg, const PhysicsSettings&
     w.objectBoxAt(i, ref[static_cast<size_t>(i)], lo, hi);
     bottom[static_cast<size_t>(i)] = lo.z();
   }
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return bottom[static_cast<size_t>(a)] < bottom[static_cast<size_t>(b)]; });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return bottom[static_cast<size_t>(a)] < bottom[static_cast<size_t>(b)];
+  });
   for (int i : order) {
     const size_t u = static_cast<size_t>(i);
     w.makeDynamic(i, ref[u]);
@@ -204,8 +205,8 @@ Settler::Run::Run(const Motion& m, double mm, double deg, const PhysicsSettings&
   }
 }
 
-std::optional<Pose> Settler::Run::statics(int i, const Pose& X, double t,
-                                          const std::vector<std::pair<btVector3, btVector3>>* links) {
+std::optional<Pose> Settler::Run::statics(
+    int i, const Pose& X, double t, const std::vector<std::pair<btVector3, btVector3>>* links) {
   btVector3 lo, hi;
   w.objectBoxAt(i, X, lo, hi);
   const Mover part{lo, hi, i, -1, false, false};
@@ -260,7 +261,8 @@ void Settler::Run::wake(int i) {
 }
 
 bool Settler::Run::settling(int i) const {
-  return std::any_of(active.begin(), active.end(), [i](const Active& a) { return a.r.object == i; });
+  return std::any_of(active.begin(), active.end(),
+                     [i](const Active& a) { return a.r.object == i; });
 }
 
 void Settler::Run::rests(int i, const Pose& X_SO, double t, bool rested) {
@@ -302,7 +304,8 @@ bool Settler::Run::apart(const Mover& m, const btVector3& lo, const btVector3& h
 
 // Frozen part i watched (afresh: nothing slid yet) for the tick's links and held parts near it.
 void Settler::Run::watchFor(int i) {
-  watched.erase(std::remove_if(watched.begin(), watched.end(), [&](const Watched& wt) { return wt.part == i; }),
+  watched.erase(std::remove_if(watched.begin(), watched.end(),
+                               [&](const Watched& wt) { return wt.part == i; }),
                 watched.end());
   std::erase_if(slid, [&](const auto& kv) { return std::get<0>(kv.first) == i; });
   const size_t u = static_cast<size_t>(i);
@@ -337,7 +340,8 @@ bool Settler::Run::moves(const Watched& wt, const State& s0, const State& s1) {
     w.kinematicBox(wt.body, T1, lo, hi, radius);
     const btMatrix3x3 turn = T0.getBasis().transposeTimes(T1.getBasis());
     const double cos_angle = std::clamp((turn[0][0] + turn[1][1] + turn[2][2] - 1) / 2, -1.0, 1.0);
-    const double reach = (T1.getOrigin() - T0.getOrigin()).length() + std::acos(cos_angle) * radius + kTouchGap;
+    const double reach =
+        (T1.getOrigin() - T0.getOrigin()).length() + std::acos(cos_angle) * radius + kTouchGap;
     const auto& [flo, fhi] = frozen_box[static_cast<size_t>(wt.part)];
     for (int d = 0; d < 3; ++d)
       if (lo[d] - reach > fhi[d] || hi[d] + reach < flo[d]) {
@@ -475,7 +479,8 @@ void Settler::Run::doEvents(double t) {
 void Settler::Run::wakePressed(double t0, double t1) {
   for (size_t j = 0; j < watched.size(); ++j) {
     const Watched wt = watched[j];
-    if (mode[static_cast<size_t>(wt.part)] != PartMode::Frozen || (wt.hand && handOn(wt.part, t1))) continue;
+    if (mode[static_cast<size_t>(wt.part)] != PartMode::Frozen || (wt.hand && handOn(wt.part, t1)))
+      continue;
     const State& s0 = stateAt(t0);
     const State& s1 = stateAt(t1);
     if (moves(wt, s0, s1)) wake(wt.part);
@@ -560,7 +565,8 @@ void Settler::Run::finishAndFreeze(double t) {
     for (int i = 0; i < n; ++i) {
       const size_t u = static_cast<size_t>(i);
       if (mode[u] == PartMode::Awake &&
-          !std::any_of(done.begin(), done.end(), [&](const Active& a) { return a.r.object == i; })) {
+          !std::any_of(done.begin(), done.end(),
+                       [&](const Active& a) { return a.r.object == i; })) {
         if (flagged[u]) rests(i, w.pose(i), t, true);
         freeze(i, flagged[u] || pressedAt(i, ref[u], st_c) ? w.pose(i) : ref[u]);
       }
@@ -581,7 +587,8 @@ void Settler::Run::finishAndFreeze(double t) {
 bool Settler::Run::running() const {
   const double t_next = static_cast<double>(k + 1) * dt;
   // Past the cycle's end: on while a disturbed part still moves, up to max_settle.
-  const bool moving_on = std::any_of(restless.begin(), restless.end(), [](int d) { return d >= 0; });
+  const bool moving_on =
+      std::any_of(restless.begin(), restless.end(), [](int d) { return d >= 0; });
   return !(t_next > T && e == events.size() && active.empty() &&
            (!moving_on || t_next > T + s.max_settle + kTimeSlack));
 }
@@ -607,8 +614,12 @@ Settler::Settler(const Motion& motion, double settle_mm, double settle_deg,
     : run_(std::make_unique<Run>(motion, settle_mm, settle_deg, settings)) {}
 Settler::~Settler() = default;
 
-bool Settler::running() const { return run_->running(); }
-void Settler::advance() { run_->advance(); }
+bool Settler::running() const {
+  return run_->running();
+}
+void Settler::advance() {
+  run_->advance();
+}
 
 Outcome Settler::outcome() const {
   Outcome o = run_->out;
@@ -624,19 +635,37 @@ Outcome Settler::outcome() const {
   return o;
 }
 
-void Settler::wakeNear(double t0, double t1) { run_->wakeNear(t0, t1); }
-void Settler::events(double t) { run_->doEvents(t); }
-void Settler::wakePressed(double t0, double t1) { run_->wakePressed(t0, t1); }
-bool Settler::step(double t0, double t1) { return run_->step(t0, t1); }
-void Settler::watch(double t) { run_->watch(t); }
-void Settler::finishAndFreeze(double t) { run_->finishAndFreeze(t); }
-PartMode Settler::mode(int object) const { return run_->mode.at(static_cast<size_t>(object)); }
+void Settler::wakeNear(double t0, double t1) {
+  run_->wakeNear(t0, t1);
+}
+void Settler::events(double t) {
+  run_->doEvents(t);
+}
+void Settler::wakePressed(double t0, double t1) {
+  run_->wakePressed(t0, t1);
+}
+bool Settler::step(double t0, double t1) {
+  return run_->step(t0, t1);
+}
+void Settler::watch(double t) {
+  run_->watch(t);
+}
+void Settler::finishAndFreeze(double t) {
+  run_->finishAndFreeze(t);
+}
+PartMode Settler::mode(int object) const {
+  return run_->mode.at(static_cast<size_t>(object));
+}
 Pose Settler::pose(int object) const {
   if (run_->mode.at(static_cast<size_t>(object)) == PartMode::Fixed)
     return run_->cell.objects[static_cast<size_t>(object)].X_SO;
   return run_->w.pose(object);
 }
-long Settler::steps() const { return run_->out.steps; }
-const Motion& Settler::motion() const { return run_->motion; }
+long Settler::steps() const {
+  return run_->out.steps;
+}
+const Motion& Settler::motion() const {
+  return run_->motion;
+}
 
 }  // namespace olp::physics

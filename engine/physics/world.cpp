@@ -15,9 +15,9 @@ namespace olp::physics {
 btTransform toBt(const Pose& X) {
   const Eigen::Matrix3d R = X.linear();
   const Vec3 p = X.translation() * kM;
-  return btTransform(btMatrix3x3(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
-                                 R(2, 1), R(2, 2)),
-                     btVector3(p.x(), p.y(), p.z()));
+  return btTransform(
+      btMatrix3x3(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
+      btVector3(p.x(), p.y(), p.z()));
 }
 
 Pose fromBt(const btTransform& T) {
@@ -34,7 +34,8 @@ Pose fromBt(const btTransform& T) {
 void makeShape(Item& it, const Shape& s, bool concave) {
   switch (s.kind) {
     case Shape::Kind::Box:
-      it.shape = std::make_unique<btBoxShape>(btVector3(s.box.x(), s.box.y(), s.box.z()) * (0.5 * kM));
+      it.shape =
+          std::make_unique<btBoxShape>(btVector3(s.box.x(), s.box.y(), s.box.z()) * (0.5 * kM));
       it.X_OC = Eigen::Translation3d(0, 0, s.box.z() / 2);
       break;
     case Shape::Kind::Cylinder:
@@ -86,9 +87,11 @@ void makeShape(Item& it, const Shape& s, bool concave) {
                            kMargin, kHullShrinkClamp);
         auto hull = std::make_unique<btConvexHullShape>();
         if (by > 0 && shrunk.vertices.size() >= 4) {
-          for (int i = 0; i < shrunk.vertices.size(); ++i) hull->addPoint(shrunk.vertices[i], false);
+          for (int i = 0; i < shrunk.vertices.size(); ++i)
+            hull->addPoint(shrunk.vertices[i], false);
         } else {  // too thin to shrink: the points as they are
-          for (size_t i = 0; i < m.vertices.size(); ++i) hull->addPoint(v(static_cast<int>(i)), false);
+          for (size_t i = 0; i < m.vertices.size(); ++i)
+            hull->addPoint(v(static_cast<int>(i)), false);
         }
         hull->recalcLocalAabb();
         it.shape = std::move(hull);

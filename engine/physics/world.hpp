@@ -113,7 +113,9 @@ struct Gap {
 class World {
  public:
   World(const Cell& cell, const PhysicsSettings& s, bool with_robot)
-      : config_(poolInfo()), dispatcher_(&config_), world_(&dispatcher_, &broadphase_, &solver_, &config_) {
+      : config_(poolInfo()),
+        dispatcher_(&config_),
+        world_(&dispatcher_, &broadphase_, &solver_, &config_) {
     world_.setGravity(btVector3(0, 0, -kGravity));
     world_.getSolverInfo().m_numIterations = kSolverIterations;
     world_.getSolverInfo().m_leastSquaresResidualThreshold = kSolverResidual;
@@ -182,7 +184,9 @@ class World {
 
   int objectCount() const { return static_cast<int>(objects_.size()); }
   /// Object i's frame where its motion is measured (Item::X_OP), for its pose X_SO.
-  Pose measured(int i, const Pose& X_SO) const { return X_SO * objects_[static_cast<size_t>(i)]->X_OP; }
+  Pose measured(int i, const Pose& X_SO) const {
+    return X_SO * objects_[static_cast<size_t>(i)]->X_OP;
+  }
   Pose pose(int i) const {
     const Item& it = *objects_[static_cast<size_t>(i)];
     return fromBt(it.body->getWorldTransform()) * it.X_OC.inverse();
@@ -191,7 +195,8 @@ class World {
   void makeDynamic(int i, const Pose& X_SO) {
     Item& it = *objects_[static_cast<size_t>(i)];
     remove(it);
-    it.body->setCollisionFlags(it.body->getCollisionFlags() & ~btCollisionObject::CF_KINEMATIC_OBJECT);
+    it.body->setCollisionFlags(it.body->getCollisionFlags() &
+                               ~btCollisionObject::CF_KINEMATIC_OBJECT);
     it.body->setMassProps(it.mass, it.inertia);
     it.body->updateInertiaTensor();
     place(it, X_SO);
@@ -207,7 +212,8 @@ class World {
     Item& it = *objects_[static_cast<size_t>(i)];
     remove(it);
     it.body->setMassProps(0, btVector3(0, 0, 0));
-    it.body->setCollisionFlags(it.body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    it.body->setCollisionFlags(it.body->getCollisionFlags() |
+                               btCollisionObject::CF_KINEMATIC_OBJECT);
     it.body->setLinearVelocity(btVector3(0, 0, 0));
     it.body->setAngularVelocity(btVector3(0, 0, 0));
     it.body->forceActivationState(DISABLE_DEACTIVATION);
@@ -219,7 +225,8 @@ class World {
   void makeStatic(int i, const Pose& X_SO) {
     Item& it = *objects_[static_cast<size_t>(i)];
     remove(it);
-    it.body->setCollisionFlags(it.body->getCollisionFlags() & ~btCollisionObject::CF_KINEMATIC_OBJECT);
+    it.body->setCollisionFlags(it.body->getCollisionFlags() &
+                               ~btCollisionObject::CF_KINEMATIC_OBJECT);
     it.body->setMassProps(0, btVector3(0, 0, 0));
     it.body->setLinearVelocity(btVector3(0, 0, 0));
     it.body->setAngularVelocity(btVector3(0, 0, 0));
@@ -238,13 +245,15 @@ class World {
     it.shape->getAabb(toBt(X_SO * it.X_OC), lo, hi);
   }
   // The boxes of robot 1's links in state st, appended, and whether each is the hand's.
-  void robotBoxes(const Cell& cell, const State& st, std::vector<std::pair<btVector3, btVector3>>& out,
+  void robotBoxes(const Cell& cell, const State& st,
+                  std::vector<std::pair<btVector3, btVector3>>& out,
                   std::vector<bool>* is_hand = nullptr) const {
     const RobotModel& m = cell.robots.front().model;
     for (const auto& [l, it] : links_) {
       btVector3 lo, hi;
-      const Pose X = geometryPose(m.links[static_cast<size_t>(l)], st.robots[0].frames, st.robots[0].grip) *
-                     it->X_OC;
+      const Pose X =
+          geometryPose(m.links[static_cast<size_t>(l)], st.robots[0].frames, st.robots[0].grip) *
+          it->X_OC;
       it->shape->getAabb(toBt(X), lo, hi);
       out.emplace_back(lo, hi);
       if (is_hand) is_hand->push_back(std::find(hand_.begin(), hand_.end(), it) != hand_.end());
@@ -261,8 +270,8 @@ class World {
   btTransform where(const Cell& cell, const State& st, Kinematic b) const {
     if (b.link >= 0) {
       const auto& [l, it] = links_[static_cast<size_t>(b.link)];
-      return toBt(geometryPose(cell.robots.front().model.links[static_cast<size_t>(l)], st.robots[0].frames,
-                               st.robots[0].grip) *
+      return toBt(geometryPose(cell.robots.front().model.links[static_cast<size_t>(l)],
+                               st.robots[0].frames, st.robots[0].grip) *
                   it->X_OC);
     }
     const Item& it = *objects_[static_cast<size_t>(b.object)];
@@ -270,8 +279,10 @@ class World {
   }
   // Kinematic body b's bounding box at T_b (margins included), and the radius about its frame's
   // origin of a sphere that holds it.
-  void kinematicBox(Kinematic b, const btTransform& T_b, btVector3& lo, btVector3& hi, double& radius) const {
-    const Item& m = b.link >= 0 ? *links_[static_cast<size_t>(b.link)].second : *objects_[static_cast<size_t>(b.object)];
+  void kinematicBox(Kinematic b, const btTransform& T_b, btVector3& lo, btVector3& hi,
+                    double& radius) const {
+    const Item& m = b.link >= 0 ? *links_[static_cast<size_t>(b.link)].second
+                                : *objects_[static_cast<size_t>(b.object)];
     m.shape->getAabb(T_b, lo, hi);
     btVector3 c;
     btScalar r;
@@ -288,9 +299,11 @@ class World {
   std::optional<Gap> gap(int i, const Pose& X_SO, Kinematic b, const btTransform& T_b) const {
     return gapAt(i, toBt(X_SO * objects_[static_cast<size_t>(i)]->X_OC), b, T_b);
   }
-  std::optional<Gap> gapAt(int i, const btTransform& T_a, Kinematic b, const btTransform& T_b) const {
+  std::optional<Gap> gapAt(int i, const btTransform& T_a, Kinematic b,
+                           const btTransform& T_b) const {
     const Item& a = *objects_[static_cast<size_t>(i)];
-    const Item& m = b.link >= 0 ? *links_[static_cast<size_t>(b.link)].second : *objects_[static_cast<size_t>(b.object)];
+    const Item& m = b.link >= 0 ? *links_[static_cast<size_t>(b.link)].second
+                                : *objects_[static_cast<size_t>(b.object)];
     const auto* sa = dynamic_cast<const btConvexShape*>(a.shape.get());
     const auto* sb = dynamic_cast<const btConvexShape*>(m.shape.get());
     if (!sa || !sb) return std::nullopt;
@@ -305,7 +318,9 @@ class World {
     if (!r.m_hasResult) return std::nullopt;
     return Gap{r.m_distance, r.m_normalOnBInWorld, r.m_pointInWorld};
   }
-  btVector3 velocity(int i) const { return objects_[static_cast<size_t>(i)]->body->getLinearVelocity(); }
+  btVector3 velocity(int i) const {
+    return objects_[static_cast<size_t>(i)]->body->getLinearVelocity();
+  }
   bool moving(int i, double v, double w) const {
     const btRigidBody& b = *objects_[static_cast<size_t>(i)]->body;
     return b.getLinearVelocity().length() >= v || b.getAngularVelocity().length() >= w;
@@ -361,9 +376,10 @@ class World {
   // lowered or lifted onto the highest of them. Its support points are the face's samples
   // (kStaticsSamples a side) that rest on a level surface there; the centre of mass must lie
   // inside their convex hull by `margin_fraction` of the face's least width (at least
-  // kStaticsMargin). Nothing static may reach into the part above `gap`. And set there, it must reach no deeper than kStaticsBand into any body
-  // but the robot's and come no nearer than `clear` (m) to a dynamic one. The pose where it
-  // rests; nothing (and the part left where it was) where statics do not decide.
+  // kStaticsMargin). Nothing static may reach into the part above `gap`. And set there, it must
+  // reach no deeper than kStaticsBand into any body but the robot's and come no nearer than `clear`
+  // (m) to a dynamic one. The pose where it rests; nothing (and the part left where it was) where
+  // statics do not decide.
   std::optional<Pose> restOnSupports(int i, const Pose& X_SO, double gap, double clear,
                                      double margin_fraction = kStaticsMarginFraction) {
     Item& it = *objects_[static_cast<size_t>(i)];
@@ -404,11 +420,13 @@ class World {
     for (int u = 0; u < k; ++u)
       for (int v = 0; v < k; ++v) {
         // (just inside the face's edges: a ray down a support's edge finds no level face)
-        const double su = kStaticsInset * (2.0 * u / (k - 1) - 1), sv = kStaticsInset * (2.0 * v / (k - 1) - 1);
+        const double su = kStaticsInset * (2.0 * u / (k - 1) - 1),
+                     sv = kStaticsInset * (2.0 * v / (k - 1) - 1);
         if (round) {  // the disc: a polar grid, rings at the radius's steps
           const double r = std::max(std::abs(su), std::abs(sv));
           const double phi = std::atan2(sv, su);
-          samples.push_back(c_face + r * hb * (std::cos(phi) * R_flat.col(0) + std::sin(phi) * R_flat.col(1)));
+          samples.push_back(
+              c_face + r * hb * (std::cos(phi) * R_flat.col(0) + std::sin(phi) * R_flat.col(1)));
         } else {
           samples.push_back(c_face + su * hb * R_flat.col(b) + sv * hc * R_flat.col(c));
         }
@@ -432,7 +450,8 @@ class World {
       hits.emplace_back(ray.m_hitPointWorld.z(), ray.m_hitNormalWorld.z());
       top = std::max(top, static_cast<double>(ray.m_hitPointWorld.z()));
     }
-    if (!(top > -std::numeric_limits<double>::infinity()) || top > c_face.z() + gap) return std::nullopt;
+    if (!(top > -std::numeric_limits<double>::infinity()) || top > c_face.z() + gap)
+      return std::nullopt;
     // The support points: samples over a level surface at the top height.
     std::vector<Eigen::Vector2d> support;
     for (size_t j = 0; j < samples.size(); ++j) {
@@ -444,7 +463,8 @@ class World {
     }
     const Vec3 p_C_rest = c_face + Vec3(0, 0, half[axis] + top - c_face.z());
     const double margin = std::max(kStaticsMargin, margin_fraction * 2 * std::min(hb, hc));
-    if (!insideBy(support, Eigen::Vector2d(p_C_rest.x(), p_C_rest.y()), margin)) return std::nullopt;
+    if (!insideBy(support, Eigen::Vector2d(p_C_rest.x(), p_C_rest.y()), margin))
+      return std::nullopt;
     Pose X_SC_rest = Pose::Identity();
     X_SC_rest.linear() = R_flat;
     X_SC_rest.translation() = p_C_rest / kM;
@@ -457,9 +477,11 @@ class World {
       bool moving_near = false;
       btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
                                const btCollisionObjectWrapper* b, int, int) override {
-        const btCollisionObject* o = self == a->getCollisionObject() ? b->getCollisionObject() : a->getCollisionObject();
+        const btCollisionObject* o =
+            self == a->getCollisionObject() ? b->getCollisionObject() : a->getCollisionObject();
         if (o->getUserIndex() == kRobotTag) return 0;
-        if (!o->getBroadphaseHandle() || o->getBroadphaseHandle()->m_collisionFilterGroup != kStatic)
+        if (!o->getBroadphaseHandle() ||
+            o->getBroadphaseHandle()->m_collisionFilterGroup != kStatic)
           moving_near = true;
         deepest = std::max(deepest, -static_cast<double>(cp.getDistance()));
         return 0;
@@ -497,11 +519,11 @@ class World {
       const RobotModel& m = cell.robots[r].model;
       for (size_t l = 0; l < m.links.size(); ++l, ++k) {
         Item& it = *robot_items_[k];
-        const Pose X = geometryPose(m.links[l], st.robots[r].frames, st.robots[r].grip) *
-                       it.X_OC;
+        const Pose X = geometryPose(m.links[l], st.robots[r].frames, st.robots[r].grip) * it.X_OC;
         if (r == 0 || !placed_) {
           it.state->setWorldTransform(toBt(X));
-          if (!placed_) it.body->setWorldTransform(toBt(X)), it.body->setInterpolationWorldTransform(toBt(X));
+          if (!placed_)
+            it.body->setWorldTransform(toBt(X)), it.body->setInterpolationWorldTransform(toBt(X));
         }
       }
     }
@@ -527,7 +549,8 @@ class World {
   bool quiet(double v, double w) const {
     for (const auto& it : objects_) {
       if (!it->in_world || it->body->isStaticOrKinematicObject()) continue;
-      if (it->body->getLinearVelocity().length() >= v || it->body->getAngularVelocity().length() >= w)
+      if (it->body->getLinearVelocity().length() >= v ||
+          it->body->getAngularVelocity().length() >= w)
         return false;
     }
     return true;

@@ -15,7 +15,9 @@
 namespace olp::physics::settler_test {
 namespace {
 
-Pose at(double x, double y, double z) { return poseFromXyzRzyx(x, y, z, {0, 0, 0}); }
+Pose at(double x, double y, double z) {
+  return poseFromXyzRzyx(x, y, z, {0, 0, 0});
+}
 
 Object box(const std::string& name, double lx, double ly, double lz, const Pose& X, bool fixed) {
   Object o;
@@ -33,7 +35,8 @@ struct Bench {
     cell.robots.push_back(test::rvm1Robot());
     cell.objects.push_back(box("table", 400, 300, 20, at(0, -400, -20), true));
     for (Object& o : parts) cell.objects.push_back(std::move(o));
-    for (size_t i = 0; i < cell.objects.size(); ++i) cell.objects[i].index = static_cast<int>(i) + 1;
+    for (size_t i = 0; i < cell.objects.size(); ++i)
+      cell.objects[i].index = static_cast<int>(i) + 1;
     cell.floor_z = -20;
     for (double j1 : {0.0, 10.0}) {
       ProgramPoint p;
@@ -95,7 +98,8 @@ TEST(Settler, WatchFindsAPartMovedBeyondTheThresholds) {
   Bench b({box("block", 40, 40, 20, at(0, -400, 30), false)});
   Settler s(*b.motion, 2, 5);
   int k = 0;
-  for (; s.pose(1).translation().z() > 30 - 2.5; ++k) ASSERT_TRUE(s.step(k * kStep, (k + 1) * kStep));
+  for (; s.pose(1).translation().z() > 30 - 2.5; ++k)
+    ASSERT_TRUE(s.step(k * kStep, (k + 1) * kStep));
   EXPECT_TRUE(s.outcome().disturbances.empty());  // the step does not judge ...
   s.watch(k * kStep);                             // ... the watch does
   const Outcome o = s.outcome();
