@@ -1,6 +1,7 @@
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(robot)
+add_subdirectory(devices)
 add_subdirectory(cell)
 add_subdirectory(path)
 add_subdirectory(io)

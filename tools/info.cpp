@@ -1,9 +1,11 @@
 // olp info: what a cell holds.
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -32,6 +34,25 @@ nlohmann::json poseObj(const Pose& X) {
   const XyzRzyx p = xyzRzyxFromPose(X);
   return {{"x", p.x}, {"y", p.y}, {"z", p.z}, {"rz", p.r.rz}, {"ry", p.r.ry}, {"rx", p.r.rx}};
 }
+// The devices on each input and each output bit, in bit order: bit -> device names.
+struct Wiring {
+  std::map<int, std::vector<std::string>> inputs, outputs;
+};
+Wiring wiringOf(const Cell& c) {
+  Wiring w;
+  for (const Device& d : c.devices) {
+    if (d.in_bit) w.inputs[*d.in_bit].push_back(d.name);
+    if (d.out_bit) w.outputs[*d.out_bit].push_back(d.name);
+  }
+  return w;
+}
+std::string bitsText(const std::map<int, std::vector<std::string>>& bits) {
+  if (bits.empty()) return "none";
+  std::string out;
+  for (const auto& [bit, names] : bits)
+    out += fmt::format("{}{} {}", out.empty() ? "" : ", ", bit, fmt::join(names, " "));
+  return out;
+}
 }  // namespace
 
 Command addInfo(CLI::App& parent) {
@@ -41,7 +62,8 @@ Command addInfo(CLI::App& parent) {
   };
   auto o = std::make_shared<Opts>();
   CLI::App* app = parent.add_subcommand(
-      "info", "What a cell holds: robots, objects with their sizes and poses, cameras, lights, checks");
+      "info", "What a cell holds: robots, objects with their sizes and poses, devices and their wiring, "
+      "cameras, lights, checks");
   app->add_option("CELL", o->cell, "the workcell (.olp)")->required();
   app->add_flag("--json", o->json, "machine-readable output on standard output");
   return {app, [o]() {
@@ -64,6 +86,24 @@ Command addInfo(CLI::App& parent) {
                 oj["friction"] = ob.physics.frictionOrDefault();
                 j["objects"].push_back(oj);
               }
+              j["devices"] = nlohmann::json::array();
+              for (const Device& d : c.devices)
+                j["devices"].push_back(
+                    {{"index", d.index},
+                     {"name", d.name},
+                     {"type", d.kindName()},
+                     {"fields", deviceFieldsText(d)},
+                     {"description", describeDevice(d)},
+                     {"pose", poseObj(d.X_SD)},
+                     {"in", d.in_bit ? nlohmann::json(*d.in_bit) : nlohmann::json()},
+                     {"out", d.out_bit ? nlohmann::json(*d.out_bit) : nlohmann::json()}});
+              const Wiring w = wiringOf(c);
+              auto bitsJson = [](const std::map<int, std::vector<std::string>>& bits) {
+                nlohmann::json b = nlohmann::json::object();
+                for (const auto& [bit, names] : bits) b[std::to_string(bit)] = names;
+                return b;
+              };
+              j["wiring"] = {{"inputs", bitsJson(w.inputs)}, {"outputs", bitsJson(w.outputs)}};
               j["floor"] = c.floor_z ? nlohmann::json(*c.floor_z) : nlohmann::json("off");
               j["cameras"] = static_cast<int>(c.cameras.size());
               j["lights"] = static_cast<int>(c.lights.size());
@@ -89,6 +129,14 @@ Command addInfo(CLI::App& parent) {
                          ob.physics.fixed ? "fixed" : "free", ob.shape.describe(), poseText(ob.X_SO),
                          mass ? fmt::format("{:.4g} kg", *mass) : std::string("-"),
                          formatNumber(ob.physics.frictionOrDefault()));
+            }
+            if (!c.devices.empty()) {
+              fmt::print("devices: {}\n", c.devices.size());
+              for (const Device& d : c.devices)
+                fmt::print("  {} {:<9} {:<12} {}  {}\n", d.index, d.kindName(), d.name,
+                           poseText(d.X_SD), describeDevice(d));
+              const Wiring w = wiringOf(c);
+              fmt::print("wiring: inputs {}; outputs {}\n", bitsText(w.inputs), bitsText(w.outputs));
             }
             fmt::print("floor: {}\n", c.floor_z ? formatNumber(*c.floor_z) : std::string("off"));
             fmt::print("cameras: {}  lights: {}  materials: {}\n", c.cameras.size(), c.lights.size(),

@@ -1,3 +1,3 @@
 olp_library(olp_cell olp::cell
   SOURCES cell.cpp
-  DEPS olp::robot olp::geometry)
+  DEPS olp::robot olp::geometry olp::devices)

@@ -26,4 +26,10 @@ const Object* Cell::findObject(const std::string& name) const {
   return nullptr;
 }
 
+const Device* Cell::findDevice(const std::string& name) const {
+  for (const Device& d : devices)
+    if (d.name == name) return &d;
+  return nullptr;
+}
+
 }  // namespace olp

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/core/pose.hpp"
+#include "engine/devices/device.hpp"
 #include "engine/geometry/shape.hpp"
 #include "engine/robot/robot_model.hpp"
 
@@ -108,11 +109,14 @@ struct Cell {
   std::vector<RobotInstance> robots;   ///< in index order 1..n
   std::vector<DrawAttributes> robot_draw;  ///< ROBOT ATTRIBUTES, by part number - 1
   std::vector<Object> objects;         ///< in index order 1..n
+  std::vector<Device> devices;         ///< DEVICES, in index order 1..n (docs/devices.md)
   std::optional<double> floor_z = 0.0; ///< FLOOR: height in {S}; empty = off
   CheckSettings checks;
 
   /// The object named `name`, or nullptr.
   const Object* findObject(const std::string& name) const;
+  /// The device named `name`, or nullptr.
+  const Device* findDevice(const std::string& name) const;
 };
 
 }  // namespace olp

@@ -31,7 +31,8 @@ const std::vector<std::string_view> kSections = {
     "CAMERA",          "LIGHT",           "MATERIALS",         "BGCOLOR",
     "ROBOT MODELS",    "ROBOT GEOMETRY",  "OBJECT GEOMETRY",   "ROBOT POSITIONS",
     "OBJECT POSITIONS", "ROBOT ATTRIBUTES", "OBJECT ATTRIBUTES", "OBJECT NAMES",
-    "OBJECT PHYSICS",  "FLOOR",           "CHECKS"};
+    "OBJECT PHYSICS",  "FLOOR",           "CHECKS",            "DEVICES",
+    "DEVICE POSITIONS"};
 
 std::string plural(size_t n, std::string_view word) {
   return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
@@ -133,6 +134,10 @@ class CellReader {
                s.name == "OBJECT ATTRIBUTES" || s.name == "OBJECT NAMES" ||
                s.name == "OBJECT PHYSICS")
         later.push_back(&s);
+      else if (s.name == "DEVICES")
+        devices_section_ = &s;
+      else if (s.name == "DEVICE POSITIONS")
+        device_positions_section_ = &s;
       else
         unknown(s);
     }
@@ -155,6 +160,9 @@ class CellReader {
         readObjectPhysics(*s);
     }
     defaultNames();
+    // Devices name objects (a feeder's part) and must not take their names: read after them.
+    if (devices_section_) readDevices(*devices_section_);
+    if (device_positions_section_) readDevicePositions(*device_positions_section_);
     std::sort(cell_.cameras.begin(), cell_.cameras.end(),
               [](const Camera& a, const Camera& b) { return a.index < b.index; });
     std::sort(cell_.lights.begin(), cell_.lights.end(),
@@ -559,6 +567,195 @@ class CellReader {
     }
   }
 
+  // ---- DEVICES, DEVICE POSITIONS (docs/devices.md) ----
+
+  static std::string_view deviceLayout(DeviceKind k) {
+    switch (k) {
+      case DeviceKind::Conveyor: return "n conveyor NAME LENGTH WIDTH HEIGHT SPEED [run out N]";
+      case DeviceKind::Feeder: return "n feeder NAME OBJECT every SECONDS|on out N [count K]";
+      case DeviceKind::Photoeye: return "n photoeye NAME X1 Y1 Z1 X2 Y2 Z2 [in N]";
+      case DeviceKind::Presence: return "n presence NAME box LX LY LZ [in N]";
+      case DeviceKind::Turntable: return "n turntable NAME RADIUS HEIGHT DEGREES SECONDS [out N]";
+      case DeviceKind::Stop: return "n stop NAME box LX LY LZ";
+    }
+    return "";
+  }
+
+  // The fields of a kind's record before its keywords (n TYPE NAME included).
+  static size_t deviceFixedFields(DeviceKind k) {
+    switch (k) {
+      case DeviceKind::Conveyor: return 7;
+      case DeviceKind::Feeder: return 4;
+      case DeviceKind::Photoeye: return 9;
+      case DeviceKind::Presence: return 7;
+      case DeviceKind::Turntable: return 7;
+      case DeviceKind::Stop: return 7;
+    }
+    return 0;
+  }
+
+  static Vec3 boxFields(const Record& r) {
+    if (r[3] != "box") r.fail(fmt::format("{}: expected 'box', got '{}'", r[1], clipped(r[3])));
+    const double lx = r.shapeSize(4, "LX"), ly = r.shapeSize(5, "LY"), lz = r.shapeSize(6, "LZ");
+    return Vec3(lx, ly, lz);
+  }
+
+  // The keywords after a device's fixed fields: its wiring, and a feeder's trigger and count.
+  void deviceKeywords(const Record& r, size_t first, Device& d) {
+    const DeviceKind k = d.kind();
+    const bool takes_in = k == DeviceKind::Photoeye || k == DeviceKind::Presence;
+    const bool takes_out =
+        k == DeviceKind::Conveyor || k == DeviceKind::Feeder || k == DeviceKind::Turntable;
+    const bool feeder = k == DeviceKind::Feeder;
+    const std::string expected =
+        takes_in ? "in N"
+        : feeder ? "every SECONDS, on out N or count K"
+        : k == DeviceKind::Conveyor ? "run out N"
+        : k == DeviceKind::Turntable ? "out N"
+                                     : "nothing";
+    std::set<std::string> given;
+    for (size_t i = first; i < r.size();) {
+      std::string key = r[i];
+      // `run out N` and `on out N` are `out N` in other words.
+      if ((key == "run" || key == "on") && takes_out && i + 1 < r.size() && r[i + 1] == "out")
+        ++i, key = "out";
+      const bool known = (key == "in" && takes_in) || (key == "out" && takes_out) ||
+                         ((key == "every" || key == "count") && feeder);
+      if (!known)
+        r.fail(fmt::format("{}: expected {} after its {} fields, got '{}'", d.kindName(), expected,
+                           first, clipped(r[i])));
+      if (!given.insert(key).second) r.fail(fmt::format("{}: duplicate '{}'", d.kindName(), key));
+      if (i + 1 >= r.size()) r.fail(fmt::format("{}: expected a value after it", key));
+      const size_t v = i + 1;
+      if (key == "in") {
+        d.in_bit = static_cast<int>(r.integer(v, "input bit", 0, kDeviceBits - 1));
+      } else if (key == "out") {
+        d.out_bit = static_cast<int>(r.integer(v, "output bit", 0, kDeviceBits - 1));
+      } else if (key == "every") {
+        std::get<Feeder>(d.spec).every = r.inRange(v, "every", ranges::kFeedPeriod);
+      } else {
+        std::get<Feeder>(d.spec).count = r.integer(v, "count", 1, ranges::kMaxFeedCount);
+      }
+      i = v + 1;
+    }
+    if (feeder) {
+      const Feeder& f = std::get<Feeder>(d.spec);
+      if (f.every && d.out_bit)
+        r.fail("feeder: every SECONDS and on out N are two triggers; give one");
+      if (!f.every && !d.out_bit) r.fail("feeder: expected every SECONDS or on out N");
+    }
+  }
+
+  void readDevices(const Section& s) {
+    std::map<long, Device> devices;
+    std::map<long, int> lines;
+    std::map<std::string, int> names;  // name -> line
+    std::map<int, std::pair<long, int>> inputs;  // bit -> device, line
+    for (const Record& r : s.records) {
+      if (r.size() < 3)
+        r.fail(fmt::format("expected a device, n TYPE NAME fields... (TYPE conveyor, feeder, "
+                           "photoeye, presence, turntable or stop), got {}",
+                           plural(r.size(), "field")));
+      const long n = indexField(r, 0, "device number");
+      if (auto it = lines.find(n); it != lines.end())
+        r.fail(fmt::format("duplicate device {} (first on line {})", n, it->second));
+      const std::optional<DeviceKind> kind = valueIn(kDeviceKindNames, r[1]);
+      if (!kind)
+        r.fail(fmt::format(
+            "expected conveyor, feeder, photoeye, presence, turntable or stop, got '{}'",
+            clipped(r[1])));
+      const size_t fixed = deviceFixedFields(*kind);
+      if (r.size() < fixed)
+        r.fail(fmt::format("expected at least {} fields ({}), got {}", fixed, deviceLayout(*kind),
+                           r.size()));
+      Device d;
+      d.index = static_cast<int>(std::min<long>(n, INT_MAX));
+      d.name = r[2];
+      if (const std::string why = objectNameProblem(d.name); !why.empty()) r.fail(why);
+      if (auto it = names.find(d.name); it != names.end())
+        r.fail(fmt::format("duplicate device name '{}' (first on line {})", d.name, it->second));
+      if (const Object* o = cell_.findObject(d.name))
+        r.fail(fmt::format("name '{}' is object {}'s; a device needs a name of its own", d.name,
+                           o->index));
+      switch (*kind) {
+        case DeviceKind::Conveyor: {
+          Conveyor c;
+          c.length = r.shapeSize(3, "LENGTH");
+          c.width = r.shapeSize(4, "WIDTH");
+          c.height = r.shapeSize(5, "HEIGHT");
+          c.speed = r.inRange(6, "SPEED", ranges::kBeltSpeed);
+          d.spec = c;
+          break;
+        }
+        case DeviceKind::Feeder: {
+          const Object* o = cell_.findObject(r[3]);
+          if (!o) r.fail(fmt::format("feeder: no object is named '{}'", clipped(r[3])));
+          if (o->physics.fixed)
+            r.fail(fmt::format("feeder: object '{}' is fixed; a feeder copies a free part", o->name));
+          d.spec = Feeder{o->name, std::nullopt, 0};
+          break;
+        }
+        case DeviceKind::Photoeye: {
+          Photoeye p;
+          p.p1_D = Vec3(r.bounded(3, "X1"), r.bounded(4, "Y1"), r.bounded(5, "Z1"));
+          p.p2_D = Vec3(r.bounded(6, "X2"), r.bounded(7, "Y2"), r.bounded(8, "Z2"));
+          if ((p.p2_D - p.p1_D).norm() < 1e-6)
+            r.fail("photoeye: the beam's two points are one point");
+          d.spec = p;
+          break;
+        }
+        case DeviceKind::Presence:
+          d.spec = Presence{boxFields(r)};
+          break;
+        case DeviceKind::Turntable: {
+          Turntable t;
+          t.radius = r.shapeSize(3, "RADIUS");
+          t.height = r.shapeSize(4, "HEIGHT");
+          t.degrees = r.inRange(5, "DEGREES", ranges::kTurnAngle);
+          if (t.degrees == 0) r.fail("DEGREES: a turntable must turn; got 0");
+          t.seconds = r.inRange(6, "SECONDS", ranges::kTurnTime);
+          d.spec = t;
+          break;
+        }
+        case DeviceKind::Stop:
+          d.spec = EndStop{boxFields(r)};
+          break;
+      }
+      deviceKeywords(r, fixed, d);
+      if (d.in_bit) {
+        auto [it, fresh] = inputs.emplace(*d.in_bit, std::make_pair(n, r.line));
+        if (!fresh)
+          r.fail(fmt::format("input bit {} is already device {}'s (line {}); one device sets a bit",
+                             *d.in_bit, it->second.first, it->second.second));
+      }
+      names[d.name] = r.line;
+      lines[n] = r.line;
+      devices.emplace(n, std::move(d));
+    }
+    long expected = 1;
+    for (auto& [n, d] : devices) {
+      if (n != expected)
+        f_.fail(s.line, fmt::format("DEVICES: device {} is missing (devices are numbered 1..{} "
+                                    "without gaps)",
+                                    expected, devices.rbegin()->first));
+      cell_.devices.push_back(std::move(d));
+      ++expected;
+    }
+  }
+
+  void readDevicePositions(const Section& s) {
+    Seen<long> seen;
+    for (const Record& r : s.records) {
+      r.expectFields(7, "n x y z rz ry rx");
+      const long n = indexField(r, 0, "device number");
+      if (n > static_cast<long>(cell_.devices.size()))
+        r.fail(fmt::format("device {} is not in DEVICES (devices: {})", n,
+                           range(cell_.devices.size())));
+      seen.add(r, n, fmt::format("device {}", n));
+      cell_.devices[static_cast<size_t>(n - 1)].X_SD = readPose(r, 1);
+    }
+  }
+
   // ---- FLOOR, CHECKS ----
 
   void readFloor(const Section& s) {
@@ -626,6 +823,8 @@ class CellReader {
   std::map<long, int> object_lines_;
   int object_section_line_ = 0;
   std::map<std::string, std::pair<int, int>> names_;  ///< name -> object, line
+  const Section* devices_section_ = nullptr;
+  const Section* device_positions_section_ = nullptr;
 };
 
 // ---- writing ----
@@ -687,6 +886,7 @@ class CellWriter {
     writeObjectAttributes();
     writeObjectNames();
     writeObjectPhysics();
+    writeDevices();
     section("FLOOR");
     line(cell_.floor_z ? num(*cell_.floor_z) : "off");
     writeChecks();
@@ -837,6 +1037,21 @@ class CellWriter {
     if (records.empty()) return;
     section("OBJECT PHYSICS");
     for (const std::string& r : records) line(r);
+  }
+
+  void writeDevices() {
+    if (cell_.devices.empty()) return;
+    section("DEVICES");
+    for (size_t i = 0; i < cell_.devices.size(); ++i) {
+      const Device& d = cell_.devices[i];
+      if (!validObjectName(d.name))
+        throw std::invalid_argument(fmt::format("writeCell: {}", objectNameProblem(d.name)));
+      if (const auto* f = std::get_if<Feeder>(&d.spec)) (void)word(f->object, "feeder object");
+      line(fmt::format("{} {} {} {}", i + 1, d.kindName(), d.name, deviceFieldsText(d)));
+    }
+    section("DEVICE POSITIONS");
+    for (size_t i = 0; i < cell_.devices.size(); ++i)
+      line(fmt::format("{} {}", i + 1, poseText(cell_.devices[i].X_SD)));
   }
 
   void writeChecks() {
