@@ -2,3 +2,7 @@
 olp_library(olp_devices olp::devices
   SOURCES device.cpp
   DEPS olp::core)
+# The devices on the program's clock, above the cell and its geometry.
+olp_library(olp_device_clock olp::device_clock
+  SOURCES clock.cpp
+  DEPS olp::cell olp::geometry)

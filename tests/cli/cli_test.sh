@@ -130,10 +130,75 @@ want = {
     "floor": -20.0, "cameras": 2, "lights": 2,
     "checks": {"clearance": 5.0, "tolerance": 0.1, "grasp_tolerance": 1.0, "settle": [2.0, 5.0],
                "tip": 20.0, "physics": True, "allow": [["block_*", "table"]]},
+    "devices": [], "wiring": {"inputs": {}, "outputs": {}},
 }
 got = rounded(json.load(open(sys.argv[2])))
 assert got == want, json.dumps(got, sort_keys=True)
 PY
+    ;;
+  info_devices)
+    # The cell of docs/devices.md: each device with its pose and what it does, the wiring by
+    # bit, in the text and in the JSON.
+    cat "$cell" - >"$tmp/d.olp" <<'OLP'
+OBJECT GEOMETRY
+5 box 40 40 30
+OBJECT NAMES
+5 box_1
+DEVICES
+1 conveyor belt 500 120 60 100 run out 1
+2 feeder supply box_1 every 4 count 18
+3 photoeye eye 130 230 80 130 370 80 in 1
+DEVICE POSITIONS
+1 -100 300 0 0 0 0
+2 -330 300 60 0 0 0
+OLP
+    # The pick-place cell has its own OBJECT GEOMETRY and OBJECT NAMES: merge the two.
+    python3 - "$tmp/d.olp" <<'PY'
+import sys
+text = open(sys.argv[1]).read()
+extra = text[text.rindex("OBJECT GEOMETRY\n5 box"):]
+text = text[: -len(extra)]
+geometry, rest = extra.split("OBJECT NAMES\n")
+names, devices = rest.split("DEVICES\n")
+text = text.replace("OBJECT GEOMETRY\n", geometry, 1).replace("OBJECT NAMES\n", "OBJECT NAMES\n" + names, 1)
+open(sys.argv[1], "w").write(text + "DEVICES\n" + devices)
+PY
+    run info "$tmp/d.olp"
+    [ "$rc" -eq 0 ] || fail "exit $rc: $err"
+    grep -qx '  5 box_1        free  box 40 40 30 .*' <<<"$out" || fail "info, the feeder's object: $out"
+    [ "$(grep -A4 '^devices:' <<<"$out")" = "devices: 3
+  1 conveyor  belt         x -100.0 y 300.0 z 0.0  rz 0.0 ry 0.0 rx 0.0  belt 500 x 120 x 60 mm at 100 mm/s along x, runs while output bit 1 is on
+  2 feeder    supply       x -330.0 y 300.0 z 60.0  rz 0.0 ry 0.0 rx 0.0  copies box_1 (named box_1#1, box_1#2, ...) every 4 s, at most 18
+  3 photoeye  eye          x 0.0 y 0.0 z 0.0  rz 0.0 ry 0.0 rx 0.0  beam (130 230 80) to (130 370 80), sets input bit 1
+wiring: inputs 1 eye; outputs 1 belt" ] || fail "info, devices: $out"
+    run info "$tmp/d.olp" --json
+    [ "$rc" -eq 0 ] || fail "--json: exit $rc: $err"
+    printf '%s' "$out" >"$tmp/info.json"
+    python3 - "$tmp/info.json" <<'PY' || fail "info --json, devices: $out"
+import json, sys
+got = json.load(open(sys.argv[1]))
+def pose(x, y, z): return {"x": x, "y": y, "z": z, "rz": 0.0, "ry": 0.0, "rx": 0.0}
+want = [
+    {"index": 1, "name": "belt", "type": "conveyor", "fields": "500 120 60 100 run out 1",
+     "description": "belt 500 x 120 x 60 mm at 100 mm/s along x, runs while output bit 1 is on",
+     "pose": pose(-100.0, 300.0, 0.0), "in": None, "out": 1},
+    {"index": 2, "name": "supply", "type": "feeder", "fields": "box_1 every 4 count 18",
+     "description": "copies box_1 (named box_1#1, box_1#2, ...) every 4 s, at most 18",
+     "pose": pose(-330.0, 300.0, 60.0), "in": None, "out": None},
+    {"index": 3, "name": "eye", "type": "photoeye", "fields": "130 230 80 130 370 80 in 1",
+     "description": "beam (130 230 80) to (130 370 80), sets input bit 1",
+     "pose": pose(0.0, 0.0, 0.0), "in": 1, "out": None},
+]
+assert got["devices"] == want, json.dumps(got["devices"], indent=1)
+assert got["wiring"] == {"inputs": {"1": ["eye"]}, "outputs": {"1": ["belt"]}}, got["wiring"]
+PY
+    # A bad device is an input error at its line.
+    { cat "$cell"; printf 'DEVICES\n1 conveyor belt 500 120 60 0\n'; } >"$tmp/bad.olp"
+    run info "$tmp/bad.olp"
+    [ "$rc" -eq 2 ] || fail "bad device: exit $rc, expected 2"
+    line=$(wc -l <"$tmp/bad.olp")
+    [ "$err" = "olp: $tmp/bad.olp:$line: DEVICES: SPEED: expected a value in 0.001..2000 mm/s, got 0" ] \
+      || fail "bad device: $err"
     ;;
   path_csv)
     run path "$cell" "$prog" --csv "$tmp/frames.csv" --fps 10
