@@ -371,12 +371,12 @@ std::vector<BitSpan> DeviceClock::inputSpans(int bit) const {
     const double end = std::min(p.t_out, t_);
     std::vector<std::pair<double, double>> knots = p.travel;
     if (knots.back().first < end) knots.push_back({end, knots.back().second});
-    std::optional<double> on;
+    double on = kInf;  // when the sensor began to see it; kInf: it does not now
     auto at = [&](double t, bool in) {
-      if (in && !on) on = t;
-      if (!in && on) {
-        spans.push_back({*on, t});
-        on.reset();
+      if (in && on == kInf) on = t;
+      if (!in && on != kInf) {
+        spans.push_back({on, t});
+        on = kInf;
       }
     };
     at(knots.front().first, knots.front().second >= hit.first && knots.front().second <= hit.second);
@@ -389,7 +389,7 @@ std::vector<BitSpan> DeviceClock::inputSpans(int bit) const {
       if (s0 < hit.first && s1 >= hit.first) at(time(hit.first), true);
       if (s0 <= hit.second && s1 > hit.second) at(time(hit.second), false);
     }
-    if (on) spans.push_back({*on, end < t_ ? end : kInf});
+    if (on != kInf) spans.push_back({on, end < t_ ? end : kInf});
   }
   // Merged, in time order.
   std::sort(spans.begin(), spans.end(), [](const BitSpan& a, const BitSpan& b) { return a.on < b.on; });

@@ -10,8 +10,8 @@
 #include "engine/io/olp_file.hpp"
 #include "robots/robots.hpp"
 
-namespace olp {
-namespace {
+// A namespace of its own: the tests are compiled in batches (a unity build).
+namespace olp::clock_test {
 
 // The belt of docs/devices.md: x from -350 to 150 at y = 300, its top at 60 mm, 100 mm/s
 // while output bit 1 is on. Boxes 40 x 40 x 30 fed at x = -330 every 4 s of belt time.
@@ -189,5 +189,4 @@ TEST(DeviceClock, AFeederOnItsBitAndItsCount) {
   EXPECT_DOUBLE_EQ(xAt(clock, "box_1#2", 4), -330);
 }
 
-}  // namespace
-}  // namespace olp
+}  // namespace olp::clock_test

@@ -13,8 +13,8 @@
 #include "geometry/temp_dir.hpp"
 #include "robots/robots.hpp"
 
-namespace olp {
-namespace {
+// A namespace of its own: the tests are compiled in batches (a unity build).
+namespace olp::device_test {
 
 using test::inputErrorOf;
 
@@ -196,102 +196,102 @@ TEST(Devices, Described) {
 }
 
 TEST(Devices, RecordErrors) {
-  // The kCell's DEVICES header is on line 15, so its first record is on line 16.
+  // The kCell's DEVICES header is on line 14, so its first record is on line 15.
   EXPECT_EQ(errorOf("1 conveyor\n"),
-            "cell.olp:16: DEVICES: expected a device, n TYPE NAME fields... (TYPE conveyor, "
+            "cell.olp:15: DEVICES: expected a device, n TYPE NAME fields... (TYPE conveyor, "
             "feeder, photoeye, presence, turntable or stop), got 2 fields");
   EXPECT_EQ(errorOf("0 stop s box 1 1 1\n"),
-            "cell.olp:16: DEVICES: device number must be at least 1, got 0");
+            "cell.olp:15: DEVICES: device number must be at least 1, got 0");
   EXPECT_EQ(errorOf("1 belt b 500 120 60 100\n"),
-            "cell.olp:16: DEVICES: expected conveyor, feeder, photoeye, presence, turntable or "
+            "cell.olp:15: DEVICES: expected conveyor, feeder, photoeye, presence, turntable or "
             "stop, got 'belt'");
   EXPECT_EQ(errorOf("1 conveyor b 500 120 60\n"),
-            "cell.olp:16: DEVICES: expected at least 7 fields (n conveyor NAME LENGTH WIDTH "
+            "cell.olp:15: DEVICES: expected at least 7 fields (n conveyor NAME LENGTH WIDTH "
             "HEIGHT SPEED [run out N]), got 6");
   EXPECT_EQ(errorOf("1 stop s box 1 1 1\n1 stop t box 1 1 1\n"),
-            "cell.olp:17: DEVICES: duplicate device 1 (first on line 16)");
+            "cell.olp:16: DEVICES: duplicate device 1 (first on line 15)");
   EXPECT_EQ(errorOf("1 stop s box 1 1 1\n3 stop t box 1 1 1\n"),
-            "cell.olp:15: DEVICES: device 2 is missing (devices are numbered 1..3 without gaps)");
+            "cell.olp:14: DEVICES: device 2 is missing (devices are numbered 1..3 without gaps)");
 }
 
 TEST(Devices, NameErrors) {
   EXPECT_EQ(errorOf("1 stop s.1 box 1 1 1\n"),
-            "cell.olp:16: DEVICES: name 's.1' may hold only letters, digits, '_' and '-'");
+            "cell.olp:15: DEVICES: name 's.1' may hold only letters, digits, '_' and '-'");
   EXPECT_EQ(errorOf("1 stop floor box 1 1 1\n"),
-            "cell.olp:16: DEVICES: the name 'floor' is the floor plane's");
+            "cell.olp:15: DEVICES: the name 'floor' is the floor plane's");
   EXPECT_EQ(errorOf("1 stop s box 1 1 1\n2 stop s box 1 1 1\n"),
-            "cell.olp:17: DEVICES: duplicate device name 's' (first on line 16)");
+            "cell.olp:16: DEVICES: duplicate device name 's' (first on line 15)");
   EXPECT_EQ(errorOf("1 stop table box 1 1 1\n"),
-            "cell.olp:16: DEVICES: name 'table' is object 1's; a device needs a name of its own");
+            "cell.olp:15: DEVICES: name 'table' is object 1's; a device needs a name of its own");
 }
 
 TEST(Devices, FieldErrors) {
   EXPECT_EQ(errorOf("1 conveyor b 0 120 60 100\n"),
-            "cell.olp:16: DEVICES: LENGTH must be positive, got 0");
+            "cell.olp:15: DEVICES: LENGTH must be positive, got 0");
   EXPECT_EQ(errorOf("1 conveyor b 500 120 3000 100\n"),
-            "cell.olp:16: DEVICES: HEIGHT: expected a value in 0..2000 mm, got 3000");
+            "cell.olp:15: DEVICES: HEIGHT: expected a value in 0..2000 mm, got 3000");
   EXPECT_EQ(errorOf("1 conveyor b 500 120 60 fast\n"),
-            "cell.olp:16: DEVICES: SPEED: expected a number, got 'fast'");
+            "cell.olp:15: DEVICES: SPEED: expected a number, got 'fast'");
   EXPECT_EQ(errorOf("1 conveyor b 500 120 60 -100\n"),
-            "cell.olp:16: DEVICES: SPEED: expected a value in 0.001..2000 mm/s, got -100");
+            "cell.olp:15: DEVICES: SPEED: expected a value in 0.001..2000 mm/s, got -100");
   EXPECT_EQ(errorOf("1 photoeye e 0 0 0 0 0 nan\n"),
-            "cell.olp:16: DEVICES: Z2: expected a number, got 'nan'");
+            "cell.olp:15: DEVICES: Z2: expected a number, got 'nan'");
   EXPECT_EQ(errorOf("1 photoeye e 1 2 3 1 2 3\n"),
-            "cell.olp:16: DEVICES: photoeye: the beam's two points are one point");
+            "cell.olp:15: DEVICES: photoeye: the beam's two points are one point");
   EXPECT_EQ(errorOf("1 photoeye e 0 0 0 2e6 0 0\n"),
-            "cell.olp:16: DEVICES: X2: expected a value within -1e6..1e6, got 2e6");
+            "cell.olp:15: DEVICES: X2: expected a value within -1e6..1e6, got 2e6");
   EXPECT_EQ(errorOf("1 presence p cube 1 1 1\n"),
-            "cell.olp:16: DEVICES: presence: expected 'box', got 'cube'");
-  EXPECT_EQ(errorOf("1 stop s box 1 -1 1\n"), "cell.olp:16: DEVICES: LY must be positive, got -1");
+            "cell.olp:15: DEVICES: presence: expected 'box', got 'cube'");
+  EXPECT_EQ(errorOf("1 stop s box 1 -1 1\n"), "cell.olp:15: DEVICES: LY must be positive, got -1");
   EXPECT_EQ(errorOf("1 turntable t 100 20 0 1\n"),
-            "cell.olp:16: DEVICES: DEGREES: a turntable must turn; got 0");
+            "cell.olp:15: DEVICES: DEGREES: a turntable must turn; got 0");
   EXPECT_EQ(errorOf("1 turntable t 100 20 720 1\n"),
-            "cell.olp:16: DEVICES: DEGREES: expected a value in -360..360 deg, got 720");
+            "cell.olp:15: DEVICES: DEGREES: expected a value in -360..360 deg, got 720");
   EXPECT_EQ(errorOf("1 turntable t 100 20 90 0\n"),
-            "cell.olp:16: DEVICES: SECONDS: expected a value in 0.001..600 s, got 0");
+            "cell.olp:15: DEVICES: SECONDS: expected a value in 0.001..600 s, got 0");
 }
 
 TEST(Devices, FeederErrors) {
   EXPECT_EQ(errorOf("1 feeder f box_2 every 4\n"),
-            "cell.olp:16: DEVICES: feeder: no object is named 'box_2'");
+            "cell.olp:15: DEVICES: feeder: no object is named 'box_2'");
   EXPECT_EQ(errorOf("1 feeder f table every 4\n"),
-            "cell.olp:16: DEVICES: feeder: object 'table' is fixed; a feeder copies a free part");
+            "cell.olp:15: DEVICES: feeder: object 'table' is fixed; a feeder copies a free part");
   EXPECT_EQ(errorOf("1 feeder f box_1\n"),
-            "cell.olp:16: DEVICES: feeder: expected every SECONDS or on out N");
+            "cell.olp:15: DEVICES: feeder: expected every SECONDS or on out N");
   EXPECT_EQ(errorOf("1 feeder f box_1 every 4 on out 1\n"),
-            "cell.olp:16: DEVICES: feeder: every SECONDS and on out N are two triggers; give one");
+            "cell.olp:15: DEVICES: feeder: every SECONDS and on out N are two triggers; give one");
   EXPECT_EQ(errorOf("1 feeder f box_1 every 0.01\n"),
-            "cell.olp:16: DEVICES: every: expected a value in 0.1..3600 s, got 0.01");
+            "cell.olp:15: DEVICES: every: expected a value in 0.1..3600 s, got 0.01");
   EXPECT_EQ(errorOf("1 feeder f box_1 every 4 count 0\n"),
-            "cell.olp:16: DEVICES: count 0 out of range 1..10000");
+            "cell.olp:15: DEVICES: count 0 out of range 1..10000");
   EXPECT_EQ(errorOf("1 feeder f box_1 every 4 count 2.5\n"),
-            "cell.olp:16: DEVICES: count: expected an integer, got '2.5'");
+            "cell.olp:15: DEVICES: count: expected an integer, got '2.5'");
   EXPECT_EQ(errorOf("1 feeder f box_1 every 4 every 5\n"),
-            "cell.olp:16: DEVICES: feeder: duplicate 'every'");
+            "cell.olp:15: DEVICES: feeder: duplicate 'every'");
   EXPECT_EQ(errorOf("1 feeder f box_1 every\n"),
-            "cell.olp:16: DEVICES: every: expected a value after it");
+            "cell.olp:15: DEVICES: every: expected a value after it");
 }
 
 TEST(Devices, WiringErrors) {
   EXPECT_EQ(errorOf("1 photoeye e 0 0 0 0 100 0 in 8\n"),
-            "cell.olp:16: DEVICES: input bit 8 out of range 0..7");
+            "cell.olp:15: DEVICES: input bit 8 out of range 0..7");
   EXPECT_EQ(errorOf("1 conveyor b 500 120 60 100 run out -1\n"),
-            "cell.olp:16: DEVICES: output bit -1 out of range 0..7");
+            "cell.olp:15: DEVICES: output bit -1 out of range 0..7");
   EXPECT_EQ(errorOf("1 conveyor b 500 120 60 100 in 1\n"),
-            "cell.olp:16: DEVICES: conveyor: expected run out N after its 7 fields, got 'in'");
+            "cell.olp:15: DEVICES: conveyor: expected run out N after its 7 fields, got 'in'");
   EXPECT_EQ(errorOf("1 conveyor b 500 120 60 100 run 1\n"),
-            "cell.olp:16: DEVICES: conveyor: expected run out N after its 7 fields, got 'run'");
+            "cell.olp:15: DEVICES: conveyor: expected run out N after its 7 fields, got 'run'");
   EXPECT_EQ(errorOf("1 photoeye e 0 0 0 0 100 0 out 1\n"),
-            "cell.olp:16: DEVICES: photoeye: expected in N after its 9 fields, got 'out'");
+            "cell.olp:15: DEVICES: photoeye: expected in N after its 9 fields, got 'out'");
   EXPECT_EQ(errorOf("1 stop s box 1 1 1 in 1\n"),
-            "cell.olp:16: DEVICES: stop: expected nothing after its 7 fields, got 'in'");
+            "cell.olp:15: DEVICES: stop: expected nothing after its 7 fields, got 'in'");
   EXPECT_EQ(errorOf("1 turntable t 100 20 90 1 out 1 out 2\n"),
-            "cell.olp:16: DEVICES: turntable: duplicate 'out'");
+            "cell.olp:15: DEVICES: turntable: duplicate 'out'");
   EXPECT_EQ(errorOf("1 photoeye e 0 0 0 0 100 0 in\n"),
-            "cell.olp:16: DEVICES: in: expected a value after it");
+            "cell.olp:15: DEVICES: in: expected a value after it");
   // One device sets an input bit; many may follow one output bit.
   EXPECT_EQ(errorOf("1 photoeye e 0 0 0 0 100 0 in 1\n2 presence p box 1 1 1 in 1\n"),
-            "cell.olp:17: DEVICES: input bit 1 is already device 1's (line 16); one device sets a "
+            "cell.olp:16: DEVICES: input bit 1 is already device 1's (line 15); one device sets a "
             "bit");
   EXPECT_NO_THROW(parse(withDevices("1 conveyor b 500 120 60 100 run out 1\n"
                                     "2 feeder f box_1 on out 1\n")));
@@ -300,25 +300,24 @@ TEST(Devices, WiringErrors) {
 TEST(Devices, PositionErrors) {
   const std::string cell = kCell;
   const std::string head = cell.substr(0, cell.find("DEVICE POSITIONS\n")) + "DEVICE POSITIONS\n";
-  // DEVICE POSITIONS is on line 23 of kCell.
+  // DEVICE POSITIONS is on line 22 of kCell.
   auto error = [&](const std::string& records) {
     return inputErrorOf([&] { (void)parse(head + records); });
   };
   EXPECT_EQ(error("1 0 0 0 0 0\n"),
-            "cell.olp:24: DEVICE POSITIONS: expected 7 fields (n x y z rz ry rx), got 6");
+            "cell.olp:23: DEVICE POSITIONS: expected 7 fields (n x y z rz ry rx), got 6");
   EXPECT_EQ(error("8 0 0 0 0 0 0\n"),
-            "cell.olp:24: DEVICE POSITIONS: device 8 is not in DEVICES (devices: 1..7)");
+            "cell.olp:23: DEVICE POSITIONS: device 8 is not in DEVICES (devices: 1..7)");
   EXPECT_EQ(error("1 0 0 0 0 0 0\n1 0 0 0 0 0 0\n"),
-            "cell.olp:25: DEVICE POSITIONS: duplicate device 1 (first on line 24)");
-  EXPECT_EQ(error("1 0 0 0 x 0 0\n"), "cell.olp:24: DEVICE POSITIONS: rz: expected a number, got 'x'");
+            "cell.olp:24: DEVICE POSITIONS: duplicate device 1 (first on line 23)");
+  EXPECT_EQ(error("1 0 0 0 x 0 0\n"), "cell.olp:23: DEVICE POSITIONS: rz: expected a number, got 'x'");
   // Without DEVICES, every record names a device that is not there.
   EXPECT_EQ(inputErrorOf([&] {
               (void)parse(cell.substr(0, cell.find("DEVICES\n")) + "DEVICE POSITIONS\n1 0 0 0 0 0 0\n");
             }),
-            "cell.olp:16: DEVICE POSITIONS: device 1 is not in DEVICES (devices: none)");
+            "cell.olp:15: DEVICE POSITIONS: device 1 is not in DEVICES (devices: none)");
   EXPECT_EQ(inputErrorOf([&] { (void)parse(cell + "DEVICES\n"); }),
-            "cell.olp:30: duplicate section DEVICES (first on line 15)");
+            "cell.olp:29: duplicate section DEVICES (first on line 14)");
 }
 
-}  // namespace
-}  // namespace olp
+}  // namespace olp::device_test
