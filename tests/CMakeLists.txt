@@ -21,9 +21,6 @@ set(OLP_TEST_SOURCES
 # engine/geometry and engine/io: meshes, the .olp and .pts files.
 list(APPEND OLP_TEST_SOURCES geometry/mesh_test.cpp io/olp_file_test.cpp io/pts_file_test.cpp)
 
-# engine/devices: the devices of a cell in the .olp, and on the program's clock.
-list(APPEND OLP_TEST_SOURCES devices/device_test.cpp devices/clock_test.cpp)
-
 # engine/collision: FCL distances (checked against Bullet), the closed-form box-box distance
 # (checked against FCL), the collision world.
 list(APPEND OLP_TEST_SOURCES collision/distance_test.cpp collision/world_test.cpp)
@@ -56,13 +53,18 @@ list(APPEND OLP_TEST_SOURCES scene/scene_test.cpp)
 # engine/studio: teaching by hand, without a server.
 list(APPEND OLP_TEST_SOURCES studio/studio_test.cpp studio/commands_test.cpp studio/server_test.cpp)
 
+# engine/devices: the devices of a cell in the .olp, on the program's clock, as a run's I/O.
+# (Last, so that the batches of the files above stay as they are.)
+list(APPEND OLP_TEST_SOURCES devices/device_test.cpp devices/clock_test.cpp
+     devices/device_io_test.cpp)
+
 add_executable(olp_tests ${OLP_TEST_SOURCES})
 # GoogleTest, Eigen and the engine's headers parsed once per batch of test files, not per file.
 set_target_properties(olp_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 # Tests that open the bundled scenes find them here.
 target_compile_definitions(olp_tests PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(olp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(olp_tests PRIVATE olp::device_clock olp::movemaster olp::robots olp::io olp::collision
+target_link_libraries(olp_tests PRIVATE olp::device_io olp::device_clock olp::movemaster olp::robots olp::io olp::collision
                       olp::collision_bullet_reference olp::vet olp::report_html olp::scene
                       olp::studio olp_studio_api GTest::gtest_main
                       fcl olp_warnings)

@@ -1,7 +1,7 @@
 # What the subcommands share, a library so that the studio's server and its tests use it too.
 add_library(olp_cli_common STATIC common.cpp)
 target_include_directories(olp_cli_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(olp_cli_common PUBLIC olp::movemaster olp::robots olp::io olp::path olp::report CLI11::CLI11
+target_link_libraries(olp_cli_common PUBLIC olp::device_io olp::movemaster olp::robots olp::io olp::path olp::report CLI11::CLI11
                       nlohmann_json::nlohmann_json PRIVATE olp_warnings)
 
 add_subdirectory(studio)

@@ -4,6 +4,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
+#include "engine/devices/device_io.hpp"
 #include "engine/io/olp_file.hpp"
 #include "engine/io/pts_file.hpp"
 #include "robots/robots.hpp"
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <optional>
 
 namespace olp::cli {
 
@@ -118,6 +120,13 @@ Program loadProgramFor(const std::string& path, const Cell& cell, const RunOptio
     if (!run.inputs.empty()) {
       inputs = movemaster::loadInputs(run.inputs);
       s.io = &inputs;
+    }
+    // The cell's devices set the bits they are wired to (docs/devices.md); the inputs file
+    // the others.
+    std::optional<DeviceIo> devices;
+    if (!cell.devices.empty()) {
+      devices.emplace(cell, s.io);
+      s.io = &*devices;
     }
     for (const std::string& n : mm.notes) fmt::print(stderr, "olp: note: {}\n", n);
     return movemaster::runProgram(mm, cell, s);

@@ -6,3 +6,7 @@ olp_library(olp_devices olp::devices
 olp_library(olp_device_clock olp::device_clock
   SOURCES clock.cpp
   DEPS olp::cell olp::geometry)
+# The devices as a Movemaster run's I/O, above the interpreter.
+olp_library(olp_device_io olp::device_io
+  SOURCES device_io.cpp
+  DEPS olp::device_clock olp::movemaster)
