@@ -62,11 +62,16 @@ TEST(DeviceIo, AProgramWaitsOnTheEyeAndStopsTheBelt) {
   EXPECT_TRUE(changes[0].second);
   EXPECT_NEAR(changes[1].first, 4.5, 1e-9);
   EXPECT_FALSE(changes[1].second);
-  // The belt stopped with the cube 450 mm on, in the beam.
-  ASSERT_EQ(io.clock().parts().size(), 1u);
+  // The belt stopped with the cube 450 mm on, in the beam, and the second copy, fed after
+  // 4 s of belt time, 50 mm on.
+  ASSERT_EQ(io.clock().parts().size(), 2u);
   const DevicePart& cube = io.clock().parts()[0];
   EXPECT_EQ(cube.name, "block_a#1");
   EXPECT_NEAR(io.clock().poseAt(cube, 100).translation().x(), 120, 1e-9);
+  const DevicePart& next = io.clock().parts()[1];
+  EXPECT_EQ(next.name, "block_a#2");
+  EXPECT_NEAR(next.t_in, 4, 1e-9);
+  EXPECT_NEAR(io.clock().poseAt(next, 100).translation().x(), -280, 1e-9);
   // A second run starts the devices afresh.
   const Program again = movemaster::runProgram(movemaster::parseMovemaster(kProgram, "p.mvm"), cell, s);
   EXPECT_EQ(again.commands, p.commands);
