@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
 #include <cassert>
 #include <cmath>
 
@@ -107,6 +106,9 @@ double DevicePart::travelAt(double t) const {
 }
 
 DeviceClock::DeviceClock(const Cell& cell) : cell_(cell) {
+  // Only free objects ride or are copied: a fixed one's mesh is not read.
+  for (const Object& o : cell.objects)
+    bounds_.push_back(o.physics.fixed ? Eigen::AlignedBox3d() : localBounds(o.shape));
   std::vector<std::string> templates;
   for (const Device& d : cell.devices) {
     if (const auto* f = std::get_if<Feeder>(&d.spec)) {
@@ -153,8 +155,8 @@ int DeviceClock::beltUnder(const DevicePart& p) const {
 }
 
 Eigen::AlignedBox3d DeviceClock::extentOn(const DevicePart& p, int belt, double s) const {
-  const Object& o = cell_.objects[static_cast<size_t>(p.object - 1)];
-  Eigen::AlignedBox3d e = placed(localBounds(o.shape), device(belt).X_SD.inverse() * p.X_S_in);
+  Eigen::AlignedBox3d e =
+      placed(bounds_[static_cast<size_t>(p.object - 1)], device(belt).X_SD.inverse() * p.X_S_in);
   e.translate(Vec3(s, 0, 0));
   return e;
 }
@@ -339,6 +341,21 @@ double DeviceClock::turntableAngle(int n, double t) const {
   return 0;
 }
 
+std::pair<double, double> DeviceClock::seenAt(const Device& sensor, const DevicePart& p) const {
+  const Eigen::AlignedBox3d& local = bounds_[static_cast<size_t>(p.object - 1)];
+  const Vec3 dir_S = p.belt ? Vec3(device(p.belt).X_SD.linear().col(0)) : Vec3::UnitX();
+  if (const auto* eye = std::get_if<Photoeye>(&sensor.spec)) {
+    // In the part's frame at s = 0 the beam moves by -s along the belt's direction.
+    const Pose X_OS = p.X_S_in.inverse();
+    return segmentHits(X_OS * (sensor.X_SD * eye->p1_D), X_OS * (sensor.X_SD * eye->p2_D),
+                       X_OS.linear() * dir_S, local);
+  }
+  const auto& pr = std::get<Presence>(sensor.spec);
+  const Pose X_DS = sensor.X_SD.inverse();
+  return pointHits(X_DS * (p.X_S_in * local.center()), X_DS.linear() * dir_S,
+                   bottomCentredBox(pr.size));
+}
+
 std::vector<BitSpan> DeviceClock::inputSpans(int bit) const {
   const Device* sensor = nullptr;
   for (const Device& d : cell_.devices)
@@ -347,21 +364,7 @@ std::vector<BitSpan> DeviceClock::inputSpans(int bit) const {
   if (!sensor) return spans;
   for (const DevicePart& p : parts_) {
     // The travel at which the sensor sees the part, then the times the part is there.
-    const Object& o = cell_.objects[static_cast<size_t>(p.object - 1)];
-    const Eigen::AlignedBox3d local = localBounds(o.shape);
-    const Vec3 dir_S = p.belt ? Vec3(device(p.belt).X_SD.linear().col(0)) : Vec3::UnitX();
-    std::pair<double, double> hit;
-    if (const auto* eye = std::get_if<Photoeye>(&sensor->spec)) {
-      // In the part's frame at s = 0 the beam moves by -s along the belt's direction.
-      const Pose X_OS = p.X_S_in.inverse();
-      hit = segmentHits(X_OS * (sensor->X_SD * eye->p1_D), X_OS * (sensor->X_SD * eye->p2_D),
-                        X_OS.linear() * dir_S, local);
-    } else {
-      const auto& pr = std::get<Presence>(sensor->spec);
-      const Pose X_DS = sensor->X_SD.inverse();
-      hit = pointHits(X_DS * (p.X_S_in * local.center()), X_DS.linear() * dir_S,
-                      bottomCentredBox(pr.size));
-    }
+    const std::pair<double, double> hit = seenAt(*sensor, p);
     if (!(hit.first <= hit.second)) continue;
     if (!p.belt) {
       if (hit.first <= 0 && 0 <= hit.second) spans.push_back({p.t_in, std::min(p.t_out, t_)});
@@ -405,9 +408,17 @@ std::vector<BitSpan> DeviceClock::inputSpans(int bit) const {
 
 bool DeviceClock::input(double t, int bit) {
   advanceTo(t);
-  for (const BitSpan& s : inputSpans(bit))
-    if (s.on <= t_ && t_ < s.off) return true;
-  return false;
+  const Device* sensor = nullptr;
+  for (const Device& d : cell_.devices)
+    if (d.in_bit == bit) sensor = &d;
+  if (!sensor) return false;
+  // The parts in the cell now, each where its travel has taken it.
+  return std::any_of(parts_.begin(), parts_.end(), [&](const DevicePart& p) {
+    if (p.state != DevicePart::State::Riding && p.state != DevicePart::State::Still) return false;
+    const auto [lo, hi] = seenAt(*sensor, p);
+    const double s = p.travel.back().second;
+    return lo <= s && s <= hi;
+  });
 }
 
 std::vector<std::pair<double, bool>> DeviceClock::outputChanges(int bit) const {

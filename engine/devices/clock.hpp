@@ -91,6 +91,8 @@ class DeviceClock {
   double nextEvent() const;
   /// The part's bounds in belt `belt`'s frame after travelling s along it.
   Eigen::AlignedBox3d extentOn(const DevicePart& p, int belt, double s) const;
+  /// The stretch of the part's travel in which the sensor sees it (empty: lo > hi).
+  std::pair<double, double> seenAt(const Device& sensor, const DevicePart& p) const;
   /// The conveyor whose top the part rests on at its start pose; 0: none.
   int beltUnder(const DevicePart& p) const;
 
@@ -98,6 +100,7 @@ class DeviceClock {
   double t_ = 0;
   unsigned outputs_ = 0;
   std::vector<std::pair<double, std::pair<int, bool>>> output_log_;
+  std::vector<Eigen::AlignedBox3d> bounds_;  ///< each object's bounds in its own frame
   std::vector<DevicePart> parts_;
   std::vector<FeederState> feeders_;
   std::vector<TurntableState> turntables_;
