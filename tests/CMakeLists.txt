@@ -81,6 +81,7 @@ set(OLP_CLI_CASES
   help
   info_pick_place
   info_devices
+  path_devices
   path_csv
   export_dialects
   export_pd_ambiguous

@@ -200,6 +200,27 @@ PY
     [ "$err" = "olp: $tmp/bad.olp:$line: DEVICES: SPEED: expected a value in 0.001..2000 mm/s, got 0" ] \
       || fail "bad device: $err"
     ;;
+  path_devices)
+    # A program on a cell with devices runs on their clock: it starts the belt, waits on the
+    # eye every 0.3 s, and moves on at 4.5 s, the first look after the fed block's front meets
+    # the beam (4.45 s: 445 mm at 100 mm/s).
+    { cat "$cell"; cat <<'OLP'
+DEVICES
+1 conveyor belt 500 120 60 100 run out 1
+2 feeder supply block_a every 4
+3 photoeye eye 130 230 80 130 370 80 in 1
+DEVICE POSITIONS
+1 -100 300 0 0 0 0
+2 -330 300 60 0 0 0
+OLP
+    } >"$tmp/d.olp"
+    printf '%s\n' "PD 1, 0.0, 300.0, 150.0, -90.0, 0.0" "PD 2, 100.0, 300.0, 150.0, -90.0, 0.0" \
+      "10 MO 1" "20 OB +1" "30 TI 3" "40 TB -1, 30" "50 OB -1" "60 MO 2" "70 ED" >"$tmp/w.mvm"
+    run path "$tmp/d.olp" "$tmp/w.mvm"
+    [ "$rc" -eq 0 ] || fail "exit $rc: $err"
+    grep -q '^program: .*w.mvm (17 points, 16 segments)$' <<<"$out" || fail "points: $out"
+    grep -Eq '^ +16  16 -> 17 +4\.500 ' <<<"$out" || fail "the move after the wait: $out"
+    ;;
   path_csv)
     run path "$cell" "$prog" --csv "$tmp/frames.csv" --fps 10
     [ "$rc" -eq 0 ] || fail "exit $rc: $err"
