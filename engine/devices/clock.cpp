@@ -177,7 +177,9 @@ void DeviceClock::feed(FeederState& f) {
   const Object* o = cell_.findObject(spec.object);
   assert(o);  // the reader checked it
   DevicePart p;
-  p.name = fmt::format("{}#{}", spec.object, ++f.made);
+  // Numbered by object, not by feeder: two feeders of one part make distinct names.
+  ++f.made;
+  p.name = fmt::format("{}#{}", spec.object, ++copies_[spec.object]);
   p.object = o->index;
   p.t_in = t_;
   p.X_S_in = d.X_SD;

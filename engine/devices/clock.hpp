@@ -5,6 +5,7 @@
 // solver steps); a part whose centre passes the belt's end is dropped there.
 
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -103,6 +104,7 @@ class DeviceClock {
   std::vector<Eigen::AlignedBox3d> bounds_;  ///< each object's bounds in its own frame
   std::vector<DevicePart> parts_;
   std::vector<FeederState> feeders_;
+  std::map<std::string, int> copies_;  ///< copies made of each object so far
   std::vector<TurntableState> turntables_;
 };
 

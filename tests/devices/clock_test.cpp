@@ -189,4 +189,16 @@ TEST(DeviceClock, AFeederOnItsBitAndItsCount) {
   EXPECT_DOUBLE_EQ(xAt(clock, "box_1#2", 4), -330);
 }
 
+TEST(DeviceClock, TwoFeedersOfOnePartNumberTheirCopiesOn) {
+  // A second feeder of box_1 on bit 4, off the belt: its copy is box_1#2, not a second #1.
+  const Cell cell =
+      parse(std::string(kHead) + "6 feeder other box_1 on out 4\n" + kPositions + "6 0 0 0 0 0 0\n");
+  DeviceClock clock(cell);
+  clock.setOutput(1, 4, true);
+  ASSERT_EQ(clock.parts().size(), 3u);
+  EXPECT_EQ(clock.parts()[1].name, "box_1#1");
+  EXPECT_EQ(clock.parts()[2].name, "box_1#2");
+  EXPECT_EQ(clock.parts()[2].state, DevicePart::State::Still);
+}
+
 }  // namespace olp::clock_test

@@ -20,7 +20,7 @@ seed() {  # seed KIND FILES...: a folder of seeds for KIND
   for f in "$@"; do cp "$f" "$work/seeds-$kind/$(echo "$f" | tr / _)"; done
 }
 cd "$root"
-seed olp scenes/*/*.olp scenes/*/*/*.olp
+seed olp scenes/*/*.olp scenes/*/*/*.olp tests/fuzz/seeds/olp/*.olp
 seed pts scenes/*/*.pts scenes/*/*/*.pts
 seed robot robots/*/*.robot
 seed byu tests/fuzz/seeds/byu/*.byu
