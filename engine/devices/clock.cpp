@@ -17,7 +17,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = 1e-9;  // mm, s: what counts as touching, as now
 constexpr double kGap = 1e-6;  // mm: a part this close to what holds it is held
-constexpr double kOnBelt = 1.0;  // mm: a part whose bottom is this close to a belt's top rests on it
+constexpr double kOnBelt =
+    1.0;  // mm: a part whose bottom is this close to a belt's top rests on it
 
 // The box of `local` bounds placed at X_AB, as bounds in frame A.
 Eigen::AlignedBox3d placed(const Eigen::AlignedBox3d& local, const Pose& X_AB) {
@@ -78,7 +79,8 @@ std::pair<double, double> segmentHits(const Vec3& p1, const Vec3& p2, const Vec3
 }
 
 // The range of s for which the point p + s * dir lies in the box.
-std::pair<double, double> pointHits(const Vec3& p, const Vec3& dir, const Eigen::AlignedBox3d& box) {
+std::pair<double, double> pointHits(const Vec3& p, const Vec3& dir,
+                                    const Eigen::AlignedBox3d& box) {
   double lo = -kInf, hi = kInf;
   for (int k = 0; k < 3; ++k) {
     if (std::abs(dir[k]) < 1e-12) {
@@ -96,7 +98,8 @@ std::pair<double, double> pointHits(const Vec3& p, const Vec3& dir, const Eigen:
 }  // namespace
 
 double DevicePart::travelAt(double t) const {
-  if (travel.empty() || t <= travel.front().first) return travel.empty() ? 0 : travel.front().second;
+  if (travel.empty() || t <= travel.front().first)
+    return travel.empty() ? 0 : travel.front().second;
   if (t >= travel.back().first) return travel.back().second;
   const auto it = std::upper_bound(travel.begin(), travel.end(), t,
                                    [](double v, const auto& k) { return v < k.first; });
@@ -119,8 +122,7 @@ DeviceClock::DeviceClock(const Cell& cell) : cell_(cell) {
   }
   // Free objects at rest on a belt ride it; a feeder's object is only its copies' pattern.
   for (const Object& o : cell.objects) {
-    if (o.physics.fixed ||
-        std::find(templates.begin(), templates.end(), o.name) != templates.end())
+    if (o.physics.fixed || std::find(templates.begin(), templates.end(), o.name) != templates.end())
       continue;
     DevicePart p;
     p.name = o.name;
@@ -328,7 +330,8 @@ bool DeviceClock::take(double t, const std::string& name) {
 
 Pose DeviceClock::poseAt(const DevicePart& p, double t) const {
   Pose X = p.X_S_in;
-  if (p.belt) X.pretranslate(device(p.belt).X_SD.linear().col(0) * p.travelAt(std::min(t, p.t_out)));
+  if (p.belt)
+    X.pretranslate(device(p.belt).X_SD.linear().col(0) * p.travelAt(std::min(t, p.t_out)));
   return X;
 }
 
@@ -337,7 +340,8 @@ double DeviceClock::turntableAngle(int n, double t) const {
     if (tt.device != n) continue;
     const auto& spec = std::get<Turntable>(device(n).spec);
     double deg = 0;
-    for (double start : tt.starts) deg += spec.degrees * std::clamp((t - start) / spec.seconds, 0.0, 1.0);
+    for (double start : tt.starts)
+      deg += spec.degrees * std::clamp((t - start) / spec.seconds, 0.0, 1.0);
     return deg;
   }
   return 0;
@@ -384,7 +388,8 @@ std::vector<BitSpan> DeviceClock::inputSpans(int bit) const {
         on = kInf;
       }
     };
-    at(knots.front().first, knots.front().second >= hit.first && knots.front().second <= hit.second);
+    at(knots.front().first,
+       knots.front().second >= hit.first && knots.front().second <= hit.second);
     for (size_t k = 1; k < knots.size(); ++k) {
       const auto [t0, s0] = knots[k - 1];
       const auto [t1, s1] = knots[k];
@@ -397,7 +402,8 @@ std::vector<BitSpan> DeviceClock::inputSpans(int bit) const {
     if (on != kInf) spans.push_back({on, end < t_ ? end : kInf});
   }
   // Merged, in time order.
-  std::sort(spans.begin(), spans.end(), [](const BitSpan& a, const BitSpan& b) { return a.on < b.on; });
+  std::sort(spans.begin(), spans.end(),
+            [](const BitSpan& a, const BitSpan& b) { return a.on < b.on; });
   std::vector<BitSpan> merged;
   for (const BitSpan& s : spans) {
     if (!merged.empty() && s.on <= merged.back().off)

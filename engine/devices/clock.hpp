@@ -25,10 +25,10 @@ struct DevicePart {
     Dropped,  ///< its centre passed the end of its belt
     Taken,    ///< the robot took it (DeviceClock::take)
   };
-  std::string name;    ///< "box_1#3", or the object's own name
-  int object = 0;      ///< the object (1-based) whose shape and physics it has
-  int belt = 0;        ///< the conveyor (device number) it rides; 0: none
-  double t_in = 0;     ///< s: when it appeared
+  std::string name;                ///< "box_1#3", or the object's own name
+  int object = 0;                  ///< the object (1-based) whose shape and physics it has
+  int belt = 0;                    ///< the conveyor (device number) it rides; 0: none
+  double t_in = 0;                 ///< s: when it appeared
   Pose X_S_in = Pose::Identity();  ///< its pose then
   State state = State::Still;
   double t_out = std::numeric_limits<double>::infinity();  ///< s: when it was dropped or taken
@@ -77,8 +77,8 @@ class DeviceClock {
   struct FeederState {
     int device = 0;
     int made = 0;
-    int belt = 0;              ///< the conveyor its copies land on; 0: none
-    double clock = 0;          ///< s of feeding time run since the last copy
+    int belt = 0;      ///< the conveyor its copies land on; 0: none
+    double clock = 0;  ///< s of feeding time run since the last copy
   };
   struct TurntableState {
     int device = 0;

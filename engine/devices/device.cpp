@@ -73,14 +73,14 @@ std::string describeDevice(const Device& d) {
                                f.object, when, limit);
           },
           [&](const Photoeye& p) {
-            return fmt::format("beam ({}) to ({}), {}", vec(p.p1_D), vec(p.p2_D),
-                               d.in_bit ? fmt::format("sets input bit {}", *d.in_bit)
-                                        : std::string("not wired"));
+            return fmt::format(
+                "beam ({}) to ({}), {}", vec(p.p1_D), vec(p.p2_D),
+                d.in_bit ? fmt::format("sets input bit {}", *d.in_bit) : std::string("not wired"));
           },
           [&](const Presence& p) {
-            return fmt::format("box {}, {}", size(p.size),
-                               d.in_bit ? fmt::format("sets input bit {}", *d.in_bit)
-                                        : std::string("not wired"));
+            return fmt::format(
+                "box {}, {}", size(p.size),
+                d.in_bit ? fmt::format("sets input bit {}", *d.in_bit) : std::string("not wired"));
           },
           [&](const Turntable& t) {
             return fmt::format("table r {} h {} mm, turns {} deg in {} s {}", num(t.radius),

@@ -19,11 +19,11 @@ namespace olp {
 inline constexpr int kDeviceBits = 8;
 
 namespace ranges {
-inline constexpr Range kBeltSpeed{1e-3, 2000, "mm/s"};     ///< conveyor speed
-inline constexpr Range kFeedPeriod{0.1, 3600, "s"};        ///< feeder `every`
-inline constexpr Range kTurnTime{1e-3, 600, "s"};          ///< turntable seconds
-inline constexpr Range kTurnAngle{-360, 360, "deg"};       ///< turntable degrees (not 0)
-inline constexpr long kMaxFeedCount = 10000;               ///< feeder `count`
+inline constexpr Range kBeltSpeed{1e-3, 2000, "mm/s"};  ///< conveyor speed
+inline constexpr Range kFeedPeriod{0.1, 3600, "s"};     ///< feeder `every`
+inline constexpr Range kTurnTime{1e-3, 600, "s"};       ///< turntable seconds
+inline constexpr Range kTurnAngle{-360, 360, "deg"};    ///< turntable degrees (not 0)
+inline constexpr long kMaxFeedCount = 10000;            ///< feeder `count`
 }  // namespace ranges
 
 /// A belt: a fixed box (length along its x, width along y, height along z, its frame at the
@@ -36,8 +36,8 @@ struct Conveyor {
 /// Puts a copy of a free object at the feeder's pose, every `every` seconds or (without it) at
 /// each rising edge of the device's output bit; at most `count` copies (0: no limit).
 struct Feeder {
-  std::string object;            ///< the name of the object copied
-  std::optional<double> every;   ///< s; empty: on the output bit's rising edge
+  std::string object;           ///< the name of the object copied
+  std::optional<double> every;  ///< s; empty: on the output bit's rising edge
   long count = 0;
 };
 

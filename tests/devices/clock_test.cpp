@@ -40,8 +40,9 @@ constexpr const char* kPositions = R"(DEVICE POSITIONS
 )";
 
 Cell parse(const std::string& text) {
-  return parseCell(text, "cell.olp", "",
-                   [](const std::string& name, const std::string&) { return robots::loadModel(name); });
+  return parseCell(text, "cell.olp", "", [](const std::string& name, const std::string&) {
+    return robots::loadModel(name);
+  });
 }
 
 const DevicePart& part(const DeviceClock& clock, const std::string& name) {
@@ -191,8 +192,8 @@ TEST(DeviceClock, AFeederOnItsBitAndItsCount) {
 
 TEST(DeviceClock, TwoFeedersOfOnePartNumberTheirCopiesOn) {
   // A second feeder of box_1 on bit 4, off the belt: its copy is box_1#2, not a second #1.
-  const Cell cell =
-      parse(std::string(kHead) + "6 feeder other box_1 on out 4\n" + kPositions + "6 0 0 0 0 0 0\n");
+  const Cell cell = parse(std::string(kHead) + "6 feeder other box_1 on out 4\n" + kPositions +
+                          "6 0 0 0 0 0 0\n");
   DeviceClock clock(cell);
   clock.setOutput(1, 4, true);
   ASSERT_EQ(clock.parts().size(), 3u);

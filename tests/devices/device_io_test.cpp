@@ -24,12 +24,20 @@ Cell beltCell() {
                     [](const std::string& model, const std::string& d) {
                       return robots::loadModel(model, {std::filesystem::path(d)});
                     });
-  Device belt{1, "belt", Conveyor{500, 120, 60, 100}, poseFromXyzRzyx(-100, 300, 0, {0, 0, 0}),
-              std::nullopt, 1};
-  Device feeder{2, "supply", Feeder{"block_a", 4.0, 0}, poseFromXyzRzyx(-330, 300, 60, {0, 0, 0}),
-                std::nullopt, std::nullopt};
-  Device eye{3, "eye", Photoeye{Vec3(130, 230, 80), Vec3(130, 370, 80)}, Pose::Identity(), 1,
-             std::nullopt};
+  Device belt{1,
+              "belt",
+              Conveyor{500, 120, 60, 100},
+              poseFromXyzRzyx(-100, 300, 0, {0, 0, 0}),
+              std::nullopt,
+              1};
+  Device feeder{2,
+                "supply",
+                Feeder{"block_a", 4.0, 0},
+                poseFromXyzRzyx(-330, 300, 60, {0, 0, 0}),
+                std::nullopt,
+                std::nullopt};
+  Device eye{3, "eye",       Photoeye{Vec3(130, 230, 80), Vec3(130, 370, 80)}, Pose::Identity(),
+             1, std::nullopt};
   c.devices = {belt, feeder, eye};
   return c;
 }
@@ -73,7 +81,8 @@ TEST(DeviceIo, AProgramWaitsOnTheEyeAndStopsTheBelt) {
   EXPECT_NEAR(next.t_in, 4, 1e-9);
   EXPECT_NEAR(io.clock().poseAt(next, 100).translation().x(), -280, 1e-9);
   // A second run starts the devices afresh.
-  const Program again = movemaster::runProgram(movemaster::parseMovemaster(kProgram, "p.mvm"), cell, s);
+  const Program again =
+      movemaster::runProgram(movemaster::parseMovemaster(kProgram, "p.mvm"), cell, s);
   EXPECT_EQ(again.commands, p.commands);
   EXPECT_EQ(io.clock().outputChanges(1).size(), 2u);
 }

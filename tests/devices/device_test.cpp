@@ -53,8 +53,9 @@ DEVICE POSITIONS
 )";
 
 Cell parse(const std::string& text) {
-  return parseCell(text, "cell.olp", "",
-                   [](const std::string& name, const std::string&) { return robots::loadModel(name); });
+  return parseCell(text, "cell.olp", "", [](const std::string& name, const std::string&) {
+    return robots::loadModel(name);
+  });
 }
 
 // kCell with its DEVICES records replaced by `devices` (DEVICE POSITIONS dropped).
@@ -131,11 +132,12 @@ TEST(Devices, EveryKindIsRead) {
 
 TEST(Devices, WordsOfTheWiring) {
   // `out N`, `run out N` and `on out N` are one wiring; keywords in any order.
-  const Cell c = parse(withDevices("1 conveyor a 500 120 60 100 out 4\n"
-                                   "2 conveyor b 500 120 60 100\n"
-                                   "3 turntable t 100 20 -45 1 on out 5\n"
-                                   "4 feeder f box_1 count 3 on out 6\n"
-                                   "5 photoeye e 0 0 0 0 100 0\n"));
+  const Cell c =
+      parse(withDevices("1 conveyor a 500 120 60 100 out 4\n"
+                        "2 conveyor b 500 120 60 100\n"
+                        "3 turntable t 100 20 -45 1 on out 5\n"
+                        "4 feeder f box_1 count 3 on out 6\n"
+                        "5 photoeye e 0 0 0 0 100 0\n"));
   EXPECT_EQ(c.devices[0].out_bit, 4);
   EXPECT_FALSE(c.devices[1].out_bit);
   EXPECT_EQ(c.devices[2].out_bit, 5);
@@ -293,8 +295,9 @@ TEST(Devices, WiringErrors) {
   EXPECT_EQ(errorOf("1 photoeye e 0 0 0 0 100 0 in 1\n2 presence p box 1 1 1 in 1\n"),
             "cell.olp:16: DEVICES: input bit 1 is already device 1's (line 15); one device sets a "
             "bit");
-  EXPECT_NO_THROW(parse(withDevices("1 conveyor b 500 120 60 100 run out 1\n"
-                                    "2 feeder f box_1 on out 1\n")));
+  EXPECT_NO_THROW(
+      parse(withDevices("1 conveyor b 500 120 60 100 run out 1\n"
+                        "2 feeder f box_1 on out 1\n")));
 }
 
 TEST(Devices, PositionErrors) {
@@ -310,12 +313,14 @@ TEST(Devices, PositionErrors) {
             "cell.olp:23: DEVICE POSITIONS: device 8 is not in DEVICES (devices: 1..7)");
   EXPECT_EQ(error("1 0 0 0 0 0 0\n1 0 0 0 0 0 0\n"),
             "cell.olp:24: DEVICE POSITIONS: duplicate device 1 (first on line 23)");
-  EXPECT_EQ(error("1 0 0 0 x 0 0\n"), "cell.olp:23: DEVICE POSITIONS: rz: expected a number, got 'x'");
+  EXPECT_EQ(error("1 0 0 0 x 0 0\n"),
+            "cell.olp:23: DEVICE POSITIONS: rz: expected a number, got 'x'");
   // Without DEVICES, every record names a device that is not there.
-  EXPECT_EQ(inputErrorOf([&] {
-              (void)parse(cell.substr(0, cell.find("DEVICES\n")) + "DEVICE POSITIONS\n1 0 0 0 0 0 0\n");
-            }),
-            "cell.olp:15: DEVICE POSITIONS: device 1 is not in DEVICES (devices: none)");
+  EXPECT_EQ(
+      inputErrorOf([&] {
+        (void)parse(cell.substr(0, cell.find("DEVICES\n")) + "DEVICE POSITIONS\n1 0 0 0 0 0 0\n");
+      }),
+      "cell.olp:15: DEVICE POSITIONS: device 1 is not in DEVICES (devices: none)");
   EXPECT_EQ(inputErrorOf([&] { (void)parse(cell + "DEVICES\n"); }),
             "cell.olp:29: duplicate section DEVICES (first on line 14)");
 }
