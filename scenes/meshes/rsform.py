@@ -1,5 +1,6 @@
-"""What the RS-form scenes share: three 30 mm blocks in a row with 10 mm gaps, written as the
-parts of one BYU file that a bare PATH in OBJECT GEOMETRY makes into free objects, on a table."""
+"""What the RS-form scenes share: three 30 mm blocks in a row with 10 mm gaps, the parts of one
+BYU file (assets/parts/blocks.byu, which assets/generate.py writes) that a bare PATH in OBJECT
+GEOMETRY makes into free objects, on a table."""
 
 import os
 import sys
@@ -8,7 +9,6 @@ SCENES = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, SCENES)
 sys.path.insert(0, os.path.join(SCENES, "physics"))
 import bricks  # noqa: E402
-import meshgen  # noqa: E402
 import scenegen  # noqa: E402
 
 SIZE, GAP = 30.0, 10.0
@@ -17,13 +17,15 @@ ABOVE = 80.0
 OPEN, CLOSED = 60.0, SIZE
 
 
+# The project's shared part meshes, from a scene's folder (scenes/meshes/NAME/).
+ASSETS = "../../../assets/parts"
+
+
 def write_cell(here, name, title):
-    """Writes blocks.byu and `name`.olp into `here`; returns the cell."""
-    meshgen.write_byu(os.path.join(here, "blocks.byu"),
-                      [meshgen.box(SIZE, SIZE, SIZE, meshgen.pose(x, y, 0.0)) for x, y in ROW])
+    """Writes `name`.olp into `here`, its blocks from the assets; returns the cell."""
     c = scenegen.Cell(title)
     c.box("table", 600, 500, 20, 0.0, 200.0, -20.0)
-    c.parts("blocks.byu", ["block_a", "block_b", "block_c"])
+    c.parts(f"{ASSETS}/blocks.byu", ["block_a", "block_b", "block_c"])
     c.floor = "-20"
     c.write(os.path.join(here, name + ".olp"))
     return c
@@ -31,7 +33,7 @@ def write_cell(here, name, title):
 
 # The thesis' sample (its Appendix A, blocks.olp): six bricks 40 x 79 x 40 mm at an 80 mm
 # pitch, three in a row along Y at X = 350 and three along X at Y = 350, the six as the parts
-# of one BYU file, on the floor; CHECKS tolerance 1 mm, and grasp_tolerance 1.5 mm, so that
+# of one BYU file (assets/parts/bricks.byu), on the floor; CHECKS tolerance 1 mm, and grasp_tolerance 1.5 mm, so that
 # a brick's neighbours 1 mm away count as touching it when it is grasped or let go. Its program stacks the second row onto the first in
 # a 3-2-1 stack, with joint values rounded to 0.1 deg as a teach pendant leaves them.
 BRICK_W, BRICK_L, BRICK_H = 40.0, 79.0, 40.0
@@ -45,12 +47,9 @@ SAMPLE_STACK = [((350.0, PITCH / 2), BRICK_H), ((350.0, 1.5 * PITCH), BRICK_H),
 
 
 def write_sample_cell(here, name, title):
-    """Writes bricks.byu and `name`.olp into `here`; returns the cell."""
-    parts = [meshgen.box(BRICK_W, BRICK_L, BRICK_H, meshgen.pose(x, y, 0.0)) for x, y in SAMPLE_ROW_Y]
-    parts += [meshgen.box(BRICK_L, BRICK_W, BRICK_H, meshgen.pose(x, y, 0.0)) for x, y in SAMPLE_ROW_X]
-    meshgen.write_byu(os.path.join(here, "bricks.byu"), parts)
+    """Writes `name`.olp into `here`, its bricks from the assets; returns the cell."""
     c = scenegen.Cell(title)
-    c.parts("bricks.byu", [f"object{i + 1}" for i in range(6)])
+    c.parts(f"{ASSETS}/bricks.byu", [f"object{i + 1}" for i in range(6)])
     c.floor = "0"
     c.checks = ["clearance 5", "tolerance 1", "grasp_tolerance 1.5"]
     c.write(os.path.join(here, name + ".olp"))
