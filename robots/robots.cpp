@@ -14,6 +14,8 @@ namespace olp::robots {
 namespace detail {
 extern const std::pair<std::string_view, std::string_view> kBuiltinModels[];
 extern const int kBuiltinModelCount;
+extern const std::pair<std::string_view, std::string_view> kBuiltinAssets[];
+extern const int kBuiltinAssetCount;
 }  // namespace detail
 
 namespace {
@@ -77,8 +79,15 @@ RobotModel loadModel(std::string_view name_or_path,
   for (int i = 0; i < detail::kBuiltinModelCount; ++i) {
     if (detail::kBuiltinModels[i].first == name) {
       const std::string display = fmt::format("robots/{0}/{0}.robot", name);
+      // Its assets are compiled in too, under their paths from the project's root.
+      auto assets = [](const std::string& path) -> std::optional<std::string> {
+        for (int a = 0; a < detail::kBuiltinAssetCount; ++a)
+          if (detail::kBuiltinAssets[a].first == path)
+            return std::string(detail::kBuiltinAssets[a].second);
+        return std::nullopt;
+      };
       return withCode(parseRobotModel(detail::kBuiltinModels[i].second, display,
-                                      fmt::format("robots/{}", name)));
+                                      fmt::format("robots/{}", name), assets));
     }
   }
   std::string known;

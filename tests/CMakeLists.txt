@@ -63,6 +63,9 @@ list(APPEND OLP_TEST_SOURCES studio/studio_test.cpp studio/commands_test.cpp stu
 list(APPEND OLP_TEST_SOURCES devices/device_test.cpp devices/clock_test.cpp
      devices/device_io_test.cpp)
 
+# engine/robot/visual: what a link looks like (VISUAL) against what is checked.
+list(APPEND OLP_TEST_SOURCES robot/visual_test.cpp)
+
 add_executable(olp_tests ${OLP_TEST_SOURCES})
 # GoogleTest, Eigen and the engine's headers parsed once per batch of test files, not per file.
 set_target_properties(olp_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
@@ -172,6 +175,13 @@ add_test(NAME docs.layers
                  ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.layers_self_test
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/layers_test.py --self-test)
+
+# assets/: its files are what assets/generate.py writes (the RV-M1's visual meshes, the
+# scenes' shared parts, the materials), and the check finds a changed or missing file.
+add_test(NAME assets.generated
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/assets/generate.py --check)
+add_test(NAME assets.generated_self_test
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/assets/generate.py --self-test)
 
 # Configuring without node: only the viewer's bundle needs it (engine/viewer/CMakeLists.txt).
 # It checks CMake, not compiled code: the sanitizers' run of the suite leaves it out.

@@ -374,7 +374,9 @@ class CellReader {
                         clipped(r[1]), plural(parts.parts.size(), "part"), inst.model.name,
                         plural(inst.model.links.size(), "link")));
       inst.geometry = path;
-      // The parts are in the link frames.
+      // The parts are in the link frames, and they are what is drawn: the model's VISUAL
+      // pieces belong to the geometry they replace.
+      inst.model.visuals.clear();
       for (size_t k = 0; k < inst.model.links.size(); ++k) {
         inst.model.links[k].shape = Shape::makeMesh(path, std::to_string(k + 1));
         inst.model.links[k].X_FG = Pose::Identity();

@@ -4,16 +4,20 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
+#include "engine/geometry/mesh.hpp"
 #include "engine/robot/robot_model.hpp"
 
 namespace olp {
 namespace {
 
 constexpr std::string_view kPoseLayout = "x y z rz ry rx";
+/// A material's colour components and roughness.
+constexpr Range kUnit{0, 1, ""};
 
 Pose readPose(const Record& r, size_t first) {
   return poseFromXyzRzyx(r.bounded(first, "x"), r.bounded(first + 1, "y"),
@@ -151,19 +155,115 @@ void readLinks(const Section& s, const std::string& base_dir, RobotModel& m) {
   }
 }
 
+// The text of `path` from `files`, or from disk.
+std::string fileText(const std::string& path, const ModelFileSource& files) {
+  if (files)
+    if (std::optional<std::string> text = files(path)) return *std::move(text);
+  return readTextFile(path);
+}
+
+// A materials table (assets/materials.txt): one section MATERIALS of `name r g b roughness`.
+std::vector<VisualMaterial> readMaterials(const std::string& path, const ModelFileSource& files) {
+  const SectionFile f = parseSectionText(fileText(path, files), path, {"MATERIALS"}, {});
+  std::vector<VisualMaterial> out;
+  std::set<std::string> names;
+  for (const Section& s : f.sections) {
+    if (s.index || s.name != "MATERIALS")
+      f.fail(s.line, fmt::format("unknown section '{}'", clipped(s.header)));
+    for (const Record& r : s.records) {
+      r.expectFields(5, "name r g b roughness");
+      if (!names.insert(r[0]).second) r.fail(fmt::format("duplicate material '{}'", clipped(r[0])));
+      VisualMaterial m;
+      m.name = r[0];
+      m.color = Vec3(r.inRange(1, "r", kUnit), r.inRange(2, "g", kUnit), r.inRange(3, "b", kUnit));
+      m.roughness = r.inRange(4, "roughness", kUnit);
+      out.push_back(m);
+    }
+  }
+  return out;
+}
+
+// VISUAL: `materials PATH` (the table the pieces name their materials from) and one record
+// per piece, `link x y z rz ry rx shape... material`, in the link's frame. Read after LINKS.
+void readVisual(const Section& s, const std::string& base_dir, const ModelFileSource& files,
+                RobotModel& m) {
+  auto resolved = [&](const std::string& name) {
+    std::filesystem::path p(name);
+    if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
+    return p.lexically_normal().string();
+  };
+  const Record* table = nullptr;
+  for (const Record& r : s.records) {
+    if (r[0] != "materials") continue;
+    r.expectFields(2, "materials PATH");
+    if (table) r.fail("duplicate 'materials'");
+    table = &r;
+    try {
+      m.materials = readMaterials(resolved(r[1]), files);
+    } catch (const InputError& e) {
+      if (e.line() > 0) throw;
+      r.fail(fmt::format("materials '{}': {}", clipped(r[1]), e.message()));
+    }
+  }
+  std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes;
+  for (const Record& r : s.records) {
+    if (&r == table || r[0] == "materials") continue;
+    constexpr std::string_view layout = "link x y z rz ry rx shape... material";
+    if (r.size() < 9) r.fail(fmt::format("expected at least 9 fields ({}), got {}", layout, r.size()));
+    VisualPiece v;
+    const auto link = std::find_if(m.links.begin(), m.links.end(),
+                                   [&](const LinkGeometry& g) { return g.name == r[0]; });
+    if (link == m.links.end()) r.fail(fmt::format("unknown link '{}' (not in LINKS)", clipped(r[0])));
+    v.link = static_cast<int>(link - m.links.begin());
+    v.X_FV = readPose(r, 1);
+    const size_t end = r.size() - 1;
+    const size_t after = readShape(r, 7, end, base_dir, v.shape);
+    if (after != end) r.fail(fmt::format("unexpected field '{}' after the shape", clipped(r[after])));
+    const std::string& material = r[end];
+    if (!table) r.fail(fmt::format("material '{}': no table named (materials PATH)", clipped(material)));
+    const auto mat = std::find_if(m.materials.begin(), m.materials.end(),
+                                  [&](const VisualMaterial& x) { return x.name == material; });
+    if (mat == m.materials.end())
+      r.fail(fmt::format("unknown material '{}' (not in {})", clipped(material), clipped((*table)[1])));
+    v.material = static_cast<int>(mat - m.materials.begin());
+    if (v.shape.kind == Shape::Kind::Mesh) {
+      const std::string key = v.shape.mesh_path + "\n" + v.shape.mesh_part;
+      std::shared_ptr<const TriangleMesh>& mesh = meshes[key];
+      if (!mesh) {
+        const std::string& path = v.shape.mesh_path;
+        TriangleMesh tm;
+        try {
+          const MeshParts parts =
+              path.ends_with(".byu") ? parseByu(fileText(path, files), path) : loadMeshFile(path);
+          tm = selectPart(parts, v.shape.mesh_part, path);
+        } catch (const InputError& e) {
+          if (e.line() > 0) throw;  // a fault inside the mesh file, at its own line
+          r.fail(fmt::format("mesh '{}': {}", clipped(r[7]), e.message()));
+        }
+        if (tm.empty()) r.fail(fmt::format("mesh '{}' has no triangles", clipped(r[7])));
+        mesh = std::make_shared<const TriangleMesh>(std::move(tm));
+      }
+      v.mesh = mesh;
+    }
+    v.line = r.line;
+    m.visuals.push_back(std::move(v));
+  }
+}
+
 }  // namespace
 
 RobotModel parseRobotModel(std::string_view text, const std::string& display_name,
-                           const std::string& base_dir) {
+                           const std::string& base_dir, const ModelFileSource& files) {
   const SectionFile f = parseSectionText(
       text, display_name,
       {"ROBOT NAME", "JOINTS", "TOOL", "GRIPPER", "ACCELERATION", "CONTROLLER FRAME", "IK",
-       "DIALECTS", "LINKS"},
+       "DIALECTS", "LINKS", "VISUAL"},
       {"ROBOT NAME", "IK", "DIALECTS"});
   RobotModel m;
   m.source = display_name;
   std::set<std::string> seen;
   const Section* links = nullptr;
+  const Section* visual = nullptr;
   for (const Section& s : f.sections) {
     if (s.index) f.fail(s.line, fmt::format("unknown section '{}'", clipped(s.header)));
     if (!seen.insert(s.name).second) f.fail(s.line, fmt::format("duplicate section {}", s.name));
@@ -196,6 +296,8 @@ RobotModel parseRobotModel(std::string_view text, const std::string& display_nam
         m.dialects.insert(m.dialects.end(), r.fields.begin(), r.fields.end());
     } else if (s.name == "LINKS") {
       links = &s;  // read after JOINTS, whatever the order, so frames can be checked
+    } else if (s.name == "VISUAL") {
+      visual = &s;  // after LINKS, whose links it names
     } else {
       f.fail(s.line, fmt::format("unknown section '{}'", clipped(s.header)));
     }
@@ -207,6 +309,7 @@ RobotModel parseRobotModel(std::string_view text, const std::string& display_nam
   if (!seen.count("ACCELERATION")) f.fail(end, "missing section ACCELERATION");
   if (m.dialects_line == 0) m.dialects_line = end;
   if (links) readLinks(*links, base_dir, m);
+  if (visual) readVisual(*visual, base_dir, files, m);
   return m;
 }
 

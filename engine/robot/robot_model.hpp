@@ -4,7 +4,9 @@
 // link geometry. Immutable while a program runs; everything that varies lives in a state.
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,8 @@ struct GripperSpec {
 /// One piece of link geometry. `frame` is the link frame it is fixed to (0 = the base frame,
 /// 1..n the joints' frames) or kToolFrame; a finger slides along the tool's x axis by
 /// `slide` * opening / 2.
+struct TriangleMesh;  // engine/geometry/mesh.hpp
+
 struct LinkGeometry {
   static constexpr int kToolFrame = -1;
   std::string name;
@@ -50,6 +54,25 @@ struct LinkGeometry {
   Pose X_FG = Pose::Identity();  ///< the geometry's frame in its link frame
   Shape shape;
   double slide = 0;  ///< +1 / -1 for the two fingers, 0 for rigid links
+};
+
+/// A material of what is drawn (a `VISUAL` section's table, assets/materials.txt).
+struct VisualMaterial {
+  std::string name;
+  Vec3 color = Vec3::Ones();  ///< r g b, 0..1
+  double roughness = 0.5;     ///< 0 glossy .. 1 matt
+};
+
+/// One piece of what a link looks like (`VISUAL`): drawn only, never checked. It is fixed to
+/// the frame of its link's geometry record (`links[link]`'s frame, sliding with a finger).
+struct VisualPiece {
+  int link = 0;                  ///< index into `RobotModel::links`
+  Pose X_FV = Pose::Identity();  ///< the piece's frame in its link frame
+  Shape shape;
+  /// A mesh shape's triangles, read with the model (null for a primitive).
+  std::shared_ptr<const TriangleMesh> mesh;
+  int material = 0;  ///< index into `RobotModel::materials`
+  int line = 0;      ///< its record's line in the model's file
 };
 
 class CartesianKinematics;  // engine/robot/cartesian.hpp
@@ -68,6 +91,9 @@ struct RobotModel {
   std::vector<std::string> dialects;
   int dialects_line = 0;  ///< where DIALECTS stands in `source` (its last line if it has none)
   std::vector<LinkGeometry> links;
+  /// What the links look like (VISUAL); a link without pieces is drawn as its geometry.
+  std::vector<VisualPiece> visuals;
+  std::vector<VisualMaterial> materials;  ///< the VISUAL section's table
   /// The model's inverse kinematics for straight-line moves, attached by the robot library
   /// (robots/) when it loads a model whose `IK` it knows; null otherwise.
   std::shared_ptr<const CartesianKinematics> cartesian;
@@ -84,10 +110,15 @@ struct RobotModel {
   std::string bodyName(const LinkGeometry& link) const;
 };
 
+/// The text of a file the model names (a VISUAL mesh, its materials table) by its resolved
+/// path, or nullopt to read it from disk: how a model compiled into the program finds the
+/// assets compiled in with it.
+using ModelFileSource = std::function<std::optional<std::string>(const std::string& path)>;
+
 /// Parses a `.robot` file's text; `display_name` is the file name messages use and
 /// `base_dir` the folder that mesh paths are relative to. Throws InputError with file and line.
 RobotModel parseRobotModel(std::string_view text, const std::string& display_name,
-                           const std::string& base_dir);
+                           const std::string& base_dir, const ModelFileSource& files = {});
 /// Reads and parses a `.robot` file.
 RobotModel loadRobotModel(const std::string& path);
 

@@ -47,3 +47,20 @@ flange           5     0    0   32    0  0  0    cylinder 25 40
 hand             T     0    0   35    0  0  0    box 80 40 72
 finger_left      T     4    0    0    0  0  0    box 8 20 35   slide 1
 finger_right     T    -4    0    0    0  0  0    box 8 20 35   slide -1
+
+VISUAL
+# What the arm looks like (drawn only; vetting checks LINKS): meshes built from the RV-M1's
+# dimensions by assets/generate.py, each inside its link's shape above.
+materials ../../assets/materials.txt
+# link         x   y  z  rz  ry rx   shape                                material
+base           0   0  0   0   0  0   ../../assets/rvm1/base.byu           rvm1_grey
+waist          0   0  0   0   0  0   ../../assets/rvm1/waist.byu          rvm1_ivory
+waist          0   0  0   0   0  0   ../../assets/rvm1/shoulder.byu       rvm1_ivory
+upper_arm      0   0  0   0   0  0   ../../assets/rvm1/upper_arm.byu      rvm1_ivory
+forearm        0   0  0   0   0  0   ../../assets/rvm1/elbow.byu          rvm1_dark
+forearm        0   0  0   0   0  0   ../../assets/rvm1/forearm.byu        rvm1_ivory
+wrist          0   0  0   0   0  0   ../../assets/rvm1/wrist.byu          rvm1_dark
+flange         0   0  0   0   0  0   ../../assets/rvm1/flange.byu         hand_metal
+hand           0   0  0   0   0  0   ../../assets/rvm1/hand.byu           hand_metal
+finger_left    4   0  0   0   0  0   ../../assets/rvm1/finger.byu         finger_black
+finger_right  -4   0  0 180   0  0   ../../assets/rvm1/finger.byu         finger_black
