@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
 #include "engine/geometry/mesh.hpp"
@@ -31,6 +32,23 @@ std::array<double, 7> poseNumbers(const Pose& X) {
   return {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()};
 }
 
+// A mesh as base64 float32 vertices and uint32 triangles.
+json meshJson(const TriangleMesh& m) {
+  std::vector<float> v;
+  v.reserve(m.vertices.size() * 3);
+  for (const Vec3& p : m.vertices)
+    for (int k = 0; k < 3; ++k) v.push_back(static_cast<float>(p[k]));
+  std::vector<uint32_t> tri;
+  tri.reserve(m.triangles.size() * 3);
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) tri.push_back(static_cast<uint32_t>(t[k]));
+  return {{"type", "mesh"},
+          {"vertex_count", m.vertices.size()},
+          {"triangle_count", m.triangles.size()},
+          {"vertices", base64(v.data(), v.size() * sizeof(float))},
+          {"triangles", base64(tri.data(), tri.size() * sizeof(uint32_t))}};
+}
+
 // The shape of a body in its own frame (a primitive's frame is the centre of its bottom face,
 // z up): primitives by their parameters, meshes as base64 float32 vertices and uint32
 // triangles.
@@ -45,20 +63,7 @@ json shapeJson(const Shape& s) {
     case Shape::Kind::Mesh:
       break;
   }
-  const TriangleMesh m = shapeMesh(s);
-  std::vector<float> v;
-  v.reserve(m.vertices.size() * 3);
-  for (const Vec3& p : m.vertices)
-    for (int k = 0; k < 3; ++k) v.push_back(static_cast<float>(p[k]));
-  std::vector<uint32_t> tri;
-  tri.reserve(m.triangles.size() * 3);
-  for (const auto& t : m.triangles)
-    for (int k = 0; k < 3; ++k) tri.push_back(static_cast<uint32_t>(t[k]));
-  return {{"type", "mesh"},
-          {"vertex_count", m.vertices.size()},
-          {"triangle_count", m.triangles.size()},
-          {"vertices", base64(v.data(), v.size() * sizeof(float))},
-          {"triangles", base64(tri.data(), tri.size() * sizeof(uint32_t))}};
+  return meshJson(shapeMesh(s));
 }
 
 json drawJson(const std::optional<DrawAttributes>& d) {
@@ -170,9 +175,50 @@ json cellHeader(const Cell& cell, const SceneOptions& o) {
   return doc;
 }
 
+// What the robots look like, shared by every body and frame: the meshes of their VISUAL
+// pieces, each once, and the materials of the pieces.
+struct Looks {
+  json meshes = json::array();
+  json materials = json::array();
+  std::map<std::string, size_t> mesh_index;  ///< by the mesh's file and part
+  std::map<std::string, size_t> material_index;
+
+  size_t mesh(const VisualPiece& v) {
+    auto [it, added] =
+        mesh_index.emplace(v.shape.mesh_path + "\n" + v.shape.mesh_part, meshes.size());
+    if (added) {
+      json j = meshJson(*v.mesh);
+      j.erase("type");
+      meshes.push_back(j);
+    }
+    return it->second;
+  }
+  size_t material(const VisualMaterial& m) {
+    const json j = {{"name", m.name}, {"color", vec(m.color)}, {"roughness", m.roughness}};
+    auto [it, added] = material_index.emplace(j.dump(), materials.size());
+    if (added) materials.push_back(j);
+    return it->second;
+  }
+};
+
+// The visual pieces of link k in the frame of its geometry (the body's frame); null when it
+// has none (it is drawn as its shape).
+json visualJson(const RobotModel& m, size_t k, Looks& looks) {
+  json pieces = json::array();
+  const Pose X_GF = m.links[k].X_FG.inverse();
+  for (const VisualPiece& v : m.visuals) {
+    if (v.link != static_cast<int>(k)) continue;
+    const json shape = v.mesh ? json{{"type", "mesh"}, {"mesh", looks.mesh(v)}} : shapeJson(v.shape);
+    pieces.push_back({{"shape", shape},
+                      {"pose", poseNumbers(X_GF * v.X_FV)},
+                      {"look", looks.material(m.materials[static_cast<size_t>(v.material)])}});
+  }
+  return pieces.empty() ? json(nullptr) : pieces;
+}
+
 // The bodies, in the collision world's order and with its names: each robot's link pieces,
 // the objects (the floor comes after them, floorJson). Their poses are set by the caller.
-json bodiesJson(const Cell& cell, std::vector<BodyRef>& refs) {
+json bodiesJson(const Cell& cell, std::vector<BodyRef>& refs, Looks& looks) {
   json bodies = json::array();
   for (size_t r = 0; r < cell.robots.size(); ++r) {
     const RobotModel& m = cell.robots[r].model;
@@ -182,7 +228,8 @@ json bodiesJson(const Cell& cell, std::vector<BodyRef>& refs) {
                 {"kind", g.slide != 0 ? "finger" : "link"},
                 {"robot", r + 1},
                 {"fixed", g.frame == 0},
-                {"shape", shapeJson(g.shape)}};
+                {"shape", shapeJson(g.shape)},
+                {"visual", visualJson(m, k, looks)}};
       b.update(drawJson(k < cell.robot_draw.size() ? std::optional(cell.robot_draw[k])
                                                    : std::nullopt));
       bodies.push_back(b);
@@ -218,7 +265,10 @@ void addFloor(const Cell& cell, json& bodies) {
 json stateDocument(const Cell& cell, const State& st, const SceneOptions& o) {
   json doc = cellHeader(cell, o);
   std::vector<BodyRef> refs;
-  json bodies = bodiesJson(cell, refs);
+  Looks looks;
+  json bodies = bodiesJson(cell, refs, looks);
+  doc["meshes"] = looks.meshes;
+  doc["looks"] = looks.materials;
   for (size_t i = 0; i < refs.size(); ++i) bodies[i]["pose"] = poseNumbers(bodyPose(cell, refs[i], st));
   addFloor(cell, bodies);
   doc["bodies"] = bodies;
@@ -246,7 +296,10 @@ json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o
   const double T = path.cycleTime();
   json doc = cellHeader(cell, o);
   std::vector<BodyRef> refs;
-  json bodies = bodiesJson(cell, refs);
+  Looks looks;
+  json bodies = bodiesJson(cell, refs, looks);
+  doc["meshes"] = looks.meshes;
+  doc["looks"] = looks.materials;
 
   // The frames: at the rate asked for, plus the moments that must be seen exactly.
   std::vector<double> extra;

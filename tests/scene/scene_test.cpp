@@ -347,6 +347,45 @@ TEST(SceneDocument, BodiesCarryShapesMaterialsAndModes) {
   EXPECT_TRUE(fingers);
 }
 
+// The arm is drawn from its VISUAL pieces: each link body lists them, placed in the body's
+// frame, and the meshes are in the document once (the two fingers share one), not per body or
+// frame.
+TEST(SceneDocument, LinksCarryTheirVisualPiecesAndTheMeshesOnce) {
+  Fixture fx;
+  const json doc = scene::sceneDocument(fx.cell, fx.motion(), {});
+  const RobotModel& model = fx.cell.robots[0].model;
+  ASSERT_EQ(model.visuals.size(), 11u);
+  ASSERT_EQ(doc["meshes"].size(), 10u);
+  ASSERT_EQ(doc["looks"].size(), 5u);
+  EXPECT_EQ(doc["looks"][0], json({{"name", "rvm1_grey"}, {"color", {0.55, 0.57, 0.6}}, {"roughness", 0.45}}));
+  size_t pieces = 0;
+  for (size_t k = 0; k < model.links.size(); ++k) {
+    const json& b = doc["bodies"][k];
+    ASSERT_TRUE(b["visual"].is_array()) << b["name"];
+    for (const json& piece : b["visual"]) {
+      const VisualPiece& v = model.visuals[pieces++];
+      ASSERT_EQ(v.link, static_cast<int>(k));
+      const json& mesh = doc["meshes"][piece["shape"]["mesh"].get<size_t>()];
+      const std::vector<float> xyz = floats(mesh["vertices"]);
+      ASSERT_EQ(xyz.size(), v.mesh->vertices.size() * 3) << b["name"];
+      for (size_t i = 0; i < v.mesh->vertices.size(); ++i)
+        for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(xyz[i * 3 + c], static_cast<float>(v.mesh->vertices[i][c]));
+      EXPECT_EQ(doc["looks"][piece["look"].get<size_t>()]["name"], model.materials[static_cast<size_t>(v.material)].name);
+      const std::vector<double> p = piece["pose"];
+      Pose X = Pose::Identity();
+      X.translation() = Vec3(p[0], p[1], p[2]);
+      X.linear() = Eigen::Quaterniond(p[6], p[3], p[4], p[5]).toRotationMatrix();
+      EXPECT_TRUE(test::posesNear(X, model.links[k].X_FG.inverse() * v.X_FV, 1e-9, 1e-9)) << b["name"];
+    }
+  }
+  EXPECT_EQ(pieces, model.visuals.size());
+  const json& right = doc["bodies"][8];
+  ASSERT_EQ(right["name"], "rvm1.finger_right");
+  EXPECT_EQ(right["visual"][0]["shape"], doc["bodies"][7]["visual"][0]["shape"]);  // one mesh
+  // Objects have no pieces.
+  EXPECT_FALSE(doc["bodies"][model.links.size()].contains("visual"));
+}
+
 TEST(SceneDocument, CamerasArePlacedAsPolarviewDoes) {
   Fixture fx;
   const json doc = scene::sceneDocument(fx.cell, fx.motion(), {});

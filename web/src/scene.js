@@ -1,11 +1,12 @@
 // Three.js objects from a scene document: one group per body (its frame, posed from the
 // timeline) holding the body's surface and its bounding-box outline, the cell's lights, the
 // floor, the tool's path and the program's points. Shapes are in the body's frame: a
-// primitive's frame is the centre of its bottom face, z up.
+// primitive's frame is the centre of its bottom face, z up. A robot link with visual pieces
+// is drawn as them (the document's shared meshes and looks); the outline stays its shape's.
 import {
   AmbientLight, Box3, BoxGeometry, BufferAttribute, BufferGeometry, Color, CylinderGeometry,
   DirectionalLight, EdgesGeometry, Float32BufferAttribute, GridHelper, Group, HemisphereLight,
-  Line, LineBasicMaterial, LineSegments, Mesh, MeshPhongMaterial, PlaneGeometry, PointLight,
+  Line, LineBasicMaterial, LineSegments, Mesh, MeshPhongMaterial, MeshStandardMaterial, PlaneGeometry, PointLight,
   Points, PointsMaterial, SphereGeometry, Vector3,
 } from 'three';
 import { decodeFloat32, decodeUint32 } from './timeline.js';
@@ -14,7 +15,15 @@ import { decodeFloat32, decodeUint32 } from './timeline.js';
 const KIND_COLOURS = { link: 0x9fb3c8, finger: 0x7f93a8, fixed: 0xd9d2c5, free: 0xe8c27a };
 export const HIGHLIGHT = 0xe0245e;
 
-function shapeGeometry(shape) {
+function meshGeometry(m) {
+  const g = new BufferGeometry();
+  g.setAttribute('position', new BufferAttribute(decodeFloat32(m.vertices), 3));
+  g.setIndex(new BufferAttribute(decodeUint32(m.triangles), 1));
+  g.computeVertexNormals();
+  return g;
+}
+
+function shapeGeometry(shape, doc) {
   switch (shape.type) {
     case 'box': {
       const [lx, ly, lz] = shape.size;
@@ -25,13 +34,9 @@ function shapeGeometry(shape) {
         .rotateX(Math.PI / 2).translate(0, 0, shape.height / 2);
     case 'sphere':
       return new SphereGeometry(shape.radius, 32, 16).translate(0, 0, shape.radius);
-    case 'mesh': {
-      const g = new BufferGeometry();
-      g.setAttribute('position', new BufferAttribute(decodeFloat32(shape.vertices), 3));
-      g.setIndex(new BufferAttribute(decodeUint32(shape.triangles), 1));
-      g.computeVertexNormals();
-      return g;
-    }
+    case 'mesh':
+      // A visual piece names one of the document's shared meshes; a body carries its own.
+      return meshGeometry(shape.mesh != null ? doc.meshes[shape.mesh] : shape);
     default:
       return null;
   }
@@ -53,7 +58,15 @@ function materialFor(doc, body) {
   return new MeshPhongMaterial(params);
 }
 
-// A body: its group (posed in {S}), the surface mesh and the box outline, and its draw mode.
+// A visual piece's material: the look's colour and roughness.
+function lookMaterial(look) {
+  return new MeshStandardMaterial({
+    side: 2, color: new Color(...look.color), roughness: look.roughness, metalness: 0.1,
+  });
+}
+
+// A body: its group (posed in {S}), the surface (a mesh, or a group of the visual pieces'
+// meshes) and its shape's box outline, and its draw mode.
 export class Body {
   constructor(doc, body, index) {
     this.name = body.name;
@@ -64,14 +77,31 @@ export class Body {
     this.group.matrixAutoUpdate = true;
     this.cellMode = body.mode || 'flat';
     this.highlighted = false;
-    const geometry = shapeGeometry(body.shape);
+    const geometry = shapeGeometry(body.shape, doc);
     this.mesh = null;
     this.box = null;
+    this.materials = [];
     if (geometry) {
-      this.material = materialFor(doc, body);
-      this.baseColour = this.material.color.clone();
-      this.mesh = new Mesh(geometry, this.material);
-      this.mesh.userData.body = this;
+      if (body.visual) {
+        this.mesh = new Group();
+        for (const piece of body.visual) {
+          const m = lookMaterial(doc.looks[piece.look]);
+          const part = new Mesh(shapeGeometry(piece.shape, doc), m);
+          const [x, y, z, qx, qy, qz, qw] = piece.pose;
+          part.position.set(x, y, z);
+          part.quaternion.set(qx, qy, qz, qw);
+          part.userData.body = this;
+          this.mesh.add(part);
+          this.materials.push(m);
+        }
+      } else {
+        this.mesh = new Mesh(geometry, materialFor(doc, body));
+        this.mesh.userData.body = this;
+        this.materials.push(this.mesh.material);
+      }
+      this.material = this.materials[0];
+      this.baseColours = this.materials.map((m) => m.color.clone());
+      this.baseColour = this.baseColours[0];
       this.group.add(this.mesh);
       geometry.computeBoundingBox();
       const bb = geometry.boundingBox;
@@ -103,9 +133,11 @@ export class Body {
     this.mode = m;
     this.mesh.visible = m !== 'box';
     this.box.visible = m === 'box';
-    this.material.wireframe = m === 'wire';
-    this.material.flatShading = m === 'flat';
-    this.material.needsUpdate = true;
+    for (const mat of this.materials) {
+      mat.wireframe = m === 'wire';
+      mat.flatShading = m === 'flat';
+      mat.needsUpdate = true;
+    }
   }
 
   // Highlighted bodies are drawn red and see-through, so that where two of them meet (one
@@ -113,18 +145,20 @@ export class Body {
   setHighlight(on) {
     this.highlighted = on;
     if (!this.mesh) return;
-    this.material.transparent = on;
-    this.material.opacity = on ? 0.55 : 1;
-    this.material.depthWrite = !on;
-    this.material.needsUpdate = true;
-    this.material.color.set(on ? HIGHLIGHT : this.baseColour);
-    this.material.emissive.set(on ? 0x4a0010 : 0x000000);
+    this.materials.forEach((mat, i) => {
+      mat.transparent = on;
+      mat.opacity = on ? 0.55 : 1;
+      mat.depthWrite = !on;
+      mat.needsUpdate = true;
+      mat.color.set(on ? HIGHLIGHT : this.baseColours[i]);
+      mat.emissive.set(on ? 0x4a0010 : 0x000000);
+    });
     this.lineMaterial.color.set(on ? HIGHLIGHT : this.baseColour.clone().multiplyScalar(0.6));
   }
 
   setHover(on) {
     if (!this.mesh || this.highlighted) return;
-    this.material.emissive.set(on ? 0x303030 : 0x000000);
+    for (const mat of this.materials) mat.emissive.set(on ? 0x303030 : 0x000000);
   }
 }
 

@@ -365,7 +365,7 @@ export class View {
     this.pointer.set(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
     this.raycaster.setFromCamera(this.pointer, this.camera);
     const meshes = this.bodies.filter((b) => b.mesh && b.info.kind !== 'floor' && b.mesh.visible).map((b) => b.mesh);
-    const hit = this.raycaster.intersectObjects(meshes, false)[0];
+    const hit = this.raycaster.intersectObjects(meshes, true)[0];  // a visual's pieces are children
     if (!hit) return null;
     const p = this.root.worldToLocal(hit.point.clone());
     return { body: hit.object.userData.body, point: [p.x, p.y, p.z] };
