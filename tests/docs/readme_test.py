@@ -156,6 +156,8 @@ def run_examples(olp, root, lines):
 
     with tempfile.TemporaryDirectory() as scratch:
         os.symlink(root / "scenes", pathlib.Path(scratch) / "scenes")
+        # Scenes read the shared part meshes from assets/, beside scenes/.
+        os.symlink(root / "assets", pathlib.Path(scratch) / "assets")
         for example in examples(lines):
             if example is None:
                 stop_background()
