@@ -138,7 +138,8 @@ Run 'olp --help' for usage."
     # A model file beside the cell, named relative to it, from another working folder; the
     # model is named TINY, one upper-case word like a section header.
     mkdir -p "$tmp/cell/models" "$tmp/elsewhere"
-    sed 's/^RVM1$/TINY/' "$root/robots/rvm1/rvm1.robot" >"$tmp/cell/models/tiny.robot"
+    # (Without its VISUAL section, whose assets are named from robots/rvm1/.)
+    sed -e 's/^RVM1$/TINY/' -e '/^VISUAL$/,$d' "$root/robots/rvm1/rvm1.robot" >"$tmp/cell/models/tiny.robot"
     sed 's/^1 RVM1$/1 models\/tiny.robot/' "$cell" >"$tmp/cell/c.olp"
     cd "$tmp/elsewhere" || exit 1
     run info "$tmp/cell/c.olp"
@@ -282,11 +283,12 @@ Run 'olp --help' for usage."
     # A NUL is an error where it is read; it never cuts a message short.
     mkdir -p "$tmp/m"
     sed 's/^1 RVM1$/1 m\/nul.robot/' "$cell" >"$tmp/m.olp"
-    sed 's/^rvm1-basic/rv\x00m1-basic/' "$root/robots/rvm1/rvm1.robot" >"$tmp/m/nul.robot"
+    # (Copies without the VISUAL section, whose assets are named from robots/rvm1/.)
+    sed -e 's/^rvm1-basic/rv\x00m1-basic/' -e '/^VISUAL$/,$d' "$root/robots/rvm1/rvm1.robot" >"$tmp/m/nul.robot"
     run export "$tmp/m.olp" "$prog" --dialect rvm1-basic
     expect 2 "olp: $tmp/m.olp:$(line_of '^1 m/nul.robot' "$tmp/m.olp"): ROBOT MODELS: robot model 'm/nul.robot': $tmp/m/nul.robot:$(( $(grep -an '^DIALECTS' "$tmp/m/nul.robot" | cut -d: -f1) + 1 )): a NUL byte at column 3"
     # A model without dialects: the message names the model's file and its last line.
-    awk '/^DIALECTS/{ s = 1; next } /^[A-Z]/{ s = 0 } !s' "$root/robots/rvm1/rvm1.robot" >"$tmp/m/nul.robot"
+    awk '/^VISUAL/{ exit } /^DIALECTS/{ s = 1; next } /^[A-Z]/{ s = 0 } !s' "$root/robots/rvm1/rvm1.robot" >"$tmp/m/nul.robot"
     run export "$tmp/m.olp" "$prog" --dialect rvm1-basic --no-physics
     expect 2 "olp: $tmp/m/nul.robot:$(grep -c '' "$tmp/m/nul.robot"): model RVM1 has no dialect 'rvm1-basic' (it has: none)"
     ;;
