@@ -15,6 +15,7 @@
 #include "engine/robot/robot_model.hpp"
 #include "engine/robot/visual.hpp"
 #include "engine/vet/vet.hpp"
+#include "geometry/temp_dir.hpp"
 #include "support/fixture_scene.hpp"
 #include "support/support.hpp"
 
@@ -189,6 +190,25 @@ TEST(RobotVisual, OutsideDistanceOfThePrimitives) {
   EXPECT_DOUBLE_EQ(outsideDistance(cyl, Vec3(0, 0, 20)), -10);  // the side is nearer than the ends
   EXPECT_DOUBLE_EQ(outsideDistance(ball, Vec3(0, 0, 12)), 2);
   EXPECT_THROW(outsideDistance(Shape::makeMesh("a.byu"), Vec3::Zero()), std::invalid_argument);
+}
+
+// A cell's ROBOT GEOMETRY replaces the links' shapes and what is drawn: the model's pieces go.
+TEST(RobotVisual, RobotGeometryReplacesWhatIsDrawnToo) {
+  test::TempDir dir;
+  MeshParts parts;
+  for (size_t k = 0; k < test::rvm1().links.size(); ++k) {
+    parts.parts.push_back(primitiveMesh(Shape::makeBox(10, 10, 10)));
+    parts.names.emplace_back();
+  }
+  dir.write("links.byu", writeByu(parts));
+  std::string text = test::kFixtureCell;
+  const size_t at = text.find("ROBOT POSITIONS\n");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "ROBOT GEOMETRY\n1 links.byu\n");
+  const Cell cell = parseCell(text, (dir.path() / "cell.olp").string(), dir.path().string(),
+                              [](const std::string&, const std::string&) { return test::rvm1(); });
+  EXPECT_EQ(cell.robots[0].model.links[0].shape.kind, Shape::Kind::Mesh);
+  EXPECT_TRUE(cell.robots[0].model.visuals.empty());
 }
 
 // Vetting, physics and clearance use the links' shapes only: the fixture scene vets to the
