@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 
@@ -54,6 +55,8 @@ std::optional<int> jointOf(const std::string& s) {
 
 std::string num(double v) { return formatNumber(v); }
 
+}  // namespace
+
 // The words of a line and a cursor over them, with errors that say what was expected.
 struct Words {
   std::vector<std::string> w;
@@ -82,7 +85,291 @@ struct Words {
   }
 };
 
+
+namespace {
+
+using Fail = std::optional<std::string>;
+
+Fail optionalPoint(Words& in, Command& c) {
+  if (in.done()) return std::nullopt;
+  const auto p = in.point();
+  if (!p) return in.fail("a point number (1, 2, ...)");
+  c.index = *p;
+  return std::nullopt;
+}
+
+Fail parseJoint(Words& in, Command& c) {
+  c.op = Op::Joint;
+  c.index = *jointOf(in.cmd);
+  const auto v = in.number();
+  if (!v) return in.fail(fmt::format("the value of joint {} (deg or mm)", c.index + 1));
+  c.values = {*v};
+  return std::nullopt;
+}
+
+Fail parseJoints(Words& in, Command& c) {
+  c.op = Op::Joints;
+  while (!in.done() && in.w[in.i] != "grip") {
+    const auto v = in.number();
+    if (!v) return in.fail("joint values (numbers), then optionally 'grip MM'");
+    c.values.push_back(*v);
+  }
+  if (c.values.empty()) return in.fail("joint values J1 J2 ... (numbers)");
+  if (!in.done()) {
+    ++in.i;
+    const auto g = in.number();
+    if (!g) return in.fail("the gripper opening (mm)");
+    c.grip = *g;
+  }
+  return std::nullopt;
+}
+
+Fail parseGrip(Words& in, Command& c) {
+  c.op = Op::Grip;
+  const auto v = in.number();
+  if (!v) return in.fail("the gripper opening (mm)");
+  c.values = {*v};
+  return std::nullopt;
+}
+
+Fail parseJog(Words& in, Command& c) {
+  if (!in.done()) {
+    if (const auto j = jointOf(in.w[in.i])) {
+      ++in.i;
+      c.op = Op::JogJoint;
+      c.index = *j;
+      const auto v = in.number();
+      if (!v) return in.fail("a step (deg or mm)");
+      c.values = {*v};
+      return std::nullopt;
+    }
+  }
+  c.op = Op::Jog;
+  if (!in.done() && (in.w[in.i] == "world" || in.w[in.i] == "tool"))
+    c.frame = in.w[in.i++] == "tool" ? Frame::Tool : Frame::World;
+  if (!in.done() && (in.w[in.i] == "wrist" || in.w[in.i] == "nowrist")) c.wrist = in.w[in.i++] == "wrist";
+  const auto a = in.done() ? std::nullopt : axisOf(in.w[in.i]);
+  if (!a) return in.fail("an axis (x, y, z, pitch, roll) or a joint (j1 ...)");
+  ++in.i;
+  c.axis = *a;
+  const auto v = in.number();
+  if (!v) return in.fail(c.axis == Axis::Pitch || c.axis == Axis::Roll ? "a step (deg)" : "a step (mm)");
+  c.values = {*v};
+  return std::nullopt;
+}
+
+Fail parseGoto(Words& in, Command& c) {
+  c.op = Op::Goto;
+  for (const char* what : {"x (mm)", "y (mm)", "z (mm)", "pitch (deg)", "roll (deg)"}) {
+    const auto v = in.number();
+    if (!v) return in.fail(fmt::format("X Y Z PITCH ROLL: {}", what));
+    c.values.push_back(*v);
+  }
+  return std::nullopt;
+}
+
+Fail parseFrame(Words& in, Command& c) {
+  c.op = Op::Mode;
+  c.frame = in.cmd == "tool" ? Frame::Tool : Frame::World;
+  return std::nullopt;
+}
+
+Fail parseWrist(Words& in, Command& c) {
+  c.op = Op::Mode;
+  if (in.done() || (in.w[in.i] != "on" && in.w[in.i] != "off")) return in.fail("on or off");
+  c.wrist = in.w[in.i++] == "on";
+  return std::nullopt;
+}
+
+Fail parseHold(Words& in, Command& c) {
+  c.op = in.cmd == "hold" ? Op::Hold : Op::Release;
+  while (!in.done()) c.names.push_back(in.w[in.i++]);
+  if (c.names.empty()) return in.fail("object names");
+  return std::nullopt;
+}
+
+// The commands that take nothing: their op by name.
+Fail parseBare(Words& in, Command& c) {
+  const std::string& k = in.cmd;
+  c.op = k == "add" ? Op::Add : k == "via" ? Op::Via : k == "compute" ? Op::Compute
+       : k == "state" ? Op::State : k == "undo" ? Op::Undo : k == "redo" ? Op::Redo : Op::Help;
+  return std::nullopt;
+}
+
+Fail parseInsert(Words& in, Command& c) {
+  c.op = Op::Insert;
+  const auto p = in.point();
+  if (!p) return in.fail("the point number to insert before (1, 2, ...)");
+  c.index = *p;
+  if (!in.done() && in.w[in.i] == "via") c.flag = true, ++in.i;
+  return std::nullopt;
+}
+
+Fail parseEdit(Words& in, Command& c) {
+  const std::string& k = in.cmd;
+  c.op = k == "replace" ? Op::Replace : k == "delete" ? Op::Delete : k == "up" ? Op::Up : Op::Down;
+  return optionalPoint(in, c);
+}
+
+Fail parsePoint(Words& in, Command& c) {
+  c.op = Op::Point;
+  const auto p = in.point();
+  if (!p) return in.fail("a point number (1, 2, ...)");
+  c.index = *p;
+  return std::nullopt;
+}
+
+Fail parseSpeed(Words& in, Command& c) {
+  c.op = Op::Speed;
+  const auto v = in.done() ? std::nullopt : parseInt(in.w[in.i]);
+  if (!v || *v < 0 || *v > 9) return in.fail("a speed level 0..9");
+  ++in.i;
+  c.values = {static_cast<double>(*v)};
+  return optionalPoint(in, c);
+}
+
+Fail parseAccel(Words& in, Command& c) {
+  c.op = Op::Accel;
+  if (in.done() || (in.w[in.i] != "h" && in.w[in.i] != "l" && in.w[in.i] != "H" && in.w[in.i] != "L"))
+    return in.fail("h (high) or l (low)");
+  c.flag = in.w[in.i] == "h" || in.w[in.i] == "H";
+  ++in.i;
+  return optionalPoint(in, c);
+}
+
+Fail parseMove(Words& in, Command& c) {
+  c.op = Op::Move;
+  if (in.done() || (in.w[in.i] != "J" && in.w[in.i] != "L" && in.w[in.i] != "j" && in.w[in.i] != "l"))
+    return in.fail("J (joint interpolation) or L (a straight line)");
+  c.flag = in.w[in.i] == "L" || in.w[in.i] == "l";
+  ++in.i;
+  c.values = {0};
+  if (c.flag && in.i + 1 < in.w.size()) {  // L K N
+    const auto k = parseInt(in.w[in.i]);
+    if (!k || *k < 0 || *k > ProgramPoint::kMaxLineSteps)
+      return in.fail(fmt::format("k, the line's intermediate positions 0..{}", ProgramPoint::kMaxLineSteps));
+    c.values = {static_cast<double>(*k)};
+    ++in.i;
+  }
+  return optionalPoint(in, c);
+}
+
+Fail parseHolds(Words& in, Command& c) {
+  c.op = Op::PointHold;
+  const auto p = in.point();
+  if (!p) return in.fail("a point number, then the names of the objects held there");
+  c.index = *p;
+  while (!in.done()) c.names.push_back(in.w[in.i++]);
+  return std::nullopt;
+}
+
+Fail parseVet(Words& in, Command& c) {
+  c.op = Op::Vet;
+  if (!in.done()) {
+    const auto v = in.number();
+    if (!v || *v < 0) return in.fail("a clearance in mm (>= 0) or nothing");
+    c.values = {*v};
+  }
+  return std::nullopt;
+}
+
+Fail parseExport(Words& in, Command& c) {
+  c.op = Op::Export;
+  if (in.done()) return in.fail("a dialect (rvm1-basic, movemaster)");
+  c.name = in.w[in.i++];
+  if (!in.done() && in.w[in.i] != "force") c.text = in.w[in.i++];
+  if (!in.done() && in.w[in.i] == "force") c.flag = true, ++in.i;
+  return std::nullopt;
+}
+
+Fail parseSave(Words& in, Command& c) {
+  c.op = Op::Save;
+  if (!in.done() && in.w[in.i] == "cell") c.op = Op::SaveCell, ++in.i;
+  else if (!in.done() && in.w[in.i] == "all") {
+    c.op = Op::SaveAll, ++in.i;
+    if (in.done()) return std::nullopt;
+    c.name = in.w[in.i++];
+    if (in.done()) return in.fail("the cell's file after the program's, or no file at all");
+    c.text = in.w[in.i++];
+    return std::nullopt;
+  }
+  if (!in.done()) c.name = in.w[in.i++];
+  return std::nullopt;
+}
+
+Fail parseObject(Words& in, Command& c) {
+  if (in.done()) return in.fail("an object name");
+  c.name = in.w[in.i++];
+  if (in.done()) return in.fail("pose, fixed, free or name");
+  const std::string what = in.w[in.i++];
+  if (what == "pose") {
+    c.op = Op::ObjectPose;
+    for (const char* v_name : {"x", "y", "z", "rz", "ry", "rx"}) {
+      const auto v = in.number();
+      if (!v) return in.fail(fmt::format("X Y Z RZ RY RX (mm, deg): {}", v_name));
+      c.values.push_back(*v);
+    }
+    return std::nullopt;
+  }
+  if (what == "fixed" || what == "free") {
+    c.op = Op::ObjectFixed;
+    c.flag = what == "fixed";
+    return std::nullopt;
+  }
+  if (what == "name") {
+    c.op = Op::ObjectName;
+    if (in.done()) return in.fail("the new name");
+    c.text = in.w[in.i++];
+    return std::nullopt;
+  }
+  --in.i;
+  return in.fail("pose, fixed, free or name");
+}
+
+Fail parseReset(Words& in, Command& c) {
+  c.op = Op::Reset;
+  if (!in.done()) c.name = in.w[in.i++];
+  return std::nullopt;
+}
+
 }  // namespace
+
+const std::vector<CommandSpec>& commandTable() {
+  static const std::vector<CommandSpec> table = {
+      {{"j1", "j2", "j3", "j4", "j5", "j6"}, "j1 .. j5 VALUE", "set a joint (deg)", parseJoint},
+      {{"joints"}, "joints J1 .. J5 [grip G]", "set every joint (and the gripper, mm)", parseJoints},
+      {{"grip", "gripper"}, "grip MM", "open the gripper to MM", parseGrip},
+      {{"jog"}, "jog j1 .. j5 DELTA | jog [world|tool] [wrist|nowrist] x|y|z|pitch|roll DELTA",
+       "move a joint, or the tool (mm, deg) in the frame of the mode or the one named", parseJog},
+      {{"goto"}, "goto X Y Z PITCH ROLL", "go to a controller position (mm, deg)", parseGoto},
+      {{"world", "tool"}, "world | tool", "jog in world or tool coordinates", parseFrame},
+      {{"wrist"}, "wrist on|off", "wrist-roll compensation for world jogs", parseWrist},
+      {{"hold", "release"}, "hold NAME... | release NAME...", "take objects into the hand, let them go", parseHold},
+      {{"add", "via"}, "add | via", "add a start/end point or a via point at the end", parseBare},
+      {{"insert"}, "insert N [via]", "insert the current position before point N", parseInsert},
+      {{"replace", "delete", "up", "down"}, "replace [N] | delete [N] | up [N] | down [N]",
+       "edit point N (default: the current)", parseEdit},
+      {{"point"}, "point N", "go to point N and make it current", parsePoint},
+      {{"speed"}, "speed 0..9 [N]", "a point's speed level", parseSpeed},
+      {{"accel"}, "accel h|l [N]", "a point's acceleration", parseAccel},
+      {{"move"}, "move J|L [K N]", "the move to point N (default: the current): joints, or a line with K steps (0: olp chooses)",
+       parseMove},
+      {{"holds"}, "holds N [NAME...]", "the objects the hand holds at point N", parseHolds},
+      {{"undo", "redo"}, "undo | redo", "take back the last change of the program or the cell, or make it again",
+       parseBare},
+      {{"compute"}, "compute", "time the path", parseBare},
+      {{"vet"}, "vet [CLEARANCE]", "vet the program (near misses closer than CLEARANCE mm)", parseVet},
+      {{"export"}, "export DIALECT [FILE] [force]",
+       "the device code (rvm1-basic, movemaster), into FILE when named; refused when vetting fails", parseExport},
+      {{"save"}, "save [FILE] | save cell [FILE] | save all [PROGRAM CELL]",
+       "write the program (.pts), the cell (.olp) or both (all or none)", parseSave},
+      {{"object"}, "object NAME pose X Y Z RZ RY RX | fixed | free | name NEW", "the objects subsystem", parseObject},
+      {{"reset"}, "reset [NAME]", "objects (or the one named) back to their positions in the cell's file", parseReset},
+      {{"state"}, "state", "where the robot is, the clearance, the current point", parseBare},
+      {{"help"}, "help", "this list", parseBare},
+  };
+  return table;
+}
 
 std::variant<Command, std::string> parseCommand(std::string_view line) {
   Words in;
@@ -90,217 +377,14 @@ std::variant<Command, std::string> parseCommand(std::string_view line) {
   if (in.w.empty()) return std::string("expected a command (help lists them)");
   in.cmd = in.w[0];
   in.i = 1;
-  Command c;
-  const std::string& k = in.cmd;
-  auto end = [&]() -> std::optional<std::string> {
-    if (in.done()) return std::nullopt;
-    return fmt::format("{}: expected nothing more, got '{}'", k, in.w[in.i]);
-  };
-  auto finish = [&]() -> std::variant<Command, std::string> {
-    if (auto e = end()) return *e;
-    return c;
-  };
-  auto optionalPoint = [&]() -> std::optional<std::string> {
-    if (in.done()) return std::nullopt;
-    const auto p = in.point();
-    if (!p) return in.fail("a point number (1, 2, ...)");
-    c.index = *p;
-    return std::nullopt;
-  };
-
-  if (const auto j = jointOf(k)) {
-    c.op = Op::Joint;
-    c.index = *j;
-    const auto v = in.number();
-    if (!v) return in.fail(fmt::format("the value of joint {} (deg or mm)", *j + 1));
-    c.values = {*v};
-    return finish();
-  }
-  if (k == "joints") {
-    c.op = Op::Joints;
-    while (!in.done() && in.w[in.i] != "grip") {
-      const auto v = in.number();
-      if (!v) return in.fail("joint values (numbers), then optionally 'grip MM'");
-      c.values.push_back(*v);
-    }
-    if (c.values.empty()) return in.fail("joint values J1 J2 ... (numbers)");
-    if (!in.done()) {
-      ++in.i;
-      const auto g = in.number();
-      if (!g) return in.fail("the gripper opening (mm)");
-      c.grip = *g;
-    }
-    return finish();
-  }
-  if (k == "grip" || k == "gripper") {
-    c.op = Op::Grip;
-    const auto v = in.number();
-    if (!v) return in.fail("the gripper opening (mm)");
-    c.values = {*v};
-    return finish();
-  }
-  if (k == "jog") {
-    if (!in.done()) {
-      if (const auto j = jointOf(in.w[in.i])) {
-        ++in.i;
-        c.op = Op::JogJoint;
-        c.index = *j;
-        const auto v = in.number();
-        if (!v) return in.fail("a step (deg or mm)");
-        c.values = {*v};
-        return finish();
-      }
-    }
-    c.op = Op::Jog;
-    if (!in.done() && (in.w[in.i] == "world" || in.w[in.i] == "tool"))
-      c.frame = in.w[in.i++] == "tool" ? Frame::Tool : Frame::World;
-    if (!in.done() && (in.w[in.i] == "wrist" || in.w[in.i] == "nowrist"))
-      c.wrist = in.w[in.i++] == "wrist";
-    const auto a = in.done() ? std::nullopt : axisOf(in.w[in.i]);
-    if (!a) return in.fail("an axis (x, y, z, pitch, roll) or a joint (j1 ...)");
-    ++in.i;
-    c.axis = *a;
-    const auto v = in.number();
-    if (!v) return in.fail(c.axis == Axis::Pitch || c.axis == Axis::Roll ? "a step (deg)" : "a step (mm)");
-    c.values = {*v};
-    return finish();
-  }
-  if (k == "goto") {
-    c.op = Op::Goto;
-    for (const char* what : {"x (mm)", "y (mm)", "z (mm)", "pitch (deg)", "roll (deg)"}) {
-      const auto v = in.number();
-      if (!v) return in.fail(fmt::format("X Y Z PITCH ROLL: {}", what));
-      c.values.push_back(*v);
-    }
-    return finish();
-  }
-  if (k == "world" || k == "tool") {
-    c.op = Op::Mode;
-    c.frame = k == "tool" ? Frame::Tool : Frame::World;
-    return finish();
-  }
-  if (k == "wrist") {
-    c.op = Op::Mode;
-    if (in.done() || (in.w[in.i] != "on" && in.w[in.i] != "off")) return in.fail("on or off");
-    c.wrist = in.w[in.i++] == "on";
-    return finish();
-  }
-  if (k == "hold" || k == "release") {
-    c.op = k == "hold" ? Op::Hold : Op::Release;
-    while (!in.done()) c.names.push_back(in.w[in.i++]);
-    if (c.names.empty()) return in.fail("object names");
+  for (const CommandSpec& spec : commandTable()) {
+    if (std::find(spec.names.begin(), spec.names.end(), in.cmd) == spec.names.end()) continue;
+    Command c;
+    if (Fail e = spec.parse(in, c)) return *e;
+    if (!in.done()) return fmt::format("{}: expected nothing more, got '{}'", in.cmd, in.w[in.i]);
     return c;
   }
-  if (k == "add" || k == "via" || k == "compute" || k == "reset" || k == "state" || k == "help") {
-    c.op = k == "add" ? Op::Add : k == "via" ? Op::Via : k == "compute" ? Op::Compute
-         : k == "reset" ? Op::Reset : k == "state" ? Op::State : Op::Help;
-    return finish();
-  }
-  if (k == "insert") {
-    c.op = Op::Insert;
-    const auto p = in.point();
-    if (!p) return in.fail("the point number to insert before (1, 2, ...)");
-    c.index = *p;
-    if (!in.done() && in.w[in.i] == "via") c.flag = true, ++in.i;
-    return finish();
-  }
-  if (k == "replace" || k == "delete" || k == "up" || k == "down") {
-    c.op = k == "replace" ? Op::Replace : k == "delete" ? Op::Delete : k == "up" ? Op::Up : Op::Down;
-    if (auto e = optionalPoint()) return *e;
-    return finish();
-  }
-  if (k == "point") {
-    c.op = Op::Point;
-    const auto p = in.point();
-    if (!p) return in.fail("a point number (1, 2, ...)");
-    c.index = *p;
-    return finish();
-  }
-  if (k == "speed") {
-    c.op = Op::Speed;
-    const auto v = in.done() ? std::nullopt : parseInt(in.w[in.i]);
-    if (!v || *v < 0 || *v > 9) return in.fail("a speed level 0..9");
-    ++in.i;
-    c.values = {static_cast<double>(*v)};
-    if (auto e = optionalPoint()) return *e;
-    return finish();
-  }
-  if (k == "accel") {
-    c.op = Op::Accel;
-    if (in.done() || (in.w[in.i] != "h" && in.w[in.i] != "l" && in.w[in.i] != "H" && in.w[in.i] != "L"))
-      return in.fail("h (high) or l (low)");
-    c.flag = in.w[in.i] == "h" || in.w[in.i] == "H";
-    ++in.i;
-    if (auto e = optionalPoint()) return *e;
-    return finish();
-  }
-  if (k == "holds") {
-    c.op = Op::PointHold;
-    const auto p = in.point();
-    if (!p) return in.fail("a point number, then the names of the objects held there");
-    c.index = *p;
-    while (!in.done()) c.names.push_back(in.w[in.i++]);
-    return c;
-  }
-  if (k == "vet") {
-    c.op = Op::Vet;
-    if (!in.done()) {
-      const auto v = in.number();
-      if (!v || *v < 0) return in.fail("a clearance in mm (>= 0) or nothing");
-      c.values = {*v};
-    }
-    return finish();
-  }
-  if (k == "export") {
-    c.op = Op::Export;
-    if (in.done()) return in.fail("a dialect (rvm1-basic, movemaster)");
-    c.name = in.w[in.i++];
-    if (!in.done() && in.w[in.i] == "force") c.flag = true, ++in.i;
-    return finish();
-  }
-  if (k == "save") {
-    c.op = Op::Save;
-    if (!in.done() && in.w[in.i] == "cell") c.op = Op::SaveCell, ++in.i;
-    else if (!in.done() && in.w[in.i] == "all") {
-      c.op = Op::SaveAll, ++in.i;
-      if (in.done()) return finish();
-      c.name = in.w[in.i++];
-      if (in.done()) return in.fail("the cell's file after the program's, or no file at all");
-      c.text = in.w[in.i++];
-      return finish();
-    }
-    if (!in.done()) c.name = in.w[in.i++];
-    return finish();
-  }
-  if (k == "object") {
-    if (in.done()) return in.fail("an object name");
-    c.name = in.w[in.i++];
-    if (in.done()) return in.fail("pose, fixed, free or name");
-    const std::string what = in.w[in.i++];
-    if (what == "pose") {
-      c.op = Op::ObjectPose;
-      for (const char* v_name : {"x", "y", "z", "rz", "ry", "rx"}) {
-        const auto v = in.number();
-        if (!v) return in.fail(fmt::format("X Y Z RZ RY RX (mm, deg): {}", v_name));
-        c.values.push_back(*v);
-      }
-      return finish();
-    }
-    if (what == "fixed" || what == "free") {
-      c.op = Op::ObjectFixed;
-      c.flag = what == "fixed";
-      return finish();
-    }
-    if (what == "name") {
-      c.op = Op::ObjectName;
-      if (in.done()) return in.fail("the new name");
-      c.text = in.w[in.i++];
-      return finish();
-    }
-    --in.i;
-    return in.fail("pose, fixed, free or name");
-  }
-  return fmt::format("unknown command '{}' (help lists them)", k);
+  return fmt::format("unknown command '{}' (help lists them)", in.cmd);
 }
 
 std::string Command::line() const {
@@ -345,9 +429,12 @@ std::string Command::line() const {
     case Op::Speed: return pt(fmt::format("speed {}", static_cast<int>(values.at(0))));
     case Op::Accel: return pt(std::string("accel ") + (flag ? "h" : "l"));
     case Op::PointHold: return fmt::format("holds {}", index + 1) + join(names);
+    case Op::Move:
+      if (!flag) return pt("move J");
+      return index >= 0 ? fmt::format("move L {} {}", static_cast<int>(values.at(0)), index + 1) : "move L";
     case Op::Compute: return "compute";
     case Op::Vet: return values.empty() ? "vet" : "vet " + num(values[0]);
-    case Op::Export: return "export " + name + (flag ? " force" : "");
+    case Op::Export: return "export " + name + (text.empty() ? "" : " " + text) + (flag ? " force" : "");
     case Op::Save: return name.empty() ? "save" : "save " + name;
     case Op::SaveCell: return name.empty() ? "save cell" : "save cell " + name;
     case Op::SaveAll: return name.empty() ? "save all" : "save all " + name + " " + text;
@@ -358,7 +445,9 @@ std::string Command::line() const {
     }
     case Op::ObjectFixed: return "object " + name + (flag ? " fixed" : " free");
     case Op::ObjectName: return "object " + name + " name " + text;
-    case Op::Reset: return "reset";
+    case Op::Reset: return name.empty() ? "reset" : "reset " + name;
+    case Op::Undo: return "undo";
+    case Op::Redo: return "redo";
     case Op::State: return "state";
     case Op::Help: return "help";
   }
@@ -366,31 +455,9 @@ std::string Command::line() const {
 }
 
 std::string CommandWindow::help() {
-  return "j1 .. j5 VALUE          set a joint (deg)\n"
-         "joints J1 .. J5 [grip G] set every joint (and the gripper, mm)\n"
-         "grip MM                 open the gripper to MM\n"
-         "jog j1 .. j5 DELTA      move a joint by DELTA\n"
-         "jog [world|tool] [wrist|nowrist] x|y|z|pitch|roll DELTA\n"
-         "                        move the tool (mm, deg) in the frame of the mode or the one named\n"
-         "goto X Y Z PITCH ROLL   go to a controller position (mm, deg)\n"
-         "world | tool            jog in world or tool coordinates\n"
-         "wrist on|off            wrist-roll compensation for world jogs\n"
-         "hold NAME... | release NAME...  take objects into the hand, let them go\n"
-         "add | via               add a start/end point or a via point at the end\n"
-         "insert N [via]          insert the current position before point N\n"
-         "replace [N] | delete [N] | up [N] | down [N]   edit point N (default: the current)\n"
-         "point N                 go to point N and make it current\n"
-         "speed 0..9 [N] | accel h|l [N]   a point's speed level and acceleration\n"
-         "holds N [NAME...]       the objects the hand holds at point N\n"
-         "compute                 time the path\n"
-         "vet [CLEARANCE]         vet the program (near misses closer than CLEARANCE mm)\n"
-         "export DIALECT [force]  the device code (rvm1-basic, movemaster); refused when vetting fails\n"
-         "save [FILE] | save cell [FILE]   write the program (.pts) or the cell (.olp)\n"
-         "save all [PROGRAM CELL]  write both, all or none\n"
-         "object NAME pose X Y Z RZ RY RX | fixed | free | name NEW   the objects subsystem\n"
-         "reset                   objects back to their positions in the cell\n"
-         "state                   where the robot is, the clearance, the current point\n"
-         "help                    this list\n";
+  std::string out;
+  for (const CommandSpec& spec : commandTable()) out += fmt::format("{}\n    {}\n", spec.usage, spec.help);
+  return out;
 }
 
 void CommandWindow::record(std::string line, const Reply& r) {
@@ -470,9 +537,17 @@ Reply CommandWindow::performAside(const Command& c, const Cell& cell, const Prog
       }
       case Op::Export: {
         ExportResult e = exportCode(cell, program, c.name, c.flag);
-        Reply r = reply(e.ok, e.ok ? e.code : e.message);
+        if (e.ok && !c.text.empty()) {
+          // Into a file: the window says where, the answer still carries the code.
+          if (Result w = writeTextFile(c.text, e.code, "device code"); !w) {
+            e.ok = false;
+            e.message = w.message;
+          }
+        }
+        Reply r = reply(e.ok, !e.ok ? e.message : c.text.empty() ? e.code : "wrote " + c.text);
         r.report = std::move(e.report);
         if (e.ok) r.code = std::move(e.code);
+        if (e.ok && !c.text.empty()) r.written = {c.text};
         return r;
       }
       default: return reply(false, "not long work: " + c.line());
@@ -528,6 +603,7 @@ Reply CommandWindow::perform(const Command& c) {
     case Op::Speed: return fromResult(s.setPointSpeed(at, static_cast<int>(c.values.at(0))));
     case Op::Accel: return fromResult(s.setPointAccel(at, c.flag));
     case Op::PointHold: return fromResult(s.setPointHold(c.index, c.names));
+    case Op::Move: return fromResult(s.setPointMove(at, c.flag ? 'L' : 'J', static_cast<int>(c.values.at(0))));
     case Op::Compute:
     case Op::Vet:
     case Op::Export: return performAside(c, s.cell(), s.program());
@@ -567,7 +643,13 @@ Reply CommandWindow::perform(const Command& c) {
       if (i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
       return fromResult(s.setObjectName(i, c.text));
     }
-    case Op::Reset: return fromResult(s.resetObjects());
+    case Op::Reset: {
+      const int i = c.name.empty() ? -1 : s.findObject(c.name);
+      if (!c.name.empty() && i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
+      return fromResult(s.resetObjects(i));
+    }
+    case Op::Undo: return fromResult(s.undo());
+    case Op::Redo: return fromResult(s.redo());
     case Op::State: return reply(true, stateText(s));
     case Op::Help: return reply(true, help());
   }

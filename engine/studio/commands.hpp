@@ -39,17 +39,20 @@ struct Command {
     Point,       ///< point N (go there)
     Speed,       ///< speed LEVEL [N]
     Accel,       ///< accel h|l [N]
+    Move,        ///< move J|L [K] [N] (the move to point N; K: a line's intermediate positions)
     PointHold,   ///< holds N [NAME...]
     Compute,     ///< compute
     Vet,         ///< vet [CLEARANCE]
-    Export,      ///< export DIALECT [force]
+    Export,      ///< export DIALECT [FILE] [force]
     Save,        ///< save [FILE]
     SaveCell,    ///< save cell [FILE]
     SaveAll,     ///< save all [PROGRAM CELL]   (both files, all or none)
     ObjectPose,  ///< object NAME pose X Y Z RZ RY RX
     ObjectFixed, ///< object NAME fixed | free
     ObjectName,  ///< object NAME name NEW
-    Reset,       ///< reset (objects back to their initial poses)
+    Reset,       ///< reset [NAME] (objects back to their poses in the cell's file)
+    Undo,        ///< undo
+    Redo,        ///< redo
     State,       ///< state
     Help,        ///< help
   };
@@ -63,11 +66,27 @@ struct Command {
   bool flag = false;               ///< Accel: high; ObjectFixed: fixed; Insert: via; Export: force
   std::string name;                ///< an object, a dialect, a file (SaveAll: the program's)
   std::vector<std::string> names;  ///< objects
-  std::string text;                ///< ObjectName: the new name; SaveAll: the cell's file
+  std::string text;                ///< ObjectName: the new name; SaveAll: the cell's file;
+                                   ///< Export: the file to write the code into
 
   /// The line that does this, as the command window shows it (numbers read back exactly).
   std::string line() const;
 };
+
+struct Words;
+
+/// One command of the language: the words that start it, its usage and help (what `help`
+/// prints) and how the rest of its line is read into a Command (nullopt, or what was
+/// expected). The parser, `help` and the API's list of commands are made from this table.
+struct CommandSpec {
+  std::vector<std::string> names;
+  std::string usage;
+  std::string help;
+  std::optional<std::string> (*parse)(Words& in, Command& c);
+};
+
+/// The command window's language, one entry a command.
+const std::vector<CommandSpec>& commandTable();
 
 /// A line parsed, or why it is not one: "jog: expected an axis (x, y, z, pitch, roll), got 'w'".
 std::variant<Command, std::string> parseCommand(std::string_view line);

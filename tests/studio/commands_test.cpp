@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include "engine/core/text.hpp"
 #include "engine/io/olp_file.hpp"
 #include "engine/io/pts_file.hpp"
 #include "geometry/temp_dir.hpp"
@@ -47,6 +48,10 @@ TEST(Commands, BadLinesSayWhatWasExpected) {
   EXPECT_EQ(errorOf("object block_a spin"), "object: expected pose, fixed, free or name, got 'spin'");
   EXPECT_EQ(errorOf("export"), "export: expected a dialect (rvm1-basic, movemaster)");
   EXPECT_EQ(errorOf("add now"), "add: expected nothing more, got 'now'");
+  EXPECT_EQ(errorOf("undo 3"), "undo: expected nothing more, got '3'");
+  EXPECT_EQ(errorOf("move"), "move: expected J (joint interpolation) or L (a straight line)");
+  EXPECT_EQ(errorOf("move L 300 2"), "move: expected k, the line's intermediate positions 0..255, got '300'");
+  EXPECT_EQ(errorOf("export movemaster a.mvm b"), "export: expected nothing more, got 'b'");
 }
 
 TEST(Commands, EveryLineReadsBackAsItself) {
@@ -57,7 +62,8 @@ TEST(Commands, EveryLineReadsBackAsItself) {
         "delete 4", "up 2", "down", "point 7", "speed 3", "speed 7 2", "accel l 5", "holds 4 block_a",
         "compute", "vet", "vet 2.5", "export rvm1-basic force", "save", "save out.pts",
         "save cell", "save all", "save all a.pts b.olp", "object block_a pose 1 2 3 4 5 6", "object table fixed", "object b name c",
-        "reset", "state", "help"}) {
+        "reset", "reset block_a", "undo", "redo", "move J", "move L 3 2", "move J 4",
+        "export movemaster out.mvm", "export rvm1-basic out.bas force", "state", "help"}) {
     auto r = parseCommand(line);
     ASSERT_TRUE(std::holds_alternative<Command>(r)) << line << ": " << std::get<std::string>(r);
     EXPECT_EQ(std::get<Command>(r).line(), line);
@@ -118,6 +124,43 @@ TEST(Commands, TeachAndSaveFromTheWindow) {
   EXPECT_NE(w.run("help").text.find("jog [world|tool]"), std::string::npos);
   ASSERT_TRUE(w.run("save " + out).ok);
   EXPECT_NE(w.run("state").text.find("point 3:2 0\n"), std::string::npos) << w.run("state").text;
+}
+
+// `help` is the command table: every command's usage and help, one after the other, and the
+// parser knows every name the table gives.
+TEST(Commands, HelpAndTheParserAreTheTable) {
+  std::string expected;
+  for (const CommandSpec& c : commandTable()) {
+    expected += c.usage + "\n    " + c.help + "\n";
+    for (const std::string& name : c.names)
+      EXPECT_EQ(errorOf(name).rfind("unknown command", 0), std::string::npos) << name;
+  }
+  EXPECT_EQ(CommandWindow::help(), expected);
+  EXPECT_EQ(commandTable().front().usage, "j1 .. j5 VALUE");
+}
+
+TEST(Commands, UndoRedoAndExportToAFileFromTheWindow) {
+  Studio s(pickPlaceCell(), loadProgram(std::string(OLP_SOURCE_DIR) + "/scenes/pick-place/pick-place.pts"));
+  CommandWindow w(s);
+  EXPECT_EQ(w.run("undo").text, "undo: nothing to undo");
+  ASSERT_TRUE(w.run("speed 2 1").ok);
+  ASSERT_TRUE(w.run("undo").ok);
+  EXPECT_EQ(s.program().points[0].speed, 7);
+  ASSERT_TRUE(w.run("redo").ok);
+  EXPECT_EQ(s.program().points[0].speed, 2);
+  ASSERT_TRUE(w.run("speed 7 1").ok);
+  EXPECT_EQ(w.run("reset nothing").text, "no object named 'nothing'");
+  test::TempDir dir;
+  const std::string out = (dir.path() / "pick.mvm").string();
+  const Reply r = w.run("export movemaster " + out);
+  ASSERT_TRUE(r.ok) << r.text;
+  EXPECT_EQ(r.text, "wrote " + out);
+  EXPECT_EQ(r.written, std::vector<std::string>{out});
+  EXPECT_EQ(readTextFile(out), *r.code);
+  const Reply into_dir = w.run("export movemaster " + dir.path().string());
+  EXPECT_FALSE(into_dir.ok);
+  EXPECT_EQ(into_dir.text, "nothing written: " + dir.path().string() +
+                               " is not a regular file (the studio writes only those)");
 }
 
 }  // namespace
