@@ -6,6 +6,8 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <system_error>
 
 #include "engine/collision/world.hpp"
@@ -64,6 +66,7 @@ Studio::Studio(Cell cell, Program program) : cell_(std::move(cell)), program_(st
   state_.grip = m.gripper.stroke;
   state_.X_SO.reserve(cell_.objects.size());
   for (const Object& o : cell_.objects) state_.X_SO.push_back(o.X_SO);
+  saved_X_SO_ = state_.X_SO;
   state_.held.assign(cell_.objects.size(), false);
   state_.X_TO.assign(cell_.objects.size(), Pose::Identity());
   live_ = std::make_unique<Live>(cell_);
@@ -311,6 +314,7 @@ Result Studio::insertPoint(int index, bool via) {
           "a via point keeps its segment's gripper opening ({} mm); the gripper is at {} mm",
           formatNumber(before.grip), formatNumber(state_.grip)));
   }
+  remember(true);
   if (program_.held.empty() && !cell_.objects.empty())
     program_.held.assign(program_.points.size(), std::vector<bool>(cell_.objects.size(), false));
   program_.points.insert(program_.points.begin() + index, pointHere(via));
@@ -333,6 +337,7 @@ Result Studio::replacePoint(int index) {
     return Result::refuse(fmt::format(
         "a via point keeps its segment's gripper opening ({} mm); the gripper is at {} mm",
         formatNumber(program_.points[static_cast<size_t>(index - 1)].grip), formatNumber(state_.grip)));
+  remember(true);
   ProgramPoint here = pointHere(!p.isStop());
   here.speed = p.speed;
   here.accel_high = p.accel_high;
@@ -350,6 +355,7 @@ Result Studio::deletePoint(int index) {
   if (Result r = checkIndex(index); !r) return r;
   if (index == 0 && program_.points.size() > 1 && !program_.points[1].isStop())
     return Result::refuse("point 2 is a via point and cannot become the first point; delete it first");
+  remember(true);
   program_.points.erase(program_.points.begin() + index);
   if (!program_.held.empty()) program_.held.erase(program_.held.begin() + index);
   renumber();
@@ -370,6 +376,7 @@ Result Studio::movePoint(int index, int step) {
   // The first point stays a start/end point.
   if (first == 0 && !program_.points[1].isStop())
     return Result::refuse("a via point cannot become the first point");
+  remember(true);
   std::swap(program_.points[static_cast<size_t>(index)], program_.points[static_cast<size_t>(to)]);
   if (!program_.held.empty())
     std::swap(program_.held[static_cast<size_t>(index)], program_.held[static_cast<size_t>(to)]);
@@ -413,6 +420,7 @@ Result Studio::selectPoint(int index) {
 Result Studio::setPointSpeed(int index, int speed) {
   if (Result r = checkIndex(index); !r) return r;
   if (speed < 0 || speed > 9) return Result::refuse(fmt::format("speed: expected a level 0..9, got {}", speed));
+  remember(true);
   program_.points[static_cast<size_t>(index)].speed = speed;
   state_.program_dirty = true;
   ++revision_;
@@ -421,7 +429,25 @@ Result Studio::setPointSpeed(int index, int speed) {
 
 Result Studio::setPointAccel(int index, bool high) {
   if (Result r = checkIndex(index); !r) return r;
+  remember(true);
   program_.points[static_cast<size_t>(index)].accel_high = high;
+  state_.program_dirty = true;
+  ++revision_;
+  return {};
+}
+
+Result Studio::setPointMove(int index, char interp, int line_steps) {
+  if (Result r = checkIndex(index); !r) return r;
+  if (interp != 'J' && interp != 'L')
+    return Result::refuse(fmt::format("move: expected J or L, got '{}'", std::string(1, interp)));
+  Program p = program_;
+  ProgramPoint& pt = p.points[static_cast<size_t>(index)];
+  pt.interp = interp;
+  pt.line_steps = interp == 'L' ? line_steps : 0;
+  if (const std::string why = lineMoveProblem(p, static_cast<size_t>(index)); !why.empty())
+    return Result::refuse(why);
+  remember(true);
+  program_.points[static_cast<size_t>(index)] = pt;
   state_.program_dirty = true;
   ++revision_;
   return {};
@@ -437,6 +463,7 @@ Result Studio::setPointHold(int index, const std::vector<std::string>& names) {
       return Result::refuse(fmt::format("{} is fixed: the hand cannot take it", n));
     flags[static_cast<size_t>(i)] = true;
   }
+  remember(true);
   if (program_.held.empty())
     program_.held.assign(program_.points.size(), std::vector<bool>(cell_.objects.size(), false));
   program_.held[static_cast<size_t>(index)] = flags;
@@ -571,6 +598,7 @@ Result Studio::setObjectPose(int object, const Pose& X_SO) {
   const auto i = static_cast<size_t>(object);
   if (state_.held[i])
     return Result::refuse(fmt::format("{} is in the hand: take it out first", cell_.objects[i].name));
+  remember(false);
   cell_.objects[i].X_SO = X_SO;
   state_.X_SO[i] = X_SO;
   state_.cell_dirty = true;
@@ -579,9 +607,21 @@ Result Studio::setObjectPose(int object, const Pose& X_SO) {
   return {};
 }
 
-Result Studio::resetObjects() {
+Result Studio::resetObjects(int object) {
+  if (object >= 0)
+    if (Result r = checkObject(object); !r) return r;
+  auto chosen = [&](size_t i) { return !state_.held[i] && (object < 0 || static_cast<size_t>(object) == i); };
+  // Back where the file has them: a change of the cell when SET OBJECT POSITION moved them.
+  bool moved = false;
   for (size_t i = 0; i < cell_.objects.size(); ++i)
-    if (!state_.held[i]) state_.X_SO[i] = cell_.objects[i].X_SO;
+    moved = moved || (chosen(i) && cell_.objects[i].X_SO.matrix() != saved_X_SO_[i].matrix());
+  if (moved) {
+    remember(false);
+    state_.cell_dirty = true;
+    ++revision_;
+  }
+  for (size_t i = 0; i < cell_.objects.size(); ++i)
+    if (chosen(i)) state_.X_SO[i] = cell_.objects[i].X_SO = saved_X_SO_[i];
   measure();
   return {};
 }
@@ -592,6 +632,7 @@ Result Studio::setObjectFixed(int object, bool fixed) {
   if (fixed && state_.held[i])
     return Result::refuse(fmt::format("{} is in the hand: take it out first", cell_.objects[i].name));
   if (cell_.objects[i].physics.fixed == fixed) return {};
+  remember(false);
   cell_.objects[i].physics.fixed = fixed;
   live_ = std::make_unique<Live>(cell_);  // which bodies are static changed
   state_.cell_dirty = true;
@@ -606,11 +647,60 @@ Result Studio::setObjectName(int object, const std::string& name) {
   const int other = findObject(name);
   if (other >= 0 && other != object)
     return Result::refuse(fmt::format("object {} is already named '{}'", other + 1, name));
+  remember(false);
   cell_.objects[static_cast<size_t>(object)].name = name;
   live_ = std::make_unique<Live>(cell_);  // bodies carry the names
   state_.cell_dirty = true;
   ++revision_;
   measure();
+  return {};
+}
+
+// -- Undo -------------------------------------------------------------------------------
+
+void Studio::remember(bool program_change) {
+  undo_.push_back({cell_, program_, state_, program_change});
+  if (undo_.size() > kUndoSteps) undo_.pop_front();
+  redo_.clear();
+}
+
+Studio::Snapshot Studio::restore(Snapshot to) {
+  Snapshot was{cell_, program_, state_, to.program_change};
+  const auto names = [](const Cell& c) {
+    std::vector<std::pair<std::string, bool>> v;
+    for (const Object& o : c.objects) v.emplace_back(o.name, o.physics.fixed);
+    return v;
+  };
+  const bool bodies_changed = names(cell_) != names(to.cell);
+  to.cell.path = cell_.path;
+  to.program.path = program_.path;
+  to.state.frame = state_.frame;
+  to.state.wrist_compensation = state_.wrist_compensation;
+  // What the change touched differs from the file now (as far as the studio knows).
+  to.state.program_dirty = state_.program_dirty || to.program_change;
+  to.state.cell_dirty = state_.cell_dirty || !to.program_change;
+  cell_ = std::move(to.cell);
+  program_ = std::move(to.program);
+  state_ = std::move(to.state);
+  if (bodies_changed) live_ = std::make_unique<Live>(cell_);  // bodies carry names, fixedness
+  ++revision_;
+  measure();
+  return was;
+}
+
+Result Studio::undo() {
+  if (undo_.empty()) return Result::refuse("undo: nothing to undo");
+  Snapshot to = std::move(undo_.back());
+  undo_.pop_back();
+  redo_.push_back(restore(std::move(to)));
+  return {};
+}
+
+Result Studio::redo() {
+  if (redo_.empty()) return Result::refuse("redo: nothing to redo");
+  Snapshot to = std::move(redo_.back());
+  redo_.pop_back();
+  undo_.push_back(restore(std::move(to)));
   return {};
 }
 
@@ -632,7 +722,125 @@ Result checkTarget(const std::string& path, const char* what) {
   return {};
 }
 
+// The key of each record of a section file: its section's header, its first word and how
+// many records of that section began with that word before it. Comments and blank lines have
+// none (""); a header's key is itself with a leading '!'.
+std::vector<std::string> recordKeys(const std::vector<std::string>& lines) {
+  std::vector<std::string> keys;
+  std::string header;
+  std::map<std::string, int> seen;
+  for (const std::string& l : lines) {
+    const auto f = splitFields(l);
+    if (f.empty() || f[0][0] == '#') {
+      keys.emplace_back();
+      continue;
+    }
+    const bool is_header = f[0].size() > 1 && std::all_of(f[0].begin(), f[0].end(), [](char c) { return c >= 'A' && c <= 'Z'; });
+    if (is_header) {
+      header.clear();
+      for (const auto& w : f) header += (header.empty() ? "" : " ") + w;
+      keys.push_back("!" + header);
+      continue;
+    }
+    const std::string k = header + "\n" + f[0];
+    keys.push_back(fmt::format("{}\n{}", k, seen[k]++));
+  }
+  return keys;
+}
+
+std::vector<std::string> linesOf(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t from = 0;
+  while (from < text.size()) {
+    const std::size_t end = text.find('\n', from);
+    out.push_back(text.substr(from, end == std::string::npos ? std::string::npos : end - from));
+    if (end == std::string::npos) break;
+    from = end + 1;
+  }
+  return out;
+}
+
+// `now` (a whole file as its writer writes it) laid out as `original` is, where `was` is what
+// the writer writes of `original`: each record whose written form did not change keeps the
+// original's line, comments and blank lines stay where they are, changed records are written
+// anew in their place, records and sections that are new come after their section or at the
+// end, and records that are gone are dropped.
+std::string mergeLayout(const std::string& original, const std::string& was, const std::string& now) {
+  const auto o = linesOf(original), w = linesOf(was), n = linesOf(now);
+  const auto ok = recordKeys(o), wk = recordKeys(w), nk = recordKeys(n);
+  std::map<std::string, std::string> was_line, now_line;
+  for (std::size_t i = 0; i < w.size(); ++i) was_line[wk[i]] = w[i];
+  for (std::size_t i = 0; i < n.size(); ++i) now_line[nk[i]] = n[i];
+  std::set<std::string> done;
+  std::string out;
+  // The records of `now`'s section `header` not written yet, in its order.
+  auto rest = [&](const std::string& header) {
+    bool inside = false;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      if (nk[i].starts_with('!')) inside = nk[i] == header;
+      else if (inside && !nk[i].empty() && done.insert(nk[i]).second) out += n[i] + "\n";
+    }
+  };
+  std::string header;
+  bool keep = true;  // the current section is still in `now`
+  for (std::size_t i = 0; i < o.size(); ++i) {
+    const std::string& k = ok[i];
+    if (k.empty()) {
+      if (keep || header.empty()) out += o[i] + "\n";
+      continue;
+    }
+    if (k.starts_with('!')) {
+      if (keep && !header.empty()) rest(header);
+      header = k;
+      keep = now_line.count(k) > 0;
+      if (keep) out += o[i] + "\n";
+      done.insert(k);
+      continue;
+    }
+    if (!keep || !now_line.count(k)) continue;
+    done.insert(k);
+    const auto was_it = was_line.find(k);
+    out += (was_it != was_line.end() && was_it->second == now_line[k] ? o[i] : now_line[k]) + "\n";
+  }
+  if (keep && !header.empty()) rest(header);
+  for (std::size_t i = 0; i < n.size(); ++i)  // whole sections that are new
+    if (nk[i].starts_with('!') && done.insert(nk[i]).second) {
+      out += n[i] + "\n";
+      rest(nk[i]);
+    }
+  return out;
+}
+
 }  // namespace
+
+template <typename Models>
+std::string Studio::keptLayout(const std::string& written, const Models& models) const {
+  // The file the cell was opened from (or last saved to), read again: where it is not there,
+  // or cannot be read as a cell, the cell is written as the writer writes it.
+  std::error_code ec;
+  if (cell_.path.empty() || !std::filesystem::is_regular_file(cell_.path, ec)) return written;
+  try {
+    const std::string original = readTextFile(cell_.path);
+    const std::string dir = std::filesystem::path(cell_.path).parent_path().string();
+    const std::string was = writeCell(parseCell(original, cell_.path, dir.empty() ? "." : dir, models));
+    const std::string merged = mergeLayout(original, was, written);
+    // The merge must read back as the cell itself, else the writer's text goes.
+    if (writeCell(parseCell(merged, cell_.path, dir.empty() ? "." : dir, models)) != written) return written;
+    return merged;
+  } catch (const std::exception&) {
+    return written;
+  }
+}
+
+Result writeTextFile(const std::string& path, const std::string& text, const char* what) {
+  if (Result r = checkTarget(path, what); !r) return r;
+  try {
+    writeFilesAtomically({{path, text}});
+  } catch (const std::exception& e) {
+    return Result::refuse(fmt::format("nothing written: {}", e.what()));
+  }
+  return {};
+}
 
 Result Studio::save(const std::optional<std::string>& program_path,
                     const std::optional<std::string>& cell_path) {
@@ -653,14 +861,15 @@ Result Studio::save(const std::optional<std::string>& program_path,
       files.push_back({*program_path, std::move(text)});
     }
     if (cell_path) {
-      std::string text = writeCell(cell_);
+      const auto models = [this](const std::string& name, const std::string&) {
+        for (const RobotInstance& r : cell_.robots)
+          if (r.model_name == name) return r.model;
+        throw InputError(fmt::format("no robot model '{}' in the cell", name));
+      };
       const std::string dir = std::filesystem::path(*cell_path).parent_path().string();
-      (void)parseCell(text, *cell_path, dir.empty() ? "." : dir,
-                      [this](const std::string& name, const std::string&) {
-                        for (const RobotInstance& r : cell_.robots)
-                          if (r.model_name == name) return r.model;
-                        throw InputError(fmt::format("no robot model '{}' in the cell", name));
-                      });
+      const std::string written = writeCell(cell_);
+      std::string text = keptLayout(written, models);
+      (void)parseCell(text, *cell_path, dir.empty() ? "." : dir, models);
       files.push_back({*cell_path, std::move(text)});
     }
     writeFilesAtomically(files);  // all or none
@@ -674,6 +883,8 @@ Result Studio::save(const std::optional<std::string>& program_path,
   if (cell_path) {
     cell_.path = *cell_path;
     state_.cell_dirty = false;
+    saved_X_SO_.clear();
+    for (const Object& o : cell_.objects) saved_X_SO_.push_back(o.X_SO);
   }
   ++revision_;
   return {};

@@ -7,7 +7,9 @@
 // holds to everything else in the cell. No web types; the server is a thin adapter over this.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -97,6 +99,10 @@ vet::VetResult vetTraced(const Cell& cell, const Program& program,
 ExportResult exportCode(const Cell& cell, const Program& program, const std::string& dialect,
                         bool force, bool strict = false);
 
+/// Writes `text` to `path` as a save does: a regular file or a new one, never a FIFO or a
+/// device, whole or not at all. `what` names the file in a refusal ("the device code").
+Result writeTextFile(const std::string& path, const std::string& text, const char* what);
+
 class Studio {
  public:
   /// Opens the studio on a cell (robot 1 is taught) and a program (may have no points).
@@ -166,6 +172,9 @@ class Studio {
   Result selectPoint(int index);
   Result setPointSpeed(int index, int speed);
   Result setPointAccel(int index, bool high);
+  /// The move to point `index`: 'J' (joint interpolation) or 'L' (a straight line with k
+  /// intermediate positions, 0: olp chooses), as lineMoveProblem allows it.
+  Result setPointMove(int index, char interp, int line_steps);
   /// The objects the hand holds at point `index`, by name.
   Result setPointHold(int index, const std::vector<std::string>& names);
 
@@ -194,12 +203,28 @@ class Studio {
 
   /// SET OBJECT POSITION: the object's initial pose in the cell (and where it stands now).
   Result setObjectPose(int object, const Pose& X_SO);
-  /// RESET OBJECT POSITION: every object not in the hand back to its initial pose.
-  Result resetObjects();
+  /// RESET OBJECT POSITION: every object not in the hand (or only `object`, 0-based) back to
+  /// its pose in the cell as it was opened or last saved, undoing SET OBJECT POSITION.
+  Result resetObjects(int object = -1);
   Result setObjectFixed(int object, bool fixed);
   Result setObjectName(int object, const std::string& name);
   /// The object named `name`, or -1.
   int findObject(const std::string& name) const;
+
+  // -- Undo -----------------------------------------------------------------------------
+
+  /// The changes undo() keeps: the oldest is dropped past this many.
+  static constexpr std::size_t kUndoSteps = 200;
+  /// Takes back the last change to the program or the cell (a point added, edited, moved or
+  /// deleted, its speed, acceleration or held objects, an object's pose, name or fixedness, a
+  /// reset): the program and the cell as they were before it, and the robot, the hand and the
+  /// objects where they stood then. The files' names and the jogging mode stay. Refused when
+  /// there is nothing to undo. A new change clears what redo() would make again.
+  Result undo();
+  /// Makes the change undo() took back again.
+  Result redo();
+  std::size_t undoSteps() const { return undo_.size(); }
+  std::size_t redoSteps() const { return redo_.size(); }
 
   // -- Files -----------------------------------------------------------------------------
 
@@ -222,12 +247,30 @@ class Studio {
   std::vector<bool> heldHere() const;
   Result checkIndex(int index, bool allow_end = false) const;
   Result checkObject(int object) const;
+  /// What undo() goes back to: the model and the state before a change.
+  struct Snapshot {
+    Cell cell;
+    Program program;
+    StudioState state;
+    bool program_change = false;  ///< what the change it was taken before touched
+  };
+  /// Called by every change to the model just before it changes anything: a change of the
+  /// program (else of the cell).
+  void remember(bool program_change);
+  /// Puts `to` in place (keeping the file names and the mode) and returns what was there.
+  Snapshot restore(Snapshot to);
+  /// `written` (the cell as writeCell writes it) with the comments and the layout of the file
+  /// the cell came from, where its records did not change (else `written` itself).
+  template <typename Models>
+  std::string keptLayout(const std::string& written, const Models& models) const;
 
   Cell cell_;
   Program program_;
   StudioState state_;
   Clearance clearance_;
   std::uint64_t revision_ = 0;
+  std::vector<Pose> saved_X_SO_;  ///< the objects' poses in the cell as opened or last saved
+  std::deque<Snapshot> undo_, redo_;
   struct Live;
   std::unique_ptr<Live> live_;  ///< the collision world, kept at the live state
 };

@@ -468,5 +468,141 @@ TEST(Studio, TheRevisionCountsChangesToTheModelOnly) {
   EXPECT_GT(s.revision(), r2);
 }
 
+// Every change of the program and the cell is taken back by undo and made again by redo; the
+// robot and the objects go back to where they stood before the change.
+TEST(Studio, UndoAndRedoEveryChangeOfTheProgramAndTheCell) {
+  const Program original = loadProgram(scene("pick-place", ".pts"));
+  Studio s(loadSceneCell("pick-place"), original);
+  EXPECT_EQ(s.undo().message, "undo: nothing to undo");
+  EXPECT_EQ(s.redo().message, "redo: nothing to redo");
+  const int b = s.findObject("block_b");
+  const Pose X_b = s.cell().objects[static_cast<size_t>(b)].X_SO;
+  const JointVector q0 = s.state().q;
+  ASSERT_TRUE(s.jog(Frame::World, Axis::Z, 20, false));
+  ASSERT_TRUE(s.addPoint(false));                         // 1
+  ASSERT_TRUE(s.setPointSpeed(0, 3));                     // 2
+  ASSERT_TRUE(s.setPointAccel(1, false));                 // 3
+  ASSERT_TRUE(s.setPointMove(9, 'L', 12));                // 4
+  ASSERT_TRUE(s.movePoint(2, 1));                         // 5
+  ASSERT_TRUE(s.deletePoint(4));                          // 6
+  ASSERT_TRUE(s.setPointHold(2, {"block_a"}));            // 7
+  ASSERT_TRUE(s.setObjectPose(b, poseFromXyzRzyx(100, 200, 20, {30, 0, 0})));  // 8
+  ASSERT_TRUE(s.setObjectName(b, "brick"));               // 9
+  ASSERT_TRUE(s.setObjectFixed(b, true));                 // 10
+  EXPECT_EQ(s.undoSteps(), 10u);
+  const Program taught = s.program();
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(s.undo()) << k;
+  EXPECT_EQ(s.undo().message, "undo: nothing to undo");
+  EXPECT_EQ(writeProgram(s.program()), writeProgram(original));
+  EXPECT_EQ(s.cell().objects[static_cast<size_t>(b)].name, "block_b");
+  EXPECT_FALSE(s.cell().objects[static_cast<size_t>(b)].physics.fixed);
+  EXPECT_TRUE(s.cell().objects[static_cast<size_t>(b)].X_SO.isApprox(X_b));
+  EXPECT_EQ(s.findObject("brick"), -1);
+  EXPECT_EQ(s.clearance().bodies[1] == "brick" || s.clearance().bodies[0] == "brick", false);
+  // Before the first change the robot stood 20 mm above where the program starts.
+  EXPECT_NE(s.state().q, q0);
+  EXPECT_TRUE(s.dirty());  // what undo changed differs from the file as far as the studio knows
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(s.redo()) << k;
+  EXPECT_EQ(s.redo().message, "redo: nothing to redo");
+  EXPECT_EQ(writeProgram(s.program()), writeProgram(taught));
+  EXPECT_EQ(s.cell().objects[static_cast<size_t>(b)].name, "brick");
+  EXPECT_TRUE(s.cell().objects[static_cast<size_t>(b)].physics.fixed);
+  EXPECT_EQ(s.setHeld(b, true).message, "brick is fixed: the hand cannot take it");
+  // A new change after an undo drops what redo would have made again.
+  ASSERT_TRUE(s.undo());
+  ASSERT_TRUE(s.setPointSpeed(0, 5));
+  EXPECT_EQ(s.redoSteps(), 0u);
+  // A move of the robot is no change of the model.
+  const std::size_t steps = s.undoSteps();
+  ASSERT_TRUE(s.jog(Frame::World, Axis::X, 5, false));
+  EXPECT_EQ(s.undoSteps(), steps);
+}
+
+TEST(Studio, UndoKeepsItsLastStepsAndTheFilesNames) {
+  Studio s(loadSceneCell("pick-place"), loadProgram(scene("pick-place", ".pts")));
+  const int n = static_cast<int>(Studio::kUndoSteps) + 20;
+  for (int k = 0; k < n; ++k) ASSERT_TRUE(s.setPointSpeed(0, k % 10));
+  EXPECT_EQ(s.undoSteps(), Studio::kUndoSteps);
+  test::TempDir dir;
+  const std::string out = (dir.path() / "p.pts").string();
+  ASSERT_TRUE(s.saveProgram(out));
+  EXPECT_FALSE(s.dirty());
+  for (std::size_t k = 0; k < Studio::kUndoSteps; ++k) ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.program().points[0].speed, 9);  // as after the 20 steps dropped
+  EXPECT_EQ(s.program().path, out);
+  EXPECT_TRUE(s.state().program_dirty);
+  EXPECT_FALSE(s.state().cell_dirty);
+}
+
+// RESET OBJECT POSITION undoes SET OBJECT POSITION: the object back where the file has it.
+TEST(Studio, ResetPutsAnObjectBackWhereTheFileHasIt) {
+  Studio s(loadSceneCell("pick-place"), loadProgram(scene("pick-place", ".pts")));
+  const int a = s.findObject("block_a"), b = s.findObject("block_b");
+  const Pose A = s.cell().objects[static_cast<size_t>(a)].X_SO, B = s.cell().objects[static_cast<size_t>(b)].X_SO;
+  ASSERT_TRUE(s.setObjectPose(a, poseFromXyzRzyx(100, 200, 20, {30, 0, 0})));
+  ASSERT_TRUE(s.setObjectPose(b, poseFromXyzRzyx(150, 250, 20, {0, 0, 0})));
+  ASSERT_TRUE(s.resetObjects(b));
+  EXPECT_TRUE(s.cell().objects[static_cast<size_t>(b)].X_SO.isApprox(B));
+  EXPECT_TRUE(s.state().X_SO[static_cast<size_t>(b)].isApprox(B));
+  EXPECT_FALSE(s.cell().objects[static_cast<size_t>(a)].X_SO.isApprox(A));
+  ASSERT_TRUE(s.resetObjects());
+  EXPECT_TRUE(s.cell().objects[static_cast<size_t>(a)].X_SO.isApprox(A));
+  ASSERT_TRUE(s.undo());  // the reset of all
+  EXPECT_FALSE(s.cell().objects[static_cast<size_t>(a)].X_SO.isApprox(A));
+  EXPECT_EQ(s.resetObjects(7).message, "no object 8 (the cell has 4)");
+}
+
+TEST(Studio, TheMoveOfAPointIsJointsOrALineAsTheReaderAllows) {
+  Studio s(loadSceneCell("pick-place"), loadProgram(scene("pick-place", ".pts")));
+  EXPECT_EQ(s.setPointMove(0, 'L', 0).message,
+            "point 1: a straight-line move (L) needs a point before it to start from");
+  EXPECT_EQ(s.setPointMove(1, 'X', 0).message, "move: expected J or L, got 'X'");
+  EXPECT_EQ(s.setPointMove(1, 'L', 300).message,
+            "point 2: k (intermediate positions of a line) must be 1..255, got 300");
+  EXPECT_FALSE(s.dirty());
+  ASSERT_TRUE(s.setPointMove(9, 'L', 12));
+  EXPECT_EQ(s.program().points[9].interp, 'L');
+  EXPECT_EQ(s.program().points[9].line_steps, 12);
+  ASSERT_TRUE(s.setPointMove(9, 'J', 12));
+  EXPECT_EQ(s.program().points[9].line_steps, 0);
+}
+
+// SAVE CELL writes back only the records that changed: the file's comments, its layout and its
+// numbers as written stay where nothing changed.
+TEST(Studio, SavingTheCellKeepsTheFilesCommentsAndLayout) {
+  test::TempDir dir;
+  const std::string path = (dir.path() / "pick-place.olp").string();
+  const std::string original = readTextFile(scene("pick-place", ".olp"));
+  {
+    std::ofstream f(path);
+    f << original;
+  }
+  Cell cell = loadCell(path, [](const std::string& model, const std::string& d) {
+    return robots::loadModel(model, {std::filesystem::path(d)});
+  });
+  Studio s(std::move(cell), loadProgram(scene("pick-place", ".pts")));
+  // Unchanged, the file is written back as it was.
+  ASSERT_TRUE(s.saveCell(path));
+  EXPECT_EQ(readTextFile(path), original);
+  ASSERT_TRUE(s.setObjectPose(s.findObject("block_b"), poseFromXyzRzyx(-70, 280, 0, {15, 0, 0})));
+  ASSERT_TRUE(s.setObjectName(s.findObject("block_c"), "brick"));
+  ASSERT_TRUE(s.saveCell(path));
+  const std::string got = readTextFile(path);
+  std::vector<std::string> a, b;
+  for (std::istringstream in(original); std::getline(in, a.emplace_back());) {}
+  for (std::istringstream in(got); std::getline(in, b.emplace_back());) {}
+  ASSERT_EQ(a.size(), b.size()) << got;
+  std::vector<std::string> changed;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) changed.push_back(a[i] + " -> " + b[i]);
+  EXPECT_EQ(changed, (std::vector<std::string>{"3 -60.0 290.0 0.0 0.0 0.0 0.0 -> 3 -70 280 0 15 0 0", "4 block_c -> 4 brick"}))
+      << got;
+  // What was written reads back as the studio's cell.
+  const Cell back = loadCell(path, [](const std::string& model, const std::string& d) {
+    return robots::loadModel(model, {std::filesystem::path(d)});
+  });
+  EXPECT_EQ(writeCell(back), writeCell(s.cell()));
+}
+
 }  // namespace
 }  // namespace olp::studio
