@@ -19,6 +19,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/core/text.hpp"
 #include "engine/io/olp_file.hpp"
 #include "geometry/temp_dir.hpp"
 #include "engine/io/pts_file.hpp"
@@ -401,6 +402,68 @@ TEST_F(Server, SavesAreRegularFilesBothOrNoneAndNamesHaveNoNul) {
   const json w = json::parse(ok.body);
   EXPECT_EQ(w["written"], json::array({pts, olp}));
   EXPECT_EQ(w["done"], "wrote " + pts + " and " + olp);
+}
+
+// Undo and redo over the API, with the program in the answer; the command table for the page.
+TEST_F(Server, UndoRedoAndTheCommandTable) {
+  const Answer none = request(port_, "POST", "/api/undo", "{}");
+  EXPECT_EQ(none.status, 409);
+  EXPECT_EQ(json::parse(none.body)["error"], "undo: nothing to undo");
+  ASSERT_EQ(request(port_, "POST", "/api/points", json{{"action", "set"}, {"index", 0}, {"speed", 2}}.dump()).status, 200);
+  ASSERT_EQ(request(port_, "POST", "/api/points", json{{"action", "set"}, {"index", 9}, {"move", "L"}, {"k", 7}}.dump()).status, 200);
+  const Answer undo = request(port_, "POST", "/api/undo", "{}");
+  ASSERT_EQ(undo.status, 200) << undo.body;
+  EXPECT_EQ(json::parse(undo.body)["program"]["points"][9]["interp"], "J");
+  EXPECT_EQ(json::parse(undo.body)["program"]["points"][0]["speed"], 2);
+  ASSERT_EQ(request(port_, "POST", "/api/undo", "{}").status, 200);
+  EXPECT_EQ(studio_->program().points[0].speed, 7);
+  const Answer redo = request(port_, "POST", "/api/redo", "{}");
+  ASSERT_EQ(redo.status, 200);
+  EXPECT_EQ(json::parse(redo.body)["program"]["points"][0]["speed"], 2);
+  const json p = json::parse(request(port_, "GET", "/api/program").body)["points"][9];
+  EXPECT_EQ(p["line_steps"], 0);
+  // Each point's controller coordinates, as the controller reads its joints.
+  const RobotModel& m = studio_->robot().model;
+  JointVector q(m.dof());
+  for (int j = 0; j < m.dof(); ++j) q[j] = studio_->program().points[9].joints[static_cast<size_t>(j)];
+  const auto c = robots::controllerPosition(m, q, studio_->robot().X_WT);
+  EXPECT_DOUBLE_EQ(p["controller"]["x"].get<double>(), c.x);
+  EXPECT_DOUBLE_EQ(p["controller"]["z"].get<double>(), c.z);
+  EXPECT_DOUBLE_EQ(p["controller"]["pitch"].get<double>(), c.pitch);
+  const Answer k = request(port_, "POST", "/api/points", json{{"action", "set"}, {"index", 9}, {"move", "L"}, {"k", 1.5}}.dump());
+  EXPECT_EQ(k.status, 400);
+  EXPECT_EQ(json::parse(k.body)["error"], "points: \"k\" must be a whole number 0..255");
+  const json table = json::parse(request(port_, "GET", "/api/commands").body)["commands"];
+  ASSERT_EQ(table.size(), studio::commandTable().size());
+  EXPECT_EQ(table[0]["usage"], "j1 .. j5 VALUE");
+}
+
+// EXPORT into a file and the report's page from VET, regular files only.
+TEST_F(Server, ExportAndTheReportGoToFiles) {
+  test::TempDir dir;
+  const std::string out = (dir.path() / "pick.mvm").string();
+  const Answer e = request(port_, "POST", "/api/export", json{{"dialect", "movemaster"}, {"file", out}}.dump());
+  ASSERT_EQ(e.status, 200) << e.body;
+  EXPECT_EQ(json::parse(e.body)["written"], json::array({out}));
+  EXPECT_EQ(readTextFile(out), json::parse(e.body)["code"].get<std::string>());
+  const std::string fifo = (dir.path() / "pipe.mvm").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const Answer f = request(port_, "POST", "/api/export", json{{"dialect", "movemaster"}, {"file", fifo}}.dump());
+  EXPECT_EQ(f.status, 409);
+  EXPECT_EQ(json::parse(f.body)["error"],
+            fmt::format("nothing written: {} is not a regular file (the studio writes only those)", fifo));
+  const Answer empty = request(port_, "POST", "/api/export", json{{"dialect", "movemaster"}, {"file", ""}}.dump());
+  EXPECT_EQ(empty.status, 400);
+  EXPECT_EQ(json::parse(empty.body)["error"], "export: \"file\" must name a file");
+  const std::string html = (dir.path() / "report.html").string();
+  const Answer v = request(port_, "POST", "/api/vet", json{{"html", html}}.dump());
+  ASSERT_EQ(v.status, 200) << v.body;
+  EXPECT_EQ(json::parse(v.body)["written"], json::array({html}));
+  const std::string page = readTextFile(html);
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u) << page.substr(0, 40);
+  EXPECT_NE(page.find("olpScene"), std::string::npos);
+  // The report's text, for the findings panel.
+  EXPECT_EQ(json::parse(v.body)["text"].get<std::string>().rfind("cell: ", 0), 0u);
 }
 
 // The object names and poses the API takes are those the .olp reader takes.

@@ -16,6 +16,7 @@
 #include "engine/core/pose.hpp"
 #include "engine/path/motion.hpp"
 #include "engine/report/report.hpp"
+#include "engine/scene/html.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/viewer/viewer_assets.hpp"
 #include "engine/vet/vet.hpp"
@@ -214,6 +215,10 @@ json StudioApi::programJson() const {
   json pts = json::array();
   for (size_t k = 0; k < p.points.size(); ++k) {
     const ProgramPoint& pt = p.points[k];
+    const RobotModel& m = s.robot().model;
+    JointVector q(m.dof());
+    for (int j = 0; j < m.dof(); ++j) q[j] = pt.joints[static_cast<size_t>(j)];
+    const auto c = robots::controllerPosition(m, q, s.robot().X_WT);
     json hold = json::array();
     if (k < p.held.size())
       for (size_t i = 0; i < p.held[k].size() && i < s.cell().objects.size(); ++i)
@@ -226,6 +231,8 @@ json StudioApi::programJson() const {
                    {"joints", pt.joints},
                    {"grip", pt.grip},
                    {"interp", std::string(1, pt.interp)},
+                   {"line_steps", pt.line_steps},
+                   {"controller", {{"x", c.x}, {"y", c.y}, {"z", c.z}, {"pitch", c.pitch}, {"roll", c.roll}}},
                    {"hold", hold}});
   }
   return {{"path", p.path}, {"cell", s.cell().path}, {"points", pts}};
@@ -382,6 +389,32 @@ web::HttpResponse StudioApi::handle(const web::HttpRequest& r) {
   }
 }
 
+const std::vector<StudioApi::Route>& StudioApi::routes() {
+  static const std::vector<Route> table = {
+      {"/api/state", false, &StudioApi::getState},
+      {"/api/program", false, &StudioApi::getProgram},
+      {"/api/log", false, &StudioApi::getLog},
+      {"/api/scene", false, &StudioApi::getScene},
+      {"/api/workspace", false, &StudioApi::getWorkspace},
+      {"/api/joints", true, &StudioApi::postJoints},
+      {"/api/jog", true, &StudioApi::postJog},
+      {"/api/goto", true, &StudioApi::postGoto},
+      {"/api/mode", true, &StudioApi::postMode},
+      {"/api/hold", true, &StudioApi::postHold},
+      {"/api/points", true, &StudioApi::postPoints},
+      {"/api/path", true, &StudioApi::postPath},
+      {"/api/vet", true, &StudioApi::postVet},
+      {"/api/export", true, &StudioApi::postExport},
+      {"/api/save", true, &StudioApi::postSave},
+      {"/api/command", true, &StudioApi::postCommand},
+      {"/api/object", true, &StudioApi::postObject},
+      {"/api/undo", true, &StudioApi::postUndo},
+      {"/api/redo", true, &StudioApi::postRedo},
+      {"/api/commands", false, &StudioApi::getCommands},
+  };
+  return table;
+}
+
 web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
   const std::string path = r.path();
   if (path == "/" || path == "/index.html") {
@@ -396,330 +429,406 @@ web::HttpResponse StudioApi::route(const web::HttpRequest& r) {
   if (!authorised(r, false)) return error(403, "missing or wrong token (the X-Olp-Token header)");
   const bool get = r.method == "GET", post = r.method == "POST";
   if (!get && !post) return error(405, "GET or POST only");
-  auto want = [&](bool ok) {
-    if (!ok) throw BadRequest(fmt::format("{} {}: wrong method", r.method, path));
-  };
+  const auto found = std::find_if(routes().begin(), routes().end(), [&](const Route& x) { return x.path == path; });
+  // A GET of anything but the GET routes is a wrong method, as before the table.
+  if ((found == routes().end() && get) || (found != routes().end() && found->post != post))
+    throw BadRequest(fmt::format("{} {}: wrong method", r.method, path));
+  const json body = post ? parseBody(r) : json::object();
+  if (found == routes().end()) return error(404, "no such request: " + path);
+  return (this->*(found->handle))(body);
+}
+
+web::HttpResponse StudioApi::getState(const json& /*body*/) {
+  return answer(200, stateJson());
+}
+
+web::HttpResponse StudioApi::getProgram(const json& /*body*/) {
+  return answer(200, programJson());
+}
+
+web::HttpResponse StudioApi::getLog(const json& /*body*/) {
+  return {200, "application/json", snapshot()};
+}
+
+web::HttpResponse StudioApi::getScene(const json& /*body*/) {
+  return answer(200, sceneJson(nullptr, nullptr, nullptr));
+}
+
+web::HttpResponse StudioApi::getWorkspace(const json& /*body*/) {
+  return answer(200, workspaceJson());
+}
+
+web::HttpResponse StudioApi::postJoints(const json& body) {
   studio::Studio& s = *studio_;
+  const std::string w = "joints";
+  if (!body.contains("joints") || !body["joints"].is_array())
+    throw BadRequest("joints: expected \"joints\" (an array of numbers)");
+  const json& arr = body["joints"];
+  const int dof = s.robot().model.dof();
+  if (static_cast<int>(arr.size()) != dof)
+    throw BadRequest(fmt::format("joints: expected {} values, got {}", dof, arr.size()));
+  Cmd c;
+  c.op = Op::Joints;
+  for (const json& v : arr) {
+    if (!v.is_number() || !std::isfinite(v.get<double>()))
+      throw BadRequest("joints: every value must be a finite number");
+    c.values.push_back(v.get<double>());
+  }
+  c.grip = optionalNumber(body, "gripper", w);
+  return act(c, false);
+}
 
-  if (path == "/api/state") {
-    want(get);
-    return answer(200, stateJson());
-  }
-  if (path == "/api/program") {
-    want(get);
-    return answer(200, programJson());
-  }
-  if (path == "/api/log") {
-    want(get);
-    return {200, "application/json", snapshot()};
-  }
-  if (path == "/api/scene") {
-    want(get);
-    return answer(200, sceneJson(nullptr, nullptr, nullptr));
-  }
-  if (path == "/api/workspace") {
-    want(get);
-    return answer(200, workspaceJson());
-  }
-  want(post);
-  const json body = parseBody(r);
-
-  if (path == "/api/joints") {
-    const std::string w = "joints";
-    if (!body.contains("joints") || !body["joints"].is_array())
-      throw BadRequest("joints: expected \"joints\" (an array of numbers)");
-    const json& arr = body["joints"];
-    const int dof = s.robot().model.dof();
-    if (static_cast<int>(arr.size()) != dof)
-      throw BadRequest(fmt::format("joints: expected {} values, got {}", dof, arr.size()));
-    Cmd c;
-    c.op = Op::Joints;
-    for (const json& v : arr) {
-      if (!v.is_number() || !std::isfinite(v.get<double>()))
-        throw BadRequest("joints: every value must be a finite number");
-      c.values.push_back(v.get<double>());
-    }
-    c.grip = optionalNumber(body, "gripper", w);
-    return act(c, false);
-  }
-  if (path == "/api/jog") {
-    const std::string w = "jog";
-    Cmd c;
-    const std::string axis = text(body, "axis", w);
-    const double delta = number(body, "delta", w);
-    if (axis.size() == 2 && axis[0] == 'j' && axis[1] >= '1' && axis[1] <= '6') {
-      c.op = Op::JogJoint;
-      c.index = axis[1] - '1';
-    } else {
-      c.op = Op::Jog;
-      if (axis == "x") c.axis = studio::Axis::X;
-      else if (axis == "y") c.axis = studio::Axis::Y;
-      else if (axis == "z") c.axis = studio::Axis::Z;
-      else if (axis == "pitch") c.axis = studio::Axis::Pitch;
-      else if (axis == "roll") c.axis = studio::Axis::Roll;
-      else throw BadRequest(fmt::format("jog: \"axis\" must be x, y, z, pitch, roll or j1..j6, got '{}'", axis));
-      if (body.contains("frame")) {
-        const std::string f = text(body, "frame", w);
-        if (f != "world" && f != "tool") throw BadRequest("jog: \"frame\" must be \"world\" or \"tool\"");
-        c.frame = f == "tool" ? studio::Frame::Tool : studio::Frame::World;
-      }
-      if (body.contains("wrist_compensation")) c.wrist = flag(body, "wrist_compensation", w);
-    }
-    c.values = {delta};
-    return act(c, false);
-  }
-  if (path == "/api/goto") {
-    if (!body.contains("controller") || !body["controller"].is_object())
-      throw BadRequest("goto: expected \"controller\": {x, y, z, pitch, roll}");
-    Cmd c;
-    c.op = Op::Goto;
-    for (const char* k : {"x", "y", "z", "pitch", "roll"}) c.values.push_back(number(body["controller"], k, "goto"));
-    return act(c, false);
-  }
-  if (path == "/api/mode") {
-    Cmd c;
-    c.op = Op::Mode;
+web::HttpResponse StudioApi::postJog(const json& body) {
+  const std::string w = "jog";
+  Cmd c;
+  const std::string axis = text(body, "axis", w);
+  const double delta = number(body, "delta", w);
+  if (axis.size() == 2 && axis[0] == 'j' && axis[1] >= '1' && axis[1] <= '6') {
+    c.op = Op::JogJoint;
+    c.index = axis[1] - '1';
+  } else {
+    c.op = Op::Jog;
+    if (axis == "x") c.axis = studio::Axis::X;
+    else if (axis == "y") c.axis = studio::Axis::Y;
+    else if (axis == "z") c.axis = studio::Axis::Z;
+    else if (axis == "pitch") c.axis = studio::Axis::Pitch;
+    else if (axis == "roll") c.axis = studio::Axis::Roll;
+    else throw BadRequest(fmt::format("jog: \"axis\" must be x, y, z, pitch, roll or j1..j6, got '{}'", axis));
     if (body.contains("frame")) {
-      const std::string f = text(body, "frame", "mode");
-      if (f != "world" && f != "tool") throw BadRequest("mode: \"frame\" must be \"world\" or \"tool\"");
+      const std::string f = text(body, "frame", w);
+      if (f != "world" && f != "tool") throw BadRequest("jog: \"frame\" must be \"world\" or \"tool\"");
       c.frame = f == "tool" ? studio::Frame::Tool : studio::Frame::World;
     }
-    if (body.contains("wrist_compensation")) c.wrist = flag(body, "wrist_compensation", "mode");
-    if (!c.frame && !c.wrist) throw BadRequest("mode: expected \"frame\" or \"wrist_compensation\"");
-    if (c.frame && c.wrist) {  // two lines in the log, as two presses
-      Cmd f = c;
-      f.wrist.reset();
-      (void)window_.execute(f);
-      c.frame.reset();
-    }
-    return act(c, false);
+    if (body.contains("wrist_compensation")) c.wrist = flag(body, "wrist_compensation", w);
   }
-  if (path == "/api/hold") {
-    Cmd c;
-    c.op = flag(body, "held", "hold", true) ? Op::Hold : Op::Release;
-    c.names = {text(body, "object", "hold")};
-    return act(c, false);
+  c.values = {delta};
+  return act(c, false);
+}
+
+web::HttpResponse StudioApi::postGoto(const json& body) {
+  if (!body.contains("controller") || !body["controller"].is_object())
+    throw BadRequest("goto: expected \"controller\": {x, y, z, pitch, roll}");
+  Cmd c;
+  c.op = Op::Goto;
+  for (const char* k : {"x", "y", "z", "pitch", "roll"}) c.values.push_back(number(body["controller"], k, "goto"));
+  return act(c, false);
+}
+
+web::HttpResponse StudioApi::postMode(const json& body) {
+  Cmd c;
+  c.op = Op::Mode;
+  if (body.contains("frame")) {
+    const std::string f = text(body, "frame", "mode");
+    if (f != "world" && f != "tool") throw BadRequest("mode: \"frame\" must be \"world\" or \"tool\"");
+    c.frame = f == "tool" ? studio::Frame::Tool : studio::Frame::World;
   }
-  if (path == "/api/points") {
-    const std::string w = "points";
-    const std::string action = text(body, "action", w);
-    const int index = pointIndex(body, w);
-    Cmd c;
-    if (action == "add" || action == "via") c.op = action == "add" ? Op::Add : Op::Via;
-    else if (action == "insert") c.op = Op::Insert, c.flag = flag(body, "via", w);
-    else if (action == "replace") c.op = Op::Replace;
-    else if (action == "delete") c.op = Op::Delete;
-    else if (action == "up") c.op = Op::Up;
-    else if (action == "down") c.op = Op::Down;
-    else if (action == "select") c.op = Op::Point;
-    else if (action == "set") c.op = Op::State;  // only the settings below
-    else
-      throw BadRequest(fmt::format(
-          "points: \"action\" must be add, via, insert, replace, delete, up, down, select or set, got '{}'",
-          action));
-    if ((c.op == Op::Insert || c.op == Op::Point) && index < 0)
-      throw BadRequest(fmt::format("points: {} needs \"index\"", action));
-    c.index = index;
-    const auto speed = optionalNumber(body, "speed", w);
-    if (speed && (*speed != std::floor(*speed) || *speed < 0 || *speed > 9))
-      throw BadRequest("points: \"speed\" must be a level 0..9");
-    std::optional<bool> accel;
-    if (body.contains("accel") && !body["accel"].is_null()) {
-      const std::string a = text(body, "accel", w);
-      if (a != "H" && a != "L") throw BadRequest("points: \"accel\" must be \"H\" or \"L\"");
-      accel = a == "H";
-    }
-    std::optional<std::vector<std::string>> hold;
-    if (body.contains("hold") && !body["hold"].is_null()) {
-      if (!body["hold"].is_array()) throw BadRequest("points: \"hold\" must be an array of object names");
-      hold.emplace();
-      for (const json& n : body["hold"]) {
-        if (!n.is_string()) throw BadRequest("points: \"hold\" must be an array of object names");
-        hold->push_back(n.get<std::string>());
-      }
-    }
-    if (c.op == Op::State && !speed && !accel && !hold)
-      throw BadRequest("points: set needs \"speed\", \"accel\" or \"hold\"");
-    if (c.op != Op::State) {
-      const studio::Reply r = window_.execute(c);
-      if (!r.ok) {
-        push();
-        return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
-      }
-    }
-    // The settings apply to the point just made or named.
-    const int at = c.op == Op::State ? index : s.state().current;
-    if (speed) {
-      Cmd sp;
-      sp.op = Op::Speed;
-      sp.index = at;
-      sp.values = {*speed};
-      const studio::Reply r = window_.execute(sp);
-      if (!r.ok) return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
-    }
-    if (accel) {
-      Cmd ac;
-      ac.op = Op::Accel;
-      ac.index = at;
-      ac.flag = *accel;
-      const studio::Reply r = window_.execute(ac);
-      if (!r.ok) return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
-    }
-    if (hold) {
-      Cmd h;
-      h.op = Op::PointHold;
-      h.index = at < 0 ? 0 : at;
-      h.names = *hold;
-      const studio::Reply r = window_.execute(h);
-      if (!r.ok) return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
-    }
-    push();
-    return answer(200, {{"state", stateJson()}, {"program", programJson()}});
+  if (body.contains("wrist_compensation")) c.wrist = flag(body, "wrist_compensation", "mode");
+  if (!c.frame && !c.wrist) throw BadRequest("mode: expected \"frame\" or \"wrist_compensation\"");
+  if (c.frame && c.wrist) {  // two lines in the log, as two presses
+    Cmd f = c;
+    f.wrist.reset();
+    (void)window_.execute(f);
+    c.frame.reset();
   }
-  if (path == "/api/path") {
-    Cmd c;
-    c.op = Op::Compute;
+  return act(c, false);
+}
+
+web::HttpResponse StudioApi::postHold(const json& body) {
+  Cmd c;
+  c.op = flag(body, "held", "hold", true) ? Op::Hold : Op::Release;
+  c.names = {text(body, "object", "hold")};
+  return act(c, false);
+}
+
+web::HttpResponse StudioApi::postPoints(const json& body) {
+  studio::Studio& s = *studio_;
+  const std::string w = "points";
+  const std::string action = text(body, "action", w);
+  const int index = pointIndex(body, w);
+  Cmd c;
+  if (action == "add" || action == "via") c.op = action == "add" ? Op::Add : Op::Via;
+  else if (action == "insert") c.op = Op::Insert, c.flag = flag(body, "via", w);
+  else if (action == "replace") c.op = Op::Replace;
+  else if (action == "delete") c.op = Op::Delete;
+  else if (action == "up") c.op = Op::Up;
+  else if (action == "down") c.op = Op::Down;
+  else if (action == "select") c.op = Op::Point;
+  else if (action == "set") c.op = Op::State;  // only the settings below
+  else
+    throw BadRequest(fmt::format(
+        "points: \"action\" must be add, via, insert, replace, delete, up, down, select or set, got '{}'",
+        action));
+  if ((c.op == Op::Insert || c.op == Op::Point) && index < 0)
+    throw BadRequest(fmt::format("points: {} needs \"index\"", action));
+  c.index = index;
+  const auto speed = optionalNumber(body, "speed", w);
+  if (speed && (*speed != std::floor(*speed) || *speed < 0 || *speed > 9))
+    throw BadRequest("points: \"speed\" must be a level 0..9");
+  std::optional<bool> accel;
+  if (body.contains("accel") && !body["accel"].is_null()) {
+    const std::string a = text(body, "accel", w);
+    if (a != "H" && a != "L") throw BadRequest("points: \"accel\" must be \"H\" or \"L\"");
+    accel = a == "H";
+  }
+  std::optional<std::vector<std::string>> hold;
+  if (body.contains("hold") && !body["hold"].is_null()) {
+    if (!body["hold"].is_array()) throw BadRequest("points: \"hold\" must be an array of object names");
+    hold.emplace();
+    for (const json& n : body["hold"]) {
+      if (!n.is_string()) throw BadRequest("points: \"hold\" must be an array of object names");
+      hold->push_back(n.get<std::string>());
+    }
+  }
+  std::optional<char> move;
+  int line_steps = 0;
+  if (body.contains("move") && !body["move"].is_null()) {
+    const std::string mv = text(body, "move", w);
+    if (mv != "J" && mv != "L") throw BadRequest("points: \"move\" must be \"J\" or \"L\"");
+    move = mv[0];
+    if (const auto k = optionalNumber(body, "k", w)) {
+      if (*k != std::floor(*k) || *k < 0 || *k > ProgramPoint::kMaxLineSteps)
+        throw BadRequest(fmt::format("points: \"k\" must be a whole number 0..{}", ProgramPoint::kMaxLineSteps));
+      line_steps = static_cast<int>(*k);
+    }
+  }
+  if (c.op == Op::State && !speed && !accel && !hold && !move)
+    throw BadRequest("points: set needs \"speed\", \"accel\", \"hold\" or \"move\"");
+  if (c.op != Op::State) {
+    const studio::Reply r = window_.execute(c);
+    if (!r.ok) {
+      push();
+      return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
+    }
+  }
+  // The settings apply to the point just made or named.
+  const int at = c.op == Op::State ? index : s.state().current;
+  if (speed) {
+    Cmd sp;
+    sp.op = Op::Speed;
+    sp.index = at;
+    sp.values = {*speed};
+    const studio::Reply r = window_.execute(sp);
+    if (!r.ok) return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
+  }
+  if (accel) {
+    Cmd ac;
+    ac.op = Op::Accel;
+    ac.index = at;
+    ac.flag = *accel;
+    const studio::Reply r = window_.execute(ac);
+    if (!r.ok) return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
+  }
+  if (move) {
+    Cmd mv;
+    mv.op = Op::Move;
+    mv.index = at;
+    mv.flag = *move == 'L';
+    mv.values = {static_cast<double>(line_steps)};
+    const studio::Reply r = window_.execute(mv);
+    if (!r.ok) return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
+  }
+  if (hold) {
+    Cmd h;
+    h.op = Op::PointHold;
+    h.index = at < 0 ? 0 : at;
+    h.names = *hold;
+    const studio::Reply r = window_.execute(h);
+    if (!r.ok) return error(409, r.text, {{"state", stateJson()}, {"program", programJson()}});
+  }
+  push();
+  return answer(200, {{"state", stateJson()}, {"program", programJson()}});
+}
+
+web::HttpResponse StudioApi::postPath(const json& /*body*/) {
+  Cmd c;
+  c.op = Op::Compute;
+  return aside(
+      c,
+      [](Job& j) {
+        const Motion motion(j.cell, j.program, *j.reply.path);
+        j.out = {{"path", pathJson(*j.reply.path, j.program, j.cell.robots.front().model, j.cell.path,
+                                   j.program.path)},
+                 {"scene", motionScene(j.cell, j.program, motion, nullptr, nullptr)}};
+      },
+      [](Job& j) { return j.reply.ok ? answer(200, j.out) : error(409, j.reply.text); });
+}
+
+web::HttpResponse StudioApi::postVet(const json& body) {
+  Cmd c;
+  c.op = Op::Vet;
+  if (const auto cl = optionalNumber(body, "clearance", "vet")) {
+    vet::VetSettings check;  // the command line's rule, answered 400 before anything runs
+    try {
+      vet::overrideClearance(check, *cl, "vet: \"clearance\"");
+    } catch (const InputError& e) {
+      throw BadRequest(e.what());
+    }
+    c.values = {*cl};
+  }
+  const bool strict = flag(body, "strict", "vet");
+  // "html": the report's page (as `olp vet --html` writes it) into that file too.
+  std::string html;
+  if (body.contains("html") && !body["html"].is_null()) {
+    html = text(body, "html", "vet");
+    if (html.empty()) throw BadRequest("vet: \"html\" must name a file");
+  }
+  return aside(
+      c,
+      [strict, html](Job& j) {
+        const Report& rep = *j.reply.report;
+        j.out = {{"report", json::parse(reportJson(rep))},
+                 {"verdict", rep.verdict()},
+                 {"passes", rep.passes(strict)},
+                 {"text", j.reply.text},
+                 {"scene", motionScene(j.cell, j.program, j.reply.trace->motion, &rep, &j.reply.trace->curve)}};
+        if (html.empty()) return;
+        HtmlSettings hs;
+        hs.view = scene::viewerSection(j.out["scene"]);
+        const studio::Result w = studio::writeTextFile(html, reportHtml(rep, *j.reply.trace, hs), "report");
+        j.reply.ok = w.ok;
+        j.reply.text = w.message;
+        if (w.ok) j.reply.written = {html};
+        j.out["written"] = j.reply.written;
+      },
+      [](Job& j) { return j.reply.ok ? answer(200, j.out) : error(409, j.reply.text); });
+}
+
+web::HttpResponse StudioApi::postExport(const json& body) {
+  Cmd c;
+  c.op = Op::Export;
+  c.name = text(body, "dialect", "export");
+  c.flag = flag(body, "force", "export");
+  if (body.contains("file") && !body["file"].is_null()) {
+    c.text = text(body, "file", "export");
+    if (c.text.empty()) throw BadRequest("export: \"file\" must name a file");
+  }
+  return aside(
+      c, [](Job& j) { j.out["report"] = json::parse(reportJson(*j.reply.report)); },
+      [](Job& j) {
+        if (!j.reply.ok) return error(409, j.reply.text, j.out);
+        j.out["code"] = *j.reply.code;
+        j.out["dialect"] = j.command.name;
+        j.out["written"] = j.reply.written;
+        return answer(200, j.out);
+      });
+}
+
+web::HttpResponse StudioApi::postSave(const json& body) {
+  studio::Studio& s = *studio_;
+  // Each of "program" and "cell": a file name, or true for the file it came from.
+  auto target = [&](const char* what) -> std::optional<std::string> {
+    if (!body.contains(what) || body[what].is_null() || body[what] == false) return std::nullopt;
+    if (body[what] == true) return std::string();
+    return text(body, what, "save");
+  };
+  const auto program = target("program"), cell = target("cell");
+  Cmd c;
+  if (program && cell) {  // both or neither
+    c.op = Op::SaveAll;
+    c.name = program->empty() ? s.program().path : *program;
+    c.text = cell->empty() ? s.cell().path : *cell;
+    if (c.name.empty() || c.text.empty())
+      throw BadRequest("save: both files need a name (the program or the cell has none yet)");
+  } else if (cell) {
+    c.op = Op::SaveCell;
+    c.name = *cell;
+  } else {  // a bare save writes the program
+    c.op = Op::Save;
+    c.name = program.value_or("");
+  }
+  const studio::Reply r = window_.execute(c);
+  push();
+  if (!r.ok) return error(409, r.text, {{"written", json::array()}});
+  return answer(200, {{"written", r.written}, {"done", r.text}, {"state", stateJson()}});
+}
+
+web::HttpResponse StudioApi::postCommand(const json& body) {
+  studio::Studio& s = *studio_;
+  const std::string line = text(body, "line", "command");
+  if (line.size() > 2000) throw BadRequest("command: a line of at most 2000 characters");
+  // compute, vet and export run aside as their buttons' requests do.
+  const auto parsed = studio::parseCommand(line);
+  if (const Cmd* c = std::get_if<Cmd>(&parsed); c && studio::CommandWindow::isLong(*c))
     return aside(
-        c,
+        *c,
         [](Job& j) {
-          const Motion motion(j.cell, j.program, *j.reply.path);
-          j.out = {{"path", pathJson(*j.reply.path, j.program, j.cell.robots.front().model, j.cell.path,
-                                     j.program.path)},
-                   {"scene", motionScene(j.cell, j.program, motion, nullptr, nullptr)}};
+          if (j.reply.report) j.out["report"] = json::parse(reportJson(*j.reply.report));
+          if (j.reply.path) {
+            const Motion motion(j.cell, j.program, *j.reply.path);
+            j.out["scene"] = motionScene(j.cell, j.program, motion, nullptr, nullptr);
+          } else if (j.reply.trace) {
+            j.out["scene"] = motionScene(j.cell, j.program, j.reply.trace->motion, &*j.reply.report,
+                                         &j.reply.trace->curve);
+          }
         },
-        [](Job& j) { return j.reply.ok ? answer(200, j.out) : error(409, j.reply.text); });
-  }
-  if (path == "/api/vet") {
-    Cmd c;
-    c.op = Op::Vet;
-    if (const auto cl = optionalNumber(body, "clearance", "vet")) {
-      vet::VetSettings check;  // the command line's rule, answered 400 before anything runs
-      try {
-        vet::overrideClearance(check, *cl, "vet: \"clearance\"");
-      } catch (const InputError& e) {
-        throw BadRequest(e.what());
-      }
-      c.values = {*cl};
-    }
-    const bool strict = flag(body, "strict", "vet");
-    return aside(
-        c,
-        [strict](Job& j) {
-          const Report& rep = *j.reply.report;
-          j.out = {{"report", json::parse(reportJson(rep))},
-                   {"verdict", rep.verdict()},
-                   {"passes", rep.passes(strict)},
-                   {"scene", motionScene(j.cell, j.program, j.reply.trace->motion, &rep, &j.reply.trace->curve)}};
-        },
-        [](Job& j) { return j.reply.ok ? answer(200, j.out) : error(409, j.reply.text); });
-  }
-  if (path == "/api/export") {
-    Cmd c;
-    c.op = Op::Export;
-    c.name = text(body, "dialect", "export");
-    c.flag = flag(body, "force", "export");
-    return aside(
-        c, [](Job& j) { j.out["report"] = json::parse(reportJson(*j.reply.report)); },
-        [](Job& j) {
-          if (!j.reply.ok) return error(409, j.reply.text, j.out);
-          j.out["code"] = *j.reply.code;
-          j.out["dialect"] = j.command.name;
+        [this](Job& j) {
+          j.out["ok"] = j.reply.ok;
+          j.out["output"] = j.reply.text;
+          j.out["state"] = stateJson();
+          j.out["program"] = programJson();
           return answer(200, j.out);
         });
+  const studio::Reply r = window_.run(line);
+  push();
+  json out = {{"ok", r.ok}, {"output", r.text}, {"state", stateJson()}, {"program", programJson()}};
+  if (r.report) out["report"] = json::parse(reportJson(*r.report));
+  // A path computed or vetted from the window plays in the view as the buttons' do.
+  if (r.path) {
+    const Motion motion(s.cell(), s.program(), *r.path);
+    out["scene"] = sceneJson(&motion, nullptr, nullptr);
+  } else if (r.trace) {
+    out["scene"] = sceneJson(&r.trace->motion, &*r.report, &r.trace->curve);
   }
-  if (path == "/api/save") {
-    // Each of "program" and "cell": a file name, or true for the file it came from.
-    auto target = [&](const char* what) -> std::optional<std::string> {
-      if (!body.contains(what) || body[what].is_null() || body[what] == false) return std::nullopt;
-      if (body[what] == true) return std::string();
-      return text(body, what, "save");
-    };
-    const auto program = target("program"), cell = target("cell");
-    Cmd c;
-    if (program && cell) {  // both or neither
-      c.op = Op::SaveAll;
-      c.name = program->empty() ? s.program().path : *program;
-      c.text = cell->empty() ? s.cell().path : *cell;
-      if (c.name.empty() || c.text.empty())
-        throw BadRequest("save: both files need a name (the program or the cell has none yet)");
-    } else if (cell) {
-      c.op = Op::SaveCell;
-      c.name = *cell;
-    } else {  // a bare save writes the program
-      c.op = Op::Save;
-      c.name = program.value_or("");
+  return answer(200, out);
+}
+
+web::HttpResponse StudioApi::postObject(const json& body) {
+  const std::string w = "object";
+  const std::string name = text(body, "name", w);
+  Cmd c;
+  c.name = name;
+  if (body.contains("pose")) {
+    if (!body["pose"].is_array() || body["pose"].size() != 6)
+      throw BadRequest("object: \"pose\" must be six numbers x y z rz ry rx");
+    c.op = Op::ObjectPose;
+    for (const json& v : body["pose"]) {
+      if (!v.is_number() || !std::isfinite(v.get<double>()))
+        throw BadRequest("object: \"pose\" must be six finite numbers");
+      c.values.push_back(v.get<double>());
     }
-    const studio::Reply r = window_.execute(c);
-    push();
-    if (!r.ok) return error(409, r.text, {{"written", json::array()}});
-    return answer(200, {{"written", r.written}, {"done", r.text}, {"state", stateJson()}});
+  } else if (body.contains("fixed")) {
+    c.op = Op::ObjectFixed;
+    c.flag = flag(body, "fixed", w);
+  } else if (body.contains("rename")) {
+    c.op = Op::ObjectName;
+    c.text = text(body, "rename", w);
+  } else if (body.contains("reset")) {
+    c.op = Op::Reset;
+  } else {
+    throw BadRequest("object: expected \"pose\", \"fixed\", \"rename\" or \"reset\"");
   }
-  if (path == "/api/command") {
-    const std::string line = text(body, "line", "command");
-    if (line.size() > 2000) throw BadRequest("command: a line of at most 2000 characters");
-    // compute, vet and export run aside as their buttons' requests do.
-    const auto parsed = studio::parseCommand(line);
-    if (const Cmd* c = std::get_if<Cmd>(&parsed); c && studio::CommandWindow::isLong(*c))
-      return aside(
-          *c,
-          [](Job& j) {
-            if (j.reply.report) j.out["report"] = json::parse(reportJson(*j.reply.report));
-            if (j.reply.path) {
-              const Motion motion(j.cell, j.program, *j.reply.path);
-              j.out["scene"] = motionScene(j.cell, j.program, motion, nullptr, nullptr);
-            } else if (j.reply.trace) {
-              j.out["scene"] = motionScene(j.cell, j.program, j.reply.trace->motion, &*j.reply.report,
-                                           &j.reply.trace->curve);
-            }
-          },
-          [this](Job& j) {
-            j.out["ok"] = j.reply.ok;
-            j.out["output"] = j.reply.text;
-            j.out["state"] = stateJson();
-            j.out["program"] = programJson();
-            return answer(200, j.out);
-          });
-    const studio::Reply r = window_.run(line);
-    push();
-    json out = {{"ok", r.ok}, {"output", r.text}, {"state", stateJson()}, {"program", programJson()}};
-    if (r.report) out["report"] = json::parse(reportJson(*r.report));
-    // A path computed or vetted from the window plays in the view as the buttons' do.
-    if (r.path) {
-      const Motion motion(s.cell(), s.program(), *r.path);
-      out["scene"] = sceneJson(&motion, nullptr, nullptr);
-    } else if (r.trace) {
-      out["scene"] = sceneJson(&r.trace->motion, &*r.report, &r.trace->curve);
-    }
-    return answer(200, out);
-  }
-  if (path == "/api/object") {
-    const std::string w = "object";
-    const std::string name = text(body, "name", w);
-    Cmd c;
-    c.name = name;
-    if (body.contains("pose")) {
-      if (!body["pose"].is_array() || body["pose"].size() != 6)
-        throw BadRequest("object: \"pose\" must be six numbers x y z rz ry rx");
-      c.op = Op::ObjectPose;
-      for (const json& v : body["pose"]) {
-        if (!v.is_number() || !std::isfinite(v.get<double>()))
-          throw BadRequest("object: \"pose\" must be six finite numbers");
-        c.values.push_back(v.get<double>());
-      }
-    } else if (body.contains("fixed")) {
-      c.op = Op::ObjectFixed;
-      c.flag = flag(body, "fixed", w);
-    } else if (body.contains("rename")) {
-      c.op = Op::ObjectName;
-      c.text = text(body, "rename", w);
-    } else if (body.contains("reset")) {
-      c.op = Op::Reset;
-    } else {
-      throw BadRequest("object: expected \"pose\", \"fixed\", \"rename\" or \"reset\"");
-    }
-    return act(c, false);
-  }
-  return error(404, "no such request: " + path);
+  return act(c, false);
+}
+
+web::HttpResponse StudioApi::postUndo(const json& /*body*/) {
+  Cmd c;
+  c.op = Op::Undo;
+  return act(c, true);
+}
+
+web::HttpResponse StudioApi::postRedo(const json& /*body*/) {
+  Cmd c;
+  c.op = Op::Redo;
+  return act(c, true);
+}
+
+// The command window's language as the page shows it (help, completion): the same table
+// the parser and `help` are made of.
+web::HttpResponse StudioApi::getCommands(const json& /*body*/) {
+  json out = json::array();
+  for (const studio::CommandSpec& c : studio::commandTable())
+    out.push_back({{"names", c.names}, {"usage", c.usage}, {"help", c.help}});
+  return answer(200, {{"commands", out}});
 }
 
 }  // namespace olp::cli

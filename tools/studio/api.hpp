@@ -62,6 +62,34 @@ class StudioApi {
   /// studio's own page.
   bool fromHere(const web::HttpRequest& r) const;
   web::HttpResponse route(const web::HttpRequest& r);
+  /// The API: each request's path, whether it is a POST (else a GET), and its handler, which
+  /// gets the request's body (an object; empty for a GET).
+  struct Route {
+    std::string path;
+    bool post;
+    web::HttpResponse (StudioApi::*handle)(const nlohmann::json& body);
+  };
+  static const std::vector<Route>& routes();
+  web::HttpResponse getState(const nlohmann::json& body);
+  web::HttpResponse getProgram(const nlohmann::json& body);
+  web::HttpResponse getLog(const nlohmann::json& body);
+  web::HttpResponse getScene(const nlohmann::json& body);
+  web::HttpResponse getWorkspace(const nlohmann::json& body);
+  web::HttpResponse postJoints(const nlohmann::json& body);
+  web::HttpResponse postJog(const nlohmann::json& body);
+  web::HttpResponse postGoto(const nlohmann::json& body);
+  web::HttpResponse postMode(const nlohmann::json& body);
+  web::HttpResponse postHold(const nlohmann::json& body);
+  web::HttpResponse postPoints(const nlohmann::json& body);
+  web::HttpResponse postPath(const nlohmann::json& body);
+  web::HttpResponse postVet(const nlohmann::json& body);
+  web::HttpResponse postExport(const nlohmann::json& body);
+  web::HttpResponse postSave(const nlohmann::json& body);
+  web::HttpResponse postCommand(const nlohmann::json& body);
+  web::HttpResponse postObject(const nlohmann::json& body);
+  web::HttpResponse postUndo(const nlohmann::json& body);
+  web::HttpResponse postRedo(const nlohmann::json& body);
+  web::HttpResponse getCommands(const nlohmann::json& body);
   /// Runs a command a request built; 409 with `error` when refused.
   web::HttpResponse act(const studio::Command& c, bool program_answer);
   /// Long work (compute, vet, export) on copies of the cell and the program, and what its
