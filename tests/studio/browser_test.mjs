@@ -2,15 +2,18 @@
 // protocol on a pipe; no npm package needed): a user teaches the bundled pick-and-place from
 // an empty program with the sliders, the CURRENT OBJECTS boxes and the ADD button, sets each
 // point's speed and acceleration in the list, computes, vets and saves; the saved .pts holds
-// the scene's points exactly, and a second tab followed every step.
+// the scene's points exactly, and a second tab followed every step. A slider dragged with the
+// mouse moves the arm while it moves (its response time is printed); Ctrl-Z and Ctrl-Shift-Z
+// take back a point and make it again; EXPORT writes its file; the toolbar stays in view at
+// 1280 x 800 and 1920 x 1080 (screenshots of both into IMAGES, when given).
 //
-//   node tests/studio/browser_test.mjs OLP SOURCE_DIR [SCREENSHOT.png]
+//   node tests/studio/browser_test.mjs OLP SOURCE_DIR [SCREENSHOT.png [IMAGES]]
 import { spawn } from "node:child_process";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 
-const [olp, root, shot] = process.argv.slice(2);
+const [olp, root, shot, images] = process.argv.slice(2);
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), "olp-studio-browser-"));
 const cell = path.join(root, "scenes/pick-place/pick-place.olp");
 const expected = path.join(root, "scenes/pick-place/pick-place.pts");
@@ -100,7 +103,7 @@ for (let k = 0; k < points.length; ++k) {
   await evaluate(A, `(() => {
     ${JSON.stringify(joints)}.forEach((v, i) => { document.getElementById("j" + (i + 1)).value = v; });
     const g = document.getElementById("grip"); g.value = ${grip};
-    g.dispatchEvent(new Event("change"));
+    g.dispatchEvent(new Event("input"));
   })()`);
   await until(A, `(() => { const s = window.olpStudio.snapshot().state;
     return Math.abs(s.gripper - ${grip}) < 1e-9 && ${JSON.stringify(joints)}.every((v, i) => Math.abs(s.joints[i] - v) < 1e-9); })()`,
@@ -143,6 +146,67 @@ await until(B, `document.getElementById("dirty").textContent === ""`, "the secon
 const labels = [await evaluate(A, `document.getElementById("label").textContent`), await evaluate(B, `document.getElementById("label").textContent`)];
 if (labels[0] !== labels[1] || labels[0] !== `${points.length}:${points.length} 0`) fail("labels " + labels);
 
+// -- undo and redo of a point from the keyboard --
+async function key(session, k, shift) {
+  const modifiers = 2 | (shift ? 8 : 0);  // Ctrl (and Shift)
+  for (const type of ["rawKeyDown", "keyUp"])
+    await send("Input.dispatchKeyEvent", { type, modifiers, key: shift ? k.toUpperCase() : k, code: "Key" + k.toUpperCase(),
+      windowsVirtualKeyCode: k.toUpperCase().charCodeAt(0) }, session);
+}
+await evaluate(A, `document.activeElement && document.activeElement.blur()`);
+await key(A, "z", false);
+await until(A, `window.olpStudio.snapshot().program.points.length === ${points.length - 1}`, "the last point undone (Ctrl-Z)");
+await key(A, "z", true);
+await until(A, `window.olpStudio.snapshot().program.points.length === ${points.length}`, "the point made again (Ctrl-Shift-Z)");
+
+// -- EXPORT into a file --
+const exported = path.join(tmp, "pick.mvm");
+await evaluate(A, `document.getElementById("dialect").value = "movemaster"; document.getElementById("export-file").value = ${JSON.stringify(exported)}; document.getElementById("export").click()`);
+await until(A, `document.getElementById("message").textContent === ${JSON.stringify("wrote " + exported)}`, "the export's file");
+const code = await evaluate(A, `document.getElementById("code").textContent`);
+if (fs.readFileSync(exported, "utf8") !== code) fail("the exported file is not the code shown");
+
+// -- a slider dragged with the mouse: the arm follows while it moves --
+const box = await evaluate(A, `(() => { const r = document.getElementById("j1").getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; })()`);
+if (box.w < 300) fail(`the J1 slider is ${box.w} px wide (at least 300)`);
+await evaluate(A, `window.olpStudio.timing.slider.length = 0`);
+const y = box.y + box.h / 2, x0 = box.x + box.w / 2;
+const before = await evaluate(A, `window.olpStudio.snapshot().state.joints[0]`);
+await send("Input.dispatchMouseEvent", { type: "mousePressed", x: x0, y, button: "left", clickCount: 1 }, A);
+const moved = [];
+for (let k = 1; k <= 30; ++k) {
+  await send("Input.dispatchMouseEvent", { type: "mouseMoved", x: x0 - 3 * k, y, button: "left", buttons: 1 }, A);
+  await new Promise((r) => setTimeout(r, 16));
+  moved.push(await evaluate(A, `window.olpStudio.snapshot().state.joints[0]`));
+}
+await send("Input.dispatchMouseEvent", { type: "mouseReleased", x: x0 - 90, y, button: "left", clickCount: 1 }, A);
+await until(A, `window.olpStudio.timing.slider.length > 0`, "the slider's drawn states");
+const during = new Set(moved.map((v) => v.toFixed(3))).size;
+if (during < 5) fail(`the arm moved to ${during} poses while the slider was dragged (${before} -> ${moved.at(-1)})`);
+const times = (await evaluate(A, `window.olpStudio.timing.slider`)).sort((a, b) => a - b);
+const median = times[Math.floor(times.length / 2)], worst = times[times.length - 1];
+console.log(`slider drag: ${during} poses drawn while dragging, ${times.length} requests; input to drawn pose median ${median.toFixed(1)} ms, max ${worst.toFixed(1)} ms`);
+
+// -- the toolbar in view at both sizes, the point list scrolling in its panel --
+for (const [w, h] of [[1280, 800], [1920, 1080]]) {
+  await send("Emulation.setDeviceMetricsOverride", { width: w, height: h, deviceScaleFactor: 1, mobile: false }, A);
+  await evaluate(A, `window.scrollTo(0, document.body.scrollHeight)`);
+  const out = await evaluate(A, `["undo", "compute", "vet", "export", "save", "save-cell"].filter((id) => {
+    const r = document.getElementById(id).getBoundingClientRect();
+    return !(r.top >= 0 && r.bottom <= innerHeight && r.left >= 0 && r.right <= innerWidth);
+  })`);
+  if (out.length) fail(`at ${w} x ${h} out of view: ${out.join(", ")}`);
+  const panel = await evaluate(A, `(() => { const p = document.getElementById("points-panel"); return { scrolls: p.scrollHeight > p.clientHeight, bottom: p.getBoundingClientRect().height }; })()`);
+  if (!panel.scrolls) fail(`at ${w} x ${h} the ${points.length}-point list does not scroll inside its panel`);
+  if (images) {
+    await evaluate(A, `window.scrollTo(0, 0)`);
+    await new Promise((r) => setTimeout(r, 300));
+    const { data } = await send("Page.captureScreenshot", { format: "png" }, A);
+    fs.writeFileSync(path.join(images, `studio-${w}x${h}.png`), Buffer.from(data, "base64"));
+  }
+}
+await send("Emulation.clearDeviceMetricsOverride", {}, A);
+
 // -- a refusal shows where the user looks --
 await evaluate(B, `(() => { const s = document.getElementById("j2"); s.value = 99.99; })()`);
 await evaluate(B, `window.olpStudio.api("/api/joints", { joints: [0, 200, 0, 0, 0] })`);
@@ -164,5 +228,5 @@ try {
 } catch (e) {
   console.error("note: could not remove " + tmp + ": " + e.message);
 }
-console.log(`ok: taught ${points.length} points, vetted, saved; two tabs in step`);
+console.log(`ok: taught ${points.length} points, vetted, saved, undone and redone, exported; two tabs in step`);
 process.exit(0);

@@ -6,8 +6,10 @@ import { createView, View, RENDER_MODES } from './viewer.js';
 import { Timeline } from './timeline.js';
 import { StudioView } from './studio.js';
 import { Gizmo } from './gizmo.js';
+import { testHook } from './hook.js';
+import { startStudio } from './page.js';
 
-export { createView, View, Timeline, RENDER_MODES, StudioView, Gizmo };
+export { createView, View, Timeline, RENDER_MODES, StudioView, Gizmo, testHook, startStudio };
 
 // Links the report's tables into the view: each finding's row seeks its worst moment, each
 // grasp its point, each placement the moment of release (where physics put the part).
@@ -60,19 +62,6 @@ function linkReport(view, doc) {
     const h = holds.find((x) => x.object === object && x.t_release != null && Math.abs(x.t_release - t) < 1e-6);
     return h ? h.t_release : t;
   }, 'placement');
-}
-
-// The test hook of a page's view (window.olpView): what is drawn, read through the view.
-export function testHook(view) {
-  return {
-    ready: view.ready.then(() => true),
-    seek: (t) => view.seek(t),
-    time: () => view.time(),
-    bodies: () => view.bodyNames(),
-    pose: (name) => view.pose(name),
-    highlighted: () => view.highlighted(),
-    view,
-  };
 }
 
 function start() {
