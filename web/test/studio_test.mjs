@@ -113,10 +113,10 @@ try {
   const p3 = pts[2].trim().split(/\s+/).map(Number);
   const joints = p3.slice(5, 10), grip = p3[11];
   for (let j = 0; j < 5; ++j) {
-    await A.evaluate((j, v) => { const s = document.getElementById('j' + (j + 1)); s.value = v; s.dispatchEvent(new Event('change')); }, j, joints[j]);
+    await A.evaluate((j, v) => { const s = document.getElementById('j' + (j + 1)); s.value = v; s.dispatchEvent(new Event('input')); }, j, joints[j]);
     await A.waitForFunction((j, v) => Math.abs(window.olpStudio.snapshot().state.joints[j] - v) < 1e-6, { timeout: 10000 }, j, joints[j]);
   }
-  await A.evaluate((v) => { const s = document.getElementById('grip'); s.value = v; s.dispatchEvent(new Event('change')); }, grip);
+  await A.evaluate((v) => { const s = document.getElementById('grip'); s.value = v; s.dispatchEvent(new Event('input')); }, grip);
   await A.waitForFunction((v) => Math.abs(window.olpStudio.snapshot().state.gripper - v) < 1e-6, { timeout: 10000 }, grip);
   const t3 = doc.program.points[2].t;
   const at3 = engine(cell, program, [t3]).poses[0].pose;
