@@ -742,7 +742,9 @@ std::vector<std::string> recordKeys(const std::vector<std::string>& lines) {
       keys.push_back("!" + header);
       continue;
     }
-    const std::string k = header + "\n" + f[0];
+    // A number is its value: ".8" and "0.8" begin the same record.
+    const auto v = parseDouble(f[0]);
+    const std::string k = header + "\n" + (v && std::isfinite(*v) ? formatNumber(*v) : f[0]);
     keys.push_back(fmt::format("{}\n{}", k, seen[k]++));
   }
   return keys;
@@ -773,12 +775,18 @@ std::string mergeLayout(const std::string& original, const std::string& was, con
   for (std::size_t i = 0; i < n.size(); ++i) now_line[nk[i]] = n[i];
   std::set<std::string> done;
   std::string out;
+  // A record of `now` the writer also writes of the original, unchanged: where the original
+  // has no line for it, it said it by leaving it out (a default).
+  auto same = [&](const std::string& k) {
+    const auto it = was_line.find(k);
+    return it != was_line.end() && it->second == now_line[k];
+  };
   // The records of `now`'s section `header` not written yet, in its order.
   auto rest = [&](const std::string& header) {
     bool inside = false;
     for (std::size_t i = 0; i < n.size(); ++i) {
       if (nk[i].starts_with('!')) inside = nk[i] == header;
-      else if (inside && !nk[i].empty() && done.insert(nk[i]).second) out += n[i] + "\n";
+      else if (inside && !nk[i].empty() && !same(nk[i]) && done.insert(nk[i]).second) out += n[i] + "\n";
     }
   };
   std::string header;
@@ -799,14 +807,14 @@ std::string mergeLayout(const std::string& original, const std::string& was, con
     }
     if (!keep || !now_line.count(k)) continue;
     done.insert(k);
-    const auto was_it = was_line.find(k);
-    out += (was_it != was_line.end() && was_it->second == now_line[k] ? o[i] : now_line[k]) + "\n";
+    out += (same(k) ? o[i] : now_line[k]) + "\n";
   }
   if (keep && !header.empty()) rest(header);
   for (std::size_t i = 0; i < n.size(); ++i)  // whole sections that are new
     if (nk[i].starts_with('!') && done.insert(nk[i]).second) {
-      out += n[i] + "\n";
+      const std::size_t at = out.size();
       rest(nk[i]);
+      if (out.size() > at || !was_line.count(nk[i])) out.insert(at, n[i] + "\n");
     }
   return out;
 }

@@ -77,6 +77,8 @@ async function until(session, expression, what) {
   }
   fail("waited in vain for " + what + ": " + expression);
 }
+const stage = (what) => console.error(`${((Date.now() - started) / 1000).toFixed(1)} s: ${what}`);
+const started = Date.now();
 
 const A = await openTab(), B = await openTab();
 for (const t of [A, B]) await until(t, "!!(window.olpStudio && window.olpStudio.snapshot())", "the first snapshot");
@@ -118,12 +120,13 @@ for (let k = 0; k < points.length; ++k) {
   await evaluate(A, `document.querySelector("[data-points=add]").click()`);
   await until(A, `window.olpStudio.snapshot().program.points.length === ${k + 1}`, `point ${k + 1} added`);
   const accel = p[4] === "1" ? "H" : "L";
-  await evaluate(A, `(() => { const [s, a] = document.querySelectorAll("#points tr")[${k}].querySelectorAll("select");
+  await evaluate(A, `(() => { const row = document.querySelectorAll("#points tr")[${k}], s = row.querySelector("select.speed"), a = row.querySelector("select.accel");
     s.value = "${p[3]}"; s.dispatchEvent(new Event("change")); a.value = "${accel}"; a.dispatchEvent(new Event("change")); })()`);
   await until(A, `(() => { const q = window.olpStudio.snapshot().program.points[${k}]; return q.speed === ${Number(p[3])} && q.accel === "${accel}"; })()`,
     `point ${k + 1}'s speed and acceleration`);
 }
 
+stage("taught");
 // -- compute, vet, save --
 await evaluate(A, `document.getElementById("compute").click()`);
 await until(A, `document.getElementById("timeline").textContent.startsWith("cycle time")`, "the computed path");
@@ -140,12 +143,14 @@ for (const section of ["JOINT ANGLES", "OBJECT STATUS"]) {
   if (a !== b) fail(`${section} differs from the scene's:\n${got}`);
 }
 
+stage("saved");
 // -- the second tab followed --
 await until(B, `window.olpStudio.snapshot().program.points.length === ${points.length}`, "the second tab's points");
 await until(B, `document.getElementById("dirty").textContent === ""`, "the second tab's saved mark");
 const labels = [await evaluate(A, `document.getElementById("label").textContent`), await evaluate(B, `document.getElementById("label").textContent`)];
 if (labels[0] !== labels[1] || labels[0] !== `${points.length}:${points.length} 0`) fail("labels " + labels);
 
+stage("two tabs");
 // -- undo and redo of a point from the keyboard --
 async function key(session, k, shift) {
   const modifiers = 2 | (shift ? 8 : 0);  // Ctrl (and Shift)
@@ -153,12 +158,17 @@ async function key(session, k, shift) {
     await send("Input.dispatchKeyEvent", { type, modifiers, key: shift ? k.toUpperCase() : k, code: "Key" + k.toUpperCase(),
       windowsVirtualKeyCode: k.toUpperCase().charCodeAt(0) }, session);
 }
+await evaluate(A, `document.querySelector("[data-points=add]").click()`);
+await until(A, `window.olpStudio.snapshot().program.points.length === ${points.length + 1}`, "a point more");
 await evaluate(A, `document.activeElement && document.activeElement.blur()`);
 await key(A, "z", false);
-await until(A, `window.olpStudio.snapshot().program.points.length === ${points.length - 1}`, "the last point undone (Ctrl-Z)");
+await until(A, `window.olpStudio.snapshot().program.points.length === ${points.length}`, "the point undone (Ctrl-Z)");
 await key(A, "z", true);
-await until(A, `window.olpStudio.snapshot().program.points.length === ${points.length}`, "the point made again (Ctrl-Shift-Z)");
+await until(A, `window.olpStudio.snapshot().program.points.length === ${points.length + 1}`, "the point made again (Ctrl-Shift-Z)");
+await evaluate(A, `document.getElementById("undo").click()`);
+await until(A, `window.olpStudio.snapshot().program.points.length === ${points.length}`, "the point undone (UNDO)");
 
+stage("undo and redo");
 // -- EXPORT into a file --
 const exported = path.join(tmp, "pick.mvm");
 await evaluate(A, `document.getElementById("dialect").value = "movemaster"; document.getElementById("export-file").value = ${JSON.stringify(exported)}; document.getElementById("export").click()`);
@@ -166,8 +176,10 @@ await until(A, `document.getElementById("message").textContent === ${JSON.string
 const code = await evaluate(A, `document.getElementById("code").textContent`);
 if (fs.readFileSync(exported, "utf8") !== code) fail("the exported file is not the code shown");
 
+stage("exported");
 // -- a slider dragged with the mouse: the arm follows while it moves --
-const box = await evaluate(A, `(() => { const r = document.getElementById("j1").getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; })()`);
+await send("Page.bringToFront", {}, A);  // a tab in the background draws no frames
+const box = await evaluate(A, `(() => { document.getElementById("j1").scrollIntoView({ block: "center" }); const r = document.getElementById("j1").getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; })()`);
 if (box.w < 300) fail(`the J1 slider is ${box.w} px wide (at least 300)`);
 await evaluate(A, `window.olpStudio.timing.slider.length = 0`);
 const y = box.y + box.h / 2, x0 = box.x + box.w / 2;
@@ -180,13 +192,14 @@ for (let k = 1; k <= 30; ++k) {
   moved.push(await evaluate(A, `window.olpStudio.snapshot().state.joints[0]`));
 }
 await send("Input.dispatchMouseEvent", { type: "mouseReleased", x: x0 - 90, y, button: "left", clickCount: 1 }, A);
-await until(A, `window.olpStudio.timing.slider.length > 0`, "the slider's drawn states");
 const during = new Set(moved.map((v) => v.toFixed(3))).size;
-if (during < 5) fail(`the arm moved to ${during} poses while the slider was dragged (${before} -> ${moved.at(-1)})`);
+if (during < 5) fail(`the arm moved to ${during} poses while the slider was dragged (${before} -> ${moved.at(-1)}, J1 slider at ${await evaluate(A, `document.getElementById("j1").value`)})`);
+await until(A, `window.olpStudio.timing.slider.length > 0`, "the slider's drawn states");
 const times = (await evaluate(A, `window.olpStudio.timing.slider`)).sort((a, b) => a - b);
 const median = times[Math.floor(times.length / 2)], worst = times[times.length - 1];
 console.log(`slider drag: ${during} poses drawn while dragging, ${times.length} requests; input to drawn pose median ${median.toFixed(1)} ms, max ${worst.toFixed(1)} ms`);
 
+stage("dragged");
 // -- the toolbar in view at both sizes, the point list scrolling in its panel --
 for (const [w, h] of [[1280, 800], [1920, 1080]]) {
   await send("Emulation.setDeviceMetricsOverride", { width: w, height: h, deviceScaleFactor: 1, mobile: false }, A);
@@ -207,6 +220,7 @@ for (const [w, h] of [[1280, 800], [1920, 1080]]) {
 }
 await send("Emulation.clearDeviceMetricsOverride", {}, A);
 
+stage("toolbar");
 // -- a refusal shows where the user looks --
 await evaluate(B, `(() => { const s = document.getElementById("j2"); s.value = 99.99; })()`);
 await evaluate(B, `window.olpStudio.api("/api/joints", { joints: [0, 200, 0, 0, 0] })`);

@@ -595,7 +595,7 @@ TEST(Studio, SavingTheCellKeepsTheFilesCommentsAndLayout) {
   std::vector<std::string> changed;
   for (size_t i = 0; i < a.size(); ++i)
     if (a[i] != b[i]) changed.push_back(a[i] + " -> " + b[i]);
-  EXPECT_EQ(changed, (std::vector<std::string>{"3 -60.0 290.0 0.0 0.0 0.0 0.0 -> 3 -70 280 0 15 0 0", "4 block_c -> 4 brick"}))
+  EXPECT_EQ(changed, (std::vector<std::string>{"4 block_c -> 4 brick", "3 -60.0 290.0 0.0 0.0 0.0 0.0 -> 3 -70 280 0 15 0 0"}))
       << got;
   // What was written reads back as the studio's cell.
   const Cell back = loadCell(path, [](const std::string& model, const std::string& d) {

@@ -176,16 +176,16 @@ export function startStudio() {
       if (i === s.current) tr.className = 'current';
       const option = (v, on) => el('option', { textContent: String(v), defaultSelected: on });
       const c = pt.controller;
-      const move = el('select', { title: 'J: joint interpolation; L: a straight line' }, option('J', pt.interp === 'J'), option('L', pt.interp === 'L'));
+      const move = el('select', { className: 'move', title: 'J: joint interpolation; L: a straight line' }, option('J', pt.interp === 'J'), option('L', pt.interp === 'L'));
       const k = el('input', { type: 'number', min: 0, step: 1, value: pt.line_steps, title: 'k: intermediate positions of a line (0: as the dialect chooses)', disabled: pt.interp !== 'L' });
       tr.append(el('td', { textContent: String(pt.number) }), el('td', { textContent: `${pt.segment} ${pt.via}` }),
         fixed(c.x, 1), fixed(c.y, 1), fixed(c.z, 1), fixed(c.pitch, 1), fixed(c.roll, 1),
         el('td', {}, move, k),
-        el('td', {}, el('select', {}, ...[...Array(10).keys()].map((n) => option(n, n === pt.speed)))),
-        el('td', {}, el('select', {}, option('H', pt.accel === 'H'), option('L', pt.accel === 'L'))),
+        el('td', {}, el('select', { className: 'speed' }, ...[...Array(10).keys()].map((n) => option(n, n === pt.speed)))),
+        el('td', {}, el('select', { className: 'accel' }, option('H', pt.accel === 'H'), option('L', pt.accel === 'L'))),
         fixed(pt.grip, 1), el('td', { textContent: pt.hold.join(' ') }));
       tr.onclick = (ev) => { if (!['SELECT', 'OPTION', 'INPUT'].includes(ev.target.tagName)) api('/api/points', { action: 'select', index: i }); };
-      const [, speed, accel] = tr.querySelectorAll('select');
+      const speed = tr.querySelector('select.speed'), accel = tr.querySelector('select.accel');
       const setMove = () => api('/api/points', { action: 'set', index: i, move: move.value, k: Number(k.value) || 0 });
       move.onchange = setMove;
       k.onchange = setMove;
@@ -193,8 +193,14 @@ export function startStudio() {
       accel.onchange = () => api('/api/points', { action: 'set', index: i, accel: accel.value });
       tb.appendChild(tr);
     });
-    const cur = tb.children[s.current];
-    if (cur) cur.scrollIntoView({ block: 'nearest' });
+    // The current row in view inside the list's panel (the page itself does not scroll).
+    const cur = tb.children[s.current], panel = $('points-panel');
+    if (cur) {
+      const head = panel.querySelector('thead').offsetHeight;
+      if (cur.offsetTop - head < panel.scrollTop) panel.scrollTop = cur.offsetTop - head;
+      else if (cur.offsetTop + cur.offsetHeight > panel.scrollTop + panel.clientHeight)
+        panel.scrollTop = cur.offsetTop + cur.offsetHeight - panel.clientHeight;
+    }
   }
 
   // -- compute, vet, export, save, undo --------------------------------------------------------
