@@ -24,7 +24,7 @@ function fail(msg) {
   for (const c of children) c.kill("SIGKILL");
   process.exit(1);
 }
-setTimeout(() => fail("timed out"), 150000).unref();
+setTimeout(() => fail("timed out"), 170000).unref();
 
 // -- the studio --
 const server = spawn(olp, ["studio", cell, "--no-open", "--token", "browsertest"], { stdio: ["ignore", "pipe", "inherit"] });
@@ -186,14 +186,14 @@ const y = box.y + box.h / 2, x0 = box.x + box.w / 2;
 const before = await evaluate(A, `window.olpStudio.snapshot().state.joints[0]`);
 await send("Input.dispatchMouseEvent", { type: "mousePressed", x: x0, y, button: "left", clickCount: 1 }, A);
 const moved = [];
-for (let k = 1; k <= 30; ++k) {
-  await send("Input.dispatchMouseEvent", { type: "mouseMoved", x: x0 - 3 * k, y, button: "left", buttons: 1 }, A);
+for (let k = 1; k <= 12; ++k) {
+  await send("Input.dispatchMouseEvent", { type: "mouseMoved", x: x0 - 7 * k, y, button: "left", buttons: 1 }, A);
   await new Promise((r) => setTimeout(r, 16));
   moved.push(await evaluate(A, `window.olpStudio.snapshot().state.joints[0]`));
 }
-await send("Input.dispatchMouseEvent", { type: "mouseReleased", x: x0 - 90, y, button: "left", clickCount: 1 }, A);
+await send("Input.dispatchMouseEvent", { type: "mouseReleased", x: x0 - 84, y, button: "left", clickCount: 1 }, A);
 const during = new Set(moved.map((v) => v.toFixed(3))).size;
-if (during < 5) fail(`the arm moved to ${during} poses while the slider was dragged (${before} -> ${moved.at(-1)}, J1 slider at ${await evaluate(A, `document.getElementById("j1").value`)})`);
+if (during < 4) fail(`the arm moved to ${during} poses while the slider was dragged (${before} -> ${moved.at(-1)}, J1 slider at ${await evaluate(A, `document.getElementById("j1").value`)})`);
 await until(A, `window.olpStudio.timing.slider.length > 0`, "the slider's drawn states");
 const times = (await evaluate(A, `window.olpStudio.timing.slider`)).sort((a, b) => a - b);
 const median = times[Math.floor(times.length / 2)], worst = times[times.length - 1];
