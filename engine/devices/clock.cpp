@@ -140,8 +140,10 @@ DeviceClock::DeviceClock(const Cell& cell) : cell_(cell) {
     probe.object = cell.findObject(std::get<Feeder>(d.spec).object)->index;
     probe.X_S_in = d.X_SD;
     f.belt = beltUnder(probe);
-    if (std::get<Feeder>(d.spec).every) feed(f);
+    // A timed feeder's first copy is due at once.
+    if (const auto& every = std::get<Feeder>(d.spec).every) f.clock = *every;
   }
+  feed(std::nullopt);
 }
 
 int DeviceClock::beltUnder(const DevicePart& p) const {
@@ -172,24 +174,29 @@ bool DeviceClock::output(int bit) const {
   return outputs_ >> bit & 1u;
 }
 
-void DeviceClock::feed(FeederState& f) {
-  const Device& d = device(f.device);
-  const auto& spec = std::get<Feeder>(d.spec);
-  if (spec.count > 0 && f.made >= spec.count) return;
-  const Object* o = cell_.findObject(spec.object);
-  assert(o);  // the reader checked it
-  DevicePart p;
-  // Numbered by object, not by feeder: two feeders of one part make distinct names.
-  ++f.made;
-  p.name = fmt::format("{}#{}", spec.object, ++copies_[spec.object]);
-  p.object = o->index;
-  p.t_in = t_;
-  p.X_S_in = d.X_SD;
-  p.travel.push_back({t_, 0});
-  p.belt = f.belt;
-  p.state = p.belt ? DevicePart::State::Riding : DevicePart::State::Still;
-  parts_.push_back(std::move(p));
-  f.clock = 0;
+void DeviceClock::feed(std::optional<int> rising_bit) {
+  for (FeederState& f : feeders_) {
+    const Device& d = device(f.device);
+    const auto& spec = std::get<Feeder>(d.spec);
+    const bool due = spec.every ? f.clock >= *spec.every - kEps
+                                : rising_bit && d.out_bit == *rising_bit;
+    if (!due || (spec.count > 0 && f.made >= spec.count)) continue;
+    const Object* o = cell_.findObject(spec.object);
+    assert(o);  // the reader checked it
+    DevicePart p;
+    // Numbered by object, not by feeder: two feeders of one part make distinct names.
+    ++f.made;
+    p.name = fmt::format("{}#{}", spec.object, ++copies_[spec.object]);
+    p.object = o->index;
+    p.copy = copies_made_++;
+    p.t_in = t_;
+    p.X_S_in = d.X_SD;
+    p.travel.push_back({t_, 0});
+    p.belt = f.belt;
+    p.state = p.belt ? DevicePart::State::Riding : DevicePart::State::Still;
+    parts_.push_back(std::move(p));
+    f.clock = 0;
+  }
 }
 
 double DeviceClock::nextEvent() const {
@@ -285,10 +292,7 @@ void DeviceClock::step(double t) {
     if (spec.every && (!f.belt || running(f.belt))) f.clock += dt;
   }
   t_ = t;
-  for (FeederState& f : feeders_) {
-    const auto& spec = std::get<Feeder>(device(f.device).spec);
-    if (spec.every && f.clock >= *spec.every - kEps) feed(f);
-  }
+  feed(std::nullopt);
 }
 
 void DeviceClock::advanceTo(double t) {
@@ -304,10 +308,7 @@ void DeviceClock::setOutput(double t, int bit, bool on) {
   outputs_ = on ? outputs_ | (1u << bit) : outputs_ & ~(1u << bit);
   output_log_.push_back({t_, {bit, on}});
   if (!on) return;
-  for (FeederState& f : feeders_) {
-    const Device& d = device(f.device);
-    if (!std::get<Feeder>(d.spec).every && d.out_bit == bit) feed(f);
-  }
+  feed(bit);
   for (TurntableState& tt : turntables_) {
     const Device& d = device(tt.device);
     if (d.out_bit != bit) continue;

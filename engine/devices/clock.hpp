@@ -27,6 +27,7 @@ struct DevicePart {
   };
   std::string name;                ///< "box_1#3", or the object's own name
   int object = 0;                  ///< the object (1-based) whose shape and physics it has
+  int copy = -1;                   ///< the k-th copy (from 0) the feeders made; -1: the object
   int belt = 0;                    ///< the conveyor (device number) it rides; 0: none
   double t_in = 0;                 ///< s: when it appeared
   Pose X_S_in = Pose::Identity();  ///< its pose then
@@ -87,7 +88,9 @@ class DeviceClock {
 
   const Device& device(int n) const { return cell_.devices[static_cast<size_t>(n - 1)]; }
   bool running(int belt) const;
-  void feed(FeederState& f);
+  /// Every feeder whose trigger has come makes a copy, within its count: a timed one whose
+  /// clock has run its period (its first copy at t = 0), one on `rising_bit` at its edge.
+  void feed(std::optional<int> rising_bit);
   void step(double t);
   double nextEvent() const;
   /// The part's bounds in belt `belt`'s frame after travelling s along it.
@@ -105,6 +108,7 @@ class DeviceClock {
   std::vector<DevicePart> parts_;
   std::vector<FeederState> feeders_;
   std::map<std::string, int> copies_;  ///< copies made of each object so far
+  int copies_made_ = 0;                ///< copies made of all objects so far
   std::vector<TurntableState> turntables_;
 };
 
