@@ -7,4 +7,4 @@ olp_library(olp_device_clock olp::device_clock
 # The devices as a Movemaster run's I/O, above the interpreter.
 olp_library(olp_device_io olp::device_io
   SOURCES device_io.cpp
-  DEPS olp::device_clock olp::movemaster)
+  DEPS olp::device_clock olp::movemaster olp::report)

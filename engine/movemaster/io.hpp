@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/core/pose.hpp"
 #include "engine/movemaster/commands.hpp"
 
 namespace olp {
@@ -32,6 +33,16 @@ struct InputPort {
   PortBits known = 0;
 };
 
+/// A part a source's devices carry or make (docs/devices.md), where it is at a moment.
+struct LoosePart {
+  /// 0-based: the cell's object that rides, or (cell objects) + k for the k-th copy (from 0)
+  /// the cell's feeders made, in the order they made them.
+  int object = 0;
+  int pattern = 0;  ///< 0-based: the cell's object whose shape and physics it has
+  Pose X_SO = Pose::Identity();
+  bool present = true;  ///< false: the devices lost it (it dropped off a belt's end)
+};
+
 /// Where a run's input bits come from and where its output bits go. One object serves one run
 /// at a time, called from the run's thread, with t never decreasing between start() calls.
 class IoSource {
@@ -48,6 +59,15 @@ class IoSource {
   virtual void outputs(double t, PortBits bits, PortBits changed, const Program& trace) {
     (void)t, (void)bits, (void)changed, (void)trace;
   }
+  /// The parts the source's devices carry or made by time t, less those the run took: where
+  /// the hand may close on them. None for a source without devices.
+  virtual std::vector<LoosePart> parts(double t) {
+    (void)t;
+    return {};
+  }
+  /// The hand closed on part `object` (a LoosePart's) at time t: no device moves it from then
+  /// on.
+  virtual void take(double t, int object) { (void)t, (void)object; }
 };
 
 /// Input bits over time, as `--inputs FILE` gives them (docs/movemaster.md, "The inputs

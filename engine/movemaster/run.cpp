@@ -97,7 +97,8 @@ class Controller {
         robot_(cell.robots.front()),
         m_(robot_.model),
         settings_(s),
-        choices_(choices) {
+        choices_(choices),
+        cell_objects_(cell.objects) {
     if (choices_)
       open_.set();
     else
@@ -134,6 +135,8 @@ class Controller {
       out_.stop = ProgramStop{stop.runaway, current_ ? current_->file_line : 0,
                               current_ ? current_->text : std::string(), stop.message};
     }
+    // Every point holds a flag for each object, copies made after it included.
+    for (std::vector<bool>& row : out_.held) row.resize(objects_.size(), false);
     return std::move(out_);
   }
 
@@ -261,20 +264,40 @@ class Controller {
     return forwardKinematics(m_, q, robot_.X_SB, robot_.X_WT).X_ST;
   }
 
-  // The hand state at joints q after it is set to `closed`: the opening, the object it holds.
-  void setHand(bool closed, const JointVector& q) {
+  // The hand state at joints q after it is set to `closed` at time t: the opening, the object
+  // it holds. It closes on the cell's objects where the run left them and on the parts the
+  // devices carry or made where they are at t (IoSource::parts).
+  void setHand(bool closed, const JointVector& q, double t) {
     if (closed && !closed_) {
       const Pose X = X_ST(q);
       grip_ = 0;
+      std::vector<LoosePart> loose = settings_.io ? settings_.io->parts(t) : std::vector<LoosePart>{};
+      for (const LoosePart& p : loose)
+        if (static_cast<size_t>(p.object) == objects_.size()) {
+          // A copy a feeder made: an object of the run from now on.
+          const Object& pattern = cell_objects_[static_cast<size_t>(p.pattern)];
+          objects_.push_back(&pattern);
+          X_SO_.push_back(p.X_SO);
+          mesh_bounds_.push_back(mesh_bounds_[static_cast<size_t>(p.pattern)]);
+        }
+      std::vector<std::optional<Pose>> at(X_SO_.begin(), X_SO_.end());
+      std::vector<bool> is_loose(objects_.size(), false);
+      for (const LoosePart& p : loose) {
+        const size_t i = static_cast<size_t>(p.object);
+        at[i] = p.present ? std::optional<Pose>(p.X_SO) : std::nullopt;
+        is_loose[i] = true;
+      }
       for (size_t i = 0; i < objects_.size(); ++i) {
-        if (objects_[i]->physics.fixed) continue;
-        const Pose X_OS = X_SO_[i].inverse();
+        if (objects_[i]->physics.fixed || !at[i]) continue;
+        const Pose X_OS = at[i]->inverse();
         const Vec3 p_O = X_OS * X.translation();
         const Vec3 u_O = X_OS.linear() * X.linear().col(0);
         if (const auto w = closingWidth(objects_[i]->shape, mesh_bounds_[i], p_O, u_O)) {
           held_ = static_cast<int>(i);
+          X_SO_[i] = *at[i];
           X_TO_ = X.inverse() * X_SO_[i];
           grip_ = std::min(*w, m_.gripper.stroke);
+          if (is_loose[i]) settings_.io->take(t, static_cast<int>(i));
           break;
         }
       }
@@ -286,9 +309,8 @@ class Controller {
     closed_ = closed;
   }
 
-  // A point of the trace at joints q.
-  void addPoint(const Statement& st, const JointVector& q, bool line = false, int k = 0,
-                double dwell = 0) {
+  // The point of the trace at joints q, with the hand as it is now.
+  ProgramPoint pointAt(const JointVector& q, bool line, int k, double dwell) const {
     ProgramPoint pt;
     pt.number = static_cast<int>(out_.points.size()) + 1;
     pt.segment = pt.number;
@@ -299,22 +321,33 @@ class Controller {
     pt.interp = line && q_ ? 'L' : 'J';
     pt.line_steps = line && q_ ? k : 0;
     pt.dwell = dwell;
+    return pt;
+  }
+
+  // s of robot time the move from the trace's last point to pt takes (0 for the first).
+  double moveTime(const Statement& st, const ProgramPoint& pt) const {
+    if (out_.points.empty()) return 0;
+    Program two;
+    two.path = out_.path;
+    two.points = {out_.points.back(), pt};
+    two.points[0].interp = 'J', two.points[0].line_steps = 0, two.points[0].dwell = 0;
+    two.lines = {out_.lines.back(), st.file_line};
+    try {
+      return Path::build(robot_, two).cycleTime();
+    } catch (const InputError& e) {
+      // A straight line the arm cannot run: the controller stops on it.
+      controllerError(e.message());
+    }
+  }
+
+  // A point of the trace at joints q.
+  void addPoint(const Statement& st, const JointVector& q, bool line = false, int k = 0,
+                double dwell = 0) {
+    const ProgramPoint pt = pointAt(q, line, k, dwell);
     std::vector<bool> held(objects_.size(), false);
     if (held_ >= 0) held[static_cast<size_t>(held_)] = true;
     // The robot time of the move to this point.
-    if (!out_.points.empty()) {
-      Program two;
-      two.path = out_.path;
-      two.points = {out_.points.back(), pt};
-      two.points[0].interp = 'J', two.points[0].line_steps = 0, two.points[0].dwell = 0;
-      two.lines = {out_.lines.back(), st.file_line};
-      try {
-        time_ += Path::build(robot_, two).cycleTime();
-      } catch (const InputError& e) {
-        // A straight line the arm cannot run: the controller stops on it.
-        controllerError(e.message());
-      }
-    }
+    time_ += moveTime(st, pt);
     out_.points.push_back(pt);
     out_.lines.push_back(st.file_line);
     out_.commands.push_back(st.text);
@@ -325,10 +358,19 @@ class Controller {
                                    formatNumber(settings_.max_time), loopText())};
   }
 
-  // A move to joints q, the hand set on the way when the command says O or C.
+  // A move to joints q, the hand set on the way when the command says O or C: it closes as the
+  // arm arrives.
   void moveTo(const Statement& st, const JointVector& q, std::optional<char> hand,
               bool line = false, int k = 0) {
-    if (hand) setHand(*hand == 'C', q);
+    if (hand) {
+      double t = time_;
+      if (*hand == 'C' && !closed_ && settings_.io) {
+        ProgramPoint closing = pointAt(q, line, k, 0);
+        closing.grip = 0;
+        t += moveTime(st, closing);
+      }
+      setHand(*hand == 'C', q, t);
+    }
     addPoint(st, q, line, k);
   }
 
@@ -447,7 +489,7 @@ class Controller {
       if (q_) addPoint(st, *q_, false, 0, 0.1 * I(0));
     } else if (n == "GO" || n == "GC") {
       if (q_) {
-        setHand(n == "GC", *q_);
+        setHand(n == "GC", *q_, time_);
         addPoint(st, *q_);
       } else {
         closed_ = n == "GC";
@@ -612,6 +654,8 @@ class Controller {
   int last_position_ = 0;
   std::vector<size_t> calls_;
   std::vector<std::pair<size_t, int>> loops_;  // first line's index, passes left
+  const std::vector<Object>& cell_objects_;
+  /// The cell's objects, then the copies the devices made that the hand met (LoosePart).
   std::vector<const Object*> objects_;
   std::vector<Pose> X_SO_;
   std::vector<Eigen::AlignedBox3d> mesh_bounds_;  // a free mesh part's bounds in its frame

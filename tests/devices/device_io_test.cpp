@@ -11,6 +11,7 @@
 
 #include "engine/io/olp_file.hpp"
 #include "engine/movemaster/run.hpp"
+#include "engine/path/path.hpp"
 #include "robots/robots.hpp"
 
 // A namespace of its own: the tests are compiled in batches (a unity build).
@@ -85,6 +86,63 @@ TEST(DeviceIo, AProgramWaitsOnTheEyeAndStopsTheBelt) {
       movemaster::runProgram(movemaster::parseMovemaster(kProgram, "p.mvm"), cell, s);
   EXPECT_EQ(again.commands, p.commands);
   EXPECT_EQ(io.clock().outputChanges(1).size(), 2u);
+}
+
+// Waits for a cube, stops the belt, takes the cube off it where the belt stopped it (x 120,
+// its centre 75 mm up), runs the belt again and waits for the next.
+const char* kPickProgram =
+    "PD 1, 0.0, 300.0, 150.0, -90.0, 0.0\n"
+    "PD 3, 120.0, 300.0, 75.0, -90.0, 0.0\n"
+    "10 MO 1, O\n"
+    "20 OB +1\n"
+    "30 TI 3\n"
+    "40 TB -1, 30\n"
+    "50 OB -1\n"
+    "60 MO 3, O\n"
+    "70 GC\n"
+    "80 MO 1, C\n"
+    "90 OB +1\n"
+    "100 TI 3\n"
+    "110 TB -1, 100\n"
+    "120 OB -1\n"
+    "130 ED\n";
+
+TEST(DeviceIo, TheHandTakesAPartOffTheBeltAndTheEyeSeesTheNext) {
+  const Cell cell = beltCell();
+  DeviceIo io(cell);
+  movemaster::RunSettings s;
+  s.io = &io;
+  const Program p =
+      movemaster::runProgram(movemaster::parseMovemaster(kPickProgram, "p.mvm"), cell, s);
+  ASSERT_FALSE(p.stop);
+  // The first copy is the run's object 4 (after the cell's four): the hand holds it from GC.
+  const auto gc = std::find(p.commands.begin(), p.commands.end(), "GC") - p.commands.begin();
+  ASSERT_LT(gc, static_cast<long>(p.commands.size()));
+  for (const std::vector<bool>& row : p.held) EXPECT_EQ(row.size(), 6u);
+  EXPECT_FALSE(p.held[static_cast<size_t>(gc - 1)][4]);
+  EXPECT_TRUE(p.held[static_cast<size_t>(gc)][4]);
+  EXPECT_TRUE(p.held.back()[4]);
+  // The devices know it taken as the hand began to close, after the move to position 3.
+  const Path path = Path::build(cell.robots.front(), p);
+  const DevicePart& cube = io.clock().parts()[0];
+  EXPECT_EQ(cube.state, DevicePart::State::Taken);
+  EXPECT_NEAR(cube.t_out, path.arrivalTime(static_cast<int>(gc - 1)), 1e-9);
+  // The belt ran 4.5 s, stopped, and runs again at the second OB +1: the second copy, fed at
+  // 4 s and 50 mm on, reaches the beam (its front from x -265 to 115) 3.95 s later; the loop
+  // sees it at its first look after that.
+  const auto changes = io.clock().outputChanges(1);
+  ASSERT_EQ(changes.size(), 4u);
+  const double restart = changes[2].first;
+  const double seen = changes[3].first;
+  EXPECT_GE(seen, restart + 3.95 - 1e-9);
+  EXPECT_LT(seen, restart + 3.95 + 0.3);
+  ASSERT_GE(io.clock().parts().size(), 2u);
+  const DevicePart& second = io.clock().parts()[1];
+  EXPECT_EQ(second.state, DevicePart::State::Riding);
+  EXPECT_NEAR(io.clock().poseAt(second, seen).translation().x(), -280 + (seen - restart) * 100,
+              1e-6);
+  // The run's second copy is object 5: the hand never met it, so no point holds it.
+  for (const std::vector<bool>& row : p.held) EXPECT_FALSE(row[5]);
 }
 
 TEST(DeviceIo, TheDevicesBitsBeforeAnInputsFiles) {
