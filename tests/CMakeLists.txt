@@ -87,6 +87,7 @@ set(OLP_CLI_CASES
   info_pick_place
   info_devices
   path_devices
+  vet_devices
   path_csv
   export_dialects
   export_pd_ambiguous

@@ -9,6 +9,7 @@
 #include "engine/io/pts_file.hpp"
 #include "robots/robots.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -111,7 +112,8 @@ const RobotInstance& requireRobot(const Cell& cell) {
   return cell.robots.front();
 }
 
-Program loadProgramFor(const std::string& path, const Cell& cell, const RunOptions& run) {
+Program loadProgramFor(const std::string& path, const Cell& cell, const RunOptions& run,
+                       std::optional<DeviceRun>* device_run) {
   const std::string text = readTextFile(path);
   if (movemaster::isMovemasterFile(path, text)) {
     const movemaster::MovemasterProgram mm = movemaster::parseMovemaster(text, path);
@@ -129,7 +131,9 @@ Program loadProgramFor(const std::string& path, const Cell& cell, const RunOptio
       s.io = &*devices;
     }
     for (const std::string& n : mm.notes) fmt::print(stderr, "olp: note: {}\n", n);
-    return movemaster::runProgram(mm, cell, s);
+    Program p = movemaster::runProgram(mm, cell, s);
+    if (devices && device_run) *device_run = DeviceRun{devices->tally(p), devices->droppedFindings()};
+    return p;
   }
   if (!run.inputs.empty())
     throw InputError(fmt::format("--inputs {}: input bits are for a Movemaster program (.mvm, "
@@ -138,6 +142,18 @@ Program loadProgramFor(const std::string& path, const Cell& cell, const RunOptio
   Program p = parseProgram(text, path);
   checkProgramForCell(p, cell);
   return p;
+}
+
+void addDeviceRun(Report& r, const DeviceRun& d) {
+  r.devices = d.tally;
+  for (Finding f : d.findings) {
+    for (const SegmentSummary& s : r.segments)
+      if (f.t_worst >= s.t_start) f.segment = s.index;
+    r.findings.push_back(std::move(f));
+  }
+  std::stable_sort(r.findings.begin(), r.findings.end(), [](const Finding& a, const Finding& b) {
+    return a.t_start != b.t_start ? a.t_start < b.t_start : a.t_worst < b.t_worst;
+  });
 }
 
 movemaster::Branches loadBranchesFor(const std::string& path, const Cell& cell,

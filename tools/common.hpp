@@ -67,11 +67,22 @@ int vetExit(const Report& r, bool strict);
 Cell loadCellFile(const std::string& path);
 /// The cell's first robot; an input error at the cell's last line when it has none.
 const RobotInstance& requireRobot(const Cell& cell);
+/// What a cell's devices did in a Movemaster run (docs/devices.md): the parts' tally and a
+/// `dropped` finding for each part that went off a belt's end.
+struct DeviceRun {
+  DeviceTally tally;
+  std::vector<Finding> findings;
+};
+/// Adds a device run to a program's report: the tally, and the findings, each in the segment
+/// of its moment, all in time order.
+void addDeviceRun(Report& r, const DeviceRun& d);
 /// Reads a program and checks it against the cell (one OBJECT STATUS flag per object): a
 /// `.pts`, or a Movemaster program (docs/movemaster.md), told by its extension or content,
 /// run in the cell within `run`'s bounds, its input bits from `run.inputs`, into the trace
-/// the path and vetting take. `--inputs` with a `.pts` is an input error.
-Program loadProgramFor(const std::string& path, const Cell& cell, const RunOptions& run = {});
+/// the path and vetting take. `--inputs` with a `.pts` is an input error. For a Movemaster
+/// program on a cell with devices, `devices` (when given) gets what they did in the run.
+Program loadProgramFor(const std::string& path, const Cell& cell, const RunOptions& run = {},
+                       std::optional<DeviceRun>* devices = nullptr);
 /// Each outcome of a Movemaster program's open input tests run, up to `max_branches` runs
 /// (movemaster::runBranches), its inputs from `run.inputs`. A `.pts` is an input error.
 movemaster::Branches loadBranchesFor(const std::string& path, const Cell& cell,

@@ -212,10 +212,12 @@ Outcome runSceneHere(const Scene& s) {
       o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return o;
     }
-    const Program prog = loadProgramFor(s.program, cell);
+    std::optional<DeviceRun> devices;
+    const Program prog = loadProgramFor(s.program, cell, {}, &devices);
     VetOptions vo;
     vo.jobs = 1;  // the scenes run in parallel, each on one thread
-    const Report report = runVet(cell, prog, s.cell, s.program, vo).report;
+    Report report = runVet(cell, prog, s.cell, s.program, vo).report;
+    if (devices) addDeviceRun(report, *devices);
     o.loaded = true;
     o.verdict = report.verdict();
     o.findings = report.findings.size();

@@ -158,8 +158,10 @@ Command addVet(CLI::App& parent) {
               throw InputError("--json - and --html - cannot both write to standard output");
             if (!o->branches.empty()) return vetBranches(*o);
             const Cell cell = loadCellFile(o->cell);
-            const Program prog = loadProgramFor(o->program, cell, o->vet.run);
-            const vet::VetResult v = runVet(cell, prog, o->cell, o->program, o->vet);
+            std::optional<DeviceRun> devices;
+            const Program prog = loadProgramFor(o->program, cell, o->vet.run, &devices);
+            vet::VetResult v = runVet(cell, prog, o->cell, o->program, o->vet);
+            if (devices) addDeviceRun(v.report, *devices);
             const Report& r = v.report;
             // All the outputs or none of them.
             writeOutputs({{o->json, o->json.empty() ? std::string() : reportJson(r)},

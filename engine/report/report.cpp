@@ -49,6 +49,15 @@ std::string reportJson(const Report& r) {
                    {"physics", r.physics}};
   j["verdict"] = r.verdict();
   j["cycle_time"] = r6(r.cycle_time);
+  if (r.devices) {
+    const DeviceTally& d = *r.devices;
+    const auto per_part = d.perPart(r.cycle_time), per_hour = d.perHour(r.cycle_time);
+    j["devices"] = {{"parts_in", d.parts_in},
+                    {"placed", d.placed},
+                    {"dropped", d.dropped},
+                    {"cycle_time_per_part", per_part ? json(r6(*per_part)) : json()},
+                    {"parts_per_hour", per_hour ? json(r4(*per_hour)) : json()}};
+  }
   j["segments"] = json::array();
   for (const auto& s : r.segments) {
     json js = {{"index", s.index},         {"from_point", s.from_point}, {"to_point", s.to_point},
@@ -99,6 +108,24 @@ std::string reportJson(const Report& r) {
   return jsonText(j, 2) + "\n";
 }
 
+std::optional<double> DeviceTally::perPart(double cycle_time) const {
+  if (placed == 0) return std::nullopt;
+  return cycle_time / placed;
+}
+
+std::optional<double> DeviceTally::perHour(double cycle_time) const {
+  if (placed == 0 || cycle_time <= 0) return std::nullopt;
+  return placed * 3600.0 / cycle_time;
+}
+
+std::string deviceTallyText(const DeviceTally& d, double cycle_time) {
+  const auto per_part = d.perPart(cycle_time), per_hour = d.perHour(cycle_time);
+  return fmt::format("parts: {} in, {} placed, {} dropped; {}", d.parts_in, d.placed, d.dropped,
+                     per_part ? fmt::format("{} s a part, {} parts an hour",
+                                            formatFixed(*per_part, 3), formatFixed(*per_hour, 1))
+                              : std::string("none placed"));
+}
+
 std::string jsonText(const nlohmann::json& j, int indent) {
   return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
@@ -111,6 +138,7 @@ std::string reportText(const Report& r) {
                      formatNumber(r.grasp_tolerance), r.physics ? "on" : "off");
   out += fmt::format("cycle time: {} s, {} segments\n", formatFixed(r.cycle_time, 3),
                      r.segments.size());
+  if (r.devices) out += deviceTallyText(*r.devices, r.cycle_time) + "\n";
   out += fmt::format("{:>7}  {:<10} {:>9} {:>9}  {:>11}  {:>13}  {}\n", "segment", "points",
                      "start s", "end s", "off line mm", "clearance mm", "closest");
   for (const auto& s : r.segments) {

@@ -128,6 +128,16 @@ struct PairMinimum {
   bool expected = false;  ///< proximity of this pair was expected at that moment
 };
 
+/// The parts a cell's devices brought in, as the run simulated them (docs/devices.md, "The
+/// parts' tally"): the parts its belts carried or its feeders made, those the robot took and
+/// let go, those that went off a belt's end.
+struct DeviceTally {
+  int parts_in = 0, placed = 0, dropped = 0;
+  /// s of the cycle per part placed, and parts placed an hour; nullopt when none was placed.
+  std::optional<double> perPart(double cycle_time) const;
+  std::optional<double> perHour(double cycle_time) const;
+};
+
 struct Report {
   std::string cell, program, robot;
   double clearance = 0, tolerance = 0, grasp_tolerance = 0;
@@ -143,6 +153,8 @@ struct Report {
   long distance_queries = 0;
   /// Pairs the sweep measured, each counted once per stretch of the path it was swept over.
   long pairs_swept = 0;
+  /// The parts' tally of a cell with devices; none for a cell without.
+  std::optional<DeviceTally> devices;
   double elapsed_ms = 0;
 
   /// "pass" (no findings), "warn" (warnings only) or "fail".
@@ -163,5 +175,9 @@ std::string reportJson(const Report& r);
 std::string jsonText(const nlohmann::json& j, int indent = -1);
 /// The report for people.
 std::string reportText(const Report& r);
+/// The tally's line of the report, as text and HTML write it: "parts: 4 in, 3 placed, 0
+/// dropped; 12.500 s a part, 288.0 parts an hour" ("none placed" for the figures when none
+/// was).
+std::string deviceTallyText(const DeviceTally& d, double cycle_time);
 
 }  // namespace olp

@@ -571,6 +571,8 @@ std::string reportHtml(const Report& r, const vet::Trace& trace, const HtmlSetti
       "clearance {} mm, tolerance {} mm, grasp tolerance {} mm, physics {}</p>\n",
       esc(r.program), esc(r.cell), esc(r.robot), num(r.cycle_time, 2), formatNumber(r.clearance),
       formatNumber(r.tolerance), formatNumber(r.grasp_tolerance), r.physics ? "on" : "off");
+  if (r.devices)
+    o += "<p id=\"parts\">" + esc(deviceTallyText(*r.devices, r.cycle_time)) + "</p>\n";
   size_t fails = 0;
   for (const auto& f : r.findings) fails += f.severity == Severity::Fail;
   o += fmt::format(

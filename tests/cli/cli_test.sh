@@ -221,6 +221,42 @@ OLP
     grep -q '^program: .*w.mvm (17 points, 16 segments)$' <<<"$out" || fail "points: $out"
     grep -Eq '^ +16  16 -> 17 +4\.500 ' <<<"$out" || fail "the move after the wait: $out"
     ;;
+  vet_devices)
+    # The report's tally of the parts: the program takes the first block off the belt where
+    # the eye stopped it and puts it on the table; the belt ran 4.5 s, so the feeder made two.
+    { cat "$cell"; cat <<'OLP'
+DEVICES
+1 conveyor belt 500 120 60 100 run out 1
+2 feeder supply block_a every 4
+3 photoeye eye 130 230 80 130 370 80 in 1
+DEVICE POSITIONS
+1 -100 300 0 0 0 0
+2 -330 300 60 0 0 0
+OLP
+    } >"$tmp/d.olp"
+    printf '%s\n' "PD 1, 0.0, 300.0, 150.0, -90.0, 0.0" "PD 3, 120.0, 300.0, 75.0, -90.0, 0.0" \
+      "PD 4, 150.0, 150.0, 15.0, -90.0, 0.0" "10 MO 1, O" "20 OB +1" "30 TI 3" "40 TB -1, 30" \
+      "50 OB -1" "60 MO 3, O" "70 GC" "80 MO 1, C" "90 MO 4, C" "100 GO" "110 MO 1, O" "120 ED" \
+      >"$tmp/p.mvm"
+    run vet "$tmp/d.olp" "$tmp/p.mvm" --no-physics --json "$tmp/r.json" --html "$tmp/r.html"
+    [ "$rc" -le 1 ] || fail "exit $rc: $err"
+    cycle=$(sed -n 's/^cycle time: \([0-9.]*\) s.*/\1/p' <<<"$out")
+    want=$(python3 -c "import sys; t = float(sys.argv[1]); print(f'parts: 2 in, 1 placed, 0 dropped; {t:.3f} s a part, {3600 / t:.1f} parts an hour')" "$cycle")
+    grep -qxF "$want" <<<"$out" || fail "text: want '$want' in: $out"
+    python3 - "$tmp/r.json" <<'PY' || fail "json"
+import json, sys
+r = json.load(open(sys.argv[1]))
+d, t = r["devices"], r["cycle_time"]
+assert (d["parts_in"], d["placed"], d["dropped"]) == (2, 1, 0), d
+assert abs(d["cycle_time_per_part"] - t) < 1e-6 and abs(d["parts_per_hour"] - 3600 / t) < 1e-3, d
+PY
+    grep -qF "<p id=\"parts\">$want</p>" "$tmp/r.html" || fail "html: no '$want'"
+    # A cell without devices has no tally.
+    run vet "$cell" "$prog" --no-physics --json "$tmp/plain.json"
+    python3 -c "import json, sys; assert 'devices' not in json.load(open(sys.argv[1]))" "$tmp/plain.json" \
+      || fail "a tally for a cell without devices"
+    grep -q '^parts: ' <<<"$out" && fail "a parts line for a cell without devices"
+    ;;
   path_csv)
     run path "$cell" "$prog" --csv "$tmp/frames.csv" --fps 10
     [ "$rc" -eq 0 ] || fail "exit $rc: $err"
