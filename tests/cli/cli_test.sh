@@ -235,7 +235,7 @@ DEVICE POSITIONS
 OLP
     } >"$tmp/d.olp"
     printf '%s\n' "PD 1, 0.0, 300.0, 150.0, -90.0, 0.0" "PD 3, 120.0, 300.0, 75.0, -90.0, 0.0" \
-      "PD 4, 150.0, 150.0, 15.0, -90.0, 0.0" "10 MO 1, O" "20 OB +1" "30 TI 3" "40 TB -1, 30" \
+      "PD 4, 150.0, 250.0, 15.0, -90.0, 0.0" "10 MO 1, O" "20 OB +1" "30 TI 3" "40 TB -1, 30" \
       "50 OB -1" "60 MO 3, O" "70 GC" "80 MO 1, C" "90 MO 4, C" "100 GO" "110 MO 1, O" "120 ED" \
       >"$tmp/p.mvm"
     run vet "$tmp/d.olp" "$tmp/p.mvm" --no-physics --json "$tmp/r.json" --html "$tmp/r.html"
