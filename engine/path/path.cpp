@@ -97,6 +97,88 @@ std::vector<std::vector<Cubic>> viaSpline(const std::vector<JointVector>& q) {
   return out;
 }
 
+PathSegment timeSegment(const RobotModel& m, const Pose& X_WT, const Program& p, size_t start,
+                        size_t end) {
+  auto joints = [&](size_t i) {
+    JointVector q(m.dof());
+    for (int j = 0; j < m.dof(); ++j) q[j] = p.points[i].joints[static_cast<size_t>(j)];
+    return q;
+  };
+  PathSegment s;
+  s.from_point = p.points[start].number;
+  s.to_point = p.points[end].number;
+  s.grip_from = p.points[start].grip;
+  s.grip_to = p.points[end].grip;
+  for (size_t v = start + 1; v < end; ++v) {
+    s.via_points.push_back(p.points[v].number);
+    if (p.points[v].grip != s.grip_from)
+      fail(p, v, fmt::format("via point {} changes the gripper opening ({} mm; the segment "
+                             "starts with {} mm): the opening can change only at S/E points",
+                             p.points[v].number, p.points[v].grip, s.grip_from));
+  }
+
+  // The configurations the pieces run through: the segment's points, or for a straight
+  // line its start, its k intermediate positions and its end.
+  std::vector<JointVector> through;
+  for (size_t i = start; i <= end; ++i) through.push_back(joints(i));
+  const ProgramPoint& last = p.points[end];
+  if (last.isLine()) {
+    if (!m.cartesian)
+      fail(p, end, fmt::format("point {}: a straight-line move needs the inverse kinematics "
+                               "of robot {}, which olp does not have (IK '{}')",
+                               last.number, m.name, m.ik));
+    const LinePlan plan = planLine(m, X_WT, through.front(), through.back(), last.line_steps);
+    if (plan.refusal)
+      fail(p, end, fmt::format("point {}: the straight line from point {} {} at {} % of its "
+                               "length ({})",
+                               last.number, s.from_point, plan.refusal->reason,
+                               formatFixed(100.0 * plan.refusal->fraction, 1),
+                               plan.refusal->detail));
+    through = plan.move.q;
+    s.line = true;
+    s.line_steps = plan.move.steps;
+  }
+
+  // Pieces on the unit interval: zero velocity at the S/E ends, the average of the two
+  // adjacent pieces' mean velocities at via points and intermediate positions.
+  std::vector<std::vector<Cubic>> cubics = viaSpline(through);
+  const size_t pieces = cubics.size();
+  bool moves = false;
+  for (size_t k = 0; k + 1 < through.size(); ++k) moves = moves || through[k + 1] != through[k];
+  for (size_t k = 0; k < pieces; ++k) {
+    PathPiece piece;
+    piece.to_point = static_cast<int>(s.line ? end : start + k + 1);
+    piece.line_step = s.line && k + 1 < pieces ? static_cast<int>(k + 1) : 0;
+    piece.joints = std::move(cubics[k]);
+    s.pieces.push_back(std::move(piece));
+  }
+
+  // The smallest h that keeps every joint within its speed and acceleration limits; the
+  // limits of the move to point k come from point k's speed level and acceleration flag.
+  double h = 0;
+  if (moves) {
+    for (const PathPiece& piece : s.pieces) {
+      const ProgramPoint& target = p.points[static_cast<size_t>(piece.to_point)];
+      const double t_acc = target.accel_high ? m.accel_time_high : m.accel_time_low;
+      for (int j = 0; j < m.dof(); ++j) {
+        const double vmax = m.joints[static_cast<size_t>(j)].vmax * (target.speed + 1) / 10.0;
+        const double amax = m.joints[static_cast<size_t>(j)].vmax / t_acc;
+        const Cubic& c = piece.joints[static_cast<size_t>(j)];
+        const double hv = c.maxSlope() / vmax;
+        const double ha = std::sqrt(c.maxCurvature() / amax);
+        if (hv > h) h = hv, s.limiting_joint = j, s.limited_by = SegmentLimit::Speed;
+        if (ha > h) h = ha, s.limiting_joint = j, s.limited_by = SegmentLimit::Acceleration;
+      }
+    }
+  }
+  s.piece_time = h;
+  s.motion_time = h * static_cast<double>(pieces);
+  s.grip_time = s.grip_from != s.grip_to ? m.gripper.time : 0.0;
+  s.duration = std::max({s.motion_time, s.grip_time, last.dwell});
+  if (s.grip_time > s.motion_time) s.limited_by = SegmentLimit::Gripper, s.limiting_joint = -1;
+  return s;
+}
+
 Path Path::build(const RobotInstance& r, const Program& p) { return build(r.model, p, r.X_WT); }
 
 Path Path::build(const RobotModel& m, const Program& p, const Pose& X_WT) {
@@ -132,90 +214,21 @@ Path Path::build(const RobotModel& m, const Program& p, const Pose& X_WT) {
     size_t end = start + 1;
     while (end < n && !p.points[end].isStop()) ++end;
     assert(end < n);  // the reader guarantees the last point is an S/E point
-    PathSegment s;
+    PathSegment s = timeSegment(m, X_WT, p, start, end);
     s.index = seg_index++;
-    s.from_point = p.points[start].number;
-    s.to_point = p.points[end].number;
     s.t_start = t;
-    s.grip_from = path.point_grip_[start];
-    s.grip_to = path.point_grip_[end];
-    for (size_t v = start + 1; v < end; ++v) {
-      s.via_points.push_back(p.points[v].number);
-      if (path.point_grip_[v] != s.grip_from)
-        fail(p, v, fmt::format("via point {} changes the gripper opening ({} mm; the segment "
-                               "starts with {} mm): the opening can change only at S/E points",
-                               p.points[v].number, path.point_grip_[v], s.grip_from));
-    }
-
-    // The configurations the pieces run through: the segment's points, or for a straight
-    // line its start, its k intermediate positions and its end.
-    std::vector<JointVector> through(path.point_q_.begin() + static_cast<long>(start),
-                                     path.point_q_.begin() + static_cast<long>(end) + 1);
-    const ProgramPoint& last = p.points[end];
-    if (last.isLine()) {
-      if (!m.cartesian)
-        fail(p, end, fmt::format("point {}: a straight-line move needs the inverse kinematics "
-                                 "of robot {}, which olp does not have (IK '{}')",
-                                 last.number, m.name, m.ik));
-      const LinePlan plan = planLine(m, X_WT, path.point_q_[start], path.point_q_[end],
-                                     last.line_steps);
-      if (plan.refusal)
-        fail(p, end, fmt::format("point {}: the straight line from point {} {} at {} % of its "
-                                 "length ({})",
-                                 last.number, s.from_point, plan.refusal->reason,
-                                 formatFixed(100.0 * plan.refusal->fraction, 1),
-                                 plan.refusal->detail));
-      through = plan.move.q;
-      s.line = true;
-      s.line_steps = plan.move.steps;
-    }
-
-    // Pieces on the unit interval: zero velocity at the S/E ends, the average of the two
-    // adjacent pieces' mean velocities at via points and intermediate positions.
-    const std::vector<std::vector<Cubic>> cubics = viaSpline(through);
-    const size_t pieces = cubics.size();
-    bool moves = false;
-    for (size_t k = 0; k + 1 < through.size(); ++k) moves = moves || through[k + 1] != through[k];
-    for (size_t k = 0; k < pieces; ++k) {
-      PathPiece piece;
-      piece.to_point = static_cast<int>(s.line ? end : start + k + 1);
-      piece.line_step = s.line && k + 1 < pieces ? static_cast<int>(k + 1) : 0;
-      piece.joints = cubics[k];
-      s.pieces.push_back(std::move(piece));
-    }
+    std::vector<std::vector<Cubic>> cubics;
+    cubics.reserve(s.pieces.size());
+    for (const PathPiece& piece : s.pieces) cubics.push_back(piece.joints);
     s.tool_deviation =
-        toolDeviation(m, X_WT, cubics, toolPoint(through.front()), toolPoint(through.back()))
+        toolDeviation(m, X_WT, cubics, toolPoint(path.point_q_[start]), toolPoint(path.point_q_[end]))
             .distance;
-
-    // The smallest h that keeps every joint within its speed and acceleration limits; the
-    // limits of the move to point k come from point k's speed level and acceleration flag.
-    double h = 0;
-    if (moves) {
-      for (const PathPiece& piece : s.pieces) {
-        const ProgramPoint& target = p.points[static_cast<size_t>(piece.to_point)];
-        const double t_acc = target.accel_high ? m.accel_time_high : m.accel_time_low;
-        for (int j = 0; j < m.dof(); ++j) {
-          const double vmax = m.joints[static_cast<size_t>(j)].vmax * (target.speed + 1) / 10.0;
-          const double amax = m.joints[static_cast<size_t>(j)].vmax / t_acc;
-          const Cubic& c = piece.joints[static_cast<size_t>(j)];
-          const double hv = c.maxSlope() / vmax;
-          const double ha = std::sqrt(c.maxCurvature() / amax);
-          if (hv > h) h = hv, s.limiting_joint = j, s.limited_by = SegmentLimit::Speed;
-          if (ha > h) h = ha, s.limiting_joint = j, s.limited_by = SegmentLimit::Acceleration;
-        }
-      }
-    }
-    s.piece_time = h;
-    s.motion_time = h * static_cast<double>(pieces);
-    s.grip_time = s.grip_from != s.grip_to ? m.gripper.time : 0.0;
-    s.duration = std::max({s.motion_time, s.grip_time, p.points[static_cast<size_t>(end)].dwell});
-    if (s.grip_time > s.motion_time) s.limited_by = SegmentLimit::Gripper, s.limiting_joint = -1;
-
+    const size_t pieces = s.pieces.size();
     for (size_t k = 0; k < pieces; ++k) {
       const PathPiece& piece = s.pieces[k];
       if (piece.line_step != 0) continue;
       path.arrival_[static_cast<size_t>(piece.to_point)] =
-          t + (k + 1 == pieces ? s.duration : h * static_cast<double>(k + 1));
+          t + (k + 1 == pieces ? s.duration : s.piece_time * static_cast<double>(k + 1));
     }
     t += s.duration;
     path.segments_.push_back(std::move(s));

@@ -86,6 +86,15 @@ struct PathSegment {
   double t_end() const { return t_start + duration; }
 };
 
+/// The segment of `p` from its S/E point `start` through its via points to the next S/E point
+/// `end` (0-based indices), timed with tool X_WT: its pieces, h, what limits it, the gripper's
+/// time and the end point's dwell, from t = 0, without its index and its tool deviation.
+/// Path::build times every segment with it, so a clock that needs only durations (the
+/// Movemaster controller's) and the path cannot disagree. Throws InputError as Path::build
+/// does for a via point that changes the opening and a straight line that cannot be run.
+PathSegment timeSegment(const RobotModel& m, const Pose& X_WT, const Program& p, size_t start,
+                        size_t end);
+
 /// The timed path of one robot through a program.
 class Path {
  public:
