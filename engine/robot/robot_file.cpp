@@ -151,19 +151,41 @@ void readLinks(const Section& s, const std::string& base_dir, RobotModel& m) {
   }
 }
 
+// CONTROLLER POSITIONS: `nest j1..jn` and `origin j1..jn`, each joint within its range.
+void readControllerPositions(const Section& s, RobotModel& m) {
+  std::set<std::string> seen;
+  const size_t n = m.joints.size();
+  for (const Record& r : s.records) {
+    r.expectFields(n + 1, fmt::format("nest or origin and the {} joint values", n));
+    if (!seen.insert(r[0]).second) r.fail(fmt::format("duplicate '{}'", clipped(r[0])));
+    if (r[0] != "nest" && r[0] != "origin")
+      r.fail(fmt::format("expected nest or origin, got '{}'", clipped(r[0])));
+    JointVector q(static_cast<int>(n));
+    for (size_t j = 0; j < n; ++j) {
+      const Joint& jt = m.joints[j];
+      q[static_cast<int>(j)] = r.bounded(j + 1, jt.name);
+      if (q[static_cast<int>(j)] < jt.min || q[static_cast<int>(j)] > jt.max)
+        r.fail(fmt::format("{}: {} {} is outside its range {}..{}", r[0], jt.name,
+                           clipped(r[j + 1]), formatNumber(jt.min), formatNumber(jt.max)));
+    }
+    (r[0] == "nest" ? m.nest : m.origin) = q;
+  }
+}
+
 }  // namespace
 
 RobotModel parseRobotModel(std::string_view text, const std::string& display_name,
                            const std::string& base_dir) {
   const SectionFile f = parseSectionText(
       text, display_name,
-      {"ROBOT NAME", "JOINTS", "TOOL", "GRIPPER", "ACCELERATION", "CONTROLLER FRAME", "IK",
-       "DIALECTS", "LINKS"},
+      {"ROBOT NAME", "JOINTS", "TOOL", "GRIPPER", "ACCELERATION", "CONTROLLER FRAME",
+       "CONTROLLER POSITIONS", "IK", "DIALECTS", "LINKS"},
       {"ROBOT NAME", "IK", "DIALECTS"});
   RobotModel m;
   m.source = display_name;
   std::set<std::string> seen;
   const Section* links = nullptr;
+  const Section* positions = nullptr;
   for (const Section& s : f.sections) {
     if (s.index) f.fail(s.line, fmt::format("unknown section '{}'", clipped(s.header)));
     if (!seen.insert(s.name).second) f.fail(s.line, fmt::format("duplicate section {}", s.name));
@@ -185,6 +207,8 @@ RobotModel parseRobotModel(std::string_view text, const std::string& display_nam
       const Record& r = single(s, f);
       r.expectFields(6, kPoseLayout);
       m.X_C0 = readPose(r, 0);
+    } else if (s.name == "CONTROLLER POSITIONS") {
+      positions = &s;  // read after JOINTS, whatever the order, so the ranges can be checked
     } else if (s.name == "IK") {
       const Record& r = single(s, f);
       r.expectFields(1, "the inverse kinematics' name");
@@ -207,6 +231,7 @@ RobotModel parseRobotModel(std::string_view text, const std::string& display_nam
   if (!seen.count("ACCELERATION")) f.fail(end, "missing section ACCELERATION");
   if (m.dialects_line == 0) m.dialects_line = end;
   if (links) readLinks(*links, base_dir, m);
+  if (positions) readControllerPositions(*positions, m);
   return m;
 }
 

@@ -63,6 +63,9 @@ struct RobotModel {
   double accel_time_high = 0;  ///< s to reach top speed with acceleration flag H
   double accel_time_low = 0;   ///< s with flag L
   Pose X_C0 = Pose::Identity();  ///< base frame {0} in the controller's coordinate system
+  /// The joints the controller's NT (the nest) and OG (the origin, until HO sets another)
+  /// move to, from CONTROLLER POSITIONS; empty where the model gives none.
+  JointVector nest, origin;
   std::string ik;                 ///< name of the model's closed-form inverse kinematics
   int ik_line = 0;                ///< its line in `source` (0: no IK section)
   std::vector<std::string> dialects;

@@ -29,6 +29,11 @@ CONTROLLER FRAME
 # {0} in the controller's coordinates: with theta1 = 0 the arm points along controller +Y
 0 0 0 90 0 0
 
+CONTROLLER POSITIONS
+# joints (deg) NT and OG move to: olp's choice, not the manufacturer's figures (docs/rvm1.md)
+nest    0  90  -90  90  0
+origin  0  60  -90  30  0
+
 IK
 rvm1
 

@@ -240,9 +240,30 @@ std::vector<BrokenCase> brokenCases() {
       {"CONTROLLER FRAME short", kGood + "CONTROLLER FRAME\n0 0 0 90 0\n",
        "test.robot:10: CONTROLLER FRAME: expected 6 fields (x y z rz ry rx), got 5"},
       {"empty IK", kGood + "IK\n", "test.robot:9: IK: expected one record, got 0"},
+      {"CONTROLLER POSITIONS short", kGood + "CONTROLLER POSITIONS\nnest 0\n",
+       "test.robot:10: CONTROLLER POSITIONS: expected 3 fields (nest or origin and the 2 joint "
+       "values), got 2"},
+      {"CONTROLLER POSITIONS out of range", kGood + "CONTROLLER POSITIONS\nnest 0 120\n",
+       "test.robot:10: CONTROLLER POSITIONS: nest: shoulder 120 is outside its range -30..100"},
+      {"CONTROLLER POSITIONS unknown", kGood + "CONTROLLER POSITIONS\nhome 0 0\n",
+       "test.robot:10: CONTROLLER POSITIONS: expected nest or origin, got 'home'"},
+      {"CONTROLLER POSITIONS twice", kGood + "CONTROLLER POSITIONS\nnest 0 0\nnest 1 1\n",
+       "test.robot:11: CONTROLLER POSITIONS: duplicate 'nest'"},
+      {"CONTROLLER POSITIONS not a number", kGood + "CONTROLLER POSITIONS\norigin 0 x\n",
+       "test.robot:10: CONTROLLER POSITIONS: shoulder: expected a number, got 'x'"},
       {"record before any header", "# a model\nwaist 1 2\n" + kGood,
        "test.robot:2: expected a section header before 'waist'"},
   };
+}
+
+TEST(RobotFile, ControllerPositionsGiveTheNestAndTheOrigin) {
+  const RobotModel m =
+      parseRobotModel(kGood + "CONTROLLER POSITIONS\norigin 10 20\nnest 0 -30\n", "t.robot", "");
+  EXPECT_EQ(m.nest, (JointVector(Eigen::Vector2d(0, -30))));
+  EXPECT_EQ(m.origin, (JointVector(Eigen::Vector2d(10, 20))));
+  const RobotModel none = parseRobotModel(kGood, "t.robot", "");
+  EXPECT_EQ(none.nest.size(), 0);
+  EXPECT_EQ(none.origin.size(), 0);
 }
 
 TEST(RobotFile, BrokenFilesAreReportedByFileAndLine) {
