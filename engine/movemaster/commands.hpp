@@ -1,6 +1,6 @@
 #pragma once
 // The Movemaster commands (docs/movemaster.md): one table of every command, its operands with
-// their fields and ranges, its help text and whether olp runs it. The reader checks syntax
+// their fields and ranges and its help text. The reader checks syntax
 // against it, the interpreter dispatches on it, the docs list it.
 
 #include <optional>
@@ -33,8 +33,7 @@ struct CommandSpec {
   std::string_view name;  ///< two capital letters
   Group group = Group::Motion;
   std::vector<Operand> operands;
-  std::string_view help;   ///< what it does, in one line
-  bool supported = false;  ///< olp runs it; the reader refuses the others as not supported yet
+  std::string_view help;  ///< what it does, in one line
 };
 
 /// Every command of docs/movemaster.md, in the docs' order.

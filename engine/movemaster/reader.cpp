@@ -108,7 +108,7 @@ Arg readOperand(const CommandSpec& c, const Operand& o, std::string_view text,
 // Flow commands jump to or loop over stored lines: they are only in numbered lines.
 bool storedOnly(std::string_view n) {
   static constexpr std::string_view kStored[] = {"GT", "GS", "RT", "RC", "NX", "ED",
-                                                 "EQ", "NE", "LG", "SM", "TB"};
+                                                 "EQ", "NE", "LG", "SM", "TB", "EA"};
   return std::find(std::begin(kStored), std::end(kStored), n) != std::end(kStored);
 }
 
@@ -125,14 +125,12 @@ Statement readCommand(std::string_view text, int number, const std::string& file
                      fmt::format("expected a Movemaster command (two letters: MO, MS, PD, ...), "
                                  "got {}",
                                  quoted(text.substr(0, std::max<size_t>(n, 1)))));
-  if (!c->supported)
-    throw InputError(file, line, fmt::format("{} ({}) is not supported yet", c->name, c->help));
   if (number == 0 && storedOnly(c->name))
     throw InputError(file, line,
                      fmt::format("{} is for a stored program: expected it in a numbered line "
                                  "(10 {} ...)",
                                  c->name, c->name));
-  if (number != 0 && (c->name == "RN" || c->name == "NW"))
+  if (number != 0 && (c->name == "RN" || c->name == "NW" || c->name == "DL"))
     throw InputError(
         file, line,
         fmt::format("{} is a direct command: expected it without a line number", c->name));
@@ -245,10 +243,16 @@ MovemasterProgram parseMovemaster(std::string_view text, const std::string& disp
     const auto [number, body] = leadingNumber(l);
     if (number < 0) {
       p.direct.push_back(readCommand(l, 0, display_name, line));
-      if (p.direct.back().spec->name == "NW" && !stored.empty())
+      const Statement& st = p.direct.back();
+      if (st.spec->name == "NW" && !stored.empty())
         throw InputError(display_name, line,
                          "expected NW before the numbered lines (here it would clear the lines "
                          "stored above it)");
+      if (st.spec->name == "DL") {
+        // DL deletes the lines stored above it: they may be stored again below it.
+        const int a = st.integer(0), b = st.has(1) ? st.integer(1) : a;
+        for (int k = std::min(a, b); k <= std::max(a, b); ++k) stored.erase(k), first_line.erase(k);
+      }
       continue;
     }
     if (number < 1 || number > kMaxLine)

@@ -52,9 +52,10 @@ struct MovemasterProgram {
 Form detectForm(std::string_view text);
 
 /// Reads a program's text; `display_name` is the file name messages use. Throws InputError
-/// `FILE:LINE: what was expected` for an unknown command, a command olp does not run yet, a
-/// missing or extra operand, a number out of its field, a line number out of 1..2048 or given
-/// twice, a flow command outside a numbered line, a NUL byte or an over-long line.
+/// `FILE:LINE: what was expected` for an unknown command, a missing or extra operand, a number
+/// out of its field, a line number out of 1..2048 or given twice, a flow command outside a
+/// numbered line, a direct command (RN NW DL) inside one, a NUL byte or an over-long line. A
+/// direct DL deletes the lines stored above it, as the controller does when it takes it.
 MovemasterProgram parseMovemaster(std::string_view text, const std::string& display_name);
 MovemasterProgram loadMovemaster(const std::string& path);
 

@@ -9,6 +9,7 @@
 #include <deque>
 #include <functional>
 #include <limits>
+#include <utility>
 
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
@@ -43,6 +44,9 @@ struct Stop {
 [[noreturn]] void controllerError(std::string message) {
   throw Stop{false, std::move(message)};
 }
+
+// How often an armed interrupt's bit is looked at during a move (s of robot time).
+constexpr double kInterruptStep = 0.01;
 
 // How far the hand can be from an object's surface and still close on it (mm).
 constexpr double kGraspReach = 1.0;
@@ -86,6 +90,14 @@ std::optional<double> closingWidth(const Shape& s, const Eigen::AlignedBox3d& me
 // with every value and narrows the set at each open test to the outcome it takes.
 using OpenValues = std::bitset<PortBits{1} << kPortBits>;
 
+// EA's interrupt on one input bit: jump to `line` when the bit is `on` (or off).
+struct Interrupt {
+  std::optional<Statement> by;  // the EA that armed it; none: not armed
+  bool on = false;
+  int line = 0;
+};
+using Fired = std::pair<int, Statement>;  // the line an interrupt jumps to, and its EA
+
 class Controller {
  public:
   /// `choices`: for a run of --branches all, the outcome to take at each open input test
@@ -112,6 +124,7 @@ class Controller {
     }
     out_.path = prog.path;
     grip_ = m_.gripper.stroke;
+    if (m_.origin.size() > 0) origin_ = m_.origin;
     if (settings_.io) settings_.io->start();
   }
 
@@ -170,6 +183,14 @@ class Controller {
   int counterAt(int c) const { return counters_[static_cast<size_t>(c)]; }
   int internalRegister() const { return register_; }
   bool handClosed() const { return closed_; }
+  int gripFlag() const { return grip_flag_; }
+  int positionFlag(int a) const {
+    return positions_[static_cast<size_t>(a)] ? flags_[static_cast<size_t>(a)] : -1;
+  }
+  std::array<int, 3> gripPressure() const { return grip_pressure_; }
+  /// The program the controller's DL deletes lines of: the interpreter's own (a run's program
+  /// is fixed by the reader, which has applied its DLs).
+  void ownProgram(MovemasterProgram* p) { own_ = p; }
   /// The outcome taken at each open input test met (BranchRun::outcomes), and the choice.
   const std::vector<std::string>& outcomes() const { return outcomes_; }
   const std::vector<bool>& taken() const { return taken_; }
@@ -206,14 +227,48 @@ class Controller {
       controllerError("RN: no program is stored");
     }
     size_t pc = from ? indexOf(from) : 0;
+    in_stored_ = true;
     while (pc < s.size() && s[pc].number <= to) {
+      // An armed interrupt whose bit is as it waits for jumps before the command runs.
+      if (const auto to_line = interruptAt(time_)) {
+        pc = jumpIndex(*to_line);
+        continue;
+      }
       const Statement& st = s[pc];
       step(st);
       size_t next = pc + 1;
-      if (!execute(st, &next)) return;
+      if (!execute(st, &next)) break;
+      if (pending_jump_) next = jumpIndex(*std::exchange(pending_jump_, std::nullopt));
       if (next <= pc) loop_from_ = &st, loop_to_ = &s[next];
       pc = next;
     }
+    in_stored_ = false;
+  }
+
+  // The index of stored line `number` an interrupt jumps to; the error, if it does not exist,
+  // is the EA's that armed it.
+  size_t jumpIndex(Fired to) {
+    fired_by_ = std::move(to.second);
+    current_ = &fired_by_;
+    return indexOf(to.first);
+  }
+
+  // The line an armed interrupt (EA) jumps to at time t, with the EA that armed it, and the
+  // interrupt disarmed; nullopt when none is armed or its bit is not yet as it waits for. An
+  // open bit reads as ID reads it.
+  std::optional<Fired> interruptAt(double t) {
+    if (armed_ == 0) return std::nullopt;
+    const InputPort in = readInputs(t);
+    const PortBits port = portValue(in, open_._Find_first());
+    for (int b = 0; b < kPortBits; ++b) {
+      Interrupt& i = interrupts_[static_cast<size_t>(b)];
+      if (!i.by || ((port >> b) & 1U) != (i.on ? 1U : 0U)) continue;
+      Fired fired{i.line, std::move(*i.by)};
+      i = {};
+      --armed_;
+      return fired;
+    }
+    return std::nullopt;
   }
 
   int counter(const Statement& st, size_t i) {
@@ -236,8 +291,11 @@ class Controller {
 
   // The joints the controller moves to for tool pose X_0T: the solution with the waist toward
   // the tool point, in range, nearest to where the arm is.
-  JointVector solve(const Pose& X_0T, const std::string& what) const {
-    const JointVector hint = q_ ? *q_ : JointVector::Zero(m_.dof());
+  // What a move goes to, for a message: made only when the controller stops on it.
+  using What = std::function<std::string()>;
+
+  JointVector solve(const Pose& X_0T, const What& what, const JointVector* from = nullptr) const {
+    const JointVector hint = from ? *from : q_ ? *q_ : JointVector::Zero(m_.dof());
     const robots::IkResult r = robots::solveIk(m_, X_0T, X_WT_, &hint);
     const robots::IkSolution* best = nullptr;
     double best_d = std::numeric_limits<double>::infinity();
@@ -248,13 +306,13 @@ class Controller {
     }
     if (!best)
       controllerError(fmt::format(
-          "{} cannot be reached{}", what,
+          "{} cannot be reached{}", what(),
           r.unreachable.empty() ? std::string(" within the joint ranges") : ": " + r.unreachable));
     return best->q;
   }
 
-  JointVector solve(const Position& p, const std::string& what) const {
-    return solve(toolPose(p), fmt::format("{} ({})", what, describe(p)));
+  JointVector solve(const Position& p, const What& what, const JointVector* from = nullptr) const {
+    return solve(toolPose(p), [&] { return fmt::format("{} ({})", what(), describe(p)); }, from);
   }
 
   Pose X_ST(const JointVector& q) const {
@@ -287,11 +345,15 @@ class Controller {
   }
 
   // A point of the trace at joints q.
+  // A via point (MC) is passed through without stopping; the move is timed at the S/E point
+  // that ends it.
   void addPoint(const Statement& st, const JointVector& q, bool line = false, int k = 0,
-                double dwell = 0) {
+                double dwell = 0, bool via = false) {
     ProgramPoint pt;
     pt.number = static_cast<int>(out_.points.size()) + 1;
-    pt.segment = pt.number;
+    via = via && !out_.points.empty();
+    pt.segment = via ? stops_ : ++stops_;
+    pt.via = via ? out_.points.back().via + 1 : 0;
     pt.speed = speed_;
     pt.accel_high = high_;
     for (int j = 0; j < m_.dof(); ++j) pt.joints[static_cast<size_t>(j)] = q[j];
@@ -301,28 +363,80 @@ class Controller {
     pt.dwell = dwell;
     std::vector<bool> held(objects_.size(), false);
     if (held_ >= 0) held[static_cast<size_t>(held_)] = true;
-    // The robot time of the move to this point.
-    if (!out_.points.empty()) {
-      Program two;
-      two.path = out_.path;
-      two.points = {out_.points.back(), pt};
-      two.points[0].interp = 'J', two.points[0].line_steps = 0, two.points[0].dwell = 0;
-      two.lines = {out_.lines.back(), st.file_line};
-      try {
-        time_ += Path::build(robot_, two).cycleTime();
-      } catch (const InputError& e) {
-        // A straight line the arm cannot run: the controller stops on it.
-        controllerError(e.message());
-      }
-    }
     out_.points.push_back(pt);
     out_.lines.push_back(st.file_line);
     out_.commands.push_back(st.text);
     out_.held.push_back(std::move(held));
     q_ = q;
+    // The robot time of the move to this point, timed as the path times it.
+    const size_t end = out_.points.size() - 1;
+    if (!via && end > 0) {
+      const double t0 = time_;
+      try {
+        time_ += timeSegment(m_, robot_.X_WT, out_, last_stop_, end).duration;
+      } catch (const InputError& e) {
+        // A straight line the arm cannot run: the controller stops on it.
+        popPoint();
+        controllerError(e.message());
+      }
+      if (in_stored_ && armed_ > 0) interruptDuring(st, t0);
+    }
+    if (!via) last_stop_ = out_.points.size() - 1;
     if (time_ > settings_.max_time)
       throw Stop{true, fmt::format("more than {} s of robot time{}",
                                    formatNumber(settings_.max_time), loopText())};
+  }
+
+  // Takes the trace's last point back.
+  void popPoint() {
+    out_.points.pop_back();
+    out_.lines.pop_back();
+    out_.commands.pop_back();
+    out_.held.pop_back();
+    --stops_;
+  }
+
+  // An interrupt armed during the move that ends at the trace's last point, from t0 to the
+  // clock: where its bit comes to be as it waits for (looked at every kInterruptStep s), the
+  // arm stops at the point the path has reached then, the move to that point timed as a move
+  // of its own, and the jump is left for the run to take after the command.
+  void interruptDuring(const Statement& st, double t0) {
+    const double t1 = time_;
+    for (double t = t0 + kInterruptStep;; t = std::min(t + kInterruptStep, t1)) {
+      if (const auto to = interruptAt(t)) {
+        pending_jump_ = to;
+        if (t < t1) cutMove(st, t0, t - t0);
+        return;
+      }
+      if (t >= t1) return;
+    }
+  }
+
+  // Ends the move to the last point (from the S/E point before it, through its via points)
+  // where the path is `dt` s after it starts.
+  void cutMove(const Statement& st, double t0, double dt) {
+    Program seg;
+    seg.path = out_.path;
+    seg.points.assign(out_.points.begin() + static_cast<long>(last_stop_), out_.points.end());
+    seg.lines.assign(out_.lines.begin() + static_cast<long>(last_stop_), out_.lines.end());
+    for (size_t i = 0; i < seg.points.size(); ++i) seg.points[i].number = static_cast<int>(i) + 1;
+    const JointVector q = Path::build(m_, seg, robot_.X_WT).q(dt);
+    ProgramPoint end = out_.points.back();
+    std::vector<bool> held = out_.held.back();
+    while (out_.points.size() > last_stop_ + 1) popPoint();
+    stops_ = out_.points.back().segment;
+    end.number = static_cast<int>(out_.points.size()) + 1;
+    end.segment = ++stops_;
+    end.via = 0;
+    end.interp = 'J';
+    end.line_steps = 0;
+    for (int j = 0; j < m_.dof(); ++j) end.joints[static_cast<size_t>(j)] = q[j];
+    out_.points.push_back(end);
+    out_.lines.push_back(st.file_line);
+    out_.commands.push_back(st.text);
+    out_.held.push_back(std::move(held));
+    q_ = q;
+    time_ = t0 + timeSegment(m_, robot_.X_WT, out_, last_stop_, out_.points.size() - 1).duration;
   }
 
   // A move to joints q, the hand set on the way when the command says O or C.
@@ -347,9 +461,10 @@ class Controller {
   void jump(size_t* next, int number) { *next = indexOf(number); }
 
   // The input port as the command now running reads it.
-  InputPort readInputs() {
+  InputPort readInputs() { return readInputs(time_); }
+  InputPort readInputs(double t) {
     if (!settings_.io) return {};
-    InputPort in = settings_.io->inputs(time_, out_);
+    InputPort in = settings_.io->inputs(t, out_);
     in.known &= kAllBits;
     in.value &= in.known;
     return in;
@@ -395,7 +510,7 @@ class Controller {
     auto V = [&](size_t i) { return st.args[i].value; };
     if (n == "MO" || n == "MS") {
       const Position& p = position(I(0));
-      const JointVector q = solve(p, fmt::format("position {}", I(0)));
+      const JointVector q = solve(p, [&] { return fmt::format("position {}", I(0)); });
       last_position_ = I(0);
       if (n == "MO")
         moveTo(st, q, handArg(st, 1));
@@ -416,11 +531,11 @@ class Controller {
       moveTo(st, q, std::nullopt);
     } else if (n == "MP") {
       const Position p{V(0), V(1), V(2), V(3), V(4)};
-      moveTo(st, solve(p, "the position"), std::nullopt);
+      moveTo(st, solve(p, [] { return std::string("the position"); }), std::nullopt);
     } else if (n == "MA") {
       const Position p = plus(position(I(0)), position(I(1)));
       last_position_ = I(0);
-      moveTo(st, solve(p, fmt::format("position {} + {}", I(0), I(1))), handArg(st, 2));
+      moveTo(st, solve(p, [&] { return fmt::format("position {} + {}", I(0), I(1)); }), handArg(st, 2));
     } else if (n == "MT") {
       Pose X = toolPose(position(I(0)));
       // The approach axis: the tool frame's z points from the tool point back to the wrist.
@@ -428,12 +543,12 @@ class Controller {
       last_position_ = I(0);
       moveTo(
           st,
-          solve(X, fmt::format("position {} moved {} mm along the tool", I(0), formatNumber(V(1)))),
+          solve(X, [&] { return fmt::format("position {} moved {} mm along the tool", I(0), formatNumber(V(1))); }),
           handArg(st, 2));
     } else if (n == "DW") {
       const Position c = robots::controllerPosition(m_, here(st), X_WT_);
       const Position p = plus(c, {V(0), V(1), V(2), 0, 0});
-      moveTo(st, solve(p, "the position"), std::nullopt);
+      moveTo(st, solve(p, [] { return std::string("the position"); }), std::nullopt);
     } else if (n == "IP" || n == "DP") {
       int a = last_position_;
       do a += n == "IP" ? 1 : -1;
@@ -442,7 +557,54 @@ class Controller {
         controllerError(fmt::format("no defined position {} position {}",
                                     n == "IP" ? "after" : "before", last_position_));
       last_position_ = a;
-      moveTo(st, solve(position(a), fmt::format("position {}", a)), std::nullopt);
+      moveTo(st, solve(position(a), [&] { return fmt::format("position {}", a); }), std::nullopt);
+    } else if (n == "MC") {
+      // Through positions a..b without stopping: those between are via points of one move.
+      const int a = I(0), b = I(1), dir = b >= a ? 1 : -1;
+      std::vector<JointVector> qs;
+      qs.reserve(static_cast<size_t>(std::abs(b - a)) + 1);
+      for (int k = a;; k += dir) {
+        qs.push_back(solve(
+            position(k), [&] { return fmt::format("position {}", k); },
+            qs.empty() ? nullptr : &qs.back()));
+        if (k == b) break;
+      }
+      last_position_ = b;
+      for (size_t i = 0; i < qs.size(); ++i) addPoint(st, qs[i], false, 0, 0, i + 1 < qs.size());
+    } else if (n == "NT") {
+      if (m_.nest.size() == 0)
+        controllerError(fmt::format(
+            "robot {} has no nest (CONTROLLER POSITIONS nest in its .robot)", m_.name));
+      moveTo(st, m_.nest, std::nullopt);
+    } else if (n == "OG") {
+      if (!origin_)
+        controllerError(fmt::format("robot {} has no origin (CONTROLLER POSITIONS origin in its "
+                                    ".robot) and no HO has set one",
+                                    m_.name));
+      moveTo(st, *origin_, std::nullopt);
+    } else if (n == "HO") {
+      origin_ = here(st);
+    } else if (n == "GF") {
+      grip_flag_ = I(0);
+    } else if (n == "GP") {
+      grip_pressure_ = {I(0), I(1), I(2)};
+    } else if (n == "EA") {
+      Interrupt& i = interrupts_[static_cast<size_t>(I(0))];
+      if (!i.by) ++armed_;
+      i = {st, st.args[0].letter == '+', I(1)};
+    } else if (n == "DA") {
+      Interrupt& i = interrupts_[static_cast<size_t>(I(0))];
+      if (i.by) --armed_;
+      i = {};
+    } else if (n == "DL") {
+      // A run's program has its DLs applied by the reader; the interpreter's is its own.
+      if (own_) {
+        auto& lines = own_->stored;
+        const int a = I(0), b = st.has(1) ? I(1) : I(0);
+        std::erase_if(lines, [&](const Statement& l) {
+          return l.number >= std::min(a, b) && l.number <= std::max(a, b);
+        });
+      }
     } else if (n == "TI") {
       if (q_) addPoint(st, *q_, false, 0, 0.1 * I(0));
     } else if (n == "GO" || n == "GC") {
@@ -455,12 +617,16 @@ class Controller {
       }
     } else if (n == "PD") {
       positions_[static_cast<size_t>(I(0))] = Position{V(1), V(2), V(3), V(4), V(5)};
+      flags_[static_cast<size_t>(I(0))] = grip_flag_;
     } else if (n == "HE") {
       positions_[static_cast<size_t>(I(0))] = robots::controllerPosition(m_, here(st), X_WT_);
+      flags_[static_cast<size_t>(I(0))] = closed_ ? 1 : 0;
     } else if (n == "PL") {
       positions_[static_cast<size_t>(I(0))] = position(I(1));
+      flags_[static_cast<size_t>(I(0))] = flags_[static_cast<size_t>(I(1))];
     } else if (n == "PX") {
       std::swap(positions_[static_cast<size_t>(I(0))], positions_[static_cast<size_t>(I(1))]);
+      std::swap(flags_[static_cast<size_t>(I(0))], flags_[static_cast<size_t>(I(1))]);
     } else if (n == "SF") {
       positions_[static_cast<size_t>(I(0))] = plus(position(I(0)), position(I(1)));
     } else if (n == "PC") {
@@ -578,6 +744,7 @@ class Controller {
     positions_[static_cast<size_t>(10 * i)] =
         Position{mix(&Position::x), mix(&Position::y), mix(&Position::z), mix(&Position::pitch),
                  mix(&Position::roll)};
+    flags_[static_cast<size_t>(10 * i)] = flags_[static_cast<size_t>(10 * i + 1)];
   }
 
   const MovemasterProgram& prog_;
@@ -610,6 +777,18 @@ class Controller {
   Pose X_TO_ = Pose::Identity();
   std::optional<JointVector> q_;
   int last_position_ = 0;
+  std::optional<JointVector> origin_;  // where OG goes: the model's origin until HO sets one
+  int grip_flag_ = 0;
+  std::array<int, 3> grip_pressure_{10, 10, 3};
+  std::array<int, kMaxPosition + 1> flags_{};  // the grip flag stored with each position
+  std::array<Interrupt, kPortBits> interrupts_{};
+  int armed_ = 0;
+  std::optional<Fired> pending_jump_;  // fired during a move
+  Statement fired_by_;                 // the EA of the last interrupt that fired
+  bool in_stored_ = false;  // running stored lines, where an interrupt can jump
+  int stops_ = 0;           // S/E points in the trace
+  size_t last_stop_ = 0;    // the index of the last of them
+  MovemasterProgram* own_ = nullptr;
   std::vector<size_t> calls_;
   std::vector<std::pair<size_t, int>> loops_;  // first line's index, passes left
   std::vector<const Object*> objects_;
@@ -639,7 +818,9 @@ struct Interpreter::Impl {
 namespace {
 
 struct InterpreterState {
-  InterpreterState(const Cell& cell, const RunSettings& s) : controller(prog, cell, s) {}
+  InterpreterState(const Cell& cell, const RunSettings& s) : controller(prog, cell, s) {
+    controller.ownProgram(&prog);
+  }
   MovemasterProgram prog;
   Controller controller;
 };
@@ -699,6 +880,15 @@ int Interpreter::internalRegister() const {
 bool Interpreter::handClosed() const {
   return stateOf(impl_->state).controller.handClosed();
 }
+int Interpreter::gripFlag() const {
+  return stateOf(impl_->state).controller.gripFlag();
+}
+int Interpreter::positionFlag(int a) const {
+  return stateOf(impl_->state).controller.positionFlag(a);
+}
+std::array<int, 3> Interpreter::gripPressure() const {
+  return stateOf(impl_->state).controller.gripPressure();
+}
 double Interpreter::robotTime() const {
   return stateOf(impl_->state).controller.robotTime();
 }
@@ -746,7 +936,14 @@ void annotateReport(Report& r, const Program& p) {
     f.line = p.lines[static_cast<size_t>(point - 1)];
     f.command = p.commands[static_cast<size_t>(point - 1)];
   };
-  for (Finding& f : r.findings) tag(f, f.point ? f.point : f.segment ? f.segment + 1 : 1);
+  // Segment k ends at the (k + 1)-th S/E point (MC's via points lie inside a segment).
+  std::vector<int> stops;
+  for (const ProgramPoint& pt : p.points)
+    if (pt.isStop()) stops.push_back(pt.number);
+  auto segmentEnd = [&](int k) {
+    return k >= 0 && static_cast<size_t>(k) < stops.size() ? stops[static_cast<size_t>(k)] : 0;
+  };
+  for (Finding& f : r.findings) tag(f, f.point ? f.point : f.segment ? segmentEnd(f.segment) : 1);
   if (!p.stop) return;
   Finding f;
   f.kind = p.stop->runaway ? FindingKind::Runaway : FindingKind::ControllerError;

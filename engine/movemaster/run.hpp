@@ -3,6 +3,7 @@
 // program"): one command at a time with the controller's state, each motion a point of a
 // Program, so that the path and every check of vetting run on the trace unchanged.
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -84,6 +85,14 @@ class Interpreter {
   int counter(int c) const;  ///< counter c, 1..99
   int internalRegister() const;
   bool handClosed() const;
+  /// The grip flag GF set (0 open, 1 closed), which PD stores with a position.
+  int gripFlag() const;
+  /// The flag stored with position a (PD: the grip flag; HE: the hand's state), or -1 where
+  /// the position is not defined.
+  int positionFlag(int a) const;
+  /// GP's grip pressure: the starting and the retained force (0..15) and the time the
+  /// starting force holds (0..99, in 0.1 s).
+  std::array<int, 3> gripPressure() const;
   /// Seconds of robot time run so far.
   double robotTime() const;
   /// The motion so far, one point per motion as runProgram traces it.

@@ -185,6 +185,26 @@ TEST(Twin, LastLineReplacesAndNwClears) {
   EXPECT_EQ(answers(t, {"LR 10"}), std::vector<std::string>{""});
 }
 
+TEST(Twin, TakesTheNineCommandsAsTheRunDoes) {
+  // MC HO OG NT GF GP DL EA DA on the line, with no error; where they leave the arm.
+  Twin t(pickPlaceCell());
+  EXPECT_EQ(answers(t, {"PD 1, 0, 300, 150, -90, 0", "PD 2, 100, 300, 150, -90, 0",
+                        "PD 3, 50, 320, 180, -90, 0", "MO 1", "HO", "MC 2, 3", "WH", "OG", "WH",
+                        "GF 1", "PD 4, 0, 300, 100, -90, 0", "GP 5, 3, 10", "10 EA -0, 20",
+                        "20 MO 2", "DA 0", "DL 20", "LR 20", "LR 10", "NT", "ER"}),
+            (std::vector<std::string>{"+50.0,+320.0,+180.0,-90.0,+0.0",
+                                      "+0.0,+300.0,+150.0,-90.0,+0.0", "", "10 EA -0, 20",
+                                      "0"}));
+  const movemaster::Interpreter& in = t.interpreter();
+  EXPECT_EQ(in.positionFlag(4), 1);
+  EXPECT_EQ(in.gripPressure(), (std::array<int, 3>{5, 3, 10}));
+  const Program& trace = in.trace();
+  JointVector q(5);
+  for (int j = 0; j < 5; ++j) q[j] = trace.points.back().joints[static_cast<size_t>(j)];
+  EXPECT_EQ(q, pickPlaceCell().robots.front().model.nest);
+  EXPECT_EQ(trace.points[1].via, 1);  // MC 2, 3: position 2 passed through
+}
+
 TEST(TwinFormat, PositionsWithSignAndOneDecimal) {
   EXPECT_EQ(formatPosition({-0.04, 0.05, 1234.56, -90, 359.96}),
             "+0.0,+0.1,+1234.6,-90.0,+360.0");

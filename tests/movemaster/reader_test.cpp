@@ -88,8 +88,20 @@ const Broken kBroken[] = {
      "p.mvm:2: expected a Movemaster command (two letters: MO, MS, PD, ...), got '.'"},
     {"three_letters", "MOV 1\n",
      "p.mvm:1: expected a Movemaster command (two letters: MO, MS, PD, ...), got 'MOV'"},
-    {"not_supported", "MC 1, 5\n",
-     "p.mvm:1: MC (continuous move through positions a..b) is not supported yet"},
+    {"dl_stored", "10 MO 1\n20 DL 10\n",
+     "p.mvm:2: DL is a direct command: expected it without a line number"},
+    {"ea_direct", "EA +1, 10\n",
+     "p.mvm:1: EA is for a stored program: expected it in a numbered line (10 EA ...)"},
+    {"ea_without_sign", "10 EA 1, 20\n",
+     "p.mvm:1: EA operand +-b: expected a bit number with its sign, +b (on) or -b (off), b in "
+     "0..7, got '1'"},
+    {"da_bit_out_of_range", "DA 8\n",
+     "p.mvm:1: DA operand b: expected a whole number in 0..7, got '8'"},
+    {"gf_two", "GF 2\n", "p.mvm:1: GF operand f: expected a whole number in 0..1, got '2'"},
+    {"gp_missing_time", "GP 10, 5\n",
+     "p.mvm:1: GP: expected 3 operands (GP s, r, t), got 2"},
+    {"mc_one_position", "MC 1\n", "p.mvm:1: MC: expected 2 operands (MC a, b), got 1"},
+    {"nt_operand", "NT 1\n", "p.mvm:1: NT: expected 0 operands (NT), got 1"},
     {"missing_operand", "MS 1\n", "p.mvm:1: MS: expected 2 to 3 operands (MS a, n[, O|C]), got 1"},
     {"extra_operand", "GC 1\n", "p.mvm:1: GC: expected 0 operands (GC), got 1"},
     {"trailing_comma", "MO 1,\n",
@@ -157,18 +169,28 @@ TEST_P(BrokenProgram, IsAnInputErrorAtItsLine) {
 INSTANTIATE_TEST_SUITE_P(Rows, BrokenProgram, ::testing::ValuesIn(kBroken),
                          [](const auto& info) { return std::string(info.param.name); });
 
-// Every command of the table is in docs/movemaster.md's list, with its synopsis, and marked
-// there as run or not supported yet as the table says.
+// Every command of the table is in docs/movemaster.md's list, with its synopsis and its help.
 TEST(MovemasterCommands, TheDocsListEveryCommandOfTheTable) {
   const std::string docs = readTextFile(std::string(OLP_SOURCE_DIR) + "/docs/movemaster.md");
   for (const CommandSpec& c : commandTable()) {
     // A bar inside a table cell is written \| (O\|C).
     std::string syn;
     for (char ch : synopsis(c)) syn += ch == '|' ? std::string("\\|") : std::string(1, ch);
-    const std::string row =
-        fmt::format("| `{}` | {} | {} |", syn, c.help, c.supported ? "yes" : "not yet");
+    const std::string row = fmt::format("| `{}` | {} |", syn, c.help);
     EXPECT_NE(docs.find(row), std::string::npos) << "docs/movemaster.md lacks the row\n" << row;
   }
+}
+
+TEST(MovemasterReader, ADirectDlDeletesTheLinesStoredAboveIt) {
+  const MovemasterProgram p =
+      parseMovemaster("10 MO 1\n20 MO 2\n30 MO 1\nDL 20, 30\n30 MO 2\n", "p.mvm");
+  ASSERT_EQ(p.stored.size(), 2u);
+  EXPECT_EQ(p.stored[0].number, 10);
+  EXPECT_EQ(p.stored[1].number, 30);
+  EXPECT_EQ(p.stored[1].text, "MO 2");
+  EXPECT_EQ(p.stored[1].file_line, 5);
+  ASSERT_EQ(p.direct.size(), 1u);
+  EXPECT_EQ(p.direct[0].text, "DL 20, 30");
 }
 
 TEST(MovemasterCommands, EachNameOnceTwoCapitals) {

@@ -7,11 +7,14 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
+#include <map>
 #include <string>
 
 #include "engine/core/error.hpp"
 #include "engine/io/olp_file.hpp"
 #include "engine/io/pts_file.hpp"
+#include "engine/movemaster/io.hpp"
 #include "engine/movemaster/run.hpp"
 #include "engine/path/path.hpp"
 #include "engine/robot/kinematics.hpp"
@@ -130,6 +133,11 @@ const Stopped kStopped[] = {
      false, 8,
      "point 3: the straight line from point 2 leaves the range of joint 3 (elbow) at 7.2 % of its "
      "length (range -110..0)"},
+    {"ho_first", "HO\n", false, 4,
+     "HO needs the arm's position, and no absolute move has set it yet"},
+    {"mc_through_an_undefined_position", "MO 1\nPC 2\nMC 1, 2\n", false, 6,
+     "position 2 is not defined"},
+    {"ea_to_a_missing_line", "10 EA -0, 99\n20 MO 1\n", false, 4, "line 99 does not exist"},
     {"pallet_unassigned", "10 MO 1\n20 PT 1\n", false, 5, "pallet 1 is not assigned (PA 1, j, k)"},
     {"jump_into_itself", "10 MO 1\n20 GT 20\n", true, 5,
      "more than 100000 commands run: the loop of lines 5..5 (stored lines 20..20) does not end"},
@@ -149,6 +157,168 @@ TEST_P(StoppedRun, StopsWhereTheControllerWouldWithItsLine) {
 
 INSTANTIATE_TEST_SUITE_P(Rows, StoppedRun, ::testing::ValuesIn(kStopped),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// Three positions for MC: 4 and 6 over the table, 5 between them and higher.
+const std::string kThrough =
+    "PD 4, 0.0, 300.0, 150.0, -90.0, 0.0\n"
+    "PD 5, 50.0, 320.0, 180.0, -90.0, 0.0\n"
+    "PD 6, 100.0, 300.0, 150.0, -90.0, 0.0\n";
+
+Vec3 toolPoint(const Program& p, size_t k) {
+  const RobotInstance& r = pickPlaceCell().robots.front();
+  JointVector q(5);
+  for (int j = 0; j < 5; ++j) q[j] = p.points[k].joints[static_cast<size_t>(j)];
+  return forwardKinematics(r.model, q, r.X_SB, r.X_WT).X_ST.translation();
+}
+
+JointVector jointsOf(const Program& p, size_t k) {
+  JointVector q(5);
+  for (int j = 0; j < 5; ++j) q[j] = p.points[k].joints[static_cast<size_t>(j)];
+  return q;
+}
+
+TEST(MovemasterRun, McPassesThroughThePositionsBetweenAsViaPoints) {
+  const Program p = runText(kPositions + kThrough + "MO 1\nMC 4, 6\nMO 2\n");
+  ASSERT_FALSE(p.stop);
+  ASSERT_EQ(p.points.size(), 5u);
+  std::vector<int> via, segment;
+  for (const ProgramPoint& pt : p.points) via.push_back(pt.via), segment.push_back(pt.segment);
+  // From position 1 through 4 and 5 without stopping to 6, then a move to 2.
+  EXPECT_EQ(via, (std::vector<int>{0, 1, 2, 0, 0}));
+  EXPECT_EQ(segment, (std::vector<int>{1, 1, 1, 2, 3}));
+  EXPECT_EQ(p.lines, (std::vector<int>{7, 8, 8, 8, 9}));
+  const double want[3][3] = {{0, 300, 150}, {50, 320, 180}, {100, 300, 150}};
+  for (size_t k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(toolPoint(p, k + 1)[i], want[k][i], 1e-6);
+  // The clock is the path's: the MC is one segment through its via points.
+  Interpreter in(pickPlaceCell());
+  for (const Statement& st : parseMovemaster(kPositions + kThrough + "MO 1\nMC 4, 6\nMO 2\n",
+                                             "p.mvm")
+                                 .direct)
+    ASSERT_FALSE(in.execute(st));
+  const Path path = Path::build(pickPlaceCell().robots.front(), p);
+  ASSERT_EQ(path.segments().size(), 2u);
+  EXPECT_EQ(path.segments()[0].via_points, (std::vector<int>{2, 3}));
+  EXPECT_DOUBLE_EQ(in.robotTime(), path.cycleTime());
+  // A finding in the segment after the MC names the MO that ends it.
+  Report r;
+  Finding f;
+  f.kind = FindingKind::NearMiss;
+  f.severity = Severity::Warn;
+  f.segment = 2;
+  r.findings.push_back(f);
+  annotateReport(r, p);
+  EXPECT_EQ(r.findings[0].line, 9);
+  EXPECT_EQ(r.findings[0].command, "MO 2");
+}
+
+TEST(MovemasterRun, NtAndOgGoToTheModelsNestAndOriginAndHoSetsTheOrigin) {
+  const RobotModel& m = pickPlaceCell().robots.front().model;
+  ASSERT_EQ(m.nest.size(), 5);
+  ASSERT_EQ(m.origin.size(), 5);
+  const Program p = runText(kPositions + "NT\nOG\nMO 1\nHO\nMO 2\nOG\n");
+  ASSERT_FALSE(p.stop);
+  ASSERT_EQ(p.points.size(), 5u);
+  EXPECT_EQ(jointsOf(p, 0), m.nest);
+  EXPECT_EQ(jointsOf(p, 1), m.origin);
+  EXPECT_EQ(jointsOf(p, 4), jointsOf(p, 2));  // HO at position 1: OG goes back there
+  EXPECT_NE(jointsOf(p, 4), m.origin);
+  EXPECT_EQ(p.lines, (std::vector<int>{4, 5, 6, 8, 9}));
+}
+
+TEST(MovemasterRun, NtAndOgStopTheControllerWhereTheModelGivesNoPosition) {
+  Cell cell = pickPlaceCell();
+  cell.robots.front().model.nest.resize(0);
+  cell.robots.front().model.origin.resize(0);
+  auto run = [&](const std::string& text) {
+    return runProgram(parseMovemaster(kPositions + text, "p.mvm"), cell);
+  };
+  const Program nt = run("MO 1\nNT\n");
+  ASSERT_TRUE(nt.stop);
+  EXPECT_EQ(nt.stop->line, 5);
+  EXPECT_EQ(nt.stop->message, "robot RVM1 has no nest (CONTROLLER POSITIONS nest in its .robot)");
+  const Program og = run("MO 1\nOG\n");
+  ASSERT_TRUE(og.stop);
+  EXPECT_EQ(og.stop->message,
+            "robot RVM1 has no origin (CONTROLLER POSITIONS origin in its .robot) and no HO has "
+            "set one");
+  const Program ho = run("MO 1\nHO\nMO 2\nOG\n");
+  ASSERT_FALSE(ho.stop);
+  EXPECT_EQ(jointsOf(ho, 2), jointsOf(ho, 0));
+}
+
+TEST(MovemasterRun, GfIsTheFlagPdStoresAndGpTheGripPressure) {
+  Interpreter in(pickPlaceCell());
+  for (const Statement& st :
+       parseMovemaster(kPositions + "GF 1\nPD 4, 0, 300, 100, -90, 0\nGF 0\nPD 5, 0, 300, 90, "
+                                    "-90, 0\nMO 1, C\nHE 6\nPL 7, 4\nGP 5, 3, 10\n",
+                       "p.mvm")
+           .direct)
+    ASSERT_FALSE(in.execute(st));
+  EXPECT_EQ(in.gripFlag(), 0);
+  EXPECT_EQ(in.positionFlag(4), 1);
+  EXPECT_EQ(in.positionFlag(5), 0);
+  EXPECT_EQ(in.positionFlag(6), 1);  // HE stores the hand, closed
+  EXPECT_EQ(in.positionFlag(7), 1);  // PL copies the flag with the position
+  EXPECT_EQ(in.positionFlag(8), -1);
+  EXPECT_EQ(in.gripPressure(), (std::array<int, 3>{5, 3, 10}));
+}
+
+TEST(MovemasterRun, DlDeletesStoredLinesForTheRunAndForTheInterpreter) {
+  // The reader applies a program's DL: line 20 is gone before RN runs.
+  const Program p = runText(kPositions + "10 MO 1\n20 MO 2\n30 MO 1\nDL 20, 30\n30 MO 2\nRN\n");
+  ASSERT_FALSE(p.stop);
+  EXPECT_EQ(p.lines, (std::vector<int>{4, 8}));
+  Interpreter in(pickPlaceCell());
+  for (const Statement& st : parseMovemaster("10 MO 1\n20 MO 2\n30 ED\n", "p.mvm").stored)
+    in.store(st);
+  ASSERT_FALSE(in.execute(parseMovemaster("DL 15, 25\n", "p.mvm").direct[0]));
+  EXPECT_NE(in.storedLine(10), nullptr);
+  EXPECT_EQ(in.storedLine(20), nullptr);
+  EXPECT_NE(in.storedLine(30), nullptr);
+}
+
+TEST(MovemasterRun, EaJumpsBeforeTheNextCommandWhereItsBitIsAlreadyAsItWaits) {
+  // Bit 0 is open and reads 0: EA -0 fires before line 20 runs.
+  const Program p =
+      runText(kPositions + "10 EA -0, 40\n20 MO 1\n30 ED\n40 MO 2\n50 ED\n");
+  ASSERT_FALSE(p.stop);
+  EXPECT_EQ(p.lines, (std::vector<int>{7}));
+}
+
+TEST(MovemasterRun, DaDisarmsTheInterrupt) {
+  // Bit 0 comes on after DA has disarmed the interrupt that waits for it.
+  InputSchedule io = parseInputs("0.1 0=1\n", "in.txt");
+  RunSettings s;
+  s.io = &io;
+  const Program p = runText(
+      kPositions + "10 MO 1\n20 EA +0, 60\n30 DA 0\n40 MO 2\n50 ED\n60 MO 1\n70 ED\n", s);
+  ASSERT_FALSE(p.stop);
+  EXPECT_EQ(p.lines, (std::vector<int>{4, 7}));
+}
+
+TEST(MovemasterRun, EaDuringAMoveStopsTheArmWhereThePathIsWhenTheBitComesOn) {
+  // Bit 0 comes on 0.3 s into the move from position 1 to 2: the arm stops where the move's
+  // path is then, and the run goes on at line 60.
+  InputSchedule io = parseInputs("0 0=0\n0.3 0=1\n", "in.txt");
+  RunSettings s;
+  s.io = &io;
+  const Program p = runText(
+      kPositions + "10 MO 1\n20 EA +0, 60\n30 MO 2\n40 ED\n60 DW 0, 0, 20\n70 ED\n", s);
+  ASSERT_FALSE(p.stop);
+  EXPECT_EQ(p.lines, (std::vector<int>{4, 6, 8}));
+  // The reference: the uncut move's path at 0.3 s, within one look at the bit (10 ms).
+  const Program whole = runText(kPositions + "MO 1\nMO 2\n");
+  const Path path = Path::build(pickPlaceCell().robots.front(), whole);
+  ASSERT_GT(path.cycleTime(), 0.5);
+  const JointVector cut = jointsOf(p, 1);
+  double speed = 0;
+  for (int j = 0; j < 5; ++j) speed = std::max(speed, std::abs(path.qd(0.3)[j]));
+  EXPECT_LE((cut - path.q(0.3)).cwiseAbs().maxCoeff(), speed * 0.0101);
+  EXPECT_GT((cut - jointsOf(whole, 1)).cwiseAbs().maxCoeff(), 1.0);  // short of position 2
+  // DW moves 20 mm up from where the arm stopped.
+  EXPECT_NEAR(toolPoint(p, 2).z() - toolPoint(p, 1).z(), 20.0, 1e-6);
+}
 
 TEST(MovemasterRun, RobotTimePastTheBoundIsARunaway) {
   RunSettings s;
@@ -215,6 +385,46 @@ std::pair<double, double> frameDifference(const Program& a, const Program& b) {
   return {dp, da};
 }
 
+// The controller's clock times a move with timeSegment, the path with Path::build: on every
+// segment of every bundled scene's program (a `.pts` as read, a Movemaster program as run) the
+// two give the same timing.
+TEST(MovemasterRun, TheClockAndThePathTimeEverySegmentOfEveryBundledSceneAlike) {
+  namespace fs = std::filesystem;
+  int scenes = 0, segments = 0;
+  for (const auto& e : fs::recursive_directory_iterator(std::string(OLP_SOURCE_DIR) + "/scenes")) {
+    if (e.path().extension() != ".olp") continue;
+    fs::path program;
+    for (const auto& f : fs::directory_iterator(e.path().parent_path()))
+      if (f.path().extension() == ".pts" || hasMovemasterExtension(f.path())) program = f.path();
+    if (program.empty()) continue;
+    const Cell cell = loadCell(e.path().string(), [](const std::string& m, const std::string& d) {
+      return robots::loadModel(m, {fs::path(d)});
+    });
+    const Program p = program.extension() == ".pts" ? loadProgram(program.string())
+                                                    : loadAndRun(program.string(), cell);
+    const RobotInstance& r = cell.robots.front();
+    const Path path = Path::build(r, p);
+    ++scenes;
+    for (const PathSegment& s : path.segments()) {
+      const PathSegment t = timeSegment(r.model, r.X_WT, p, static_cast<size_t>(s.from_point - 1),
+                                        static_cast<size_t>(s.to_point - 1));
+      const std::string where = fmt::format("{} segment {}", program.string(), s.index);
+      EXPECT_EQ(t.duration, s.duration) << where;
+      EXPECT_EQ(t.motion_time, s.motion_time) << where;
+      EXPECT_EQ(t.piece_time, s.piece_time) << where;
+      EXPECT_EQ(t.grip_time, s.grip_time) << where;
+      EXPECT_EQ(t.limiting_joint, s.limiting_joint) << where;
+      EXPECT_EQ(t.limited_by, s.limited_by) << where;
+      EXPECT_EQ(t.line_steps, s.line_steps) << where;
+      EXPECT_EQ(t.via_points, s.via_points) << where;
+      EXPECT_EQ(t.pieces.size(), s.pieces.size()) << where;
+      ++segments;
+    }
+  }
+  EXPECT_GE(scenes, 31);
+  EXPECT_GT(segments, 500);
+}
+
 class RoundTrip : public ::testing::TestWithParam<const char*> {};
 
 // The exported device code, read back and run, is the `.pts` path within the PD values'
@@ -251,6 +461,73 @@ TEST_P(RoundTrip, ThePickPlaceSceneReadBackIsItsPath) {
     EXPECT_EQ(a.grasps[i].ok, b.grasps[i].ok);
   }
   EXPECT_NEAR(a.cycle_time, b.cycle_time, 0.05 * a.cycle_time);
+}
+
+// Every bundled scene's `.pts`, exported as device code (via points as MC) and read back,
+// is its path within the PD values' rounding (tool frames within 0.1 mm and 0.1 deg) and holds
+// what the `.pts` holds at every point, except where the device code cannot say what the `.pts`
+// says (docs/movemaster.md, "Round trip"): those scenes and what their code does instead.
+TEST(MovemasterRoundTrip, EveryBundledSceneReadsBackAsItsPathOrAsItsDocumentedDifference) {
+  namespace fs = std::filesystem;
+  // The `.pts` claims a grasp the closing hand does not make, or has a point the controller
+  // resolves otherwise and stops at.
+  const std::map<std::string, std::string> differs = {
+      {"faults/crush", "held"},
+      {"faults/missed-grasp", "held"},
+      {"faults/pd-ambiguous", "stop"},
+      {"faults/self-collision", "stop"},
+  };
+  int scenes = 0;
+  for (const auto& e : fs::recursive_directory_iterator(std::string(OLP_SOURCE_DIR) + "/scenes")) {
+    if (e.path().extension() != ".pts") continue;
+    const std::string dir = e.path().parent_path().string();
+    const std::string name = fs::relative(e.path().parent_path(),
+                                          std::string(OLP_SOURCE_DIR) + "/scenes").generic_string();
+    fs::path olp;
+    for (const auto& f : fs::directory_iterator(dir))
+      if (f.path().extension() == ".olp") olp = f.path();
+    const Cell cell = loadCell(olp.string(), [](const std::string& m, const std::string& d) {
+      return robots::loadModel(m, {fs::path(d)});
+    });
+    const Program pts = loadProgram(e.path().string());
+    const std::string code = robots::exportProgram(cell.robots.front(), pts, "movemaster");
+    const Program back = runProgram(parseMovemaster(code, name + ".mvm"), cell);
+    ++scenes;
+    const auto it = differs.find(name);
+    const std::string kind = it == differs.end() ? "" : it->second;
+    if (kind == "stop") {
+      EXPECT_TRUE(back.stop) << name;
+      if (back.stop) std::cout << name << ": " << back.stop->line << " " << back.stop->message << "\n";
+      continue;
+    }
+    EXPECT_FALSE(back.stop) << name << ": " << (back.stop ? back.stop->message : "");
+    if (back.stop) continue;
+    ASSERT_EQ(back.points.size(), pts.points.size()) << name;
+    const RobotInstance& r = cell.robots.front();
+    double dp = 0, da = 0;
+    bool held_same = true;
+    for (size_t k = 0; k < pts.points.size(); ++k) {
+      JointVector qa(5), qb(5);
+      for (int j = 0; j < 5; ++j) {
+        qa[j] = pts.points[k].joints[static_cast<size_t>(j)];
+        qb[j] = back.points[k].joints[static_cast<size_t>(j)];
+      }
+      const Pose Xa = forwardKinematics(r.model, qa, r.X_SB, r.X_WT).X_ST;
+      const Pose Xb = forwardKinematics(r.model, qb, r.X_SB, r.X_WT).X_ST;
+      dp = std::max(dp, (Xa.translation() - Xb.translation()).norm());
+      const Eigen::AngleAxisd d(Xa.linear().transpose() * Xb.linear());
+      da = std::max(da, std::abs(d.angle()) * 180.0 / M_PI);
+      const std::vector<bool> none(cell.objects.size(), false);
+      const std::vector<bool>& ha = pts.held.empty() ? none : pts.held[k];
+      held_same = held_same && ha == back.held[k];
+      EXPECT_EQ(back.points[k].via, pts.points[k].via) << name << " point " << k + 1;
+    }
+    EXPECT_LE(dp, 0.1) << name;
+    EXPECT_LE(da, 0.1) << name;
+    EXPECT_EQ(held_same, kind != "held") << name;
+    std::cout << name << ": " << dp << " mm " << da << " deg held " << held_same << "\n";
+  }
+  EXPECT_GE(scenes, 26);
 }
 
 INSTANTIATE_TEST_SUITE_P(Dialects, RoundTrip, ::testing::Values("movemaster", "rvm1-basic"),
