@@ -65,7 +65,7 @@ Command addExport(CLI::App& parent) {
   app->add_flag("--force", o->force, "write the code even when vetting fails");
   addVetOptions(*app, o->vet);
   app->add_flag("--vias-as-stops", o->vias_as_stops,
-                "export via points as ordinary stops (the RV-M1 cannot pass through via points)");
+                "export via points as ordinary stops (instead of one MC through a segment's via points)");
   return {app, [o]() {
             const Cell cell = loadCellFile(o->cell);
             requireRobot(cell);

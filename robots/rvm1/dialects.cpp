@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <string_view>
 
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
@@ -24,18 +25,40 @@ std::vector<std::string> commands(const RobotInstance& robot, const Program& p,
     throw InputError(p.path, lineOf(kMaxPositions),
                      fmt::format("the program has {} points; the RV-M1 holds positions 1..{}",
                                  p.points.size(), kMaxPositions));
+  // The hand as the controller's O or C at point k.
+  auto hand = [&](size_t k) { return p.points[k].grip >= m.gripper.open_at ? "O" : "C"; };
+  // A segment's via points go as one `MC first_via, end` (docs/movemaster.md): the controller
+  // passes through them at the speed and acceleration of the MC, the hand as it is (MC has no
+  // O or C). mcEnd: the S/E point that ends the segment of via point `first_via`.
+  auto mcEnd = [&](size_t first_via) {
+    size_t e = first_via;
+    while (e < p.points.size() && !p.points[e].isStop()) ++e;
+    return e;
+  };
+  auto runsAsMc = [&](size_t first_via, size_t e) {
+    for (size_t k = first_via; k < e; ++k)
+      if (p.points[k].speed != p.points[e].speed ||
+          p.points[k].accel_high != p.points[e].accel_high)
+        return false;
+    return std::string_view(hand(first_via - 1)) == hand(e);
+  };
   if (!o.vias_as_stops) {
     std::string vias;
-    int first_via = 0;
-    for (size_t k = 0; k < p.points.size(); ++k)
-      if (!p.points[k].isStop()) {
-        if (vias.empty()) first_via = lineOf(k);
-        vias += (vias.empty() ? "" : ", ") + std::to_string(p.points[k].number);
-      }
+    int first_line = 0;
+    for (size_t k = 1; k < p.points.size(); ++k) {
+      if (p.points[k].isStop() || !p.points[k - 1].isStop()) continue;
+      const size_t e = mcEnd(k);
+      if (e >= p.points.size() || runsAsMc(k, e)) continue;
+      if (vias.empty()) first_line = lineOf(k);
+      for (size_t v = k; v < e; ++v)
+        vias += (vias.empty() ? "" : ", ") + std::to_string(p.points[v].number);
+    }
     if (!vias.empty())
-      throw InputError(p.path, first_via,
-                       fmt::format("via points {}: the RV-M1 controller cannot pass through via "
-                                   "points (export them as ordinary stops with --vias-as-stops)",
+      throw InputError(p.path, first_line,
+                       fmt::format("via points {}: the RV-M1 controller passes through via points "
+                                   "only as one MC, at the speed of the segment's end and with "
+                                   "the hand as it is, and their segment changes one of them "
+                                   "(export them as ordinary stops with --vias-as-stops)",
                                    vias));
   }
   std::vector<std::string> out;
@@ -54,16 +77,21 @@ std::vector<std::string> commands(const RobotInstance& robot, const Program& p,
   const Program told = lines ? withLineSteps(p, Path::build(robot, p)) : p;
   int speed = -1;
   bool high = false;
-  for (const ProgramPoint& pt : told.points) {
+  for (size_t k = 0; k < told.points.size(); ++k) {
+    const ProgramPoint& pt = told.points[k];
     if (pt.speed != speed || pt.accel_high != high) {
       speed = pt.speed, high = pt.accel_high;
       out.push_back(fmt::format("SP {}, {}", speed, high ? "H" : "L"));
     }
-    const char* hand = pt.grip >= m.gripper.open_at ? "O" : "C";
-    if (pt.isLine())
-      out.push_back(fmt::format("MS {}, {}, {}", pt.number, pt.line_steps, hand));
-    else
-      out.push_back(fmt::format("MO {}, {}", pt.number, hand));
+    if (!pt.isStop() && !o.vias_as_stops && k > 0) {
+      const size_t e = mcEnd(k);
+      out.push_back(fmt::format("MC {}, {}", pt.number, told.points[e].number));
+      k = e;
+    } else if (pt.isLine()) {
+      out.push_back(fmt::format("MS {}, {}, {}", pt.number, pt.line_steps, hand(k)));
+    } else {
+      out.push_back(fmt::format("MO {}, {}", pt.number, hand(k)));
+    }
   }
   return out;
 }

@@ -142,26 +142,34 @@ TEST(Rvm1Dialects, AProgramOf630PointsIsRefused) {
   EXPECT_NO_THROW(robots::exportProgram(robot(), p, "movemaster"));
 }
 
-TEST(Rvm1Dialects, ViaPointsAreRefusedUnlessExportedAsStops) {
+TEST(Rvm1Dialects, ViaPointsGoAsOneMcOrAsStops) {
   Program p;
   p.path = "via.pts";
   p.points = {pt(1, {0, 0, 0, 90, 0, 0}, 0, 5, true, 0, 1),
               pt(2, {10, 0, 0, 90, 0, 0}, 0, 5, true, 1, 1),
               pt(3, {20, 0, 0, 90, 0, 0}, 0, 5, true, 2, 1),
               pt(4, {30, 0, 0, 90, 0, 0}, 0, 5, true, 0, 2)};
-  p.lines = {5, 6, 7, 8};  // the error names the first via point's line
+  p.lines = {5, 6, 7, 8};
+  // Through points 2 and 3 without stopping to 4: one MC.
+  const std::string mc = robots::exportProgram(robot(), p, "movemaster");
+  EXPECT_NE(mc.find("SP 5, H\r\nMO 1, C\r\nMC 2, 4\r\n"), std::string::npos) << mc;
+  robots::ExportOptions o;
+  o.vias_as_stops = true;
+  const std::string text = robots::exportProgram(robot(), p, "movemaster", o);
+  EXPECT_NE(text.find("MO 2, C\r\nMO 3, C\r\nMO 4, C\r\n"), std::string::npos);
+  // A via point at another speed than the segment's end cannot be one MC: refused.
+  p.points[2].speed = 7;
   try {
     robots::exportProgram(robot(), p, "rvm1-basic");
     FAIL() << "expected an error";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "via.pts:6: via points 2, 3: the RV-M1 controller cannot pass through via points "
-                 "(export them as ordinary stops with --vias-as-stops)");
+                 "via.pts:6: via points 2, 3: the RV-M1 controller passes through via points "
+                 "only as one MC, at the speed of the segment's end and with the hand as it is, "
+                 "and their segment changes one of them (export them as ordinary stops with "
+                 "--vias-as-stops)");
   }
-  robots::ExportOptions o;
-  o.vias_as_stops = true;
-  const std::string text = robots::exportProgram(robot(), p, "movemaster", o);
-  EXPECT_NE(text.find("MO 3, C\r\nMO 4, C\r\n"), std::string::npos);
+  EXPECT_NO_THROW(robots::exportProgram(robot(), p, "movemaster", o));
 }
 
 TEST(Rvm1Dialects, UnknownDialectNamesTheKnownOnes) {
