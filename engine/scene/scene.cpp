@@ -103,17 +103,20 @@ json cameraJson(const Camera& c) {
 json findingJson(const Finding& f) {
   json points = json::array();
   for (const Vec3& p : f.points) points.push_back(vec(p));
-  return {{"kind", name(f.kind)},
-          {"severity", name(f.severity)},
-          {"segment", f.segment},
-          {"point", f.point},
-          {"bodies", f.bodies},
-          {"t_start", f.t_start},
-          {"t_worst", f.t_worst},
-          {"t_end", f.t_end},
-          {"distance", f.distance ? json(*f.distance) : json(nullptr)},
-          {"points", points},
-          {"message", f.message}};
+  json j = {{"kind", name(f.kind)},
+            {"severity", name(f.severity)},
+            {"segment", f.segment},
+            {"point", f.point},
+            {"bodies", f.bodies},
+            {"t_start", f.t_start},
+            {"t_worst", f.t_worst},
+            {"t_end", f.t_end},
+            {"distance", f.distance ? json(*f.distance) : json(nullptr)},
+            {"points", points},
+            {"message", f.message}};
+  // A finding of a program run from robot code: its line and command (docs/movemaster.md).
+  if (f.line) j["line"] = f.line, j["command"] = f.command;
+  return j;
 }
 
 }  // namespace
@@ -312,12 +315,19 @@ json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o
                       {"position", vec(motion.toolPose(t).translation())}});
   }
   json segments = json::array();
-  for (const PathSegment& s : path.segments())
-    segments.push_back({{"index", s.index},
-                        {"from_point", s.from_point},
-                        {"to_point", s.to_point},
-                        {"t_start", s.t_start},
-                        {"t_end", s.t_end()}});
+  for (const PathSegment& s : path.segments()) {
+    json seg = {{"index", s.index},
+                {"from_point", s.from_point},
+                {"to_point", s.to_point},
+                {"t_start", s.t_start},
+                {"t_end", s.t_end()}};
+    // A program run from robot code: the line and command of the move that ends the segment.
+    if (const auto k = static_cast<size_t>(s.to_point - 1); k < prog.commands.size()) {
+      seg["line"] = prog.lines[k];
+      seg["command"] = prog.commands[k];
+    }
+    segments.push_back(std::move(seg));
+  }
   json holds = json::array();
   for (const Hold& h : motion.holds())
     holds.push_back({{"object", cell.objects[static_cast<size_t>(h.object)].name},

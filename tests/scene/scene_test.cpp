@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cstring>
 
 #include "engine/geometry/mesh.hpp"
@@ -282,6 +284,38 @@ TEST(SceneDocument, FindingsWorstMomentsAreFramesAndTheCurveIsKept) {
   EXPECT_TRUE(doc["curve"]["distance"][1].is_null());
   EXPECT_EQ(doc["curve"]["pair"], json({0, -1, 0, 1}));
   EXPECT_EQ(doc["curve"]["pairs"][1], json({"block", "wedge"}));
+}
+
+// A program run from robot code (docs/movemaster.md): each segment names the line and command
+// of the move that ends it, each finding its own, for the line under the timeline; a `.pts`
+// names none.
+TEST(SceneDocument, ARunOfRobotCodeNamesTheLineOfEachSegmentAndFinding) {
+  Fixture fx;
+  const json pts = scene::sceneDocument(fx.cell, fx.motion(), {});
+  for (const json& g : pts["program"]["segments"]) EXPECT_FALSE(g.contains("line"));
+  Program p = fx.program;
+  for (int k = 1; k <= 9; ++k) {
+    p.lines[static_cast<size_t>(k - 1)] = 10 + k;
+    p.commands.push_back(fmt::format("MO {}", k));
+  }
+  const Motion m(fx.cell, p, Path::build(fx.cell.robots[0].model, p));
+  Report r;
+  Finding f;
+  f.kind = FindingKind::NearMiss;
+  f.segment = 2, f.point = 3, f.line = 13, f.command = "MO 3";
+  r.findings.push_back(f);
+  scene::SceneOptions o;
+  o.report = &r;
+  const json doc = scene::sceneDocument(fx.cell, m, o);
+  const json& segs = doc["program"]["segments"];
+  ASSERT_EQ(segs.size(), 8u);
+  for (size_t k = 0; k < 8; ++k) {
+    EXPECT_EQ(segs[k]["line"], 12 + static_cast<int>(k));  // the move to point k + 2
+    EXPECT_EQ(segs[k]["command"], fmt::format("MO {}", k + 2));
+  }
+  EXPECT_EQ(doc["report"]["findings"][0]["line"], 13);
+  EXPECT_EQ(doc["report"]["findings"][0]["command"], "MO 3");
+  EXPECT_FALSE(pts["report"].is_object());
 }
 
 TEST(SceneDocument, TheCurveIsThinnedKeepingEachStretchsMinimum) {

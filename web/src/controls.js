@@ -41,8 +41,9 @@ export class Controls {
       el('span', { class: 'olp-sep' }, 'camera'), this.cameraGroup,
       el('span', { class: 'olp-sep' }, 'draw'), this.modeGroup);
     this.scrubber = el('canvas', { class: 'olp-scrubber', height: '84' });
+    this.programLine = el('div', { class: 'olp-program-line', title: 'the program line the robot runs now' });
     this.panel = el('div', { class: 'olp-findings' });
-    container.append(this.bar, this.scrubber, this.panel);
+    container.append(this.bar, this.scrubber, this.programLine, this.panel);
 
     let dragging = false;
     const seekAt = (e) => {
@@ -214,6 +215,12 @@ export class Controls {
     this.playButton.textContent = v.playing ? 'pause' : 'play';
     this.speedSelect.value = String(v.speed);
     this.clock.textContent = `${v.time().toFixed(3)} / ${v.duration().toFixed(3)} s`;
+    // The program line under the timeline: a selected finding's own at its worst moment, else
+    // the line of the move running now.
+    const f = v.findings && v.findings[v.selected];
+    this.programLine.textContent = f && f.line && v.time() === f.t_worst
+      ? `${v.timeline.file}:${f.line}: ${f.command}`
+      : (v.timeline ? v.timeline.lineAt(v.time()) : '');
     for (const [m, b] of this.modeButtons) b.classList.toggle('on', m === v.mode);
     for (const [i, b] of this.cameraButtons || []) b.classList.toggle('on', i === v.cameraIndex);
     (this.findingItems || []).forEach((it, i) => it.classList.toggle('on', i === v.selected));

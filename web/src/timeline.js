@@ -28,6 +28,20 @@ export class Timeline {
       this.tracks.set(tr.body, { first: tr.first || 0, count: poses.length / 7, poses });
     }
     this.tool = tl.tool ? decodeFloat32(tl.tool) : new Float32Array(0);
+    // A program run from robot code names each segment's line and command (a .pts: none).
+    this.segments = (doc.program && doc.program.segments) || [];
+    this.file = doc.program_file || '';
+  }
+
+  // "FILE:LINE: COMMAND" of the move running at time t (the segment that has not ended by t,
+  // else the last), or '' for a program without lines.
+  lineAt(t) {
+    let s = null;
+    for (const g of this.segments) {
+      s = g;
+      if (t < g.t_end) break;
+    }
+    return s && s.line ? `${this.file}:${s.line}: ${s.command}` : '';
   }
 
   // The index i of the last frame at or before t, and how far t is toward frame i + 1.

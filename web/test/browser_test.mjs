@@ -8,7 +8,8 @@
 // the cell, every body of the cell is drawn, the drawn poses at seeked times are the engine's
 // (olp_engine_poses: forward kinematics of the timed path), a finding's click seeks its worst
 // moment and highlights its bodies (from the panel and from the findings table), hovering
-// names a body, a failing verdict is readable (contrast >= 4.5). Saves screenshots in DIR.
+// names a body, a failing verdict is readable (contrast >= 4.5), the program line under the
+// timeline is the move's while it plays and a selected finding's own. Saves screenshots in DIR.
 import { execFileSync, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -135,6 +136,13 @@ try {
   const top = await page.evaluate(() => document.getElementById('olp-view').getBoundingClientRect().bottom + 90);
   await page.screenshot({ path: path.join(args.out, `${args.name}-view.png`), clip: { x: 16, y: 96, width: 1120, height: Math.min(top, 990) - 96 } });
 
+  // Played to the middle of each segment, the line under the timeline is the move's that ends it.
+  for (const g of (doc.program && doc.program.segments) || []) {
+    const shown = await page.evaluate((t) => { window.olpView.seek(t); return document.querySelector('.olp-program-line').textContent; }, (g.t_start + g.t_end) / 2);
+    const want = g.line ? `${doc.program_file}:${g.line}: ${g.command}` : '';
+    if (shown !== want) { check(false, `segment ${g.index}: the line under the timeline is '${shown}', expected '${want}'`); break; }
+  }
+
   const findings = (doc.report && doc.report.findings) || [];
   for (let i = 0; i < findings.length; ++i) {
     const f = findings[i];
@@ -145,6 +153,10 @@ try {
       check(Math.abs(s.t - f.t_worst) < 1e-9 && JSON.stringify([...s.h].sort()) === JSON.stringify([...f.bodies].sort()),
         `finding ${i + 1} (${f.kind}) clicked in the ${how}: t = ${s.t} (worst ${f.t_worst}), highlighted ${s.h.join(', ')}`);
     }
+    // The program line under the timeline: the finding's own (none for a .pts).
+    const shown = await page.evaluate(() => document.querySelector('.olp-program-line').textContent);
+    const want = f.line ? `${doc.program_file}:${f.line}: ${f.command}` : '';
+    check(shown === want, `finding ${i + 1}: the program line under the timeline is '${shown}', expected '${want}'`);
     if (i === 0) {
       await page.click(`.olp-finding[data-finding="0"] button`);
       await page.evaluate(() => window.scrollTo(0, 0));
