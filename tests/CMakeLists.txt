@@ -103,7 +103,7 @@ endforeach()
 
 # `olp send` against `olp controller` over pseudo-terminals (cli/send_test.sh), one a case.
 set(OLP_SEND_CASES pick_place stored_programs refuses_failing error_at_command dropped_answer
-    late_answer garbage_answer twin_killed robot_elsewhere interrupted)
+    late_answer garbage_answer twin_killed robot_elsewhere interrupted basic_open_line)
 foreach(case ${OLP_SEND_CASES})
   add_test(NAME cli.send.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/send_test.sh $<TARGET_FILE:olp> ${case})
@@ -219,7 +219,8 @@ else()
     "pallet|pallet/pallet.olp|pallet/pallet.pts|--max-bytes,2000000"
     "fixture_collision|faults/fixture-collision/fixture-collision.olp|faults/fixture-collision/fixture-collision.pts|"
     "crush|faults/crush/crush.olp|faults/crush/crush.pts|"
-    "pick_place_path|pick-place/pick-place.olp|pick-place/pick-place.pts|--path")
+    "pick_place_path|pick-place/pick-place.olp|pick-place/pick-place.pts|--path"
+    "movemaster_stop|movemaster/undefined-position/undefined-position.olp|movemaster/undefined-position/undefined-position.mvm|")
   foreach(c ${OLP_BROWSER_CASES})
     string(REPLACE "|" ";" parts "${c}")
     list(GET parts 0 name)

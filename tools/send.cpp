@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cctype>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -82,6 +83,64 @@ void parseFrame(const std::string& s, serial::PortSettings& ps) {
   const char p = static_cast<char>(std::toupper(static_cast<unsigned char>(s[1])));
   ps.parity = p == 'N' ? serial::Parity::None : p == 'E' ? serial::Parity::Even : serial::Parity::Odd;
   ps.stop_bits = s[2] - '0';
+}
+
+std::string_view trim(std::string_view s) {
+  const size_t a = s.find_first_not_of(" \t\r");
+  if (a == std::string_view::npos) return {};
+  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+
+std::string upper(std::string_view s) {
+  std::string u(s);
+  for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return u;
+}
+
+// The baud rate and frame ("7E2") of a GW-BASIC sender's `OPEN "COM1:9600,E,7,2,..."` line
+// (docs/send.md, "The line"), GW-BASIC's default for a field left empty or out (300 baud, E,
+// 7, 1); nullopt for a program without an OPEN line.
+std::optional<std::pair<int, std::string>> basicOpenSettings(std::string_view text,
+                                                             const std::string& file) {
+  int line = 0;
+  for (size_t start = 0; start < text.size();) {
+    size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view l = trim(text.substr(start, end - start));
+    start = end + 1;
+    ++line;
+    while (!l.empty() && std::isdigit(static_cast<unsigned char>(l.front()))) l.remove_prefix(1);
+    l = trim(l);
+    if (upper(l.substr(0, std::min<size_t>(l.size(), 4))) != "OPEN") continue;
+    const size_t q0 = l.find('"'), q1 = q0 == std::string_view::npos ? q0 : l.find('"', q0 + 1);
+    const std::string spec =
+        q1 == std::string_view::npos ? std::string() : upper(l.substr(q0 + 1, q1 - q0 - 1));
+    auto fail = [&](std::string_view what) {
+      throw InputError(file, line,
+                       fmt::format("OPEN: expected \"COMn:speed,parity,data,stop\" ({}), got {}",
+                                   what, l.substr(0, std::min<size_t>(l.size(), 60))));
+    };
+    const size_t colon = spec.find(':');
+    if (!spec.starts_with("COM") || colon == std::string::npos) fail("a COM port");
+    std::vector<std::string> f;
+    for (size_t a = colon + 1;;) {
+      const size_t comma = spec.find(',', a);
+      f.push_back(std::string(trim(std::string_view(spec).substr(a, comma - a))));
+      if (comma == std::string::npos) break;
+      a = comma + 1;
+    }
+    f.resize(std::max<size_t>(f.size(), 4));
+    const auto baud = f[0].empty() ? std::optional<long>(300) : parseInt(f[0]);
+    if (!baud || *baud < 1 || *baud > 115200) fail("the speed, a baud rate");
+    const std::string parity = f[1].empty() ? "E" : f[1];
+    if (parity != "N" && parity != "E" && parity != "O") fail("the parity, N, E or O");
+    const std::string data = f[2].empty() ? "7" : f[2];
+    if (data.size() != 1 || data[0] < '5' || data[0] > '8') fail("the data bits, 5..8");
+    const std::string stop = f[3].empty() ? "1" : f[3];
+    if (stop != "1" && stop != "2") fail("the stop bits, 1 or 2");
+    return std::pair{static_cast<int>(*baud), data + parity + stop};
+  }
+  return std::nullopt;
 }
 
 // What goes down the line, in order (docs/send.md, "What is sent").
@@ -174,11 +233,21 @@ Command addSend(CLI::App& parent) {
       ->check(CLI::Range(0.01, 3600.0));
   app->add_option("--log", o->log, "write every byte sent and received to FILE as it goes");
   app->add_flag("--vias-as-stops", o->vias_as_stops,
-                "a .pts: send via points as ordinary stops (the RV-M1 cannot pass through them)");
+                "a .pts: send via points as ordinary stops (instead of one MC through a "
+                "segment's via points)");
   addVetOptions(*app, o->vet);
-  return {app, [o]() {
+  return {app, [o, app]() {
             if (o->port.empty() && !o->dry_run)
               throw InputError("--port DEVICE: expected the serial port to send to (or --dry-run)");
+            // What is sent is a Movemaster program: the file itself, or a .pts's device code.
+            const std::string text = readTextFile(o->program);
+            const bool is_mm = movemaster::isMovemasterFile(o->program, text);
+            // A GW-BASIC sender's OPEN line gives the line's settings; the flags win.
+            if (is_mm && movemaster::detectForm(text) == movemaster::Form::Basic)
+              if (const auto open = basicOpenSettings(text, o->program)) {
+                if (app->count("--baud") == 0) o->baud = open->first;
+                if (app->count("--frame") == 0) o->frame = open->second;
+              }
             serial::PortSettings ps;
             ps.baud = o->baud;
             parseFrame(o->frame, ps);
@@ -200,9 +269,6 @@ Command addSend(CLI::App& parent) {
                 return kNegative;
               }
             }
-            // What is sent is a Movemaster program: the file itself, or a .pts's device code.
-            const std::string text = readTextFile(o->program);
-            const bool is_mm = movemaster::isMovemasterFile(o->program, text);
             std::string code_name = o->program;
             movemaster::MovemasterProgram mm;
             if (is_mm) {

@@ -7,16 +7,25 @@ set -u
 case_name=$2
 source "$(dirname "$0")/common.sh"
 
+# Runs the command after N and S until it succeeds, at most N times S seconds apart:
+# wait_for 100 0.05 test -L "$tmp/rvm1.tty". Fails where it never does.
+wait_for() {
+  local n=$1 s=$2
+  shift 2
+  for _ in $(seq "$n"); do
+    "$@" 2>/dev/null && return 0
+    sleep "$s"
+  done
+  return 1
+}
+
 twin_pid=
 # Starts `olp controller ARGS... --pty --link $tmp/rvm1.tty`, its output in $tmp/twin.out, and
 # waits for its first line (the pseudo-terminal's path).
 start_twin() {
   "$olp" controller "$@" --pty --link "$tmp/rvm1.tty" >"$tmp/twin.out" 2>"$tmp/twin.err" &
   twin_pid=$!
-  for _ in $(seq 100); do
-    [ -s "$tmp/twin.out" ] && [ -L "$tmp/rvm1.tty" ] && break
-    sleep 0.05
-  done
+  wait_for 100 0.05 test -s "$tmp/twin.out" -a -L "$tmp/rvm1.tty"
   head -n 1 "$tmp/twin.out" | grep -qE '^/dev/pts/[0-9]+$' || fail "no pty path: $(cat "$tmp/twin.out" "$tmp/twin.err")"
   local mode
   mode=$(stat -L -c %a "$tmp/rvm1.tty")
@@ -187,7 +196,7 @@ PY
     "$olp" send "$cell" "$prog" --port "$tmp/rvm1.tty" --log "$tmp/send.log" >"$tmp/out" 2>"$tmp/err" &
     send_pid=$!
     # Killed once the download is under way (the second move takes robot time).
-    for _ in $(seq 200); do grep -q '> MO 2, O' "$tmp/send.log" 2>/dev/null && break; sleep 0.05; done
+    wait_for 200 0.05 grep -q '> MO 2, O' "$tmp/send.log"
     sleep 0.2
     kill -KILL "$twin_pid"
     wait "$twin_pid" 2>/dev/null
@@ -222,7 +231,7 @@ while time.time() < end:
             os.write(m, b"0\r\n")
 PY
     fake=$!
-    for _ in $(seq 100); do [ -L "$tmp/fake.tty" ] && break; sleep 0.05; done
+    wait_for 100 0.05 test -L "$tmp/fake.tty"
     run send "$cell" "$short" --port "$tmp/fake.tty"
     kill "$fake" 2>/dev/null
     [ "$rc" -eq 1 ] || fail "elsewhere: exit $rc, expected 1: $err"
@@ -234,7 +243,7 @@ PY
     start_twin "$cell" --realtime
     "$olp" send "$cell" "$short" --port "$tmp/rvm1.tty" --log "$tmp/send.log" >"$tmp/out" 2>"$tmp/err" &
     send_pid=$!
-    for _ in $(seq 100); do grep -q '> MO 2, O' "$tmp/send.log" 2>/dev/null && break; sleep 0.02; done
+    wait_for 100 0.02 grep -q '> MO 2, O' "$tmp/send.log"
     kill -INT "$send_pid"
     wait "$send_pid"
     rc=$?
@@ -244,6 +253,32 @@ PY
     [ "$(sent | tail -n 4 | tr '\n' '|')" = '> ER\r|< 0\r\n|> WH\r|< +100.0,+300.0,+150.0,-90.0,+0.0\r\n|' ] \
       || fail "interrupted mid-command: $(sent | tail -n 4)"
     stop_twin
+    ;;
+  basic_open_line)
+    # A GW-BASIC sender's OPEN line sets the line; --baud and --frame win over it.
+    basic=$tmp/short.bas
+    {
+      echo '10 OPEN "COM1:4800,O,8,1,CS5000" FOR RANDOM AS #1'
+      sed -E 's/^(.*)$/20 PRINT #1, "\1"/' "$short"
+      echo '30 CLOSE #1'
+    } >"$basic"
+    start_twin "$cell"
+    run send "$cell" "$basic" --port "$tmp/rvm1.tty"
+    [ "$rc" -eq 0 ] || fail "OPEN line: exit $rc: $err"
+    [ "${out%%:*}" = "sent 6 commands to $tmp/rvm1.tty (4800 baud, 8O1, RTS/CTS)" ] \
+      || fail "OPEN line: $out"
+    run send "$cell" "$basic" --port "$tmp/rvm1.tty" --baud 9600
+    [ "${out%%:*}" = "sent 6 commands to $tmp/rvm1.tty (9600 baud, 8O1, RTS/CTS)" ] \
+      || fail "OPEN line and --baud: $out"
+    run send "$cell" "$basic" --port "$tmp/rvm1.tty" --frame 7E2
+    [ "${out%%:*}" = "sent 6 commands to $tmp/rvm1.tty (4800 baud, 7E2, RTS/CTS)" ] \
+      || fail "OPEN line and --frame: $out"
+    stop_twin
+    sed -i 's/4800,O,8,1/4800,S,8,1/' "$basic"
+    run send "$cell" "$basic" --dry-run
+    [ "$rc" -eq 2 ] || fail "bad OPEN line: exit $rc"
+    [ "$err" = "olp: $basic:1: OPEN: expected \"COMn:speed,parity,data,stop\" (the parity, N, E or O), got OPEN \"COM1:4800,S,8,1,CS5000\" FOR RANDOM AS #1" ] \
+      || fail "bad OPEN line: $err"
     ;;
   *)
     fail "unknown case $case_name"

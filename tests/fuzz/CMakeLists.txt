@@ -6,14 +6,13 @@ foreach(kind olp pts robot byu)
   target_link_options(olp_fuzz_${kind} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# The Movemaster reader and the controller's run, in the bundled pick-and-place cell.
-add_executable(olp_fuzz_movemaster fuzz_movemaster.cpp)
-target_link_libraries(olp_fuzz_movemaster PRIVATE olp::io olp::robots olp::movemaster olp_warnings)
-target_compile_definitions(olp_fuzz_movemaster PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_options(olp_fuzz_movemaster PRIVATE -fsanitize=fuzzer)
-
-# The controller twin's line parser and its run, line by line (engine/controller).
-add_executable(olp_fuzz_twin fuzz_twin.cpp)
-target_link_libraries(olp_fuzz_twin PRIVATE olp::io olp::robots olp::controller olp_warnings)
-target_compile_definitions(olp_fuzz_twin PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_options(olp_fuzz_twin PRIVATE -fsanitize=fuzzer)
+# The Movemaster reader and the controller's run (movemaster), and the controller twin's line
+# parser and its run, line by line (twin, engine/controller), both in the bundled pick-and-place
+# cell (fuzz_cell.hpp).
+foreach(kind movemaster twin)
+  add_executable(olp_fuzz_${kind} fuzz_${kind}.cpp)
+  target_link_libraries(olp_fuzz_${kind} PRIVATE olp::io olp::robots olp::movemaster
+                        olp::controller olp_warnings)
+  target_compile_definitions(olp_fuzz_${kind} PRIVATE OLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_options(olp_fuzz_${kind} PRIVATE -fsanitize=fuzzer)
+endforeach()

@@ -7,25 +7,12 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <string>
 #include <string_view>
 
 #include "engine/core/error.hpp"
-#include "engine/io/olp_file.hpp"
 #include "engine/movemaster/reader.hpp"
 #include "engine/movemaster/run.hpp"
-#include "robots/robots.hpp"
-
-namespace {
-
-const olp::Cell& pickPlaceCell() {
-  static const olp::Cell cell = olp::loadCell(
-      OLP_SOURCE_DIR "/scenes/pick-place/pick-place.olp",
-      [](const std::string& name, const std::string&) { return olp::robots::loadModel(name, {}); });
-  return cell;
-}
-
-}  // namespace
+#include "fuzz_cell.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -36,10 +23,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   olp::movemaster::RunSettings bounds;
-  bounds.max_steps = 2000;
+  bounds.max_steps = olp::fuzz::kMaxSteps;
   bounds.max_time = 600;
   try {
-    (void)olp::movemaster::runProgram(prog, pickPlaceCell(), bounds);
+    (void)olp::movemaster::runProgram(prog, olp::fuzz::pickPlaceCell(), bounds);
   } catch (const olp::InputError&) {  // a program that makes no move, as `olp vet` says
   }
   return 0;

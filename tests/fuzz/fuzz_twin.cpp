@@ -12,23 +12,11 @@
 #include <string_view>
 
 #include "engine/controller/twin.hpp"
-#include "engine/io/olp_file.hpp"
-#include "robots/robots.hpp"
-
-namespace {
-
-const olp::Cell& pickPlaceCell() {
-  static const olp::Cell cell = olp::loadCell(
-      OLP_SOURCE_DIR "/scenes/pick-place/pick-place.olp",
-      [](const std::string& name, const std::string&) { return olp::robots::loadModel(name, {}); });
-  return cell;
-}
-
-}  // namespace
+#include "fuzz_cell.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  olp::controller::Twin twin(pickPlaceCell(), {}, 2000);
+  olp::controller::Twin twin(olp::fuzz::pickPlaceCell(), {}, olp::fuzz::kMaxSteps);
   size_t start = 0;
   while (start <= text.size()) {
     size_t end = text.find_first_of("\r\n", start);
