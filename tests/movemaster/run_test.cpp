@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 #include <map>
 #include <string>
 
@@ -298,23 +297,23 @@ TEST(MovemasterRun, DaDisarmsTheInterrupt) {
 }
 
 TEST(MovemasterRun, EaDuringAMoveStopsTheArmWhereThePathIsWhenTheBitComesOn) {
-  // Bit 0 comes on 0.3 s into the move from position 1 to 2: the arm stops where the move's
+  // Bit 0 comes on 0.2 s into the move from position 1 to 2: the arm stops where the move's
   // path is then, and the run goes on at line 60.
-  InputSchedule io = parseInputs("0 0=0\n0.3 0=1\n", "in.txt");
+  InputSchedule io = parseInputs("0 0=0\n0.2 0=1\n", "in.txt");
   RunSettings s;
   s.io = &io;
   const Program p = runText(
       kPositions + "10 MO 1\n20 EA +0, 60\n30 MO 2\n40 ED\n60 DW 0, 0, 20\n70 ED\n", s);
   ASSERT_FALSE(p.stop);
   EXPECT_EQ(p.lines, (std::vector<int>{4, 6, 8}));
-  // The reference: the uncut move's path at 0.3 s, within one look at the bit (10 ms).
+  // The reference: the uncut move's path at 0.2 s, within one look at the bit (10 ms).
   const Program whole = runText(kPositions + "MO 1\nMO 2\n");
   const Path path = Path::build(pickPlaceCell().robots.front(), whole);
-  ASSERT_GT(path.cycleTime(), 0.5);
+  ASSERT_GT(path.cycleTime(), 0.3);
   const JointVector cut = jointsOf(p, 1);
   double speed = 0;
-  for (int j = 0; j < 5; ++j) speed = std::max(speed, std::abs(path.qd(0.3)[j]));
-  EXPECT_LE((cut - path.q(0.3)).cwiseAbs().maxCoeff(), speed * 0.0101);
+  for (int j = 0; j < 5; ++j) speed = std::max(speed, std::abs(path.qd(0.2)[j]));
+  EXPECT_LE((cut - path.q(0.2)).cwiseAbs().maxCoeff(), speed * 0.0101);
   EXPECT_GT((cut - jointsOf(whole, 1)).cwiseAbs().maxCoeff(), 1.0);  // short of position 2
   // DW moves 20 mm up from where the arm stopped.
   EXPECT_NEAR(toolPoint(p, 2).z() - toolPoint(p, 1).z(), 20.0, 1e-6);
@@ -469,13 +468,16 @@ TEST_P(RoundTrip, ThePickPlaceSceneReadBackIsItsPath) {
 // says (docs/movemaster.md, "Round trip"): those scenes and what their code does instead.
 TEST(MovemasterRoundTrip, EveryBundledSceneReadsBackAsItsPathOrAsItsDocumentedDifference) {
   namespace fs = std::filesystem;
-  // The `.pts` claims a grasp the closing hand does not make, or has a point the controller
-  // resolves otherwise and stops at.
+  // The `.pts` closes the hand narrower than the part (grip), claims a part the closing hand
+  // does not reach (held), or has a point the controller resolves otherwise and stops at.
   const std::map<std::string, std::string> differs = {
-      {"faults/crush", "held"},
+      {"faults/crush", "grip"},
       {"faults/missed-grasp", "held"},
-      {"faults/pd-ambiguous", "stop"},
-      {"faults/self-collision", "stop"},
+      {"faults/pd-ambiguous",
+       "position 2 (77.5, -134.3, 799.5, 150.0, 0.0) cannot be reached: the wrist is out of reach "
+       "of the arm"},
+      {"faults/self-collision",
+       "position 2 (0.0, 78.0, 249.1, -160.0, 0.0) cannot be reached within the joint ranges"},
   };
   int scenes = 0;
   for (const auto& e : fs::recursive_directory_iterator(std::string(OLP_SOURCE_DIR) + "/scenes")) {
@@ -495,9 +497,11 @@ TEST(MovemasterRoundTrip, EveryBundledSceneReadsBackAsItsPathOrAsItsDocumentedDi
     ++scenes;
     const auto it = differs.find(name);
     const std::string kind = it == differs.end() ? "" : it->second;
-    if (kind == "stop") {
+    if (kind.starts_with("position")) {
       EXPECT_TRUE(back.stop) << name;
-      if (back.stop) std::cout << name << ": " << back.stop->line << " " << back.stop->message << "\n";
+      if (back.stop) {
+        EXPECT_EQ(back.stop->message, it->second) << name;
+      }
       continue;
     }
     EXPECT_FALSE(back.stop) << name << ": " << (back.stop ? back.stop->message : "");
@@ -506,6 +510,7 @@ TEST(MovemasterRoundTrip, EveryBundledSceneReadsBackAsItsPathOrAsItsDocumentedDi
     const RobotInstance& r = cell.robots.front();
     double dp = 0, da = 0;
     bool held_same = true;
+    double grip = 0;
     for (size_t k = 0; k < pts.points.size(); ++k) {
       JointVector qa(5), qb(5);
       for (int j = 0; j < 5; ++j) {
@@ -520,12 +525,16 @@ TEST(MovemasterRoundTrip, EveryBundledSceneReadsBackAsItsPathOrAsItsDocumentedDi
       const std::vector<bool> none(cell.objects.size(), false);
       const std::vector<bool>& ha = pts.held.empty() ? none : pts.held[k];
       held_same = held_same && ha == back.held[k];
+      grip = std::max(grip, std::abs(back.points[k].grip - pts.points[k].grip));
       EXPECT_EQ(back.points[k].via, pts.points[k].via) << name << " point " << k + 1;
     }
     EXPECT_LE(dp, 0.1) << name;
     EXPECT_LE(da, 0.1) << name;
     EXPECT_EQ(held_same, kind != "held") << name;
-    std::cout << name << ": " << dp << " mm " << da << " deg held " << held_same << "\n";
+    // The hand closes on the part's own width, not on a crush's narrower opening.
+    if (kind == "grip") {
+      EXPECT_GT(grip, 1.0) << name;
+    }
   }
   EXPECT_GE(scenes, 26);
 }

@@ -177,7 +177,7 @@ TEST(Rvm1Dialects, UnknownDialectNamesTheKnownOnes) {
     robots::exportProgram(robot(), handWorked(), "val2");
     FAIL() << "expected an error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "robots/rvm1/rvm1.robot:35: model RVM1 has no dialect 'val2' (it has: rvm1-basic, movemaster)");
+    EXPECT_STREQ(e.what(), "robots/rvm1/rvm1.robot:40: model RVM1 has no dialect 'val2' (it has: rvm1-basic, movemaster)");
   }
 }
 
