@@ -313,10 +313,12 @@ PY
     run studio "$cell" "$tmp/p.mvm" --no-open
     [ "$rc" -eq 2 ] || fail "studio on a program: exit $rc, expected 2"
     [ "$err" = "olp: $tmp/p.mvm: the studio does not open Movemaster programs yet (olp path, vet and export do)" ] || fail "studio: $err"
-    printf "MC 1, 2\n" > "$tmp/mc.mvm"
-    run export "$cell" "$tmp/mc.mvm" --dialect movemaster
-    [ "$rc" -eq 2 ] || fail "unsupported command: exit $rc, expected 2"
-    [ "$err" = "olp: $tmp/mc.mvm:1: MC (continuous move through positions a..b) is not supported yet" ] || fail "message: $err"
+    # MC runs: through an undefined position the controller stops at the MC.
+    printf "PD 1, 0.0, 300.0, 150.0, -90.0, 0.0\nMC 1, 2\n" > "$tmp/mc.mvm"
+    run vet "$cell" "$tmp/mc.mvm"
+    [ "$rc" -eq 1 ] || fail "MC through an undefined position: exit $rc, expected 1: $err"
+    grep -qF "FAIL controller_error: $tmp/mc.mvm:2: MC 1, 2: the controller stops: position 2 is not defined" <<<"$out" \
+      || fail "MC: $out"
     ;;
   movemaster_io)
     # Input bits from --inputs, each outcome of an open test with --branches all, and a path
