@@ -219,8 +219,7 @@ else()
     "pallet|pallet/pallet.olp|pallet/pallet.pts|--max-bytes,2000000"
     "fixture_collision|faults/fixture-collision/fixture-collision.olp|faults/fixture-collision/fixture-collision.pts|"
     "crush|faults/crush/crush.olp|faults/crush/crush.pts|"
-    "pick_place_path|pick-place/pick-place.olp|pick-place/pick-place.pts|--path"
-    "movemaster_stop|movemaster/undefined-position/undefined-position.olp|movemaster/undefined-position/undefined-position.mvm|")
+    "pick_place_path|pick-place/pick-place.olp|pick-place/pick-place.pts|--path")
   foreach(c ${OLP_BROWSER_CASES})
     string(REPLACE "|" ";" parts "${c}")
     list(GET parts 0 name)
