@@ -107,7 +107,7 @@ endforeach()
 
 # `olp send` against `olp controller` over pseudo-terminals (cli/send_test.sh), one a case.
 set(OLP_SEND_CASES pick_place stored_programs refuses_failing error_at_command dropped_answer
-    late_answer garbage_answer twin_killed robot_elsewhere interrupted)
+    late_answer garbage_answer twin_killed robot_elsewhere interrupted basic_open_line)
 foreach(case ${OLP_SEND_CASES})
   add_test(NAME cli.send.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/send_test.sh $<TARGET_FILE:olp> ${case})
