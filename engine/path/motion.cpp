@@ -1,6 +1,8 @@
 #include "engine/path/motion.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace olp {
 
@@ -32,7 +34,7 @@ Motion::Motion(const Cell& cell, const Program& program, Path path)
   }
   rest_.assign(holds_.size(), std::nullopt);
   after_.assign(holds_.size(), Pose::Identity());
-  moved_.assign(cell.objects.size(), {});
+  tracks_.assign(cell.objects.size(), {});
   rebuild();
 }
 
@@ -42,20 +44,50 @@ void Motion::setRestPose(int hold, const Pose& X_SO) {
 }
 
 void Motion::setMovedPose(int object, double t, const Pose& X_SO) {
-  auto& list = moved_[static_cast<size_t>(object)];
-  list.emplace_back(t, X_SO);
+  addTrack(object, {{t, X_SO}, {t, X_SO}});
+}
+
+void Motion::addTrack(int object, std::vector<TrackSample> samples) {
+  if (object < 0 || static_cast<size_t>(object) >= tracks_.size())
+    throw std::invalid_argument("Motion::addTrack: no object " + std::to_string(object));
+  if (samples.size() < 2)
+    throw std::invalid_argument("Motion::addTrack: a track needs at least two samples, got " +
+                                std::to_string(samples.size()));
+  for (size_t k = 1; k < samples.size(); ++k)
+    if (!(samples[k].t >= samples[k - 1].t))
+      throw std::invalid_argument("Motion::addTrack: sample " + std::to_string(k) +
+                                  " is earlier than the one before");
+  auto& list = tracks_[static_cast<size_t>(object)];
+  list.push_back(std::move(samples));
   std::stable_sort(list.begin(), list.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+                   [](const auto& a, const auto& b) { return a.front().t < b.front().t; });
   rebuild();
 }
 
+Pose Motion::trackPose(const std::vector<TrackSample>& track, double t) {
+  if (t >= track.back().t) return track.back().X_SO;
+  // The last sample at or before t, and the one after it.
+  const auto next = std::upper_bound(track.begin(), track.end(), t,
+                                     [](double x, const TrackSample& s) { return x < s.t; });
+  const TrackSample& a = *(next - 1);
+  const TrackSample& b = *next;
+  if (t == a.t) return a.X_SO;
+  const double u = (t - a.t) / (b.t - a.t);
+  Pose X = Pose::Identity();
+  X.translation() = (1 - u) * a.X_SO.translation() + u * b.X_SO.translation();
+  X.linear() = Eigen::Quaterniond(a.X_SO.linear())
+                   .slerp(u, Eigen::Quaterniond(b.X_SO.linear()))
+                   .toRotationMatrix();
+  return X;
+}
+
 // Where object i lies at t having lain at X since `since` (its start, or its last release):
-// the latest move within (since, t], or X.
+// on the latest track that starts within [since, t], or at X.
 Pose Motion::movedSince(int object, double since, double t, const Pose& X) const {
-  const Pose* out = &X;
-  for (const auto& [tm, Xm] : moved_[static_cast<size_t>(object)])
-    if (tm >= since && tm <= t) out = &Xm;
-  return *out;
+  const std::vector<TrackSample>* on = nullptr;
+  for (const auto& track : tracks_[static_cast<size_t>(object)])
+    if (track.front().t >= since && track.front().t <= t) on = &track;
+  return on ? trackPose(*on, t) : X;
 }
 
 void Motion::rebuild() {
@@ -96,7 +128,7 @@ Pose Motion::objectPose(int object, double t, const Pose* X_ST) const {
     X = after_[static_cast<size_t>(hi)];
     since = h.t_release;
   }
-  return moved_[static_cast<size_t>(object)].empty() ? X : movedSince(object, since, t, X);
+  return tracks_[static_cast<size_t>(object)].empty() ? X : movedSince(object, since, t, X);
 }
 
 State Motion::stateAt(double t) const {

@@ -22,6 +22,12 @@ struct Hold {
   Pose X_TO = Pose::Identity();  ///< the object in the tool frame, fixed at the grasp (Eq. 4.1)
 };
 
+/// One pose of an object that moves on its own (Motion::addTrack).
+struct TrackSample {
+  double t = 0;
+  Pose X_SO = Pose::Identity();
+};
+
 class Motion {
  public:
   /// The program runs on robot 0 of the cell; other robots stand at their zero configuration
@@ -44,14 +50,23 @@ class Motion {
   /// rest); later grasps of that object are taken again from there.
   void setRestPose(int hold, const Pose& X_SO);
   /// Object i lies at X_SO from time t on (physics: where a part that something pushed or
-  /// pulled from under it came to rest), until its next grasp, which takes it from there.
+  /// pulled from under it came to rest), until its next grasp, which takes it from there: a
+  /// track of one jump.
   void setMovedPose(int object, double t, const Pose& X_SO);
+  /// Object `object` follows `samples` (time order, at least two) from the first sample's
+  /// time to the last's: positions interpolated linearly, rotations by slerp; from the last
+  /// sample on it lies at the last pose until its next grasp, which takes it from there.
+  /// A track counts from its first sample's time if nobody holds the object then; of two
+  /// tracks, the one that starts later takes over from its start.
+  void addTrack(int object, std::vector<TrackSample> samples);
 
  private:
   void rebuild();
   /// Object i's pose at time t, with robot 0's tool frame at t given when already known.
   Pose objectPose(int object, double t, const Pose* X_ST) const;
   Pose movedSince(int object, double since, double t, const Pose& X) const;
+  /// A track's pose at t (at or after its first sample's time).
+  static Pose trackPose(const std::vector<TrackSample>& track, double t);
 
   const Cell* cell_;
   const Program* program_;
@@ -60,8 +75,8 @@ class Motion {
   std::vector<std::vector<int>> holds_of_;   ///< per object: its holds in time order
   std::vector<std::optional<Pose>> rest_;    ///< per hold: the pose after release, if set
   std::vector<Pose> after_;                  ///< per hold: where it lies after its release
-  /// per object: (t, X_SO) where something moved it while nobody held it, in time order
-  std::vector<std::vector<std::pair<double, Pose>>> moved_;
+  /// per object: the tracks it followed while nobody held it, in the order of their starts
+  std::vector<std::vector<std::vector<TrackSample>>> tracks_;
 };
 
 }  // namespace olp
