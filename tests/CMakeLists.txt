@@ -219,6 +219,7 @@ else()
     "pallet|pallet/pallet.olp|pallet/pallet.pts|--max-bytes,2000000"
     "fixture_collision|faults/fixture-collision/fixture-collision.olp|faults/fixture-collision/fixture-collision.pts|"
     "crush|faults/crush/crush.olp|faults/crush/crush.pts|"
+    "pulled_support|faults/pulled-support/pulled-support.olp|faults/pulled-support/pulled-support.pts|"
     "pick_place_path|pick-place/pick-place.olp|pick-place/pick-place.pts|--path")
   foreach(c ${OLP_BROWSER_CASES})
     string(REPLACE "|" ";" parts "${c}")

@@ -24,6 +24,13 @@ void applyRestPoses(const Outcome& o, Motion& motion) {
   for (const Disturbance& d : o.disturbances) motion.setMovedPose(d.object, d.t_rest, d.X_rest);
 }
 
+void applyTracks(const Outcome& o, Motion& motion) {
+  for (const Settled& st : o.settled)
+    if (st.track.size() >= 2) motion.addTrack(st.object, st.track);
+  for (const Disturbance& d : o.disturbances)
+    if (d.track.size() >= 2) motion.addTrack(d.object, d.track);
+}
+
 std::vector<Pose> settleObjects(const Cell& cell, const std::vector<Pose>& X_SO,
                                 const PhysicsSettings& s) {
   World w(cell, s, false);

@@ -39,6 +39,12 @@ struct PhysicsSettings {
   std::function<void(double t, double cycle)> progress;
 };
 
+/// s: a part that moves on its own (a fall, a tip, a push) is recorded this often for the view
+/// (Settled::track, Disturbance::track); a sample between two that lie at its own pose within
+/// kTrackStill mm (and 1e-6 in each rotation entry) is left out.
+constexpr double kTrackPeriod = 1.0 / 60;
+constexpr double kTrackStill = 1e-3;
+
 /// One release and where its object came to rest.
 struct Settled {
   int hold = 0;             ///< index into Motion::holds()
@@ -50,6 +56,9 @@ struct Settled {
   double drift = 0;         ///< mm: how far its origin moved
   double tilt = 0;          ///< deg: the angle between its z axes at release and at rest
   double drop = 0;          ///< mm: how much lower its origin ended (negative: higher)
+  /// Where it moved beyond the thresholds (a drop, a tip): its poses from the release to the
+  /// rest (every kTrackPeriod of motion, stills thinned), for the view; else empty.
+  std::vector<TrackSample> track;
 };
 
 /// A free object that is not held and not settling after its own release, moved from where
@@ -64,6 +73,9 @@ struct Disturbance {
   Pose X_rest = Pose::Identity();
   double t_rest = 0;
   bool rested = false;
+  /// Its poses from where it lay when it woke to X_rest at t_rest (every kTrackPeriod of
+  /// motion, stills thinned), for the view.
+  std::vector<TrackSample> track;
 };
 
 struct Outcome {
@@ -88,6 +100,10 @@ Outcome simulate(const Motion& motion, double settle_mm, double settle_deg,
 /// Puts an outcome's rest poses into `motion`: each release's (Motion::setRestPose) and each
 /// disturbed part's from when it came to rest (Motion::setMovedPose).
 void applyRestPoses(const Outcome& outcome, Motion& motion);
+/// Puts an outcome's falls into `motion`, rest poses applied: each track of a release that
+/// moved beyond the thresholds and of each disturbed part (Motion::addTrack), so that the
+/// motion shows them moving to where they came to rest.
+void applyTracks(const Outcome& outcome, Motion& motion);
 
 /// Lets the cell's free objects, placed at `X_SO` (one pose per object), settle without
 /// the robot until every one rests or max_settle passes; gives their final poses.

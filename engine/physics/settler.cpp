@@ -11,6 +11,29 @@
 #include "engine/contact/expected.hpp"
 
 namespace olp::physics {
+namespace {
+
+// A recording ended at (t_end, X_end), a sample between two at its own pose left out; empty if
+// nothing was recorded.
+std::vector<TrackSample> thinned(std::vector<TrackSample> r, double t_end, const Pose& X_end) {
+  if (r.empty()) return r;
+  if (t_end > r.back().t)
+    r.push_back({t_end, X_end});
+  else
+    r.back().X_SO = X_end;
+  const auto same = [](const Pose& a, const Pose& b) {
+    return (a.translation() - b.translation()).norm() <= kTrackStill &&
+           (a.linear() - b.linear()).cwiseAbs().maxCoeff() <= 1e-6;
+  };
+  std::vector<TrackSample> thin;
+  for (size_t j = 0; j < r.size(); ++j)
+    if (j == 0 || j + 1 == r.size() || !same(r[j].X_SO, thin.back().X_SO) ||
+        !same(r[j].X_SO, r[j + 1].X_SO))
+      thin.push_back(r[j]);
+  return thin;
+}
+
+}  // namespace
 
 // The run's model (read-only once built: settings, events, the hand's spans) and its data
 // (modes, reference poses, what is watched, the outcome so far).
@@ -87,6 +110,8 @@ struct Settler::Run {
   std::vector<std::pair<btVector3, btVector3>> frozen_box;
   int awake = 0;
   std::vector<Active> active;
+  // Per part: its poses since it woke or was let go, for the view (empty while not recorded).
+  std::vector<std::vector<TrackSample>> rec;
   std::vector<Mover> movers;
   std::vector<Watched> watched;
   // How far (m) each kinematic body has slid along or drawn away from a frozen part it
@@ -113,6 +138,9 @@ struct Settler::Run {
   // Part i freezes at X (a static body), watched for what moves near it; part i wakes.
   void freeze(int i, const Pose& X);
   void wake(int i);
+  // Part i's recording from time t at X, its samples so far ended at (t_end, X_end) and thinned.
+  void recordFrom(int i, double t, const Pose& X);
+  std::vector<TrackSample> recorded(int i, double t_end, const Pose& X_end);
   void watchFor(int i);
   bool settling(int i) const;
   // A disturbed part comes to rest at X_SO at time t: the finding says where, and the motion
@@ -137,9 +165,11 @@ struct Settler::Run {
   void wakePressed(double t0, double t1);
   bool step(double t0, double t1);
   void watch(double t);
+  void record(double t);
   void finishAndFreeze(double t);
   bool running() const;
-  void advance();
+  // Stage `which` of step k (Settler::stage).
+  bool stage(Stage which);
 };
 
 Settler::Run::Run(const Motion& m, double mm, double deg, const PhysicsSettings& settings)
@@ -174,6 +204,7 @@ Settler::Run::Run(const Motion& m, double mm, double deg, const PhysicsSettings&
   ignoring.assign(un, false);
   touched.assign(un, {});
   restless.assign(un, -1);
+  rec.assign(un, {});
   frozen_box.resize(un);
   const State st0 = motion.stateAt(0);
   if (s.robot) w.moveRobot(cell, st0);
@@ -201,6 +232,7 @@ Settler::Run::Run(const Motion& m, double mm, double deg, const PhysicsSettings&
     w.makeDynamic(i, ref[u]);
     mode[u] = PartMode::Awake;
     ++awake;
+    recordFrom(i, 0, ref[u]);
     if (statics(i, ref[u], 0, &boxes_a)) freeze(i, ref[u]);
   }
 }
@@ -251,13 +283,28 @@ void Settler::Run::freeze(int i, const Pose& X) {
   w.objectBox(i, frozen_box[u].first, frozen_box[u].second);
   mode[u] = PartMode::Frozen;
   --awake;
+  rec[u].clear();
   watchFor(i);
 }
 
 void Settler::Run::wake(int i) {
-  w.makeDynamic(i, w.pose(i));
+  const Pose X = w.pose(i);
+  w.makeDynamic(i, X);
   mode[static_cast<size_t>(i)] = PartMode::Awake;
   ++awake;
+  recordFrom(i, static_cast<double>(k) * dt, X);
+}
+
+void Settler::Run::recordFrom(int i, double t, const Pose& X) {
+  auto& r = rec[static_cast<size_t>(i)];
+  r.clear();
+  r.push_back({t, X});
+}
+
+std::vector<TrackSample> Settler::Run::recorded(int i, double t_end, const Pose& X_end) {
+  std::vector<TrackSample> r;
+  r.swap(rec[static_cast<size_t>(i)]);
+  return thinned(std::move(r), t_end, X_end);
 }
 
 bool Settler::Run::settling(int i) const {
@@ -272,6 +319,7 @@ void Settler::Run::rests(int i, const Pose& X_SO, double t, bool rested) {
   d.X_rest = X_SO;
   d.t_rest = t;
   d.rested = rested;
+  d.track = recorded(i, t, X_SO);
   restless[u] = -1;
   motion.setMovedPose(i, t, X_SO);
   forgetStates();
@@ -287,6 +335,9 @@ void Settler::Run::finish(Active& a, double t, bool rested) {
   r.drift = (P_rest.translation() - P_release.translation()).norm();
   r.tilt = tiltBetween(P_release, P_rest);
   r.drop = P_release.translation().z() - P_rest.translation().z();
+  r.track = recorded(r.object, t, r.X_rest);
+  if (r.drift <= settle_mm && r.tilt <= settle_deg) r.track.clear();  // settled where let go
+  if (mode[static_cast<size_t>(r.object)] == PartMode::Awake) recordFrom(r.object, t, r.X_rest);
   motion.setRestPose(r.hold, r.X_rest);
   forgetStates();
   ref[static_cast<size_t>(r.object)] = r.X_rest;
@@ -449,6 +500,7 @@ void Settler::Run::doEvents(double t) {
         }
       if (mode[i] == PartMode::Awake) --awake;
       rests(hd.object, w.pose(hd.object), ev.t, false);  // grasped where it lies
+      rec[i].clear();
       w.makeKinematic(hd.object);
       mode[i] = PartMode::Held;
     } else {
@@ -461,6 +513,7 @@ void Settler::Run::doEvents(double t) {
       ignoring[i] = false;
       mode[i] = PartMode::Awake;
       ++awake;
+      recordFrom(hd.object, ev.t, a.r.X_release);
       // Let go at rest on static supports, its centre well within them: set on them, no step.
       if (motion.program().points[static_cast<size_t>(hd.release_point)].isStop() &&
           statics(hd.object, a.r.X_release, ev.t)) {
@@ -541,6 +594,17 @@ void Settler::Run::watch(double t) {
     if (mode[static_cast<size_t>(i)] == PartMode::Held) touched[static_cast<size_t>(i)].clear();
 }
 
+// Each awake part's pose, as often as kTrackPeriod asks, while it is recorded.
+void Settler::Run::record(double t) {
+  for (int i = 0; i < n; ++i) {
+    auto& r = rec[static_cast<size_t>(i)];
+    if (mode[static_cast<size_t>(i)] != PartMode::Awake || r.empty() ||
+        t - r.back().t < kTrackPeriod - kTimeSlack)
+      continue;
+    r.push_back({t, w.pose(i)});
+  }
+}
+
 void Settler::Run::finishAndFreeze(double t) {
   const bool still = w.quiet(v_rest, w_rest);
   quiet_all = still ? quiet_all + dt : 0;
@@ -593,20 +657,33 @@ bool Settler::Run::running() const {
            (!moving_on || t_next > T + s.max_settle + kTimeSlack));
 }
 
-void Settler::Run::advance() {
-  const double t_now = static_cast<double>(k) * dt;
-  const double t_next = static_cast<double>(k + 1) * dt;
-  if (s.progress && k % kProgressSteps == 0) s.progress(std::min(t_now, T), T);
-  if (k % tick_steps == 0)
-    wakeNear(std::min(t_now, T), std::min(static_cast<double>(k + tick_steps) * dt, T));
-  doEvents(t_next);
+bool Settler::Run::stage(Stage which) {
+  const double t_now = static_cast<double>(k) * dt, t_next = static_cast<double>(k + 1) * dt;
   const double t0 = std::min(t_now, T), t1 = std::min(t_next, T);
-  wakePressed(t0, t1);
-  if (step(t0, t1)) {
-    watch(t_next);
-    finishAndFreeze(t_next);
+  switch (which) {
+    case Stage::Wake:
+      if (k % tick_steps == 0)
+        wakeNear(t0, std::min(static_cast<double>(k + tick_steps) * dt, T));
+      return true;
+    case Stage::Events:
+      doEvents(t_next);
+      return true;
+    case Stage::Press:
+      wakePressed(t0, t1);
+      return true;
+    case Stage::Step:
+      return step(t0, t1);
+    case Stage::Watch:
+      watch(t_next);
+      return true;
+    case Stage::Record:
+      record(t_next);
+      return true;
+    case Stage::Finish:
+      finishAndFreeze(t_next);
+      return true;
   }
-  ++k;
+  return true;
 }
 
 Settler::Settler(const Motion& motion, double settle_mm, double settle_deg,
@@ -618,7 +695,15 @@ bool Settler::running() const {
   return run_->running();
 }
 void Settler::advance() {
-  run_->advance();
+  Run& r = *run_;
+  if (r.s.progress && r.k % kProgressSteps == 0)
+    r.s.progress(std::min(static_cast<double>(r.k) * r.dt, r.T), r.T);
+  for (Stage which : kStages)
+    if (!r.stage(which)) break;
+  ++r.k;
+}
+bool Settler::stage(Stage which) {
+  return run_->stage(which);
 }
 
 Outcome Settler::outcome() const {
@@ -631,6 +716,7 @@ Outcome Settler::outcome() const {
     dist.X_rest = run_->w.pose(i);
     dist.t_rest = std::max(run_->T, dist.t);
     dist.rested = false;
+    dist.track = thinned(run_->rec[static_cast<size_t>(i)], dist.t_rest, dist.X_rest);
   }
   return o;
 }
@@ -649,6 +735,9 @@ bool Settler::step(double t0, double t1) {
 }
 void Settler::watch(double t) {
   run_->watch(t);
+}
+void Settler::record(double t) {
+  run_->record(t);
 }
 void Settler::finishAndFreeze(double t) {
   run_->finishAndFreeze(t);

@@ -92,6 +92,11 @@ VetResult vetProgramTraced(const Cell& cell, const Program& program, const VetSe
   });
   r.distance_queries = swept.queries;
   r.pairs_swept = swept.pairs_swept;
+  // The falls for the view: each part that physics moved on its own follows its track to where
+  // it came to rest. The checks above read the rest poses alone (a released part at its rest
+  // pose from the release on, a disturbed one where it lay until it came to rest), so the
+  // report is what it is without them.
+  physics::applyTracks(settled, motion);
   r.elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return VetResult{std::move(r), Trace{motion, std::move(swept.curve)}};

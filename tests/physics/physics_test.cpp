@@ -276,5 +276,65 @@ TEST(Physics, ADisturbedPartRestsWhereTheMotionThenHasIt) {
   EXPECT_TRUE(run.motion.objectPose(d.object, 0).isApprox(run.cell.objects[1].X_SO, 1e-12));
 }
 
+// A prism of `sides` sides (a hull that is neither box nor cylinder: fitPrimitive says no),
+// circumradius 20 mm, 30 mm tall, its frame at the centre of its bottom face, in a BYU file.
+Shape prismMesh(int sides) {
+  const TriangleMesh m = primitiveMesh(Shape::makeCylinder(20, 30), sides);
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) /
+                                     ("olp-prism-" + std::to_string(sides) + ".byu");
+  MeshParts parts;
+  parts.parts = {m};
+  parts.names = {""};
+  std::FILE* f = std::fopen(file.string().c_str(), "w");
+  const std::string text = writeByu(parts);
+  std::fwrite(text.data(), 1, text.size(), f);
+  std::fclose(f);
+  return Shape::makeMesh(file.string());
+}
+
+// How far (mm) any free part of `c` moves, or rocks (the farthest of its bottom face's corners
+// at its 20 mm radius), over two seconds of settling where the cell puts it.
+double restlessness(const Cell& c) {
+  std::vector<Pose> X0;
+  for (const Object& o : c.objects) X0.push_back(o.X_SO);
+  PhysicsSettings s;
+  s.rest_time = 2;  // simulated on for the whole two seconds
+  const std::vector<Pose> X = settleObjects(c, X0, s);
+  double worst = 0;
+  for (size_t i = 0; i < X.size(); ++i)
+    for (const Vec3& p : {Vec3(20, 0, 0), Vec3(-10, 17, 0), Vec3(-10, -17, 0), Vec3(0, 0, 30)})
+      worst = std::max(worst, (X[i] * p - X0[i] * p).norm());
+  return worst;
+}
+
+// A table (top at z = 0) and `n` parts of `shape` stacked on it, each `h` mm tall.
+Cell stackOf(const Shape& shape, int n, double h) {
+  Cell c;
+  c.objects.push_back(box(1, 400, 400, 20, at(0, 0, -20), true));
+  for (int i = 0; i < n; ++i) {
+    Object o = box(i + 2, 1, 1, 1, at(0, 0, h * i), false);
+    o.shape = shape;
+    c.objects.push_back(o);
+  }
+  c.floor_z = -100;
+  return c;
+}
+
+// Hulls that are neither box nor cylinder (docs/vetting.md, Physics) rest on Bullet's convex
+// hull contact (no face clipping): over two seconds a prism alone moves less than 0.001 mm, a
+// stack of two up to 0.018 mm (the triangular one; 0.007 mm the hexagonal one), where a stack
+// of two cubes moves 0.002 mm. The bounds keep those figures from growing.
+TEST(Physics, PrismsRestOnATableAndInAStackOfTwo) {
+  for (int sides : {3, 6}) {
+    const Shape prism = prismMesh(sides);
+    ASSERT_FALSE(fitPrimitive(shapeMesh(prism))) << sides;
+    EXPECT_LT(restlessness(stackOf(prism, 1, 30)), 0.01) << sides << " sides, alone";
+    EXPECT_LT(restlessness(stackOf(prism, 2, 30)), 0.03) << sides << " sides, a stack of two";
+  }
+  const Shape cube = Shape::makeBox(30, 30, 30);
+  EXPECT_LT(restlessness(stackOf(cube, 1, 30)), 0.01);
+  EXPECT_LT(restlessness(stackOf(cube, 2, 30)), 0.01);
+}
+
 }  // namespace
 }  // namespace olp::physics

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "engine/io/olp_file.hpp"
@@ -204,6 +205,57 @@ TEST(Settler, SimulateLeavesTheCallersMotionAndApplyRestPosesMovesIt) {
   applyRestPoses(o, motion);
   EXPECT_TRUE(motion.objectPose(h.object, after).isApprox(o.settled[0].X_rest, 1e-12));
   EXPECT_FALSE(o.settled[0].X_rest.isApprox(before, 1e-6));
+}
+
+// The record stage keeps a part that moves on its own every kTrackPeriod of motion, from where
+// it lay to where it came to rest; a release that settles where it was let go keeps none.
+TEST(Settler, RecordKeepsAFallingPartsPosesFromWhereItLayToItsRest) {
+  Bench over({box("block", 40, 40, 20, at(200 + 8, -400, 0), false)});
+  Settler s(*over.motion, 2, 5);
+  while (s.running()) s.advance();
+  const Outcome o = s.outcome();
+  ASSERT_EQ(o.disturbances.size(), 1u);
+  const Disturbance& d = o.disturbances[0];
+  ASSERT_GE(d.track.size(), 10u);
+  EXPECT_EQ(d.track.front().t, 0);
+  EXPECT_TRUE(d.track.front().X_SO.isApprox(at(208, -400, 0), 1e-12));
+  EXPECT_EQ(d.track.back().t, d.t_rest);
+  EXPECT_TRUE(d.track.back().X_SO.isApprox(d.X_rest, 0));
+  double fell = 0;
+  for (size_t k = 1; k < d.track.size(); ++k) {
+    if (k + 1 < d.track.size()) {  // the last is the moment it came to rest
+      EXPECT_GE(d.track[k].t - d.track[k - 1].t, kTrackPeriod - 1e-9) << k;
+    }
+    fell = std::max(fell, d.track[0].X_SO.translation().z() - d.track[k].X_SO.translation().z());
+  }
+  // It tips off the edge: its origin drops by more than 5 mm.
+  EXPECT_GT(fell, 5);
+
+  const Scene sc("pick-place");
+  const Outcome placed = simulate(sc.motion, 2, 5);
+  ASSERT_EQ(placed.settled.size(), 3u);
+  for (const Settled& st : placed.settled) EXPECT_TRUE(st.track.empty()) << st.hold;
+}
+
+// A step is one loop over kStages: stage by stage, with the times of the step due, it does
+// what advance does (the same poses after the first step, in which the part over the edge
+// starts to fall).
+TEST(Settler, AStepIsItsStagesInTheOrderOfTheList) {
+  Bench over({box("block", 40, 40, 20, at(200 + 8, -400, 0), false)});
+  Settler a(*over.motion, 2, 5), b(*over.motion, 2, 5);
+  a.advance();
+  for (Stage which : kStages)
+    if (!b.stage(which)) break;
+  EXPECT_EQ(a.steps(), 1);
+  EXPECT_EQ(b.steps(), 1);
+  EXPECT_TRUE(a.pose(1).isApprox(b.pose(1), 0));
+  EXPECT_FALSE(a.pose(1).isApprox(at(208, -400, 0), 1e-9));
+  // With nothing awake the step stage says so, and no stage after it is due.
+  Bench rest({box("block", 40, 40, 20, at(0, -400, 0), false)});
+  Settler c(*rest.motion, 2, 5);
+  EXPECT_TRUE(c.stage(Stage::Wake));
+  EXPECT_FALSE(c.stage(Stage::Step));
+  EXPECT_EQ(c.steps(), 0);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // olp_engine_poses CELL PROGRAM [--physics] T...: the engine's pose of every body at each
 // time T, as JSON, for the browser tests to compare with what the 3D view draws. Robot link
 // pieces by forward kinematics of the timed path's joints (Path::q, Path::grip), objects as
-// Motion places them (after settling when --physics is given, as `olp vet` does).
+// Motion places them (after settling when --physics is given, falls included, as `olp vet`
+// does).
 //   {"bodies": [names], "poses": [{"t": T, "pose": {name: [16 numbers, row-major]}}]}
 
 #include <cstdio>
@@ -38,9 +39,13 @@ int main(int argc, char** argv) {
     std::vector<double> times;
     for (int i = 3; i < argc; ++i) {
       const std::string a = argv[i];
-      if (a == "--physics")
-        physics::applyRestPoses(physics::simulate(motion, cell.checks.settle_mm, cell.checks.settle_deg), motion);
-      else times.push_back(std::stod(a));
+      if (a == "--physics") {
+        const physics::Outcome o = physics::simulate(motion, cell.checks.settle_mm, cell.checks.settle_deg);
+        physics::applyRestPoses(o, motion);
+        physics::applyTracks(o, motion);
+      } else {
+        times.push_back(std::stod(a));
+      }
     }
     auto rows = [](const Pose& X) {
       std::vector<double> m;
