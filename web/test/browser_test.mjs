@@ -75,12 +75,12 @@ try {
   const times = doc.timeline.times;
   const seekTimes = [times[Math.floor(times.length / 3)], times[Math.floor((2 * times.length) / 3)],
     ...((doc.report && doc.report.findings) || []).map((f) => f.t_worst)];
-  // A part that physics moved on its own (a finding with a rest pose) falls in the view: the
-  // frame halfway through the frames in which it moves, from the finding's start on, lies
-  // neither where it lay nor where it came to rest, and is seeked as well; its track ends at
-  // the rest pose.
+  // A part that physics moved on its own (a `disturbed` or `dropped` finding's first body)
+  // falls in the view: the frame halfway through the frames in which it moves, from the
+  // finding's start on, lies neither where it lay nor where it came to rest; that frame and the
+  // track's last (where it rests) are seeked as well.
   for (const f of (doc.report && doc.report.findings) || []) {
-    if (!f.rest_pose) continue;
+    if (f.kind !== 'disturbed' && f.kind !== 'dropped') continue;
     const b = doc.bodies.findIndex((x) => x.name === f.bodies[0]);
     const tr = b >= 0 && doc.bodies[b].track !== undefined ? doc.timeline.tracks[doc.bodies[b].track] : null;
     if (!tr) { check(false, `${f.kind} ${f.bodies[0]} has a track in the view`); continue; }
@@ -91,15 +91,13 @@ try {
     const moving = [];
     for (let k = 1; k < tr.count; ++k)
       if (times[tr.first + k] >= f.t_start && dist(at(k), at(k - 1)) > 0.01) moving.push(k);
-    const end = at(tr.count - 1);
-    check(dist(end, f.rest_pose) < 1e-3, `${f.kind} ${f.bodies[0]}: its track ends at its rest pose (${end.map((x) => x.toFixed(3)).join(', ')})`);
     if (!moving.length) { check(false, `${f.kind} ${f.bodies[0]} moves in the view`); continue; }
     const mid = moving[Math.floor(moving.length / 2)];
-    const from = at(moving[0] - 1);
+    const from = at(moving[0] - 1), end = at(tr.count - 1);
     check(dist(at(mid), from) > 1 && dist(at(mid), end) > 1,
       `${f.kind} ${f.bodies[0]} falls in ${moving.length} frames: at t = ${times[tr.first + mid]} it is ` +
       `${dist(at(mid), from).toFixed(1)} mm from where it lay and ${dist(at(mid), end).toFixed(1)} mm from its rest`);
-    seekTimes.push(times[tr.first + mid]);
+    seekTimes.push(times[tr.first + mid], times[tr.first + tr.count - 1]);
   }
   const physics = !args.path && doc.report && doc.report.physics;
   const engine = JSON.parse(execFileSync(args.poses, [args.cell, args.program,
