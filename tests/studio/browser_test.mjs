@@ -39,7 +39,9 @@ const url = await new Promise((resolve) => {
 });
 
 // -- the browser, over the DevTools protocol on fds 3 and 4 --
-const browser = spawn(process.env.OLP_CHROMIUM || "chromium", ["--headless", "--no-sandbox", "--disable-gpu", "--remote-debugging-pipe",
+// WebGL through SwiftShader, as the other browser tests have it: with --disable-gpu alone a
+// frame of the studio took seconds, and the slider's response time measured that, not the page.
+const browser = spawn(process.env.OLP_CHROMIUM || "chromium", ["--headless", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--remote-debugging-pipe",
   "--user-data-dir=" + path.join(tmp, "profile"), "--window-size=1400,900", "about:blank"],
   { stdio: ["ignore", "ignore", "ignore", "pipe", "pipe"] });
 children.push(browser);
