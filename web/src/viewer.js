@@ -215,7 +215,8 @@ export class View {
     this.live = true;
     for (const [name, p] of Object.entries(poses)) this.byName.get(name)?.setPose(p);
     this.controls?.update();
-    this.render();
+    // Drawn with the next frame: states that come faster than frames are drawn once.
+    this.requestRender();
   }
 
   // --- what is shown ----------------------------------------------------------------------
