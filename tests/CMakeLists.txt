@@ -214,7 +214,7 @@ endif()
 # WebGL opens pages that `olp` writes and checks them through the view's test hook against
 # the engine's poses (olp_engine_poses). Screenshots go to build/browser/.
 add_executable(olp_engine_poses scene/engine_poses.cpp)
-target_link_libraries(olp_engine_poses PRIVATE olp::robots olp::io olp::path olp::physics
+target_link_libraries(olp_engine_poses PRIVATE olp::robots olp::io olp::path olp::physics olp::movemaster
                       nlohmann_json::nlohmann_json olp_warnings)
 find_program(OLP_CHROMIUM NAMES chromium chromium-browser)
 if(NOT OLP_CHROMIUM OR NOT EXISTS ${PROJECT_SOURCE_DIR}/web/node_modules/puppeteer-core/package.json)
@@ -231,7 +231,8 @@ else()
     "fixture_collision|faults/fixture-collision/fixture-collision.olp|faults/fixture-collision/fixture-collision.pts|"
     "crush|faults/crush/crush.olp|faults/crush/crush.pts|"
     "pulled_support|faults/pulled-support/pulled-support.olp|faults/pulled-support/pulled-support.pts|"
-    "pick_place_path|pick-place/pick-place.olp|pick-place/pick-place.pts|--path")
+    "pick_place_path|pick-place/pick-place.olp|pick-place/pick-place.pts|--path"
+    "movemaster_stop|movemaster/undefined-position/undefined-position.olp|movemaster/undefined-position/undefined-position.mvm|")
   foreach(c ${OLP_BROWSER_CASES})
     string(REPLACE "|" ";" parts "${c}")
     list(GET parts 0 name)

@@ -1,5 +1,7 @@
 // olp_engine_poses CELL PROGRAM [--physics] T...: the engine's pose of every body at each
-// time T, as JSON, for the browser tests to compare with what the 3D view draws. Robot link
+// time T, as JSON, for the browser tests to compare with what the 3D view draws. The program
+// is a .pts or a Movemaster program (run as the controller runs it, up to where it stops, as
+// `olp vet` runs it for a cell without devices). Robot link
 // pieces by forward kinematics of the timed path's joints (Path::q, Path::grip), objects as
 // Motion places them (after settling when --physics is given, falls included, as `olp vet`
 // does).
@@ -14,8 +16,11 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/error.hpp"
+#include "engine/core/text.hpp"
 #include "engine/io/olp_file.hpp"
 #include "engine/io/pts_file.hpp"
+#include "engine/movemaster/reader.hpp"
+#include "engine/movemaster/run.hpp"
 #include "engine/path/motion.hpp"
 #include "engine/physics/physics.hpp"
 #include "engine/robot/kinematics.hpp"
@@ -31,7 +36,10 @@ int main(int argc, char** argv) {
     const Cell cell = loadCell(argv[1], [](const std::string& name, const std::string& dir) {
       return robots::loadModel(name, {std::filesystem::path(dir)});
     });
-    Program prog = loadProgram(argv[2]);
+    const std::string program_path = argv[2];
+    Program prog = movemaster::isMovemasterFile(program_path, readTextFile(program_path))
+                       ? movemaster::loadAndRun(program_path, cell)
+                       : loadProgram(program_path);
     checkProgramForCell(prog, cell);
     const RobotInstance& r = cell.robots.at(0);
     const Path path = Path::build(r.model, prog);
