@@ -18,6 +18,9 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+# The one Movie.BYU writer, shared with the scenes' scripts.
+sys.path.insert(0, os.path.join(HERE, "..", "scenes"))
+from meshgen import byu_text  # noqa: E402
 
 
 # ---- polygons ------------------------------------------------------------------------------
@@ -64,32 +67,6 @@ def merge(*parts):
         verts += v
         polys += [[base + i for i in poly] for poly in p]
     return verts, polys
-
-
-def _num(v):
-    s = f"{v:.4f}".rstrip("0").rstrip(".")
-    return "0" if s in ("-0", "") else s
-
-
-def byu_text(parts):
-    """Movie.BYU: one part per (vertices, polygons); indices 1-based, each polygon's last
-    negative."""
-    verts, polys, ranges = [], [], []
-    for v, p in parts:
-        base = len(verts)
-        first = len(polys) + 1
-        verts += v
-        polys += [[base + i for i in poly] for poly in p]
-        ranges.append((first, len(polys)))
-    edges = sum(len(p) for p in polys)
-    lines = [f"{len(parts)} {len(verts)} {len(polys)} {edges}"]
-    lines += [f"{a} {b}" for a, b in ranges]
-    lines += [" ".join(_num(c) for c in v) for v in verts]
-    for p in polys:
-        idx = [i + 1 for i in p]
-        idx[-1] = -idx[-1]
-        lines.append(" ".join(str(i) for i in idx))
-    return "\n".join(lines) + "\n"
 
 
 # ---- the RV-M1 -----------------------------------------------------------------------------

@@ -46,7 +46,7 @@ def _num(v):
     return "0" if s in ("-0", "") else s
 
 
-def write_byu(path, parts):
+def byu_text(parts):
     """Movie.BYU: one part per (vertices, polygons); indices 1-based, each polygon's last
     negative."""
     verts, polys, ranges = [], [], []
@@ -64,8 +64,13 @@ def write_byu(path, parts):
         idx = [i + 1 for i in p]
         idx[-1] = -idx[-1]
         lines.append(" ".join(str(i) for i in idx))
+    return "\n".join(lines) + "\n"
+
+
+def write_byu(path, parts):
+    """Writes byu_text(parts) to path."""
     with open(path, "w") as f:
-        f.write("\n".join(lines) + "\n")
+        f.write(byu_text(parts))
 
 
 def write_stl(path, name, part):
