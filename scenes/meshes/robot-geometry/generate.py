@@ -24,8 +24,8 @@ def model_links():
         line = line.split("#")[0].split()
         if not line:
             continue
-        if line == ["LINKS"]:
-            inside = True
+        if all(w.isupper() for w in line):  # a section's header: LINKS, or one after it
+            inside = line == ["LINKS"]
         elif inside:
             if "slide" in line:
                 line = line[:line.index("slide")]
