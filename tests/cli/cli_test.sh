@@ -18,6 +18,20 @@ print(",".join(repr(v) for v in s[0]["joints"]) if s else "")'
 
 # `olp fk` text output on stdin -> the controller position line's numbers.
 controller_line() { sed -n 's/^controller position (X, Y, Z, P, R): //p'; }
+# belt_cell CELL: CELL with a belt that runs on output 1, a feeder of block_a every 4 s onto it
+# and a photo-eye across it on input 1.
+belt_cell() {
+  cat "$1"
+  cat <<'OLP'
+DEVICES
+1 conveyor belt 500 120 60 100 run out 1
+2 feeder supply block_a every 4
+3 photoeye eye 130 230 80 130 370 80 in 1
+DEVICE POSITIONS
+1 -100 300 0 0 0 0
+2 -330 300 60 0 0 0
+OLP
+}
 
 case $case_name in
   fk_straight_out)
@@ -204,16 +218,7 @@ PY
     # A program on a cell with devices runs on their clock: it starts the belt, waits on the
     # eye every 0.3 s, and moves on at 4.5 s, the first look after the fed block's front meets
     # the beam (4.45 s: 445 mm at 100 mm/s).
-    { cat "$cell"; cat <<'OLP'
-DEVICES
-1 conveyor belt 500 120 60 100 run out 1
-2 feeder supply block_a every 4
-3 photoeye eye 130 230 80 130 370 80 in 1
-DEVICE POSITIONS
-1 -100 300 0 0 0 0
-2 -330 300 60 0 0 0
-OLP
-    } >"$tmp/d.olp"
+    belt_cell "$cell" >"$tmp/d.olp"
     printf '%s\n' "PD 1, 0.0, 300.0, 150.0, -90.0, 0.0" "PD 2, 100.0, 300.0, 150.0, -90.0, 0.0" \
       "10 MO 1" "20 OB +1" "30 TI 3" "40 TB -1, 30" "50 OB -1" "60 MO 2" "70 ED" >"$tmp/w.mvm"
     run path "$tmp/d.olp" "$tmp/w.mvm"
@@ -224,16 +229,7 @@ OLP
   vet_devices)
     # The report's tally of the parts: the program takes the first block off the belt where
     # the eye stopped it and puts it on the table; the belt ran 4.5 s, so the feeder made two.
-    { cat "$cell"; cat <<'OLP'
-DEVICES
-1 conveyor belt 500 120 60 100 run out 1
-2 feeder supply block_a every 4
-3 photoeye eye 130 230 80 130 370 80 in 1
-DEVICE POSITIONS
-1 -100 300 0 0 0 0
-2 -330 300 60 0 0 0
-OLP
-    } >"$tmp/d.olp"
+    belt_cell "$cell" >"$tmp/d.olp"
     printf '%s\n' "PD 1, 0.0, 300.0, 150.0, -90.0, 0.0" "PD 3, 120.0, 300.0, 75.0, -90.0, 0.0" \
       "PD 4, 150.0, 250.0, 15.0, -90.0, 0.0" "10 MO 1, O" "20 OB +1" "30 TI 3" "40 TB -1, 30" \
       "50 OB -1" "60 MO 3, O" "70 GC" "80 MO 1, C" "90 MO 4, C" "100 GO" "110 MO 1, O" "120 ED" \
