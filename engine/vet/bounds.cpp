@@ -57,6 +57,20 @@ Attachment MotionBounds::attach(int frame, double rho, double slide) const {
 double MotionBounds::pairBound(const Path& path, const Attachment& a, const Attachment& b,
                                double t0, double t1) const {
   if (t1 <= t0) return 0;
+  return pairBound(travel(path, t0, t1), a, b);
+}
+
+PathTravel MotionBounds::travel(const Path& path, double t0, double t1) const {
+  PathTravel out;
+  out.joint.assign(static_cast<size_t>(model_->dof()), 0.0);
+  if (t1 <= t0) return out;
+  for (int j = 0; j < model_->dof(); ++j) out.joint[static_cast<size_t>(j)] = path.totalVariation(j, t0, t1);
+  out.grip = path.gripVariation(t0, t1);
+  return out;
+}
+
+double MotionBounds::pairBound(const PathTravel& travel, const Attachment& a,
+                               const Attachment& b) const {
   const Attachment& lo = a.frame <= b.frame ? a : b;
   const Attachment& hi = a.frame <= b.frame ? b : a;
   const int n = model_->dof();
@@ -64,11 +78,11 @@ double MotionBounds::pairBound(const Path& path, const Attachment& a, const Atta
   // Joints at or below the lower body's frame move both bodies rigidly together.
   for (int j = lo.frame + 1; j <= std::min(hi.frame, n); ++j) {
     const Joint& jt = model_->joints[static_cast<size_t>(j - 1)];
-    double v = path.totalVariation(j - 1, t0, t1);
+    double v = travel.joint[static_cast<size_t>(j - 1)];
     if (jt.type == JointType::Revolute) v = deg2rad(v) * hi.reach[static_cast<size_t>(j - 1)];
     bound += v;
   }
-  if (a.slide > 0 || b.slide > 0) bound += (a.slide + b.slide) * path.gripVariation(t0, t1) / 2;
+  if (a.slide > 0 || b.slide > 0) bound += (a.slide + b.slide) * travel.grip / 2;
   return bound;
 }
 

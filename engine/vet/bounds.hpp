@@ -25,6 +25,13 @@ struct Attachment {
   double slide = 0;  ///< |slide| of a finger: it moves by slide * (change of opening) / 2
 };
 
+/// How far the robot's joints and fingers travel over one interval: what pairBound reads of the
+/// path, worked out once and shared by every pair swept over that interval.
+struct PathTravel {
+  std::vector<double> joint;  ///< joint[j]: total variation of joint j+1 (deg or mm)
+  double grip = 0;            ///< total variation of the gripper opening (mm)
+};
+
 class MotionBounds {
  public:
   explicit MotionBounds(const RobotModel& m);
@@ -42,6 +49,10 @@ class MotionBounds {
   /// Bound on how far any point of B moves relative to A (or A relative to B) over [t0, t1].
   double pairBound(const Path& path, const Attachment& a, const Attachment& b, double t0,
                    double t1) const;
+  /// The same from the path's travel over the interval (the same value, to the bit).
+  double pairBound(const PathTravel& travel, const Attachment& a, const Attachment& b) const;
+  /// The path's travel over [t0, t1] (all zero for an empty interval).
+  PathTravel travel(const Path& path, double t0, double t1) const;
 
  private:
   const RobotModel* model_;

@@ -7,6 +7,8 @@
 #include <functional>
 #include <limits>
 #include <mutex>
+#include <unordered_map>
+#include <utility>
 
 #include "engine/collision/world.hpp"
 #include "engine/robot/kinematics.hpp"
@@ -45,6 +47,12 @@ struct Swept {
   SweepRequest req;
   SweepResult res;
   Attachment att_a, att_b;  ///< what each body moves with (bounds.hpp)
+};
+
+/// The robot at one moment of a window, as the sweep places its bodies.
+struct WindowKinematics {
+  FkFrames frames;
+  double grip = 0;  ///< the gripper's opening (mm)
 };
 
 /// One window between two breakpoints, with its middle (where expected contact is asked).
@@ -114,12 +122,12 @@ class PathSweep {
       : ctx_(ctx), progress_(progress) {}
 
   SweepStage run(const std::vector<Window>& windows) {
-    const Path& path = ctx_.path;
     const Attachment still;
     const int n = ctx_.bodies.size();
     for (const Window& win : windows) {
       const double wa = win.a, wb = win.b, tm = win.tm;
       progress_(wa);
+      forgetWindow();
       held_in_window_.assign(ctx_.cell.objects.size(), -1);
       for (size_t hi = 0; hi < ctx_.motion.holds().size(); ++hi) {
         const Hold& h = ctx_.motion.holds()[hi];
@@ -137,7 +145,7 @@ class PathSweep {
         moved.assign(static_cast<size_t>(n), 0.0);
         double most = 0;
         for (int i : moving) {
-          moved[static_cast<size_t>(i)] = ctx_.bounds.pairBound(path, att[static_cast<size_t>(i)], still, a, b);
+          moved[static_cast<size_t>(i)] = ctx_.bounds.pairBound(travelOver(a, b), att[static_cast<size_t>(i)], still);
           most = std::max(most, moved[static_cast<size_t>(i)]);
         }
         return most;
@@ -277,24 +285,47 @@ class PathSweep {
     return pairs;
   }
 
-  // The robot's frames at time t, cached (a pair's samples come in runs at the same t for
-  // both of its bodies).
-  const FkFrames& framesAt(double t) const {
-    FkCache& c = fk_;
-    if (t != c.t) {
-      c.t = t;
-      forwardKinematics(ctx_.model, ctx_.path.q(t), ctx_.robot.X_SB, ctx_.robot.X_WT, c.frames);
+  // The window's caches of the robot's kinematics and of the path's travel: every pair of a
+  // window is sampled at the same moments (the window's ends, their halves) and bounded over
+  // the same intervals, so each is worked out once per window, not once per pair. A cached
+  // value is the one computed afresh, to the bit.
+  void forgetWindow() {
+    kinematics_.clear();
+    last_kinematics_ = nullptr;
+    travel_.clear();
+  }
+
+  // The robot's frames and the gripper's opening at time t (a pair's samples come in runs at
+  // the same t for both of its bodies: the last one is looked at first).
+  const WindowKinematics& kinematicsAt(double t) const {
+    if (last_kinematics_ && last_kinematics_t_ == t) return *last_kinematics_;
+    auto [it, added] = kinematics_.try_emplace(t);
+    if (added) {
+      forwardKinematics(ctx_.model, ctx_.path.q(t), ctx_.robot.X_SB, ctx_.robot.X_WT, it->second.frames);
+      it->second.grip = ctx_.path.grip(t);
     }
-    return c.frames;
+    last_kinematics_t_ = t;
+    last_kinematics_ = &it->second;
+    return it->second;
+  }
+
+  // How far the joints and fingers travel over [t0, t1].
+  const PathTravel& travelOver(double t0, double t1) const {
+    auto [it, added] = travel_.try_emplace({t0, t1});
+    if (added) it->second = ctx_.bounds.travel(ctx_.path, t0, t1);
+    return it->second;
   }
 
   // Body i's geometry frame at time t within the current window.
   Pose poseAt(int i, double t) const {
     const Body& b = ctx_.bodies.body(i);
-    if (ctx_.isMovingLink(i)) return geometryPose(ctx_.bodies.link(i), framesAt(t), ctx_.path.grip(t));
+    if (ctx_.isMovingLink(i)) {
+      const WindowKinematics& k = kinematicsAt(t);
+      return geometryPose(ctx_.bodies.link(i), k.frames, k.grip);
+    }
     if (b.kind == BodyKind::Object) {
       const int h = held_in_window_[static_cast<size_t>(b.object)];
-      if (h >= 0) return framesAt(t).X_ST * ctx_.motion.holds()[static_cast<size_t>(h)].X_TO;
+      if (h >= 0) return kinematicsAt(t).frames.X_ST * ctx_.motion.holds()[static_cast<size_t>(h)].X_TO;
     }
     return window_X_[static_cast<size_t>(i)];
   }
@@ -327,7 +358,8 @@ class PathSweep {
 
   BoundOver boundOf(const Swept& sw) const {
     return [this, s = &sw](double t0, double t1) {
-      return ctx_.bounds.pairBound(ctx_.path, s->att_a, s->att_b, t0, t1);
+      if (t1 <= t0) return 0.0;
+      return ctx_.bounds.pairBound(travelOver(t0, t1), s->att_a, s->att_b);
     };
   }
 
@@ -382,11 +414,16 @@ class PathSweep {
   std::vector<int> held_in_window_;  ///< per object: the hold carrying it in the window, or -1
   collision::BodyPoses window_X_;    ///< every body at the start of the window being swept
   std::vector<Eigen::AlignedBox3d> boxes_;  ///< every body's box there
-  struct FkCache {
-    double t = std::numeric_limits<double>::quiet_NaN();
-    FkFrames frames;
+  struct TimeHash {
+    size_t operator()(double t) const { return std::hash<double>()(t); }
+    size_t operator()(const std::pair<double, double>& i) const {
+      return std::hash<double>()(i.first) * 31 + std::hash<double>()(i.second);
+    }
   };
-  mutable FkCache fk_;
+  mutable std::unordered_map<double, WindowKinematics, TimeHash> kinematics_;
+  mutable const WindowKinematics* last_kinematics_ = nullptr;
+  mutable double last_kinematics_t_ = 0;
+  mutable std::unordered_map<std::pair<double, double>, PathTravel, TimeHash> travel_;
 };
 
 }  // namespace
