@@ -117,6 +117,15 @@ struct Settler::Run {
   // How far (m) each kinematic body has slid along or drawn away from a frozen part it
   // touches, since it first touched it: (part, link, object) -> (along, away).
   std::map<std::tuple<int, int, int>, std::pair<double, double>> slid;
+  // The nearest points last measured between a frozen part and a kinematic body watched near
+  // it, with where both were: (part, link, object) -> them. A body that stands still beside
+  // the part (the arm at a point while the hand opens, a dwell) is not measured again: GJK
+  // gives the same for the same transforms.
+  struct MeasuredGap {
+    btTransform T_part, T_body;
+    std::optional<Gap> gap;
+  };
+  std::map<std::tuple<int, int, int>, MeasuredGap> measured_gap;
   State st_a;  // the state at the start of the tick
   // Robot 1's link boxes at the start of the tick (those at the end of the one before).
   std::vector<std::pair<btVector3, btVector3>> boxes_a, boxes_b;
@@ -152,6 +161,7 @@ struct Settler::Run {
   bool handOn(int i, double t) const;
   double pressDepth(World::Kinematic b) const { return b.object >= 0 ? held_depth : kWakeDepth; }
   bool moves(const Watched& wt, const State& s0, const State& s1);
+  std::optional<Gap> gapOf(const Watched& wt, const btTransform& T_b);
   bool pressedAt(int i, const Pose& X_SO, const State& st) const;
 
   // Statics (docs/vetting.md, Physics): part i, let go at rest at X at time t, set on its
@@ -400,7 +410,7 @@ bool Settler::Run::moves(const Watched& wt, const State& s0, const State& s1) {
         return false;
       }
   }
-  const std::optional<Gap> g = w.gap(wt.part, wt.body, T1);
+  const std::optional<Gap> g = gapOf(wt, T1);
   if (!g) return true;
   const btVector3 step = g->point - T0 * (T1.inverse() * g->point);  // its nearest point's
   const double towards = step.dot(g->normal);
@@ -414,6 +424,21 @@ bool Settler::Run::moves(const Watched& wt, const State& s0, const State& s1) {
   if (towards < 0 && g->normal.z() > 0) away -= towards;  // the part lies on it
   if (wt.body.object >= 0) return along > held_depth || away > kWakeDepth;
   return along + away > kWakeDepth;
+}
+
+// The nearest points of frozen part wt.part where it lies and its watched body at T_b: those
+// measured last for the pair where neither has moved since.
+std::optional<Gap> Settler::Run::gapOf(const Watched& wt, const btTransform& T_b) {
+  const btTransform& T_part = w.shapeTransform(wt.part);
+  const auto [it, added] =
+      measured_gap.try_emplace(std::make_tuple(wt.part, wt.body.link, wt.body.object));
+  MeasuredGap& m = it->second;
+  if (added || !(m.T_part == T_part) || !(m.T_body == T_b)) {
+    m.T_part = T_part;
+    m.T_body = T_b;
+    m.gap = w.gap(wt.part, wt.body, T_b);
+  }
+  return m.gap;
 }
 
 // Whether a kinematic body of the tick (in state st) would press into part i put at X_SO: a

@@ -295,6 +295,10 @@ class World {
   std::optional<Gap> gap(int i, Kinematic b, const btTransform& T_b) const {
     return gapAt(i, objects_[static_cast<size_t>(i)]->body->getWorldTransform(), b, T_b);
   }
+  // Where object i's collision shape lies (the transform gap() measures it at).
+  const btTransform& shapeTransform(int i) const {
+    return objects_[static_cast<size_t>(i)]->body->getWorldTransform();
+  }
   // The same with object i at X_SO.
   std::optional<Gap> gap(int i, const Pose& X_SO, Kinematic b, const btTransform& T_b) const {
     return gapAt(i, toBt(X_SO * objects_[static_cast<size_t>(i)]->X_OC), b, T_b);
