@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <mutex>
@@ -53,6 +55,9 @@ struct Swept {
 struct WindowKinematics {
   FkFrames frames;
   double grip = 0;  ///< the gripper's opening (mm)
+  /// Per body: its geometry frame then, once a pair has asked for it (placed[i]).
+  std::vector<Pose> X;
+  std::vector<unsigned char> placed;
 };
 
 /// One window between two breakpoints, with its middle (where expected contact is asked).
@@ -297,12 +302,15 @@ class PathSweep {
 
   // The robot's frames and the gripper's opening at time t (a pair's samples come in runs at
   // the same t for both of its bodies: the last one is looked at first).
-  const WindowKinematics& kinematicsAt(double t) const {
+  WindowKinematics& kinematicsAt(double t) const {
     if (last_kinematics_ && last_kinematics_t_ == t) return *last_kinematics_;
     auto [it, added] = kinematics_.try_emplace(t);
     if (added) {
-      forwardKinematics(ctx_.model, ctx_.path.q(t), ctx_.robot.X_SB, ctx_.robot.X_WT, it->second.frames);
-      it->second.grip = ctx_.path.grip(t);
+      WindowKinematics& k = it->second;
+      forwardKinematics(ctx_.model, ctx_.path.q(t), ctx_.robot.X_SB, ctx_.robot.X_WT, k.frames);
+      k.grip = ctx_.path.grip(t);
+      k.X.resize(static_cast<size_t>(ctx_.bodies.size()));
+      k.placed.assign(static_cast<size_t>(ctx_.bodies.size()), 0);
     }
     last_kinematics_t_ = t;
     last_kinematics_ = &it->second;
@@ -316,18 +324,21 @@ class PathSweep {
     return it->second;
   }
 
-  // Body i's geometry frame at time t within the current window.
+  // Body i's geometry frame at time t within the current window (what moves with the robot
+  // placed once per moment: the holds do not change within a window).
   Pose poseAt(int i, double t) const {
     const Body& b = ctx_.bodies.body(i);
-    if (ctx_.isMovingLink(i)) {
-      const WindowKinematics& k = kinematicsAt(t);
-      return geometryPose(ctx_.bodies.link(i), k.frames, k.grip);
+    const bool link = ctx_.isMovingLink(i);
+    const int h = !link && b.kind == BodyKind::Object ? held_in_window_[static_cast<size_t>(b.object)] : -1;
+    if (!link && h < 0) return window_X_[static_cast<size_t>(i)];
+    WindowKinematics& k = kinematicsAt(t);
+    const size_t u = static_cast<size_t>(i);
+    if (!k.placed[u]) {
+      k.X[u] = link ? geometryPose(ctx_.bodies.link(i), k.frames, k.grip)
+                    : Pose(k.frames.X_ST * ctx_.motion.holds()[static_cast<size_t>(h)].X_TO);
+      k.placed[u] = 1;
     }
-    if (b.kind == BodyKind::Object) {
-      const int h = held_in_window_[static_cast<size_t>(b.object)];
-      if (h >= 0) return kinematicsAt(t).frames.X_ST * ctx_.motion.holds()[static_cast<size_t>(h)].X_TO;
-    }
-    return window_X_[static_cast<size_t>(i)];
+    return k.X[u];
   }
 
   Attachment attachmentOf(int i) const {
@@ -414,14 +425,20 @@ class PathSweep {
   std::vector<int> held_in_window_;  ///< per object: the hold carrying it in the window, or -1
   collision::BodyPoses window_X_;    ///< every body at the start of the window being swept
   std::vector<Eigen::AlignedBox3d> boxes_;  ///< every body's box there
+  // A moment's bits, mixed (0 and -0, equal as keys, hash alike).
   struct TimeHash {
-    size_t operator()(double t) const { return std::hash<double>()(t); }
+    static uint64_t bits(double t) {
+      uint64_t u = 0;
+      if (t != 0) std::memcpy(&u, &t, sizeof u);
+      return u * 0x9E3779B97F4A7C15ull;
+    }
+    size_t operator()(double t) const { return static_cast<size_t>(bits(t) >> 17); }
     size_t operator()(const std::pair<double, double>& i) const {
-      return std::hash<double>()(i.first) * 31 + std::hash<double>()(i.second);
+      return static_cast<size_t>((bits(i.first) ^ (bits(i.second) >> 23)) >> 11);
     }
   };
   mutable std::unordered_map<double, WindowKinematics, TimeHash> kinematics_;
-  mutable const WindowKinematics* last_kinematics_ = nullptr;
+  mutable WindowKinematics* last_kinematics_ = nullptr;
   mutable double last_kinematics_t_ = 0;
   mutable std::unordered_map<std::pair<double, double>, PathTravel, TimeHash> travel_;
 };
