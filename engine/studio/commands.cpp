@@ -188,6 +188,30 @@ Fail parseHold(Words& in, Command& c) {
   return std::nullopt;
 }
 
+Fail parseGuard(Words& in, Command& c) {
+  c.op = Op::Guard;
+  if (in.done() || (in.w[in.i] != "on" && in.w[in.i] != "off")) return in.fail("on or off");
+  c.flag = in.w[in.i++] == "on";
+  return std::nullopt;
+}
+
+Fail parsePick(Words& in, Command& c) {
+  c.op = Op::Pick;
+  if (in.done()) return in.fail("the name of the object to pick");
+  c.name = in.w[in.i++];
+  return std::nullopt;
+}
+
+Fail parsePlace(Words& in, Command& c) {
+  c.op = Op::Place;
+  for (const char* what : {"x (mm)", "y (mm)"}) {
+    const auto v = in.number();
+    if (!v) return in.fail(fmt::format("X Y where the part goes down: {}", what));
+    c.values.push_back(*v);
+  }
+  return std::nullopt;
+}
+
 // The commands that take nothing: their op by name.
 Fail parseBare(Words& in, Command& c) {
   const std::string& k = in.cmd;
@@ -345,6 +369,11 @@ const std::vector<CommandSpec>& commandTable() {
       {{"world", "tool"}, "world | tool", "jog in world or tool coordinates", parseFrame},
       {{"wrist"}, "wrist on|off", "wrist-roll compensation for world jogs", parseWrist},
       {{"hold", "release"}, "hold NAME... | release NAME...", "take objects into the hand, let them go", parseHold},
+      {{"guard"}, "guard on|off",
+       "the teaching guard: refuse moves into something and grasps from afar (on), or let them (off)", parseGuard},
+      {{"pick"}, "pick NAME", "add the four points that take NAME: over it, down, close on it, up", parsePick},
+      {{"place"}, "place X Y", "add the four points that put the part held down at X Y: over, down, open, up",
+       parsePlace},
       {{"add", "via"}, "add | via", "add a start/end point or a via point at the end", parseBare},
       {{"insert"}, "insert N [via]", "insert the current position before point N", parseInsert},
       {{"replace", "delete", "up", "down"}, "replace [N] | delete [N] | up [N] | down [N]",
@@ -418,6 +447,9 @@ std::string Command::line() const {
       return frame == Frame::Tool ? "tool" : "world";
     case Op::Hold: return "hold" + join(names);
     case Op::Release: return "release" + join(names);
+    case Op::Guard: return flag ? "guard on" : "guard off";
+    case Op::Pick: return "pick " + name;
+    case Op::Place: return fmt::format("place {} {}", num(values.at(0)), num(values.at(1)));
     case Op::Add: return "add";
     case Op::Via: return "via";
     case Op::Insert: return fmt::format("insert {}{}", index + 1, flag ? " via" : "");
@@ -588,6 +620,19 @@ Reply CommandWindow::perform(const Command& c) {
       return {};
     case Op::Hold: return names(true);
     case Op::Release: return names(false);
+    case Op::Guard:
+      s.setGuard(c.flag);
+      return {};
+    case Op::Pick: {
+      const int i = s.findObject(c.name);
+      if (i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
+      const Result res = s.pick(i);
+      return fromResult(res, fmt::format("points {}..{}", s.program().points.size() - 3, s.program().points.size()));
+    }
+    case Op::Place: {
+      const Result res = s.place(c.values.at(0), c.values.at(1));
+      return fromResult(res, fmt::format("points {}..{}", s.program().points.size() - 3, s.program().points.size()));
+    }
     case Op::Add:
     case Op::Via: {
       const Result res = s.addPoint(c.op == Op::Via);

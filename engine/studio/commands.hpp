@@ -29,6 +29,9 @@ struct Command {
     Mode,        ///< world | tool | wrist on|off
     Hold,        ///< hold NAME...   (into the hand)
     Release,     ///< release NAME...
+    Guard,       ///< guard on|off (the teaching guard)
+    Pick,        ///< pick NAME (four points: over, down, close, up)
+    Place,       ///< place X Y (four points: over, down, open, up)
     Add,         ///< add
     Via,         ///< via
     Insert,      ///< insert N [via]

@@ -1,6 +1,7 @@
 #include "engine/studio/studio.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -33,6 +34,15 @@ namespace {
 constexpr double kSameGrip = 1e-9;
 /// A base stands upright when its z axis is within this (1 - cos) of the vertical.
 constexpr double kUpright = 1e-9;
+/// mm: a contact this much deeper than before is deeper (not the measurement's noise).
+constexpr double kDeeper = 1e-6;
+/// mm: PICK closes the hand to the part's width rounded to this.
+constexpr double kWidthStep = 1e-6;
+/// Pitch of a tool pointing straight down (the controller's angle, deg).
+constexpr double kDown = -90;
+/// Speed levels and accelerations of PICK's and PLACE's points: the move over the part, and
+/// the slow moves down, closing or opening, and up.
+constexpr int kTransferSpeed = 7, kNearSpeed = 3;
 /// mm: how finely the workspace map finds where reachability changes.
 constexpr double kEdgeResolution = 0.005;
 /// mm: the farthest the workspace map looks, beyond any arm this studio teaches.
@@ -167,7 +177,7 @@ void Studio::measure() {
   clearance_ = best;
 }
 
-Result Studio::move(const JointVector& q, double grip) {
+Result Studio::move(const JointVector& q, double grip, bool guarded) {
   const RobotModel& m = robot().model;
   if (q.size() != m.dof())
     return Result::refuse(fmt::format("expected {} joint values, got {}", m.dof(), q.size()));
@@ -176,12 +186,26 @@ Result Studio::move(const JointVector& q, double grip) {
   if (grip < 0 || grip > m.gripper.stroke + kSameGrip)
     return Result::refuse(fmt::format("the gripper opens 0..{} mm (asked {})",
                                       formatNumber(m.gripper.stroke), formatNumber(grip)));
+  const StudioState before = state_;
+  const Clearance was = clearance_;
   state_.q = q;
   state_.grip = grip;
   const Pose X_ST = toolPose();
   for (size_t i = 0; i < state_.held.size(); ++i)
     if (state_.held[i]) state_.X_SO[i] = X_ST * state_.X_TO[i];
   measure();
+  // The guard: deeper into something than the tolerance, and deeper than before (a move out
+  // of a contact the robot already is in, or along it, goes).
+  const double tolerance = cell_.checks.tolerance;
+  if (guarded && state_.guard && clearance_.valid && clearance_.distance < -tolerance &&
+      (!was.valid || clearance_.distance < was.distance - kDeeper)) {
+    const Clearance into = clearance_;
+    state_ = before;
+    clearance_ = was;
+    return Result::refuse(fmt::format(
+        "{} would go {} mm into {} (more than the tolerance, {} mm; guard off lets it)",
+        into.bodies[0], formatFixed(-into.distance, 2), into.bodies[1], formatNumber(tolerance)));
+  }
   return {};
 }
 
@@ -250,6 +274,21 @@ Result Studio::setHeld(int object, bool held) {
   const auto i = static_cast<size_t>(object);
   if (held && cell_.objects[i].physics.fixed)
     return Result::refuse(fmt::format("{} is fixed: the hand cannot take it", cell_.objects[i].name));
+  if (held && !state_.held[i] && state_.guard) {
+    // The guard: every finger within grasp_tolerance of the part.
+    const collision::CollisionModel& w = live_->model;
+    const collision::BodyPoses X = w.poses(cellState());
+    const int b = w.objectBody(object);
+    double gap = -1;
+    for (int f = 0; f < w.size(); ++f)
+      if (w.body(f).kind == collision::BodyKind::RobotLink && w.body(f).robot == 0 && w.link(f).slide != 0)
+        gap = std::max(gap, w.distance({std::min(f, b), std::max(f, b)}, X).distance);
+    const double tolerance = cell_.checks.grasp_tolerance;
+    if (gap > tolerance)
+      return Result::refuse(fmt::format(
+          "{}: the fingers are {} mm from it; a grasp needs them within {} mm (grasp_tolerance; guard off lets it)",
+          cell_.objects[i].name, formatFixed(gap, 2), formatNumber(tolerance)));
+  }
   if (held && !state_.held[i]) state_.X_TO[i] = toolPose().inverse() * state_.X_SO[i];
   state_.held[i] = held;
   measure();
@@ -260,6 +299,151 @@ int Studio::findObject(const std::string& name) const {
   for (size_t i = 0; i < cell_.objects.size(); ++i)
     if (cell_.objects[i].name == name) return static_cast<int>(i);
   return -1;
+}
+
+// -- Teaching by the part ------------------------------------------------------------------
+
+robots::ControllerPosition Studio::downAt(const Vec3& p_S, double yaw_S) const {
+  const RobotInstance& r = robot();
+  const Vec3 p = r.model.X_C0 * (r.X_SB.inverse() * p_S);
+  robots::ControllerPosition c{p.x(), p.y(), p.z(), kDown, 0.0};
+  // The fingers close along the tool's x axis: its heading in {S} turns with the roll, one
+  // way or the other; the roll nearest 0 that puts it square to the part.
+  const auto heading = [&](double roll) {
+    robots::ControllerPosition at = c;
+    at.roll = roll;
+    const Vec3 x = (r.X_SB * robots::toolPoseFromController(r.model, at, r.X_WT)).linear().col(0);
+    return rad2deg(std::atan2(x.y(), x.x()));
+  };
+  const double h0 = heading(0), sense = wrapDeg(heading(10) - h0) > 0 ? 1.0 : -1.0;
+  const double base = wrapDeg(sense * (yaw_S - h0));
+  double best = base;
+  for (int k = -4; k <= 4; ++k) {
+    const double roll = base + 90.0 * k;
+    if (roll > -180.0 && roll <= 180.0 && std::abs(roll) < std::abs(best)) best = roll;
+  }
+  c.roll = best;
+  return c;
+}
+
+namespace {
+double yawOf(const Pose& X) { return rad2deg(std::atan2(X.linear()(1, 0), X.linear()(0, 0))); }
+}  // namespace
+
+Result Studio::addSteps(const std::string& what, const std::vector<Step>& steps) {
+  const StudioState before = state_;
+  const Clearance was = clearance_;
+  std::vector<ProgramPoint> points;
+  std::vector<std::vector<bool>> held;
+  for (size_t k = 0; k < steps.size(); ++k) {
+    const Step& st = steps[k];
+    Result r = gotoController(st.at);
+    if (r) r = setGripper(st.grip);
+    if (r && st.take >= 0) r = setHeld(st.take, true);
+    if (r && st.release >= 0) r = setHeld(st.release, false);
+    if (!r) {
+      state_ = before;
+      clearance_ = was;
+      return Result::refuse(fmt::format("{}: {}: {}", what, st.name, r.message));
+    }
+    ProgramPoint p = pointHere(false);
+    p.speed = st.speed;
+    p.accel_high = st.accel_high;
+    points.push_back(p);
+    held.push_back(heldHere());
+  }
+  const StudioState after = state_;
+  state_ = before;
+  remember(true);
+  state_ = after;
+  if (program_.held.empty() && !cell_.objects.empty())
+    program_.held.assign(program_.points.size(), std::vector<bool>(cell_.objects.size(), false));
+  for (size_t k = 0; k < points.size(); ++k) {
+    program_.points.push_back(points[k]);
+    if (!cell_.objects.empty()) program_.held.push_back(held[k]);
+  }
+  renumber();
+  state_.current = static_cast<int>(program_.points.size()) - 1;
+  state_.program_dirty = true;
+  ++revision_;
+  return {};
+}
+
+Result Studio::pick(int object, double above) {
+  if (Result r = checkObject(object); !r) return r;
+  const auto i = static_cast<size_t>(object);
+  const Object& o = cell_.objects[i];
+  if (o.physics.fixed) return Result::refuse(fmt::format("pick: {} is fixed: the hand cannot take it", o.name));
+  if (state_.held[i]) return Result::refuse(fmt::format("pick: the hand holds {} already", o.name));
+  const collision::CollisionModel& w = live_->model;
+  const int b = w.objectBody(object);
+  const Pose X_SG = w.pose(b, cellState());
+  const Vec3 centre = w.body(b).geometry.bounds(X_SG).center();
+  const double yaw = yawOf(state_.X_SO[i]);
+  const robots::ControllerPosition at = downAt(centre, yaw), over = downAt(centre + Vec3(0, 0, above), yaw);
+  // The part's width across the fingers (the tool's x axis) where they close on it.
+  const RobotInstance& r = robot();
+  const Vec3 u = (r.X_SB * robots::toolPoseFromController(r.model, at, r.X_WT)).linear().col(0);
+  const Vec3 size = w.body(b).geometry.localBounds().sizes();
+  double width = 0;
+  for (int k = 0; k < 3; ++k) width += std::abs(u.dot(X_SG.linear().col(k))) * size[k];
+  width = std::round(width / kWidthStep) * kWidthStep;  // 30, not 30.00000000000001
+  const double open = r.model.gripper.stroke;
+  if (width > open + kSameGrip)
+    return Result::refuse(fmt::format("pick: {} is {} mm across the fingers; the hand opens {} mm at most",
+                                      o.name, formatFixed(width, 2), formatNumber(open)));
+  return addSteps("pick " + o.name, {{"over it", over, open, kTransferSpeed, true},
+                                     {"down", at, open, kNearSpeed, false},
+                                     {"closing", at, width, kNearSpeed, false, object},
+                                     {"up", over, width, kNearSpeed, false}});
+}
+
+Result Studio::place(double x, double y, double above) {
+  if (!std::isfinite(x) || !std::isfinite(y)) return Result::refuse("place: x and y must be numbers");
+  int part = -1;
+  std::vector<std::string> held;
+  for (size_t i = 0; i < state_.held.size(); ++i)
+    if (state_.held[i]) {
+      part = static_cast<int>(i);
+      held.push_back(cell_.objects[i].name);
+    }
+  if (held.empty()) return Result::refuse("place: the hand holds nothing");
+  if (held.size() > 1)
+    return Result::refuse(fmt::format("place: the hand holds {}; PLACE puts one down", fmt::join(held, ", ")));
+  const collision::CollisionModel& w = live_->model;
+  const State now = cellState();
+  // What stands under (x, y): the highest top there, else the floor.
+  std::optional<double> top;
+  double yaw = 0;
+  for (size_t i = 0; i < cell_.objects.size(); ++i) {
+    if (state_.held[i]) continue;
+    const int b = w.objectBody(static_cast<int>(i));
+    const Eigen::AlignedBox3d box = w.body(b).geometry.bounds(w.pose(b, now));
+    if (x < box.min().x() || x > box.max().x() || y < box.min().y() || y > box.max().y()) continue;
+    if (!top || box.max().z() > *top) {
+      top = box.max().z();
+      yaw = yawOf(state_.X_SO[i]);
+    }
+  }
+  if (!top) top = cell_.floor_z;
+  if (!top)
+    return Result::refuse(fmt::format("place: nothing stands under {} {} to put {} on", formatNumber(x),
+                                      formatNumber(y), held.front()));
+  // The tool where the part's box comes centred over (x, y), its bottom on that top.
+  const RobotInstance& r = robot();
+  const Vec3 guess(x, y, *top);
+  const Pose X_ST = r.X_SB * robots::toolPoseFromController(r.model, downAt(guess, yaw), r.X_WT);
+  State there = now;
+  there.X_SO[static_cast<size_t>(part)] = X_ST * state_.X_TO[static_cast<size_t>(part)];
+  const int b = w.objectBody(part);
+  const Eigen::AlignedBox3d box = w.body(b).geometry.bounds(w.pose(b, there));
+  const Vec3 tool = X_ST.translation() + Vec3(x - box.center().x(), y - box.center().y(), *top - box.min().z());
+  const robots::ControllerPosition at = downAt(tool, yaw), over = downAt(tool + Vec3(0, 0, above), yaw);
+  const double open = r.model.gripper.stroke;
+  return addSteps("place " + held.front(), {{"over it", over, state_.grip, kTransferSpeed, true},
+                                            {"down", at, state_.grip, kNearSpeed, false},
+                                            {"opening", at, open, kNearSpeed, false, -1, part},
+                                            {"up", over, open, kNearSpeed, false}});
 }
 
 // -- Points -------------------------------------------------------------------------------
@@ -406,7 +590,7 @@ Result Studio::selectPoint(int index) {
   }
   if (!program_.held.empty()) state_.held = program_.held[static_cast<size_t>(index)];
   state_.held.resize(cell_.objects.size(), false);
-  if (Result r = move(q, p.grip); !r) {
+  if (Result r = move(q, p.grip, false); !r) {
     state_ = before;
     return Result::refuse(fmt::format("point {}: {}", index + 1, r.message));
   }
@@ -587,6 +771,21 @@ WorkspaceMap Studio::workspaceMap(double step) const {
 
 // -- Objects ------------------------------------------------------------------------------
 
+Studio::Contact Studio::deepest(int body, const collision::BodyPoses& X) const {
+  const collision::CollisionModel& w = live_->model;
+  const Eigen::AlignedBox3d box = collision::bodyBounds(w.body(body), X[static_cast<size_t>(body)]);
+  Contact c;
+  for (int j = 0; j < w.size(); ++j) {
+    if (j == body || boxGap(box, collision::bodyBounds(w.body(j), X[static_cast<size_t>(j)])) > 0) continue;
+    const double d = w.distance({std::min(j, body), std::max(j, body)}, X).distance;
+    if (-d > c.depth) {
+      c.depth = -d;
+      c.other = w.body(j).name;
+    }
+  }
+  return c;
+}
+
 Result Studio::setObjectPose(int object, const Pose& X_SO) {
   if (Result r = checkObject(object); !r) return r;
   if (!X_SO.matrix().allFinite()) return Result::refuse("a pose is six numbers");
@@ -598,6 +797,20 @@ Result Studio::setObjectPose(int object, const Pose& X_SO) {
   const auto i = static_cast<size_t>(object);
   if (state_.held[i])
     return Result::refuse(fmt::format("{} is in the hand: take it out first", cell_.objects[i].name));
+  if (state_.guard) {
+    // The guard: not deeper into anything than the tolerance, and than it already was.
+    const collision::CollisionModel& w = live_->model;
+    const int b = w.objectBody(object);
+    State there = cellState();
+    const Contact was = deepest(b, w.poses(there));
+    there.X_SO[i] = X_SO;
+    const Contact into = deepest(b, w.poses(there));
+    const double tolerance = cell_.checks.tolerance;
+    if (into.depth > tolerance && into.depth > was.depth + kDeeper)
+      return Result::refuse(fmt::format(
+          "{} would go {} mm into {} (more than the tolerance, {} mm; guard off lets it)",
+          cell_.objects[i].name, formatFixed(into.depth, 2), into.other, formatNumber(tolerance)));
+  }
   remember(false);
   cell_.objects[i].X_SO = X_SO;
   state_.X_SO[i] = X_SO;
@@ -676,6 +889,7 @@ Studio::Snapshot Studio::restore(Snapshot to) {
   to.program.path = program_.path;
   to.state.frame = state_.frame;
   to.state.wrist_compensation = state_.wrist_compensation;
+  to.state.guard = state_.guard;
   // What the change touched differs from the file now (as far as the studio knows).
   to.state.program_dirty = state_.program_dirty || to.program_change;
   to.state.cell_dirty = state_.cell_dirty || !to.program_change;

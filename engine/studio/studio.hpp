@@ -75,6 +75,9 @@ struct StudioState {
   int current = -1;               ///< 0-based index of the current point, -1: none
   Frame frame = Frame::World;     ///< the frame Cartesian jogs use when none is named
   bool wrist_compensation = false;
+  /// The teaching guard: moves into something by more than the cell's tolerance are refused,
+  /// and so is a grasp with the fingers farther than grasp_tolerance from the part.
+  bool guard = true;
   bool program_dirty = false, cell_dirty = false;
 };
 
@@ -155,7 +158,27 @@ class Studio {
   Result gotoController(const robots::ControllerPosition& c);
   /// Puts object `object` (0-based) into the hand or takes it out (RS's CURRENT OBJECTS).
   /// An object taken up keeps its pose relative to the tool from now on (thesis Eq. 4.1).
+  /// With the guard on, taking it needs every finger within the cell's grasp_tolerance of it.
   Result setHeld(int object, bool held);
+  /// The teaching guard (StudioState::guard), on or off; kept by undo like the mode.
+  void setGuard(bool on) { state_.guard = on; }
+
+  // -- Teaching by the part: four points at a time ----------------------------------------
+
+  /// mm: how far above the grasp or the place PICK and PLACE come and go.
+  static constexpr double kApproach = 80;
+  /// PICK: appends the four points that take object `object` (0-based) off where it stands,
+  /// the tool pointing down (pitch -90) with its fingers square to the part: over it
+  /// (`above` mm over the grasp, speed 7, H), down to the part's centre (3, L), the hand
+  /// closed to the part's width across the fingers with the part held (3, L), and up again
+  /// (3, L). One change for undo; refused whole (nothing added, the robot where it was) if a
+  /// point cannot be reached or the part does not fit the hand.
+  Result pick(int object, double above = kApproach);
+  /// PLACE: appends the four points that put the one object the hand holds down at (x, y) in
+  /// {S} (the centre of its bounding box there), its bottom on the highest top of what stands
+  /// under that point (or the floor), its fingers square to that: over it (speed 7, H), down
+  /// (3, L), the hand opened fully with the part let go (3, L), up (3, L).
+  Result place(double x, double y, double above = kApproach);
 
   // -- The path subsystem: the points ----------------------------------------------------
 
@@ -202,6 +225,8 @@ class Studio {
   // -- The objects subsystem -------------------------------------------------------------
 
   /// SET OBJECT POSITION: the object's initial pose in the cell (and where it stands now).
+  /// With the guard on, refused when it would put the object deeper into another body than
+  /// the cell's tolerance (and than it already is).
   Result setObjectPose(int object, const Pose& X_SO);
   /// RESET OBJECT POSITION: every object not in the hand (or only `object`, 0-based) back to
   /// its pose in the cell as it was opened or last saved, undoing SET OBJECT POSITION.
@@ -240,7 +265,30 @@ class Studio {
   Result saveCell(const std::string& path);
 
  private:
-  Result move(const JointVector& q, double grip);
+  /// Moves the robot; `guarded`: refused, the state unchanged, when the guard is on and the
+  /// move takes the robot or what it holds deeper into something than the tolerance.
+  Result move(const JointVector& q, double grip, bool guarded = true);
+  /// The tool pointing down at `p_S` (in {S}), its fingers square to a part turned `yaw_S`
+  /// degrees about {S}'s z axis: the controller position of it.
+  robots::ControllerPosition downAt(const Vec3& p_S, double yaw_S) const;
+  /// Appends the points of `steps` (a controller position and gripper each, in turn, or the
+  /// held objects changed) as one change; refused whole.
+  struct Step {
+    const char* name;  ///< what the point is, in a refusal
+    robots::ControllerPosition at;
+    double grip;
+    int speed;
+    bool accel_high;
+    int take = -1, release = -1;  ///< the object taken into the hand or let go at this point
+  };
+  Result addSteps(const std::string& what, const std::vector<Step>& steps);
+  /// The deepest contact of body `body` (the collision model's index) with any other at poses
+  /// X: how deep (mm, 0 when it touches nothing) and the other body's name.
+  struct Contact {
+    double depth = 0;
+    std::string other;
+  };
+  Contact deepest(int body, const std::vector<Pose>& X) const;
   void measure();
   void renumber();
   ProgramPoint pointHere(bool via) const;

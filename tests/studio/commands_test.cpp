@@ -52,6 +52,9 @@ TEST(Commands, BadLinesSayWhatWasExpected) {
   EXPECT_EQ(errorOf("move"), "move: expected J (joint interpolation) or L (a straight line)");
   EXPECT_EQ(errorOf("move L 300 2"), "move: expected k, the line's intermediate positions 0..255, got '300'");
   EXPECT_EQ(errorOf("export movemaster a.mvm b"), "export: expected nothing more, got 'b'");
+  EXPECT_EQ(errorOf("pick"), "pick: expected the name of the object to pick");
+  EXPECT_EQ(errorOf("place 150"), "place: expected X Y where the part goes down: y (mm)");
+  EXPECT_EQ(errorOf("guard maybe"), "guard: expected on or off, got 'maybe'");
 }
 
 TEST(Commands, EveryLineReadsBackAsItself) {
@@ -63,7 +66,8 @@ TEST(Commands, EveryLineReadsBackAsItself) {
         "compute", "vet", "vet 2.5", "export rvm1-basic force", "save", "save out.pts",
         "save cell", "save all", "save all a.pts b.olp", "object block_a pose 1 2 3 4 5 6", "object table fixed", "object b name c",
         "reset", "reset block_a", "undo", "redo", "move J", "move L 3 2", "move J 4",
-        "export movemaster out.mvm", "export rvm1-basic out.bas force", "state", "help"}) {
+        "export movemaster out.mvm", "export rvm1-basic out.bas force", "state", "help",
+        "guard on", "guard off", "pick block_a", "place 150 250.5"}) {
     auto r = parseCommand(line);
     ASSERT_TRUE(std::holds_alternative<Command>(r)) << line << ": " << std::get<std::string>(r);
     EXPECT_EQ(std::get<Command>(r).line(), line);
@@ -89,7 +93,12 @@ TEST(Commands, TeachAndSaveFromTheWindow) {
   EXPECT_TRUE(w.run("via").ok);
   EXPECT_TRUE(w.run("jog z -20").ok);
   EXPECT_TRUE(w.run("grip 30").ok);
+  r = w.run("hold block_a");  // the hand is not at it
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.text.rfind("block_a: the fingers are ", 0), 0u) << r.text;
+  EXPECT_TRUE(w.run("guard off").ok);
   EXPECT_TRUE(w.run("hold block_a").ok);
+  EXPECT_TRUE(w.run("guard on").ok);
   EXPECT_TRUE(w.run("add").ok);
   EXPECT_TRUE(w.run("accel l").ok);
   r = w.run("j2 300");
@@ -115,10 +124,10 @@ TEST(Commands, TeachAndSaveFromTheWindow) {
   EXPECT_TRUE(p.held[2][1]);
   EXPECT_FALSE(p.held[1][1]);
   // The log holds every line, the refused ones and the one that did not parse too.
-  ASSERT_GE(w.log().size(), 13u);
+  ASSERT_GE(w.log().size(), 16u);
   EXPECT_EQ(w.log()[0].line, "joints 0 37.563866 -88.036519 50.472653 0 grip 60");
-  EXPECT_EQ(w.log()[10].line, "j2 300");
-  EXPECT_FALSE(w.log()[10].ok);
+  EXPECT_EQ(w.log()[13].line, "j2 300");
+  EXPECT_FALSE(w.log()[13].ok);
   EXPECT_EQ(w.run("bogus").text, "unknown command 'bogus' (help lists them)");
   EXPECT_EQ(w.log().back().line, "bogus");
   EXPECT_NE(w.run("help").text.find("jog [world|tool]"), std::string::npos);

@@ -455,6 +455,7 @@ TEST(Studio, TheRevisionCountsChangesToTheModelOnly) {
   const auto r0 = s.revision();
   ASSERT_TRUE(s.setJoint(1, 20));
   ASSERT_TRUE(s.jog(Frame::World, Axis::Z, -10, false));
+  s.setGuard(false);  // the hand is nowhere near it
   ASSERT_TRUE(s.setHeld(s.findObject("block_a"), true));
   ASSERT_TRUE(s.setHeld(s.findObject("block_a"), false));
   EXPECT_EQ(s.revision(), r0);
@@ -602,6 +603,116 @@ TEST(Studio, SavingTheCellKeepsTheFilesCommentsAndLayout) {
     return robots::loadModel(model, {std::filesystem::path(d)});
   });
   EXPECT_EQ(writeCell(back), writeCell(s.cell()));
+}
+
+// PICK and PLACE teach the bundled pick-and-place from its parts: the .pts its generator
+// wrote (scenes/pick-place/generate.py, from the IK at 6 decimals), point by point.
+TEST(Studio, PickAndPlaceTeachTheBundledProgramFromItsParts) {
+  const Program ref = loadProgram(scene("pick-place", ".pts"));
+  Studio s(loadSceneCell("pick-place"), Program{});
+  ASSERT_TRUE(s.gotoController({0, 300, 150, -90, 0}));
+  ASSERT_TRUE(s.addPoint(false));
+  ASSERT_TRUE(s.setPointSpeed(0, 7));
+  for (const char* block : {"block_a", "block_b", "block_c"}) {
+    const Result picked = s.pick(s.findObject(block));
+    ASSERT_TRUE(picked) << picked.message;
+    const Result placed = s.place(150, 250);
+    ASSERT_TRUE(placed) << placed.message;
+  }
+  // The tower stands where the blocks were put down: 30 mm a block over (150, 250).
+  for (const auto& [block, z] : {std::pair{"block_a", 0.0}, {"block_b", 30.0}, {"block_c", 60.0}})
+    EXPECT_NEAR((s.state().X_SO[static_cast<size_t>(s.findObject(block))].translation() - Vec3(150, 250, z)).norm(), 0, 1e-6)
+        << block;
+  ASSERT_TRUE(s.selectPoint(0));
+  ASSERT_TRUE(s.addPoint(false));
+  ASSERT_TRUE(s.setPointSpeed(25, 7));
+  ASSERT_EQ(s.program().points.size(), ref.points.size());
+  for (size_t k = 0; k < ref.points.size(); ++k) {
+    const ProgramPoint &a = s.program().points[k], &b = ref.points[k];
+    for (size_t j = 0; j < 5; ++j) EXPECT_NEAR(a.joints[j], b.joints[j], 2e-6) << "point " << k + 1 << " j" << j + 1;
+    EXPECT_NEAR(a.grip, b.grip, 1e-9) << "point " << k + 1;
+    EXPECT_EQ(a.speed, b.speed) << "point " << k + 1;
+    EXPECT_EQ(a.accel_high, b.accel_high) << "point " << k + 1;
+    EXPECT_EQ(s.program().held[k], ref.held[k]) << "point " << k + 1;
+  }
+  // A PICK or a PLACE is one change: undo takes its four points back at once.
+  ASSERT_TRUE(s.undo());  // the last point's speed
+  ASSERT_TRUE(s.undo());  // the last point
+  ASSERT_TRUE(s.undo());  // block_c's PLACE
+  EXPECT_EQ(s.program().points.size(), 21u);
+  ASSERT_TRUE(s.redo());
+  EXPECT_EQ(s.program().points.size(), 25u);
+}
+
+TEST(Studio, PickAndPlaceRefuseWhatTheyCannotDoAndChangeNothing) {
+  Studio s(loadSceneCell("pick-place"), Program{});
+  ASSERT_TRUE(s.gotoController({0, 300, 150, -90, 0}));
+  ASSERT_TRUE(s.setObjectPose(s.findObject("block_a"), poseFromXyzRzyx(-160, 900, 0, {0, 0, 0})));
+  const StudioState before = s.state();
+  const Clearance c = s.clearance();
+  EXPECT_EQ(s.pick(s.findObject("table")).message, "pick: table is fixed: the hand cannot take it");
+  EXPECT_EQ(s.place(150, 250).message, "place: the hand holds nothing");
+  // Out of reach: the point over it is refused by the IK, nothing is added.
+  const Result far = s.pick(s.findObject("block_a"));
+  EXPECT_EQ(far.message.rfind("pick block_a: over it: out of the workspace: ", 0), 0u) << far.message;
+  EXPECT_TRUE(s.program().points.empty());
+  expectSameState(s, before, c);
+  ASSERT_TRUE(s.pick(s.findObject("block_b")));
+  EXPECT_EQ(s.place(1000, 1000).message.rfind("place block_b: over it: out of the workspace: ", 0), 0u);
+  EXPECT_EQ(s.program().points.size(), 4u);
+}
+
+// The teaching guard: a move into something deeper than the tolerance is refused with the
+// bodies named, and so is a grasp with the fingers farther than grasp_tolerance; `guard off`
+// lets both.
+TEST(Studio, TheGuardRefusesMovesIntoThingsAndGraspsFromAfar) {
+  Studio s(loadSceneCell("pick-place"), Program{});
+  const int a = s.findObject("block_a");
+  // PICK's second point: at block_a's centre, the hand open (60 mm) on a 30 mm block, each
+  // finger 15 mm from it.
+  ASSERT_TRUE(s.pick(a));
+  ASSERT_TRUE(s.selectPoint(1));
+  ASSERT_FALSE(s.state().held[static_cast<size_t>(a)]);
+  StudioState before = s.state();
+  Clearance c = s.clearance();
+  EXPECT_EQ(s.setHeld(a, true).message,
+            "block_a: the fingers are 15.00 mm from it; a grasp needs them within 1 mm (grasp_tolerance; guard off lets it)");
+  expectSameState(s, before, c);
+  ASSERT_TRUE(s.setGripper(30));
+  ASSERT_TRUE(s.setHeld(a, true));
+  // Held, its bottom on the table (z 0): 5 mm down puts it 5 mm into the table.
+  before = s.state();
+  c = s.clearance();
+  EXPECT_EQ(s.jog(Frame::World, Axis::Z, -5, false).message,
+            "block_a would go 5.00 mm into table (more than the tolerance, 0.1 mm; guard off lets it)");
+  expectSameState(s, before, c);
+  robots::ControllerPosition lower = s.controller();
+  lower.z -= 5;
+  EXPECT_EQ(s.gotoController(lower).message,
+            "block_a would go 5.00 mm into table (more than the tolerance, 0.1 mm; guard off lets it)");
+  // Within the tolerance it goes.
+  ASSERT_TRUE(s.jog(Frame::World, Axis::Z, -0.05, false));
+  s.setGuard(false);
+  ASSERT_TRUE(s.jog(Frame::World, Axis::Z, -5, false));
+  EXPECT_NEAR(s.clearance().distance, -5.05, 1e-6);
+  s.setGuard(true);
+  // Out of it again goes with the guard on.
+  ASSERT_TRUE(s.jog(Frame::World, Axis::Z, 3, false));
+  ASSERT_TRUE(s.setHeld(a, false));
+  ASSERT_TRUE(s.setGripper(60));
+  s.setGuard(false);
+  ASSERT_TRUE(s.jog(Frame::World, Axis::Z, 20, false));
+  EXPECT_TRUE(s.setHeld(a, true));  // far from it, unguarded
+  // An object moved 5 mm into the table: refused with the guard on, its pose as it was.
+  s.setGuard(true);
+  const int b = s.findObject("block_b");
+  const Pose X_SO = s.state().X_SO[static_cast<size_t>(b)];
+  EXPECT_EQ(s.setObjectPose(b, poseFromXyzRzyx(-60, 290, -5, {0, 0, 0})).message,
+            "block_b would go 5.00 mm into table (more than the tolerance, 0.1 mm; guard off lets it)");
+  EXPECT_TRUE(s.state().X_SO[static_cast<size_t>(b)].isApprox(X_SO));
+  EXPECT_TRUE(s.setObjectPose(b, poseFromXyzRzyx(-60, 290, -0.05, {0, 0, 0})));
+  s.setGuard(false);
+  EXPECT_TRUE(s.setObjectPose(b, poseFromXyzRzyx(-60, 290, -5, {0, 0, 0})));
 }
 
 }  // namespace

@@ -185,6 +185,7 @@ json StudioApi::stateJson() const {
   j["cell_dirty"] = st.cell_dirty;
   j["frame"] = st.frame == studio::Frame::Tool ? "tool" : "world";
   j["wrist_compensation"] = st.wrist_compensation;
+  j["guard"] = st.guard;
   json held = json::array(), objects = json::array();
   for (size_t i = 0; i < s.cell().objects.size(); ++i) {
     const Object& o = s.cell().objects[i];
@@ -475,6 +476,25 @@ web::HttpResponse StudioApi::postJoints(const json& body) {
     c.values.push_back(v.get<double>());
   }
   c.grip = optionalNumber(body, "gripper", w);
+  // Logged as the smallest command that says it: `grip 30` when only the gripper changes,
+  // `j2 30` when only one joint does.
+  std::vector<int> moved;
+  for (int j = 0; j < dof; ++j)
+    if (c.values[static_cast<size_t>(j)] != s.state().q[j]) moved.push_back(j);
+  const bool grip_moved = c.grip && *c.grip != s.state().grip;
+  if (moved.empty() && grip_moved) {
+    Cmd g;
+    g.op = Op::Grip;
+    g.values = {*c.grip};
+    return act(g, false);
+  }
+  if (moved.size() == 1 && !grip_moved) {
+    Cmd one;
+    one.op = Op::Joint;
+    one.index = moved.front();
+    one.values = {c.values[static_cast<size_t>(moved.front())]};
+    return act(one, false);
+  }
   return act(c, false);
 }
 
