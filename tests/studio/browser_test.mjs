@@ -1,12 +1,11 @@
 // The studio's page in a real browser (Debian's chromium, headless, driven over the DevTools
 // protocol on a pipe; no npm package needed): a user teaches the bundled pick-and-place from
-// an empty program with the sliders, the CURRENT OBJECTS boxes and the ADD button, sets each
-// point's speed and acceleration in the list, computes, vets and saves; the saved .pts holds
-// the scene's points exactly, and a second tab followed every step. A slider dragged with the
-// mouse moves the arm while it moves (its response time is printed); Ctrl-Z and Ctrl-Shift-Z
-// take back a point and make it again; EXPORT writes its file; the toolbar stays in view at
-// 1280 x 800 and 1920 x 1080 (screenshots of both into IMAGES, when given).
-//
+// an empty program with GO TO, ADD, PICK and PLACE, undoes and redoes a point from the
+// keyboard, vets, exports to a file and saves the program and the cell, every UI action
+// counted (28; the issue's bound is 30); the saved .pts holds the scene's points, the saved
+// cell is the file as it was, and a second tab followed every step. A slider dragged with the
+// mouse moves the arm while it moves (its response time is printed); the toolbar stays in view
+// at 1280 x 800 and 1920 x 1080 (screenshots of both into IMAGES, when given).
 //   node tests/studio/browser_test.mjs OLP SOURCE_DIR [SCREENSHOT.png [IMAGES]]
 import { spawn } from "node:child_process";
 import fs from "node:fs";
@@ -18,6 +17,9 @@ const tmp = fs.mkdtempSync(path.join(os.tmpdir(), "olp-studio-browser-"));
 const cell = path.join(root, "scenes/pick-place/pick-place.olp");
 const expected = path.join(root, "scenes/pick-place/pick-place.pts");
 const saved = path.join(tmp, "taught.pts");
+// The studio works in a folder of its own on a copy of the cell, named as the user typed it:
+// nothing it shows is a machine's path.
+fs.copyFileSync(cell, path.join(tmp, "pick-place.olp"));
 const children = [];
 function fail(msg) {
   console.error("FAIL: " + msg);
@@ -27,7 +29,7 @@ function fail(msg) {
 setTimeout(() => fail("timed out"), 170000).unref();
 
 // -- the studio --
-const server = spawn(olp, ["studio", cell, "--no-open", "--token", "browsertest"], { stdio: ["ignore", "pipe", "inherit"] });
+const server = spawn(path.resolve(olp), ["studio", "pick-place.olp", "--no-open", "--token", "browsertest"], { cwd: tmp, stdio: ["ignore", "pipe", "inherit"] });
 children.push(server);
 const url = await new Promise((resolve) => {
   let out = "";
@@ -48,6 +50,9 @@ children.push(browser);
 const toBrowser = browser.stdio[3], fromBrowser = browser.stdio[4];
 let nextId = 1, buffer = "";
 const pending = new Map();
+const dialogs = [];  // what the page asked (confirm); each answered yes, as the user's action
+let actions = 0;  // the UI actions of the task, each in `steps`
+const steps = [];
 fromBrowser.on("data", (d) => {
   buffer += d.toString();
   let i;
@@ -55,6 +60,12 @@ fromBrowser.on("data", (d) => {
     const msg = JSON.parse(buffer.slice(0, i));
     buffer = buffer.slice(i + 1);
     if (msg.id && pending.has(msg.id)) { pending.get(msg.id)(msg); pending.delete(msg.id); }
+    if (msg.method === "Page.javascriptDialogOpening") {
+      dialogs.push(msg.params.message);
+      ++actions;
+      steps.push("answer OK to: " + msg.params.message);
+      send("Page.handleJavaScriptDialog", { accept: true }, msg.sessionId);
+    }
   }
 });
 function send(method, params = {}, sessionId) {
@@ -83,10 +94,12 @@ const stage = (what) => console.error(`${((Date.now() - started) / 1000).toFixed
 const started = Date.now();
 
 const A = await openTab(), B = await openTab();
+await send("Page.enable", {}, A);
 for (const t of [A, B]) await until(t, "!!(window.olpStudio && window.olpStudio.snapshot())", "the first snapshot");
 
-// -- teach: the scene's points, as a user would set them --
-const lines = fs.readFileSync(expected, "utf8").split("\n");
+// -- teach: the pick-and-place from an empty program, every UI action counted --
+// An action is what a user does: a click, a choice in a list, a value typed into a field, a
+// key pressed, a dialog answered. The page must let the whole task be done in at most 30.
 const records = (text, section) => {
   const out = [];
   let inside = false;
@@ -98,52 +111,93 @@ const records = (text, section) => {
   }
   return out;
 };
-const points = records(lines.join("\n"), "JOINT ANGLES");
-const status = records(lines.join("\n"), "OBJECT STATUS");
-const objects = await evaluate(A, "window.olpStudio.snapshot().state.objects.map(o => o.name)");
-for (let k = 0; k < points.length; ++k) {
-  const p = points[k];
-  const joints = p.slice(5, 10).map(Number), grip = Number(p[11]);
-  await evaluate(A, `(() => {
-    ${JSON.stringify(joints)}.forEach((v, i) => { document.getElementById("j" + (i + 1)).value = v; });
-    const g = document.getElementById("grip"); g.value = ${grip};
-    g.dispatchEvent(new Event("input"));
-  })()`);
-  await until(A, `(() => { const s = window.olpStudio.snapshot().state;
-    return Math.abs(s.gripper - ${grip}) < 1e-9 && ${JSON.stringify(joints)}.every((v, i) => Math.abs(s.joints[i] - v) < 1e-9); })()`,
-    `point ${k + 1}'s joints`);
-  const flags = status[k].slice(3).map((f) => f === "1");
-  for (let i = 0; i < objects.length; ++i) {
-    const held = await evaluate(A, `window.olpStudio.snapshot().state.objects[${i}].held`);
-    if (held === flags[i]) continue;
-    await evaluate(A, `[...document.querySelectorAll("#held label")].find(l => l.textContent.trim() === ${JSON.stringify(objects[i])}).firstChild.click()`);
-    await until(A, `window.olpStudio.snapshot().state.objects[${i}].held === ${flags[i]}`, `${objects[i]} in the hand`);
-  }
-  await evaluate(A, `document.querySelector("[data-points=add]").click()`);
-  await until(A, `window.olpStudio.snapshot().program.points.length === ${k + 1}`, `point ${k + 1} added`);
-  const accel = p[4] === "1" ? "H" : "L";
-  await evaluate(A, `(() => { const row = document.querySelectorAll("#points tr")[${k}], s = row.querySelector("select.speed"), a = row.querySelector("select.accel");
-    s.value = "${p[3]}"; s.dispatchEvent(new Event("change")); a.value = "${accel}"; a.dispatchEvent(new Event("change")); })()`);
-  await until(A, `(() => { const q = window.olpStudio.snapshot().program.points[${k}]; return q.speed === ${Number(p[3])} && q.accel === "${accel}"; })()`,
-    `point ${k + 1}'s speed and acceleration`);
+const reference = fs.readFileSync(expected, "utf8");
+const points = records(reference, "JOINT ANGLES");
+async function act(what, expression) {
+  ++actions;
+  steps.push(what);
+  await evaluate(A, expression);
+}
+const q = JSON.stringify;
+const type = (id, v) => act(`type ${v} into ${id}`, `(() => { const e = document.getElementById(${q(id)}); e.focus();
+  e.value = ${q(String(v))}; e.dispatchEvent(new Event("input")); e.dispatchEvent(new Event("change")); })()`);
+const click = (selector) => act(`click ${selector}`, `document.querySelector(${q(selector)}).click()`);
+const choose = (selector, v) => act(`choose ${v} in ${selector}`, `(() => { const e = document.querySelector(${q(selector)});
+  e.value = ${q(String(v))}; e.dispatchEvent(new Event("change")); })()`);
+const count = (n, what) => until(A, `window.olpStudio.snapshot().program.points.length === ${n}`, what);
+async function key(session, k, shift) {
+  ++actions;
+  steps.push(`Ctrl-${shift ? "Shift-" : ""}${k.toUpperCase()}`);
+  const modifiers = 2 | (shift ? 8 : 0);  // Ctrl (and Shift)
+  for (const type of ["rawKeyDown", "keyUp"])
+    await send("Input.dispatchKeyEvent", { type, modifiers, key: shift ? k.toUpperCase() : k, code: "Key" + k.toUpperCase(),
+      windowsVirtualKeyCode: k.toUpperCase().charCodeAt(0) }, session);
 }
 
+// Home: the studio opens with the tool pointing down over (0, 410, 121); GO TO (0, 300, 150).
+await type("goto-y", 300);
+await type("goto-z", 150);
+await click("#goto-button");
+await until(A, `(() => { const c = window.olpStudio.snapshot().state.controller; return Math.abs(c.y - 300) < 1e-6 && Math.abs(c.z - 150) < 1e-6; })()`, "the tool at home");
+await until(A, `[...document.querySelectorAll("#log div")].some((d) => d.textContent === "> goto 0 300 150 -90 0")`, "GO logged as its command");
+await click("[data-points=add]");
+await count(1, "the first point");
+await choose("#points tr select.speed", 7);
+await until(A, `window.olpStudio.snapshot().program.points[0].speed === 7`, "the first point's speed");
+// Each block: PICK it, PLACE it on the tower at (150, 250), four points each.
+for (const [k, block] of ["block_a", "block_b", "block_c"].entries()) {
+  await choose("#pick-object", block);
+  await click("#pick");
+  await count(1 + 8 * k + 4, `${block} picked`);
+  if (k === 0) {
+    await type("place-x", 150);
+    await type("place-y", 250);
+  }
+  await click("#place");
+  await count(1 + 8 * k + 8, `${block} placed`);
+}
+// Back home: point 1 chosen in the list, ADD, undone and made again from the keyboard, speed 7.
+await act("click point 1 in the list", `document.querySelector("#points tr td").click()`);
+await until(A, `window.olpStudio.snapshot().state.current === 0`, "point 1 current");
+await click("[data-points=add]");
+await count(26, "the last point");
+await evaluate(A, `document.activeElement && document.activeElement.blur()`);
+await key(A, "z", false);
+await count(25, "the point undone (Ctrl-Z)");
+await key(A, "z", true);
+await count(26, "the point made again (Ctrl-Shift-Z)");
+await choose("#points tr:last-child select.speed", 7);
+await until(A, `window.olpStudio.snapshot().program.points[25].speed === 7`, "the last point's speed");
 stage("taught");
-// -- compute, vet, save --
-await evaluate(A, `document.getElementById("compute").click()`);
-await until(A, `document.getElementById("timeline").textContent.startsWith("cycle time")`, "the computed path");
-await evaluate(A, `document.getElementById("vet").click()`);
+
+// -- vet, export into a file, save the program and the cell --
+await click("#vet");
 await until(A, `document.getElementById("timeline").textContent.startsWith("verdict: pass")`, "a passing vet");
 if (!(await evaluate(A, `document.getElementById("dirty").textContent.includes("unsaved")`))) fail("unsaved changes are not marked");
-await evaluate(A, `document.getElementById("save-as").value = ${JSON.stringify(saved)}; document.getElementById("save").click()`);
+await type("export-file", "pick.bas");
+await click("#export");
+await until(A, `document.getElementById("message").textContent === "wrote pick.bas"`, "the export's file");
+const code = await evaluate(A, `document.getElementById("code").textContent`);
+if (fs.readFileSync(path.join(tmp, "pick.bas"), "utf8") !== code) fail("the exported file is not the code shown");
+await type("save-as", "taught.pts");
+await click("#save");
 await until(A, `document.getElementById("dirty").textContent === ""`, "the saved mark");
-if (!fs.existsSync(saved)) fail("nothing saved");
 const got = fs.readFileSync(saved, "utf8");
 for (const section of ["JOINT ANGLES", "OBJECT STATUS"]) {
-  const a = JSON.stringify(records(got, section).map((r) => r.map(Number)));
-  const b = JSON.stringify(records(lines.join("\n"), section).map((r) => r.map(Number)));
-  if (a !== b) fail(`${section} differs from the scene's:\n${got}`);
+  const mine = records(got, section), theirs = records(reference, section);
+  const close = mine.length === theirs.length && mine.every((r, i) => r.length === theirs[i].length &&
+    r.every((v, j) => Math.abs(Number(v) - Number(theirs[i][j])) < 2e-6));
+  if (!close) fail(`${section} differs from the scene's:\n${got}`);
 }
+await click("#save-cell");  // asks before it overwrites the opened .olp: answered below
+await until(A, `document.getElementById("message").textContent.startsWith("wrote") || document.getElementById("message").className === ""`, "the cell saved");
+await new Promise((r) => setTimeout(r, 200));
+if (dialogs.join("|") !== "Overwrite pick-place.olp? The records that did not change are kept as they are.")
+  fail("SAVE CELL asked " + JSON.stringify(dialogs));
+if (fs.readFileSync(path.join(tmp, "pick-place.olp"), "utf8") !== fs.readFileSync(cell, "utf8"))
+  fail("the saved cell lost its comments or layout");
+console.log(`taught, vetted, exported and saved in ${actions} UI actions:\n  ` + steps.join("\n  "));
+if (actions !== 28) fail(`the task took ${actions} UI actions (28 expected, at most 30)`);
 
 stage("saved");
 // -- the second tab followed --
@@ -153,32 +207,11 @@ const labels = [await evaluate(A, `document.getElementById("label").textContent`
 if (labels[0] !== labels[1] || labels[0] !== `${points.length}:${points.length} 0`) fail("labels " + labels);
 
 stage("two tabs");
-// -- undo and redo of a point from the keyboard --
-async function key(session, k, shift) {
-  const modifiers = 2 | (shift ? 8 : 0);  // Ctrl (and Shift)
-  for (const type of ["rawKeyDown", "keyUp"])
-    await send("Input.dispatchKeyEvent", { type, modifiers, key: shift ? k.toUpperCase() : k, code: "Key" + k.toUpperCase(),
-      windowsVirtualKeyCode: k.toUpperCase().charCodeAt(0) }, session);
-}
-await evaluate(A, `document.querySelector("[data-points=add]").click()`);
-await until(A, `window.olpStudio.snapshot().program.points.length === ${points.length + 1}`, "a point more");
-await evaluate(A, `document.activeElement && document.activeElement.blur()`);
-await key(A, "z", false);
-await until(A, `window.olpStudio.snapshot().program.points.length === ${points.length}`, "the point undone (Ctrl-Z)");
-await key(A, "z", true);
-await until(A, `window.olpStudio.snapshot().program.points.length === ${points.length + 1}`, "the point made again (Ctrl-Shift-Z)");
-await evaluate(A, `document.getElementById("undo").click()`);
-await until(A, `window.olpStudio.snapshot().program.points.length === ${points.length}`, "the point undone (UNDO)");
-
-stage("undo and redo");
-// -- EXPORT into a file --
-const exported = path.join(tmp, "pick.mvm");
-await evaluate(A, `document.getElementById("dialect").value = "movemaster"; document.getElementById("export-file").value = ${JSON.stringify(exported)}; document.getElementById("export").click()`);
-await until(A, `document.getElementById("message").textContent === ${JSON.stringify("wrote " + exported)}`, "the export's file");
-const code = await evaluate(A, `document.getElementById("code").textContent`);
-if (fs.readFileSync(exported, "utf8") !== code) fail("the exported file is not the code shown");
-
-stage("exported");
+// The log's numbers to two decimals at most; a grip alone logged as `grip 30`.
+const short = await evaluate(A, `OlpViewer.shortNumbers("joints 36.027373385 29.79 -0 grip 30.00000000000001")`);
+if (short !== "joints 36.03 29.79 0 grip 30") fail("the log shows " + short);
+await evaluate(B, `window.olpStudio.api("/api/joints", { joints: window.olpStudio.snapshot().state.joints, gripper: 30 })`);
+await until(B, `(() => { const d = [...document.querySelectorAll("#log div")].at(-1); return d && d.textContent === "> grip 30"; })()`, "a grip logged as grip 30");
 // -- a slider dragged with the mouse: the arm follows while it moves --
 await send("Page.bringToFront", {}, A);  // a tab in the background draws no frames
 const box = await evaluate(A, `(() => { document.getElementById("j1").scrollIntoView({ block: "center" }); const r = document.getElementById("j1").getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; })()`);

@@ -478,10 +478,12 @@ web::HttpResponse StudioApi::postJoints(const json& body) {
   c.grip = optionalNumber(body, "gripper", w);
   // Logged as the smallest command that says it: `grip 30` when only the gripper changes,
   // `j2 30` when only one joint does.
+  // (A slider gives back what it was set to within rounding: closer than kSame is not moved.)
+  constexpr double kSame = 1e-9;
   std::vector<int> moved;
   for (int j = 0; j < dof; ++j)
-    if (c.values[static_cast<size_t>(j)] != s.state().q[j]) moved.push_back(j);
-  const bool grip_moved = c.grip && *c.grip != s.state().grip;
+    if (std::abs(c.values[static_cast<size_t>(j)] - s.state().q[j]) > kSame) moved.push_back(j);
+  const bool grip_moved = c.grip && std::abs(*c.grip - s.state().grip) > kSame;
   if (moved.empty() && grip_moved) {
     Cmd g;
     g.op = Op::Grip;

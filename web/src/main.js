@@ -7,9 +7,9 @@ import { Timeline } from './timeline.js';
 import { StudioView } from './studio.js';
 import { Gizmo } from './gizmo.js';
 import { testHook } from './hook.js';
-import { startStudio } from './page.js';
+import { startStudio, shortNumbers } from './page.js';
 
-export { createView, View, Timeline, RENDER_MODES, StudioView, Gizmo, testHook, startStudio };
+export { createView, View, Timeline, RENDER_MODES, StudioView, Gizmo, testHook, startStudio, shortNumbers };
 
 // Links the report's tables into the view: each finding's row seeks its worst moment, each
 // grasp its point, each placement the moment of release (where physics put the part).

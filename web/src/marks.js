@@ -51,7 +51,7 @@ export function workspaceMark(map) {
     const ring = new Mesh(new RingGeometry(r0, r1, 120, 1, t0, span), fill);
     ring.name = `workspace-${i}`;
     ring.userData = { inner: r0, outer: r1 };
-    ring.position.set(map.centre[0], map.centre[1], map.floor + 0.6);
+    ring.position.set(map.centre[0], map.centre[1], map.z);  // at the tool's height, where it reaches
     ring.renderOrder = 1;
     group.add(ring);
     // The outline: both arcs and the ends of the sector.

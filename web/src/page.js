@@ -11,6 +11,8 @@ import { testHook } from './hook.js';
 import { clearanceClass } from './marks.js';
 
 const $ = (id) => document.getElementById(id);
+// A number to `d` decimals, never "-0.00".
+const fixedText = (v, d) => { const t = v.toFixed(d); return /^-0\.?0*$/.test(t) ? t.slice(1) : t; };
 
 // An element built from data: text is set as text, never parsed as markup.
 function el(tag, props = {}, ...children) {
@@ -41,6 +43,15 @@ export function latest(send, sent = () => {}) {
       busy = false;
     }
   };
+}
+
+// A logged line with its numbers to at most two decimals (`j1 36.03`, `goto 0 300 150 -90 0`):
+// the studio keeps them exact, the log is read by a person.
+export function shortNumbers(line) {
+  return line.replace(/(?<![\w.])-?\d+(?:\.\d*)?(?:e[-+]?\d+)?(?![\w.])/gi, (m) => {
+    const v = Number(m).toFixed(2).replace(/\.?0+$/, '');
+    return v === '-0' ? '0' : v;
+  });
 }
 
 // Controller coordinates: the axis, its slider's range and the coarse and fine steps.
@@ -108,7 +119,7 @@ export function startStudio() {
         } else { slider.min = slider.dataset.min; slider.max = slider.dataset.max; }
         slider.value = v;
       }
-      if (document.activeElement !== field) field.value = v.toFixed(digits);
+      if (document.activeElement !== field) field.value = fixedText(v, digits);
     } };
   }
   // The response time: from the input event to the frame that draws its state.
@@ -167,7 +178,7 @@ export function startStudio() {
       else if (action !== 'add' && action !== 'via' && cur >= 0) body.index = cur;
       api('/api/points', body);
     };
-  const fixed = (v, d) => el('td', { textContent: v.toFixed(d), className: 'num' });
+  const fixed = (v, d) => el('td', { textContent: fixedText(v, d), className: 'num' });
   function renderPoints(p, s) {
     const tb = $('points');
     tb.replaceChildren();
@@ -283,15 +294,34 @@ export function startStudio() {
   $('object-rename').onclick = () => api('/api/object', { name: $('object').value, rename: $('object-name').value });
 
   // -- command window ------------------------------------------------------------------------------
-  $('command').onkeydown = async (ev) => {
-    if (ev.key !== 'Enter' || !$('command').value.trim()) return;
-    const line = $('command').value;
-    $('command').value = '';
+  async function command(line) {
     const r = await api('/api/command', { line });
     if (r.ok && !r.body.ok) say(r.body.output, true);
     if (r.ok && r.body.report) showFindings(r.body.report, r.body.output);
     if (r.ok && r.body.scene && studioView) studioView.showScene(r.body.scene, r.body.report ? 'vet' : 'path');
+    return r;
+  }
+  $('command').onkeydown = (ev) => {
+    if (ev.key !== 'Enter' || !$('command').value.trim()) return;
+    const line = $('command').value;
+    $('command').value = '';
+    command(line);
   };
+
+  // -- teaching by the part: PICK and PLACE add four points each (the commands of the same names)
+  $('pick').onclick = () => {
+    if (!$('pick-object').value) { say('PICK: choose the part to pick', true); return; }
+    command('pick ' + $('pick-object').value);
+  };
+  $('place').onclick = () => {
+    const x = $('place-x').value.trim(), y = $('place-y').value.trim();
+    if (x === '' || y === '' || !Number.isFinite(Number(x)) || !Number.isFinite(Number(y))) {
+      say('PLACE: give x and y, where the part goes down', true);
+      return;
+    }
+    command(`place ${Number(x)} ${Number(y)}`);
+  };
+  $('guard').onchange = () => command('guard ' + ($('guard').checked ? 'on' : 'off'));
 
   // -- the 3D view: the cell live, the computed path, measuring, the workspace map -------------------
   studioView = new StudioView($('view3d'), { api, height: 440, wristCompensation: () => $('wrist').checked });
@@ -324,7 +354,7 @@ export function startStudio() {
     gripRow.show(s.gripper, 1);
     for (const k of ['x', 'y', 'z', 'pitch', 'roll']) {
       cartRows[k].show(s.controller[k], 2);
-      if (document.activeElement !== $('goto-' + k)) $('goto-' + k).value = s.controller[k].toFixed(2);
+      if (document.activeElement !== $('goto-' + k)) $('goto-' + k).value = fixedText(s.controller[k], 2);
     }
     document.querySelector(`input[name=frame][value=${s.frame}]`).checked = true;
     $('wrist').checked = s.wrist_compensation;
@@ -344,6 +374,14 @@ export function startStudio() {
       box.onchange = (ev) => api('/api/hold', { object: o.name, held: ev.target.checked });
       held.appendChild(el('label', { className: 'object' }, box, ' ' + o.name));
     }
+    $('guard').checked = s.guard;
+    const free = s.objects.filter((o) => !o.fixed).map((o) => o.name), pick = $('pick-object');
+    if (pick.dataset.names !== free.join('\n')) {
+      const was = pick.value;
+      pick.replaceChildren(...free.map((n) => el('option', { textContent: n })));
+      pick.dataset.names = free.join('\n');
+      if (free.includes(was)) pick.value = was;
+    }
     const sel = $('object'), chosen = sel.value;
     const names = s.objects.map((o) => o.name).join('\n');
     if (sel.dataset.names !== names) {
@@ -358,7 +396,7 @@ export function startStudio() {
     const log = $('log');
     for (const e of entries) {
       const d = document.createElement('div');
-      d.textContent = '> ' + e.line + (e.text ? '\n' + e.text : '');
+      d.textContent = '> ' + shortNumbers(e.line) + (e.text ? '\n' + e.text : '');
       if (!e.ok) d.className = 'bad';
       log.appendChild(d);
     }

@@ -2,7 +2,7 @@
 // studio's state (every body where the engine put it: setPoses of the state's poses), playing
 // the path COMPUTE timed and the one VET ran with its findings on the timeline, and the
 // studio's marks: the live clearance's nearest pair, two points measured by clicking, the
-// workspace map on the floor, and refusals written over the view where the user looks.
+// workspace map at the tool's height, and refusals written over the view where the user looks.
 //
 //   const sv = new StudioView(element, { api });   // api(path, body) -> { ok, status, body }
 //   await sv.start();                              // GET /api/scene: the cell as it is now
@@ -154,7 +154,7 @@ export class StudioView {
 
   emitMeasure() { for (const fn of this.listeners.measure) fn(this.measurement()); }
 
-  // --- the workspace map on the floor ----------------------------------------------------
+  // --- the workspace map at the tool's height ----------------------------------------------------
   setMap(on) {
     this.mapOn = on;
     this.mapKey = null;

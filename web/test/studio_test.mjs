@@ -236,8 +236,9 @@ try {
     return { api, rings };
   });
   check(map.rings.length === map.api.intervals.length && map.rings.length > 0 &&
-    map.rings.every(([r0, r1], i) => Math.abs(r0 - map.api.intervals[i][0]) < 1e-9 && Math.abs(r1 - map.api.intervals[i][1]) < 1e-9),
-    `the workspace map draws the engine's annuli (${map.api.intervals.map((x) => x.map((v) => v.toFixed(1)).join('..')).join(', ')} mm)`);
+    map.rings.every(([r0, r1, z], i) => Math.abs(r0 - map.api.intervals[i][0]) < 1e-9 && Math.abs(r1 - map.api.intervals[i][1]) < 1e-9 &&
+      Math.abs(z - map.api.z) < 1e-9),
+    `the workspace map draws the engine's annuli at the tool's height, ${map.api.z.toFixed(1)} mm (${map.api.intervals.map((x) => x.map((v) => v.toFixed(1)).join('..')).join(', ')} mm)`);
   // The README's picture: the cell's first camera, the arm over block_a, the map and a measurement.
   await A.evaluate(() => { window.olpView.view.setCamera(1); });
   await A.screenshot({ path: path.join(args.out, 'studio.png') });
