@@ -212,6 +212,11 @@ const short = await evaluate(A, `OlpViewer.shortNumbers("joints 36.027373385 29.
 if (short !== "joints 36.03 29.79 0 grip 30") fail("the log shows " + short);
 await evaluate(B, `window.olpStudio.api("/api/joints", { joints: window.olpStudio.snapshot().state.joints, gripper: 30 })`);
 await until(B, `(() => { const d = [...document.querySelectorAll("#log div")].at(-1); return d && d.textContent === "> grip 30"; })()`, "a grip logged as grip 30");
+// The guard's box: off and on again, for every tab.
+await evaluate(B, `document.getElementById("guard").click()`);
+await until(A, `window.olpStudio.snapshot().state.guard === false && !document.getElementById("guard").checked`, "the guard off in both tabs");
+await evaluate(B, `document.getElementById("guard").click()`);
+await until(A, `window.olpStudio.snapshot().state.guard === true && document.getElementById("guard").checked`, "the guard on again");
 // -- a slider dragged with the mouse: the arm follows while it moves --
 await send("Page.bringToFront", {}, A);  // a tab in the background draws no frames
 const box = await evaluate(A, `(() => { document.getElementById("j1").scrollIntoView({ block: "center" }); const r = document.getElementById("j1").getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; })()`);

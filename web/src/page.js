@@ -342,7 +342,7 @@ export function startStudio() {
   // A state from an answer or the socket; the same state twice is drawn once.
   function onState(s) {
     if (!snap) return;
-    const key = JSON.stringify(s.poses) + s.current + s.dirty + s.gripper;
+    const key = JSON.stringify(s.poses) + s.current + s.dirty + s.gripper + s.guard + s.frame + s.wrist_compensation;
     snap.state = s;
     if (key === stateKey) return;
     stateKey = key;
