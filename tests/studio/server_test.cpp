@@ -333,6 +333,15 @@ TEST_F(Server, AJogPushesTheStateAloneAndAnEditTheSnapshot) {
   const json snap = json::parse(ws.message());
   EXPECT_EQ(snap["type"], "snapshot");
   EXPECT_EQ(snap["program"]["points"].size(), 27u);
+  // A joints request (a slider's) that moves one joint, or the gripper alone, is logged as
+  // that joint's or the gripper's command.
+  const json st = json::parse(request(port_, "GET", "/api/state").body);
+  json q = st["joints"];
+  q[1] = 30.0;
+  ASSERT_EQ(request(port_, "POST", "/api/joints", json{{"joints", q}, {"gripper", st["gripper"]}}.dump()).status, 200);
+  EXPECT_EQ(json::parse(ws.message())["log"][0]["line"], "j2 30");
+  ASSERT_EQ(request(port_, "POST", "/api/joints", json{{"joints", q}, {"gripper", 30}}.dump()).status, 200);
+  EXPECT_EQ(json::parse(ws.message())["log"][0]["line"], "grip 30");
 }
 
 // The page's 3D view: the viewer bundle (no token: it is code, as the page is), the scene of
