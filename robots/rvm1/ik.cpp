@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "engine/core/error.hpp"
 #include "engine/robot/cartesian.hpp"
@@ -70,6 +71,8 @@ robots::IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT
   else
     t1 = deg2rad(theta1_hint + m.joints[0].theta_offset);
 
+  // The model's tool to this tool, for the forward-kinematics check of every solution.
+  const Pose X_TT = m.X_WT.inverse() * X_WT;
   robots::IkResult out;
   bool reached = false;
   for (int back = 0; back < 2; ++back) {
@@ -83,20 +86,20 @@ robots::IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT
     D = std::clamp(D, -1.0, 1.0);
     // Eq. 3.18: the summed pitch from the approach axis.
     const double t234 = std::atan2(c1 * z5.x() + s1 * z5.y(), -z5.z());
+    // Eq. 3.19 in matrix form: R_05(theta5 = 0)^T R_05 = Rz(theta5). Both elbows share it.
+    const Mat3 Rz5 = wristRotation(m, rad2deg(w1), rad2deg(t234), 0.0).transpose() * X_05.linear();
+    const double t5 = std::atan2(Rz5(1, 0), Rz5(0, 0));
     for (double sign : {-1.0, 1.0}) {
       const double t3 = sign * std::acos(D);
       // Eq. 3.16 (phi -+ psi), written with atan2 for every quadrant.
       const double t2 = std::atan2(h, r) - std::atan2(L3 * std::sin(t3), L2 + L3 * std::cos(t3));
       const double t4 = t234 - t2 - t3;
-      // Eq. 3.19 in matrix form: R_05(theta5 = 0)^T R_05 = Rz(theta5).
-      const Mat3 Rz5 = wristRotation(m, rad2deg(w1), rad2deg(t234), 0.0).transpose() * X_05.linear();
-      const double t5 = std::atan2(Rz5(1, 0), Rz5(0, 0));
       const double th[5] = {w1, t2, t3, t4, t5};
       JointVector q(5);
       for (int i = 0; i < 5; ++i) q[i] = wrapDeg(rad2deg(th[i]) - m.joints[i].theta_offset);
 
       // Keep only what forward kinematics confirms.
-      const Pose X = toolPose(m, q) * (m.X_WT.inverse() * X_WT);
+      const Pose X = toolPose(m, q) * X_TT;
       if ((X.translation() - X_0T.translation()).norm() > kConfirmPosition ||
           (X.linear() - X_0T.linear()).norm() > kConfirmRotation)
         continue;
@@ -113,7 +116,7 @@ robots::IkResult solveIk(const RobotModel& m, const Pose& X_0T, const Pose& X_WT
       robots::IkSolution s;
       s.q = q;
       s.in_range = m.inRange(q);
-      s.branch = fmt::format("{}, elbow {}", back ? "back" : "front", elbow);
+      s.branch = std::string(back ? "back" : "front") + ", elbow " + elbow;
       out.solutions.push_back(std::move(s));
     }
   }
