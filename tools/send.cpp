@@ -15,6 +15,7 @@
 
 #include "engine/controller/twin.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/lines.hpp"
 #include "engine/core/text.hpp"
 #include "engine/movemaster/reader.hpp"
 #include "engine/serial/serial_port.hpp"
@@ -102,13 +103,9 @@ std::string upper(std::string_view s) {
 // 7, 1); nullopt for a program without an OPEN line.
 std::optional<std::pair<int, std::string>> basicOpenSettings(std::string_view text,
                                                              const std::string& file) {
-  int line = 0;
-  for (size_t start = 0; start < text.size();) {
-    size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view l = trim(text.substr(start, end - start));
-    start = end + 1;
-    ++line;
+  for (const TextLine& text_line : TextLines(text)) {
+    const int line = text_line.number;
+    std::string_view l = trim(text_line.text);
     while (!l.empty() && std::isdigit(static_cast<unsigned char>(l.front()))) l.remove_prefix(1);
     l = trim(l);
     if (upper(l.substr(0, std::min<size_t>(l.size(), 4))) != "OPEN") continue;

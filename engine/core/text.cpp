@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "engine/core/error.hpp"
+#include "engine/core/lines.hpp"
 
 namespace olp {
 
@@ -44,6 +45,19 @@ std::optional<long> parseInt(std::string_view s) {
   auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
   return v;
+}
+
+void TextLines::iterator::load() {
+  if (pos_ >= text_.size()) {
+    pos_ = std::string_view::npos;
+    return;
+  }
+  size_t end = text_.find('\n', pos_);
+  if (end == std::string_view::npos) end = text_.size();
+  line_.text = text_.substr(pos_, end - pos_);
+  if (!line_.text.empty() && line_.text.back() == '\r') line_.text.remove_suffix(1);
+  ++line_.number;
+  next_ = end + 1;
 }
 
 std::vector<std::string> splitFields(std::string_view line) {
@@ -245,22 +259,14 @@ SectionFile parseSectionText(std::string_view text, std::string display_name,
                              const std::vector<std::string_view>& word_sections) {
   SectionFile out;
   out.path = std::move(display_name);
-  int line_no = 0;
-  size_t pos = 0;
-  while (pos <= text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (end < text.size() || !line.empty()) out.last_line = line_no;  // not the empty tail
+  for (const TextLine& text_line : TextLines(text)) {
+    const int line_no = text_line.number;
+    std::string_view line = text_line.text;
+    out.last_line = line_no;
     if (std::string problem = lineProblem(line); !problem.empty()) out.fail(line_no, problem);
     if (auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
     auto fields = splitFields(line);
-    if (fields.empty()) {
-      if (end == text.size()) break;
-      continue;
-    }
+    if (fields.empty()) continue;
     // Shaped like a header: upper-case words, optionally followed by one index ("CAMERA 3").
     bool header = isHeaderWord(fields[0]);
     size_t words = 0;
@@ -309,7 +315,6 @@ SectionFile parseSectionText(std::string_view text, std::string display_name,
       r.fields = std::move(fields);
       out.sections.back().records.push_back(std::move(r));
     }
-    if (end == text.size()) break;
   }
   return out;
 }

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "engine/core/error.hpp"
+#include "engine/core/lines.hpp"
 #include "engine/core/text.hpp"
 #include "engine/geometry/mesh.hpp"
 
@@ -29,13 +30,9 @@ struct Lines {
 
 Lines tokenize(std::string_view text) {
   Lines out;
-  int line_no = 0;
-  size_t pos = 0;
-  while (pos <= text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view line = text.substr(pos, end - pos);
-    ++line_no;
+  for (const TextLine& text_line : TextLines(text)) {
+    const std::string_view line = text_line.text;
+    const int line_no = text_line.number;
     std::vector<Token> tokens;
     size_t i = 0;
     while (i < line.size()) {
@@ -46,8 +43,6 @@ Lines tokenize(std::string_view text) {
       i = j;
     }
     if (!tokens.empty()) out.lines.push_back(std::move(tokens));
-    if (end == text.size()) break;
-    pos = end + 1;
   }
   return out;
 }
@@ -56,14 +51,8 @@ class ByuReader {
  public:
   ByuReader(std::string_view text, const std::string& name) : name_(name) {
     // A NUL or a byte that is not UTF-8 is an error on its line, before any token quotes it.
-    int line_no = 0;
-    for (size_t pos = 0; pos <= text.size(); ++line_no) {
-      size_t end = text.find('\n', pos);
-      if (end == std::string_view::npos) end = text.size();
-      if (std::string problem = lineProblem(text.substr(pos, end - pos)); !problem.empty())
-        fail(line_no + 1, problem);
-      pos = end + 1;
-    }
+    for (const TextLine& line : TextLines(text))
+      if (std::string problem = lineProblem(line.text); !problem.empty()) fail(line.number, problem);
     lines_ = tokenize(text);
   }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "engine/core/error.hpp"
+#include "engine/core/lines.hpp"
 #include "engine/core/text.hpp"
 
 namespace olp::movemaster {
@@ -39,15 +40,9 @@ constexpr double kMaxInputsTime = 1e6;  // s
 
 InputSchedule parseInputs(std::string_view text, const std::string& display_name) {
   std::vector<InputSchedule::Change> changes;
-  int line = 0;
-  size_t start = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view raw = text.substr(start, end - start);
-    start = end + 1;
-    ++line;
-    if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
+  for (const TextLine& text_line : TextLines(text)) {
+    const int line = text_line.number;
+    const std::string_view raw = text_line.text;
     if (const std::string p = lineProblem(raw); !p.empty())
       throw InputError(display_name, line, "expected text, got " + p);
     if (raw.size() > kMaxInputsLine)

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "engine/core/error.hpp"
+#include "engine/core/lines.hpp"
 #include "engine/core/text.hpp"
 
 namespace olp::movemaster {
@@ -187,12 +188,8 @@ std::optional<std::string_view> basicPrint(std::string_view s, const std::string
 
 Form detectForm(std::string_view text) {
   bool numbered = false;
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view l = trim(text.substr(start, end - start));
-    start = end + 1;
+  for (const TextLine& line : TextLines(text)) {
+    const std::string_view l = trim(line.text);
     if (isComment(l)) continue;
     const std::string_view rest = leadingNumber(l).second;
     const std::string u = upper(rest.substr(0, std::min<size_t>(rest.size(), 7)));
@@ -208,15 +205,9 @@ MovemasterProgram parseMovemaster(std::string_view text, const std::string& disp
   p.form = detectForm(text);
   std::map<int, int> first_line;  // stored line number -> the file line that stored it
   std::map<int, Statement> stored;
-  int line = 0;
-  size_t start = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view raw = text.substr(start, end - start);
-    start = end + 1;
-    ++line;
-    if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
+  for (const TextLine& text_line : TextLines(text)) {
+    const int line = text_line.number;
+    const std::string_view raw = text_line.text;
     if (raw.find('\0') != std::string_view::npos)
       throw InputError(display_name, line, "expected text, got a NUL byte");
     if (raw.size() > kMaxLineLength)
@@ -288,12 +279,8 @@ bool isMovemasterFile(const std::filesystem::path& path, std::string_view text) 
   if (upper(path.extension().string()) == ".PTS") return false;
   if (hasMovemasterExtension(path)) return true;
   // A `.pts` under another name: its first section header.
-  size_t start = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view l = trim(text.substr(start, end - start));
-    start = end + 1;
+  for (const TextLine& line : TextLines(text)) {
+    const std::string_view l = trim(line.text);
     if (l.empty() || l.front() == '#') continue;
     return l != "JOINT ANGLES";
   }

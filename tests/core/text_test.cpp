@@ -12,8 +12,11 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/core/error.hpp"
+#include "engine/core/lines.hpp"
 
 namespace olp {
 namespace {
@@ -59,6 +62,26 @@ TEST(ParseInt, AcceptsAndRejects) {
   EXPECT_EQ(parseInt("-3"), -3);
   for (const char* s : {"", "4.0", "1e2", "x", "+", "+-1", "--1", " 1"})
     EXPECT_FALSE(parseInt(s).has_value()) << "'" << s << "'";
+}
+
+// The numbered lines of a text as (number, text) pairs.
+std::vector<std::pair<int, std::string>> linesOf(std::string_view text) {
+  std::vector<std::pair<int, std::string>> out;
+  for (const TextLine& l : TextLines(text)) out.emplace_back(l.number, std::string(l.text));
+  return out;
+}
+
+TEST(TextLines, NumberTheLinesAndDropTheLineBreaks) {
+  using L = std::vector<std::pair<int, std::string>>;
+  EXPECT_EQ(linesOf(""), L{});
+  EXPECT_EQ(linesOf("\n"), (L{{1, ""}}));
+  EXPECT_EQ(linesOf("a"), (L{{1, "a"}}));
+  EXPECT_EQ(linesOf("a\n"), (L{{1, "a"}}));
+  EXPECT_EQ(linesOf("a\n\nb"), (L{{1, "a"}, {2, ""}, {3, "b"}}));
+  // CR LF reads as LF; a CR elsewhere is a character of its line.
+  EXPECT_EQ(linesOf("a\r\nb\r\n"), (L{{1, "a"}, {2, "b"}}));
+  EXPECT_EQ(linesOf("a\rb\r\r\nc\r"), (L{{1, "a\rb\r"}, {2, "c"}}));
+  EXPECT_EQ(linesOf(std::string_view("x\0y\n", 4)), (L{{1, std::string("x\0y", 3)}}));
 }
 
 TEST(SplitFields, OnAnyWhiteSpace) {
