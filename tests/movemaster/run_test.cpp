@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
 
 #include "engine/core/error.hpp"
 #include "engine/io/olp_file.hpp"
@@ -462,6 +464,27 @@ TEST_P(RoundTrip, ThePickPlaceSceneReadBackIsItsPath) {
   EXPECT_NEAR(a.cycle_time, b.cycle_time, 0.05 * a.cycle_time);
 }
 
+// The first way findings `b` are not findings `a` (kind, bodies, segment, point, the times of
+// each within dt s), or "" when they are the same findings.
+std::string findingsDiffer(const Report& a, const Report& b, double dt) {
+  if (a.findings.size() != b.findings.size())
+    return fmt::format("{} findings against {}", b.findings.size(), a.findings.size());
+  for (size_t i = 0; i < a.findings.size(); ++i) {
+    const Finding &f = a.findings[i], &g = b.findings[i];
+    const std::string what = fmt::format("finding {} ({} {})", i + 1, name(f.kind),
+                                         fmt::join(f.bodies, " / "));
+    if (f.kind != g.kind || f.bodies != g.bodies)
+      return fmt::format("{} is {} {}", what, name(g.kind), fmt::join(g.bodies, " / "));
+    if (f.segment != g.segment || f.point != g.point)
+      return fmt::format("{} at segment {} point {}, not {} {}", what, g.segment, g.point,
+                         f.segment, f.point);
+    for (const auto& [x, y] : {std::pair{f.t_start, g.t_start}, {f.t_end, g.t_end},
+                               {f.t_worst, g.t_worst}})
+      if (std::abs(x - y) > dt) return fmt::format("{} at {} s, not {} s", what, y, x);
+  }
+  return "";
+}
+
 // Every bundled scene's `.pts`, exported as device code (via points as MC) and read back,
 // is its path within the PD values' rounding (tool frames within 0.1 mm and 0.1 deg) and holds
 // what the `.pts` holds at every point, except where the device code cannot say what the `.pts`
@@ -479,6 +502,18 @@ TEST(MovemasterRoundTrip, EveryBundledSceneReadsBackAsItsPathOrAsItsDocumentedDi
       {"faults/self-collision",
        "position 2 (0.0, 78.0, 249.1, -160.0, 0.0) cannot be reached within the joint ranges"},
   };
+  // The scenes whose code vets otherwise (docs/movemaster.md, "Round trip"): crush and
+  // missed-grasp's one finding is the `.pts`'s claimed grasp, which the code does not make;
+  // via-overshoot's elbow grazes its limit, so that the rounding moves the times it passes it.
+  const std::map<std::string, std::string> findings_differ = {
+      {"faults/crush", "grasp_crush"},
+      {"faults/missed-grasp", "missed_grasp"},
+      {"faults/via-overshoot", "times"},
+  };
+  // s: how far the rounding to 0.1 may move a finding's times. The largest of the other
+  // scenes is near-miss's 6.8 ms: its window ends where the clearance, changing slowly, crosses
+  // the near-miss distance (via-overshoot's is 46 ms).
+  constexpr double kRoundingTime = 0.01;
   int scenes = 0;
   for (const auto& e : fs::recursive_directory_iterator(std::string(OLP_SOURCE_DIR) + "/scenes")) {
     if (e.path().extension() != ".pts") continue;
@@ -534,6 +569,26 @@ TEST(MovemasterRoundTrip, EveryBundledSceneReadsBackAsItsPathOrAsItsDocumentedDi
     // The hand closes on the part's own width, not on a crush's narrower opening.
     if (kind == "grip") {
       EXPECT_GT(grip, 1.0) << name;
+    }
+    // Vetted without physics (the settling of released parts is not what the rounding moves),
+    // the code read back has the `.pts`'s findings, at times within kRoundingTime.
+    vet::VetSettings v;
+    v.checks = cell.checks;
+    v.checks.physics = false;
+    const Report ra = vet::vetProgram(cell, pts, v, name + ".olp", name + ".pts");
+    const Report rb = vet::vetProgram(cell, back, v, name + ".olp", name + ".mvm");
+    const auto f = findings_differ.find(name);
+    const std::string differs_in = f == findings_differ.end() ? "" : f->second;
+    if (differs_in == "times") {
+      // Kinds, bodies, segments and points alike; the times within the path's own second.
+      EXPECT_EQ(findingsDiffer(ra, rb, 1.0), "") << name;
+      EXPECT_NE(findingsDiffer(ra, rb, kRoundingTime), "") << name;
+    } else if (!differs_in.empty()) {
+      ASSERT_EQ(ra.findings.size(), 1u) << name;
+      EXPECT_EQ(olp::name(ra.findings[0].kind), differs_in) << name;
+      EXPECT_EQ(rb.findings.size(), 0u) << name;
+    } else {
+      EXPECT_EQ(findingsDiffer(ra, rb, kRoundingTime), "") << name;
     }
   }
   EXPECT_GE(scenes, 26);
