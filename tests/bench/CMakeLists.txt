@@ -1,7 +1,7 @@
 # olp_bench: forward and closed-form inverse kinematics per call, and a numerical solver on
 # the same targets for comparison; vetting against dense sampling; Bullet's broadphase against
 # FCL's; the 3D view's scene document and page for the pallet task; a 10,000-line Movemaster program
-# read and run. Not a test; run it by
+# read and run, and a Movemaster loop vetted against its points as a .pts. Not a test; run it by
 # hand in a Release build. Dense sampling and FCL's broadphase
 # live here, out of the engine.
 find_package(benchmark REQUIRED)
