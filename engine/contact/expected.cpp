@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 
 namespace olp::vet {
 
@@ -72,6 +73,13 @@ HoldSpans holdSpans(const Path& path, const Hold& h) {
   return sp;
 }
 
+Span HoldSpans::whole() const {
+  Span w{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (const Span& s : {approach_grasp, held, retreat_grasp, approach_release, retreat_release})
+    if (s.t1 >= s.t0) w = {std::min(w.t0, s.t0), std::max(w.t1, s.t1)};
+  return w;
+}
+
 ExpectedContact::ExpectedContact(const Motion& motion, const collision::CollisionModel& model,
                                  const CheckSettings& checks)
     : motion_(&motion), model_(&model), checks_(&checks) {
@@ -114,15 +122,27 @@ ExpectedContact::ExpectedContact(const Motion& motion, const collision::Collisio
     }
     return out;
   };
-  holds_of_body_.resize(n);
-  for (size_t hi = 0; hi < motion.holds().size(); ++hi)
-    holds_of_body_[static_cast<size_t>(model.objectBody(motion.holds()[hi].object))].push_back(
-        static_cast<int>(hi));
   for (const Hold& h : motion.holds()) {
     spans_.push_back(holdSpans(motion.path(), h));
     touching_at_grasp_.push_back(touching(h.object, h.t_grasp));
     touching_at_release_.push_back(h.release_point >= 0 ? touching(h.object, h.t_release)
                                                         : std::vector<int>{});
+  }
+  holds_of_body_.resize(n);
+  for (size_t hi = 0; hi < motion.holds().size(); ++hi)
+    holds_of_body_[static_cast<size_t>(model.objectBody(motion.holds()[hi].object))].holds.push_back(
+        static_cast<int>(hi));
+  for (BodyHolds& b : holds_of_body_) {
+    auto start = [&](int h) { return spans_[static_cast<size_t>(h)].whole().t0; };
+    std::stable_sort(b.holds.begin(), b.holds.end(),
+                     [&](int x, int y) { return start(x) < start(y); });
+    double latest = -std::numeric_limits<double>::infinity();
+    for (const int h : b.holds) {
+      const Span w = spans_[static_cast<size_t>(h)].whole();
+      latest = std::max(latest, w.t1);
+      b.t0.push_back(w.t0);
+      b.latest_t1.push_back(latest);
+    }
   }
 }
 
@@ -152,9 +172,14 @@ Contact ExpectedContact::at(const BodyPair& pair, double t) const {
   bool expected = false;
   // Only the holds of the pair's own parts, each of which decides alone (the answer does not
   // depend on the order they are asked in).
-  for (const int ob : {a, b})
-    for (const int h : holds_of_body_[static_cast<size_t>(ob)]) {
-      const size_t hi = static_cast<size_t>(h);
+  for (const int ob : {a, b}) {
+    // The holds whose whole span starts by t, latest first, until none of those before ends
+    // as late as t: a hold outside its whole span adds nothing.
+    const BodyHolds& bh = holds_of_body_[static_cast<size_t>(ob)];
+    size_t k = static_cast<size_t>(std::upper_bound(bh.t0.begin(), bh.t0.end(), t) - bh.t0.begin());
+    while (k > 0 && bh.latest_t1[k - 1] >= t) {
+      --k;
+      const size_t hi = static_cast<size_t>(bh.holds[k]);
       const int other = a == ob ? b : a;
       const HoldSpans& sp = spans_[hi];
       // The fingers on the part they grasp are the grasp check's business.
@@ -166,6 +191,7 @@ Contact ExpectedContact::at(const BodyPair& pair, double t) const {
       if (sp.approach_release.contains(t) && contains(touching_at_release_[hi], other))
         expected = true;
     }
+  }
   return expected ? Contact::Expected : Contact::Normal;
 }
 

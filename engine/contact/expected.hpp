@@ -53,6 +53,9 @@ struct HoldSpans {
   bool handOnFreePart(double t) const {
     return approach_grasp.contains(t) || retreat_release.contains(t);
   }
+  /// From the earliest start to the latest end of the spans that are not empty: every time
+  /// one of them contains (empty when all are).
+  Span whole() const;
 };
 
 HoldSpans holdSpans(const Path& path, const Hold& hold);
@@ -98,7 +101,14 @@ class ExpectedContact {
   std::vector<int> frame_;  ///< per robot-link body: its frame (0..n, n + 1 the tool), else -1
   std::vector<collision::BodyPair> stands_on_;  ///< sorted
   std::vector<HoldSpans> spans_;
-  std::vector<std::vector<int>> holds_of_body_;  ///< per body: the holds of its object, in order
+  /// Per body: the holds of its object in the order their whole spans start, those starts,
+  /// and the latest end of the whole spans up to each, so that `at` looks only at the holds
+  /// whose spans may contain its time (a loop grasps one part a thousand times).
+  struct BodyHolds {
+    std::vector<int> holds;
+    std::vector<double> t0, latest_t1;
+  };
+  std::vector<BodyHolds> holds_of_body_;
   std::vector<std::vector<int>> touching_at_grasp_, touching_at_release_;  ///< per hold, sorted
 };
 
