@@ -113,7 +113,7 @@ Vec3 lowestPoint(const Geometry::Impl& g, const Pose& X_SG) {
       return p0.z() <= p1.z() ? p0 : p1;
     }
     case Geometry::Kind::Sphere:
-      return X_SG * Vec3(0, 0, g.shape.radius) + down * g.shape.radius;
+      return X_SG * g.shape.X_GF().translation() + down * g.shape.radius;
     case Geometry::Kind::Mesh: {
       Vec3 best = X_SG * g.mesh.vertices.front();
       for (const Vec3& v : g.mesh.vertices) {
@@ -172,7 +172,7 @@ Geometry Geometry::fromShape(const Shape& shape) {
         throw InputError("collision: a box needs positive sizes, not " + shape.describe());
       impl->kind = Kind::Box;
       impl->fcl = std::make_shared<fcl::Boxd>(shape.box.x(), shape.box.y(), shape.box.z());
-      impl->X_GF.translation() = Vec3(0, 0, shape.box.z() / 2);
+      impl->X_GF = shape.X_GF();
       break;
     case Shape::Kind::Cylinder:
       if (!(shape.radius > 0 && shape.height > 0))
@@ -180,14 +180,14 @@ Geometry Geometry::fromShape(const Shape& shape) {
                          shape.describe());
       impl->kind = Kind::Cylinder;
       impl->fcl = std::make_shared<fcl::Cylinderd>(shape.radius, shape.height);
-      impl->X_GF.translation() = Vec3(0, 0, shape.height / 2);
+      impl->X_GF = shape.X_GF();
       break;
     case Shape::Kind::Sphere:
       if (!(shape.radius > 0))
         throw InputError("collision: a sphere needs a positive radius, not " + shape.describe());
       impl->kind = Kind::Sphere;
       impl->fcl = std::make_shared<fcl::Sphered>(shape.radius);
-      impl->X_GF.translation() = Vec3(0, 0, shape.radius);
+      impl->X_GF = shape.X_GF();
       break;
     case Shape::Kind::Mesh:
       break;
@@ -234,7 +234,7 @@ Eigen::AlignedBox3d Geometry::bounds(const Pose& X_SG_given) const {
   switch (g.kind) {
     case Kind::Box: {
       const Vec3 h = g.shape.box / 2;
-      const Vec3 c = X_SG * Vec3(0, 0, h.z());
+      const Vec3 c = X_SG * g.shape.X_GF().translation();
       const Vec3 e = R.cwiseAbs() * h;
       return Eigen::AlignedBox3d(c - e, c + e);
     }
@@ -247,7 +247,7 @@ Eigen::AlignedBox3d Geometry::bounds(const Pose& X_SG_given) const {
       return Eigen::AlignedBox3d(c0.cwiseMin(c1) - e, c0.cwiseMax(c1) + e);
     }
     case Kind::Sphere: {
-      const Vec3 c = X_SG * Vec3(0, 0, g.shape.radius);
+      const Vec3 c = X_SG * g.shape.X_GF().translation();
       const Vec3 e = Vec3::Constant(g.shape.radius);
       return Eigen::AlignedBox3d(c - e, c + e);
     }

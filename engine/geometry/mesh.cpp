@@ -167,7 +167,6 @@ TriangleMesh primitiveMesh(const Shape& shape, int segments) {
   if (segments < 3)
     throw std::invalid_argument(fmt::format("primitiveMesh: segments {} < 3", segments));
   TriangleMesh m;
-  Vec3 centre;
   switch (shape.kind) {
     case Shape::Kind::Box: {
       const Vec3 h = shape.box / 2;
@@ -181,7 +180,6 @@ TriangleMesh primitiveMesh(const Shape& shape, int segments) {
         m.triangles.emplace_back(f[0], f[1], f[2]);
         m.triangles.emplace_back(f[0], f[2], f[3]);
       }
-      centre = Vec3(0, 0, shape.box.z() / 2);
       break;
     }
     case Shape::Kind::Cylinder: {
@@ -202,14 +200,12 @@ TriangleMesh primitiveMesh(const Shape& shape, int segments) {
         m.triangles.emplace_back(b0, b1, t1);
         m.triangles.emplace_back(b0, t1, t0);
       }
-      centre = Vec3(0, 0, shape.height / 2);
       break;
     }
     case Shape::Kind::Sphere: {
       const int n = segments;
       const int bands = std::max(2, segments / 2);
       const double r = shape.radius;
-      centre = Vec3(0, 0, r);
       m.vertices.emplace_back(0, 0, 0);      // south pole
       m.vertices.emplace_back(0, 0, 2 * r);  // north pole
       for (int i = 1; i < bands; ++i) {
@@ -235,7 +231,7 @@ TriangleMesh primitiveMesh(const Shape& shape, int segments) {
       throw std::invalid_argument(
           fmt::format("primitiveMesh: {} is a mesh file, not a primitive", shape.describe()));
   }
-  orientOutward(m, centre);
+  orientOutward(m, shape.X_GF().translation());
   return m;
 }
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
+
 #include "engine/core/text.hpp"
 
 namespace olp {
@@ -31,6 +33,24 @@ Shape Shape::makeMesh(std::string path, std::string part) {
   s.mesh_path = std::move(path);
   s.mesh_part = std::move(part);
   return s;
+}
+
+Pose Shape::X_GF() const {
+  Pose X = Pose::Identity();
+  switch (kind) {
+    case Kind::Box:
+      X.translation() = Vec3(0, 0, box.z() / 2);
+      return X;
+    case Kind::Cylinder:
+      X.translation() = Vec3(0, 0, height / 2);
+      return X;
+    case Kind::Sphere:
+      X.translation() = Vec3(0, 0, radius);
+      return X;
+    case Kind::Mesh:
+      break;
+  }
+  throw std::logic_error("X_GF: " + describe() + " is a mesh, not a primitive");
 }
 
 std::string Shape::describe() const {

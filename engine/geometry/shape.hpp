@@ -24,6 +24,12 @@ struct Shape {
 
   /// "box 30 60 30", "cylinder 20 50", "sphere 10", "mesh geom/blocks.byu 2".
   std::string describe() const;
+
+  /// A primitive's centred frame F in its own frame G (the centre of its bottom face, z up;
+  /// docs/frames.md): F lies at the primitive's centre with G's axes, where FCL, Bullet and the
+  /// 3D view (web/src/frames.js, tested against this) centre a box, a cylinder (axis z) and a
+  /// sphere. Throws std::logic_error for a mesh, whose vertices are in G already.
+  Pose X_GF() const;
 };
 
 }  // namespace olp

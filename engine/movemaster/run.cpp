@@ -70,7 +70,7 @@ std::optional<double> closingWidth(const Shape& s, const Eigen::AlignedBox3d& me
       return 2 * s.radius * std::sqrt(std::max(0.0, 1 - u_O.z() * u_O.z())) +
              std::abs(u_O.z()) * s.height;
     case Shape::Kind::Sphere:
-      if ((p_O - Vec3(0, 0, s.radius)).norm() > s.radius + g) return std::nullopt;
+      if ((p_O - s.X_GF().translation()).norm() > s.radius + g) return std::nullopt;
       return 2 * s.radius;
     case Shape::Kind::Mesh: {
       // A mesh part by its bounding box in its own frame.

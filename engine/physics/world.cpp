@@ -36,16 +36,16 @@ void makeShape(Item& it, const Shape& s, bool concave) {
     case Shape::Kind::Box:
       it.shape =
           std::make_unique<btBoxShape>(btVector3(s.box.x(), s.box.y(), s.box.z()) * (0.5 * kM));
-      it.X_OC = Eigen::Translation3d(0, 0, s.box.z() / 2);
+      it.X_OC = s.X_GF();
       break;
     case Shape::Kind::Cylinder:
       it.shape = std::make_unique<btCylinderShapeZ>(
           btVector3(s.radius * kM, s.radius * kM, s.height * 0.5 * kM));
-      it.X_OC = Eigen::Translation3d(0, 0, s.height / 2);
+      it.X_OC = s.X_GF();
       break;
     case Shape::Kind::Sphere:
       it.shape = std::make_unique<btSphereShape>(s.radius * kM);
-      it.X_OC = Eigen::Translation3d(shapeBounds(s).center());
+      it.X_OC = s.X_GF();
       break;
     case Shape::Kind::Mesh: {
       const TriangleMesh m = shapeMesh(s);

@@ -6,17 +6,23 @@
 // Motion places them (after settling when --physics is given, falls included, as `olp vet`
 // does).
 //   {"bodies": [names], "poses": [{"t": T, "pose": {name: [16 numbers, row-major]}}]}
+// olp_engine_poses --frames: Shape::X_GF of a box, a cylinder, a sphere and a mesh, each with
+// its shape as the scene document writes it, for the test of the view's twin (frames.js):
+//   [{"shape": {...}, "X_GF": [16 numbers, row-major] or null for a mesh}]
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
+#include "engine/geometry/shape.hpp"
 #include "engine/io/olp_file.hpp"
 #include "engine/io/pts_file.hpp"
 #include "engine/movemaster/reader.hpp"
@@ -26,8 +32,43 @@
 #include "engine/robot/kinematics.hpp"
 #include "robots/robots.hpp"
 
+namespace {
+
+std::vector<double> rowMajor(const olp::Pose& X) {
+  std::vector<double> m;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) m.push_back(X.matrix()(i, j));
+  return m;
+}
+
+int printFrames() {
+  using namespace olp;
+  using nlohmann::json;
+  const std::vector<std::pair<Shape, json>> shapes = {
+      {Shape::makeBox(30, 60, 40), {{"type", "box"}, {"size", {30.0, 60.0, 40.0}}}},
+      {Shape::makeBox(12.5, 7, 0.25), {{"type", "box"}, {"size", {12.5, 7.0, 0.25}}}},
+      {Shape::makeCylinder(20, 50), {{"type", "cylinder"}, {"radius", 20.0}, {"height", 50.0}}},
+      {Shape::makeSphere(10), {{"type", "sphere"}, {"radius", 10.0}}},
+      {Shape::makeMesh("part.byu"), {{"type", "mesh"}}}};
+  json out = json::array();
+  for (const auto& [shape, doc] : shapes) {
+    json frame;
+    try {
+      frame = rowMajor(shape.X_GF());
+    } catch (const std::logic_error&) {
+      frame = nullptr;  // a mesh has no centred frame
+    }
+    out.push_back({{"shape", doc}, {"X_GF", frame}});
+  }
+  std::cout << out.dump() << "\n";
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace olp;
+  if (argc == 2 && std::string(argv[1]) == "--frames") return printFrames();
   if (argc < 4) {
     std::cerr << "usage: olp_engine_poses CELL PROGRAM [--physics] T...\n";
     return 2;
@@ -55,12 +96,7 @@ int main(int argc, char** argv) {
         times.push_back(std::stod(a));
       }
     }
-    auto rows = [](const Pose& X) {
-      std::vector<double> m;
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) m.push_back(X.matrix()(i, j));
-      return m;
-    };
+    const auto rows = rowMajor;
     nlohmann::json out;
     out["bodies"] = nlohmann::json::array();
     for (const LinkGeometry& g : r.model.links) out["bodies"].push_back(r.model.bodyName(g));

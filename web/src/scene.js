@@ -9,6 +9,7 @@ import {
   Line, LineBasicMaterial, LineSegments, Mesh, MeshPhongMaterial, MeshStandardMaterial, PlaneGeometry, PointLight,
   Points, PointsMaterial, SphereGeometry, Vector3,
 } from 'three';
+import { primitiveCentre } from './frames.js';
 import { decodeFloat32, decodeUint32 } from './timeline.js';
 
 // Colours for bodies the cell gives no material: as the report's flat views draw them.
@@ -25,15 +26,13 @@ function meshGeometry(m) {
 
 function shapeGeometry(shape, doc) {
   switch (shape.type) {
-    case 'box': {
-      const [lx, ly, lz] = shape.size;
-      return new BoxGeometry(lx, ly, lz).translate(0, 0, lz / 2);
-    }
-    case 'cylinder':
+    case 'box':
+      return new BoxGeometry(...shape.size).translate(...primitiveCentre(shape));
+    case 'cylinder':  // three.js's cylinder stands along y: turned onto z
       return new CylinderGeometry(shape.radius, shape.radius, shape.height, 32)
-        .rotateX(Math.PI / 2).translate(0, 0, shape.height / 2);
+        .rotateX(Math.PI / 2).translate(...primitiveCentre(shape));
     case 'sphere':
-      return new SphereGeometry(shape.radius, 32, 16).translate(0, 0, shape.radius);
+      return new SphereGeometry(shape.radius, 32, 16).translate(...primitiveCentre(shape));
     case 'mesh':
       // A visual piece names one of the document's shared meshes; a body carries its own.
       return meshGeometry(shape.mesh != null ? doc.meshes[shape.mesh] : shape);
