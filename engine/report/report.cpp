@@ -35,6 +35,29 @@ double r6(double v) { return std::round(v * 1e6) / 1e6; }
 double r4(double v) { return std::round(v * 1e4) / 1e4; }
 }  // namespace
 
+nlohmann::json findingJson(const Finding& f) {
+  using nlohmann::json;
+  json jf = {{"kind", name(f.kind)},
+             {"severity", name(f.severity)},
+             {"segment", f.segment},
+             {"bodies", f.bodies},
+             {"t_start", r6(f.t_start)},
+             {"t_end", r6(f.t_end)},
+             {"t_worst", r6(f.t_worst)}};
+  if (f.point) jf["point"] = f.point;
+  // A finding of a program run from robot code: its line and command (docs/movemaster.md).
+  if (f.line) jf["line"] = f.line, jf["command"] = f.command;
+  jf["distance"] = f.distance ? json(r4(*f.distance)) : json();
+  jf["points"] = json::array();
+  for (const Vec3& p : f.points) jf["points"].push_back({r4(p.x()), r4(p.y()), r4(p.z())});
+  if (f.rest_pose) {
+    const XyzRzyx X = xyzRzyxFromPose(*f.rest_pose);
+    jf["rest_pose"] = {r4(X.x), r4(X.y), r4(X.z), r4(X.r.rz), r4(X.r.ry), r4(X.r.rx)};
+  }
+  jf["message"] = f.message;
+  return jf;
+}
+
 std::string reportJson(const Report& r) {
   using nlohmann::json;
   json j;
@@ -69,26 +92,7 @@ std::string reportJson(const Report& r) {
     j["segments"].push_back(js);
   }
   j["findings"] = json::array();
-  for (const auto& f : r.findings) {
-    json jf = {{"kind", name(f.kind)},
-               {"severity", name(f.severity)},
-               {"segment", f.segment},
-               {"bodies", f.bodies},
-               {"t_start", r6(f.t_start)},
-               {"t_end", r6(f.t_end)},
-               {"t_worst", r6(f.t_worst)}};
-    if (f.point) jf["point"] = f.point;
-    if (f.line) jf["line"] = f.line, jf["command"] = f.command;
-    jf["distance"] = f.distance ? json(r4(*f.distance)) : json();
-    jf["points"] = json::array();
-    for (const Vec3& p : f.points) jf["points"].push_back({r4(p.x()), r4(p.y()), r4(p.z())});
-    if (f.rest_pose) {
-      const XyzRzyx X = xyzRzyxFromPose(*f.rest_pose);
-      jf["rest_pose"] = {r4(X.x), r4(X.y), r4(X.z), r4(X.r.rz), r4(X.r.ry), r4(X.r.rx)};
-    }
-    jf["message"] = f.message;
-    j["findings"].push_back(jf);
-  }
+  for (const auto& f : r.findings) j["findings"].push_back(findingJson(f));
   j["grasps"] = json::array();
   for (const auto& g : r.grasps)
     j["grasps"].push_back({{"point", g.point},

@@ -168,6 +168,10 @@ struct Report {
 
 /// The JSON report of docs/report.md ("JSON"), as text (two-space indentation).
 std::string reportJson(const Report& r);
+/// One finding as the JSON report and the 3D view's scene document both write it: times
+/// rounded to 1e-6 s, distances and points to 1e-4 mm; `point`, `line`, `rest_pose` only
+/// where the finding has them.
+nlohmann::json findingJson(const Finding& f);
 
 /// JSON text as every writer of JSON writes it (`indent` as nlohmann's dump: -1 for one line):
 /// strings that are not UTF-8 (a file name of Latin-1 bytes) have each bad byte replaced by

@@ -15,6 +15,7 @@
 #include "engine/core/text.hpp"
 #include "engine/path/motion.hpp"
 #include "engine/path/path.hpp"
+#include "engine/scene/chart.hpp"
 
 namespace olp {
 namespace {
@@ -25,10 +26,6 @@ using collision::CollisionModel;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 /// s: sample times of the tool's path closer than this are one.
 constexpr double kSameMoment = 1e-9;
-/// s: the clearance chart's time axis is never shorter (a program that does not move).
-constexpr double kShortestAxis = 1e-9;
-/// A tick this close past the end of its axis (in the axis' units) is still drawn.
-constexpr double kTickSlack = 1e-9;
 
 std::string esc(std::string_view s) {
   return htmlEscape(s);
@@ -44,16 +41,6 @@ std::string joinBodies(const std::vector<std::string>& bodies) {
   std::string out;
   for (const auto& b : bodies) out += (out.empty() ? "" : ", ") + b;
   return out;
-}
-
-// A tick step of 1, 2 or 5 times a power of ten giving about `count` ticks over `span`.
-double tickStep(double span, int count) {
-  if (!(span > 0)) return 1;
-  const double raw = span / count;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0})
-    if (m * p >= raw) return m * p;
-  return 10 * p;
 }
 
 // --- sampling ------------------------------------------------------------------------------
@@ -86,25 +73,37 @@ ToolPath toolPath(const Report& r, const Motion& motion, int n) {
 
 // --- the clearance chart -------------------------------------------------------------------
 
+// The curve: one polyline per run of samples, at chart coordinates X(t), Y(distance). The
+// check samples each window between two breakpoints of the path from end to end where some
+// pair is within reach, so a breakpoint strictly between two samples means no pair was within
+// reach there.
+template <class ToX, class ToY>
+std::string curvePolylines(const Path& path, const std::vector<vet::CurveSample>& curve, ToX X,
+                           ToY Y) {
+  const std::vector<double> bps = path.breakpoints();
+  std::string o, pts;
+  auto flush = [&]() {
+    if (!pts.empty()) o += "<polyline class=\"clearance\" points=\"" + pts + "\"/>\n";
+    pts.clear();
+  };
+  for (size_t i = 0; i < curve.size(); ++i) {
+    if (i > 0) {
+      const auto gap = std::upper_bound(bps.begin(), bps.end(), curve[i - 1].t);
+      if (gap != bps.end() && *gap < curve[i].t) flush();
+    }
+    pts += (pts.empty() ? "" : " ") + px(X(curve[i].t)) + "," + px(Y(curve[i].distance));
+  }
+  flush();
+  return o;
+}
+
 std::string clearanceChart(const Report& r, const Path& path,
                            const std::vector<vet::CurveSample>& curve) {
   const double W = 960, H = 300, ml = 56, mr = 16, mt = 26, mb = 40;
   const double pw = W - ml - mr, ph = H - mt - mb;
-  const double T = std::max(path.cycleTime(), kShortestAxis);
-
-  double dmin = kInf, dmax = -kInf;
-  for (const vet::CurveSample& c : curve)
-    dmin = std::min(dmin, c.distance), dmax = std::max(dmax, c.distance);
-  for (const auto& f : r.findings)
-    if (f.distance) dmin = std::min(dmin, *f.distance);
-  const bool any = std::isfinite(dmax);
-  // Detail near the threshold matters more than how far apart things are elsewhere: the top
-  // of the chart stops at a few times the clearance, farther distances run along it.
-  const double c = r.clearance;
-  double yhi = std::max({8 * c, 50.0});
-  if (any) yhi = std::min(yhi, std::max(dmax * 1.05, 2 * c + 1));
-  double ylo = std::min(0.0, any ? dmin : 0.0);
-  if (ylo < 0) ylo -= 0.08 * (yhi - ylo);
+  const scene::ChartAxes axes = scene::clearanceAxes(path.cycleTime(), &r, curve);
+  const double T = axes.t_end, ylo = axes.ylo, yhi = axes.yhi, c = r.clearance;
+  const bool any = axes.measured;
   auto X = [&](double t) { return ml + pw * std::clamp(t, 0.0, T) / T; };
   auto Y = [&](double d) { return mt + ph * (yhi - std::clamp(d, ylo, yhi)) / (yhi - ylo); };
 
@@ -126,8 +125,7 @@ std::string clearanceChart(const Report& r, const Path& path,
         name(f.severity), px(x0), mt, px(x1 - x0), ph, esc(f.message));
   }
   // Value ticks.
-  const double ystep = tickStep(yhi - ylo, 5);
-  for (double v = std::ceil(ylo / ystep) * ystep; v <= yhi + kTickSlack; v += ystep) {
+  for (double v : axes.value_ticks) {
     o += fmt::format("<line class=\"grid\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"/>", ml, px(Y(v)),
                      ml + pw, px(Y(v)));
     o += fmt::format("<text class=\"tick\" x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>\n",
@@ -138,8 +136,7 @@ std::string clearanceChart(const Report& r, const Path& path,
       "text-anchor=\"middle\">distance (mm)</text>\n",
       px(mt + ph / 2), px(mt + ph / 2));
   // Time ticks.
-  const double tstep = tickStep(T, 12);
-  for (double t = 0; t <= T + kTickSlack; t += tstep)
+  for (double t : axes.time_ticks)
     o += fmt::format("<text class=\"tick\" x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
                      px(X(t)), px(mt + ph + 14), formatNumber(std::round(t * 1e6) / 1e6));
   o +=
@@ -172,23 +169,7 @@ std::string clearanceChart(const Report& r, const Path& path,
   if (ylo < 0)
     o += fmt::format("<line class=\"zero\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"/>\n", ml,
                      px(Y(0)), ml + pw, px(Y(0)));
-  // The curve: one polyline per run of samples. The check samples each window between two
-  // breakpoints of the path from end to end where some pair is within reach, so a breakpoint
-  // strictly between two samples means no pair was within reach there.
-  const std::vector<double> bps = path.breakpoints();
-  std::string pts;
-  auto flush = [&]() {
-    if (!pts.empty()) o += "<polyline class=\"clearance\" points=\"" + pts + "\"/>\n";
-    pts.clear();
-  };
-  for (size_t i = 0; i < curve.size(); ++i) {
-    if (i > 0) {
-      const auto gap = std::upper_bound(bps.begin(), bps.end(), curve[i - 1].t);
-      if (gap != bps.end() && *gap < curve[i].t) flush();
-    }
-    pts += (pts.empty() ? "" : " ") + px(X(curve[i].t)) + "," + px(Y(curve[i].distance));
-  }
-  flush();
+  o += curvePolylines(path, curve, X, Y);
   // Findings where they happen.
   for (size_t i = 0; i < r.findings.size(); ++i) {
     const Finding& f = r.findings[i];
@@ -264,6 +245,21 @@ struct ViewScene {
   Vec3 tool = Vec3::Zero();
 };
 
+// A body's class in the views: robot, held, fixed or free, and "hl" where highlighted.
+std::string bodyClass(const Cell& cell, const collision::Body& b, const ViewScene& v, int i) {
+  std::string cls = "body";
+  if (b.kind == BodyKind::RobotLink)
+    cls += " robot";
+  else if (v.held[static_cast<size_t>(i)])
+    cls += " held";
+  else if (cell.objects[static_cast<size_t>(b.object)].physics.fixed)
+    cls += " fixed";
+  else
+    cls += " free";
+  if (v.highlight.count(i)) cls += " hl";
+  return cls;
+}
+
 std::string viewSvg(const Cell& cell, const CollisionModel& world, const ViewScene& v,
                     const ToolPath& s, Plane plane) {
   // Extent: every body and the tool path.
@@ -319,16 +315,7 @@ std::string viewSvg(const Cell& cell, const CollisionModel& world, const ViewSce
     std::vector<Point2> p2;
     for (const Vec3& p : v.world_vertices[static_cast<size_t>(i)]) p2.push_back(project(p, plane));
     const std::vector<Point2> h = hull(std::move(p2));
-    std::string cls = "body";
-    if (b.kind == BodyKind::RobotLink)
-      cls += " robot";
-    else if (v.held[static_cast<size_t>(i)])
-      cls += " held";
-    else if (cell.objects[static_cast<size_t>(b.object)].physics.fixed)
-      cls += " fixed";
-    else
-      cls += " free";
-    if (v.highlight.count(i)) cls += " hl";
+    const std::string cls = bodyClass(cell, b, v, i);
     std::string pts;
     for (const Point2& q : h) pts += (pts.empty() ? "" : " ") + P(q);
     o += fmt::format(
@@ -358,7 +345,7 @@ std::string viewSvg(const Cell& cell, const CollisionModel& world, const ViewSce
         fmt::format("<circle class=\"pt\" cx=\"{}\" cy=\"{}\" r=\"3\"/>\n", px(X(q.x)), px(Y(q.y)));
   }
   // A scale bar.
-  const double bar = tickStep((x1 - x0) / 2, 2);
+  const double bar = scene::tickStep((x1 - x0) / 2, 2);
   o += fmt::format(
       "<line class=\"scale\" x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\"/><text class=\"vlabel\" "
       "x=\"{0}\" y=\"{3}\">{4} mm</text>\n",

@@ -11,6 +11,7 @@
 
 #include "engine/geometry/mesh.hpp"
 #include "engine/robot/kinematics.hpp"
+#include "engine/scene/chart.hpp"
 
 namespace olp::scene {
 namespace {
@@ -103,25 +104,6 @@ json cameraJson(const Camera& c) {
           {"near", c.clip_near},    {"far", c.clip_far},      {"eye", vec(eye)},
           {"target", vec(c.lookat)}, {"up", vec(up)},
           {"polar", {c.distance, c.azimuth, c.incidence, c.twist}}};
-}
-
-json findingJson(const Finding& f) {
-  json points = json::array();
-  for (const Vec3& p : f.points) points.push_back(vec(p));
-  json j = {{"kind", name(f.kind)},
-            {"severity", name(f.severity)},
-            {"segment", f.segment},
-            {"point", f.point},
-            {"bodies", f.bodies},
-            {"t_start", f.t_start},
-            {"t_worst", f.t_worst},
-            {"t_end", f.t_end},
-            {"distance", f.distance ? json(*f.distance) : json(nullptr)},
-            {"points", points},
-            {"message", f.message}};
-  // A finding of a program run from robot code: its line and command (docs/movemaster.md).
-  if (f.line) j["line"] = f.line, j["command"] = f.command;
-  return j;
 }
 
 }  // namespace
@@ -263,6 +245,24 @@ void addFloor(const Cell& cell, json& bodies) {
                       {"pose", {0.0, 0.0, *cell.floor_z, 0.0, 0.0, 0.0, 1.0}}});
 }
 
+// The clearance chart's axes (chart.hpp), rounded as the report rounds times: the scrubber
+// draws these, the report's SVG the same.
+json chartJson(double cycle_time, const Report* report, const std::vector<vet::CurveSample>& curve) {
+  const ChartAxes a = clearanceAxes(cycle_time, report, curve);
+  auto rounded = [](const std::vector<double>& v) {
+    json out = json::array();
+    for (double x : v) out.push_back(std::round(x * 1e6) / 1e6);
+    return out;
+  };
+  json chart = {{"t_end", a.t_end}, {"time_ticks", rounded(a.time_ticks)}};
+  if (report) {
+    chart["ylo"] = a.ylo;
+    chart["yhi"] = a.yhi;
+    chart["value_ticks"] = rounded(a.value_ticks);
+  }
+  return chart;
+}
+
 }  // namespace
 
 json stateDocument(const Cell& cell, const State& st, const SceneOptions& o) {
@@ -291,26 +291,18 @@ json stateDocument(const Cell& cell, const State& st, const SceneOptions& o) {
   doc["program"] = {{"points", json::array()}, {"segments", json::array()}, {"holds", json::array()}};
   doc["report"] = nullptr;
   doc["curve"] = nullptr;
+  doc["chart"] = chartJson(0, nullptr, {});
   return doc;
 }
 
-json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o) {
-  const Path& path = motion.path();
-  const double T = path.cycleTime();
-  json doc = cellHeader(cell, o);
-  std::vector<BodyRef> refs;
-  Looks looks;
-  json bodies = bodiesJson(cell, refs, looks);
-  doc["meshes"] = looks.meshes;
-  doc["looks"] = looks.materials;
+namespace {
 
-  // The frames: at the rate asked for, plus the moments that must be seen exactly.
-  std::vector<double> extra;
-  if (o.report)
-    for (const Finding& f : o.report->findings) extra.push_back(f.t_worst);
-  for (const Hold& h : motion.holds()) extra.insert(extra.end(), {h.t_grasp, h.t_release});
-  const std::vector<double> times = frameTimes(T, o.fps, extra);
-
+// The timeline's poses at `times`: each body's first pose into `bodies`, and a track for a
+// body that moves, of the frames from the last one where it still stands as at the start to
+// the first one from which it stays as at the end: a part that the hand carries for a few
+// seconds of a long cycle keeps a few seconds of poses.
+json timelineJson(const Cell& cell, const Motion& motion, const std::vector<BodyRef>& refs,
+                  const std::vector<double>& times, const SceneOptions& o, json& bodies) {
   std::vector<std::vector<std::array<double, 7>>> poses(refs.size());
   std::vector<float> tool;
   tool.reserve(times.size() * 3);
@@ -321,9 +313,6 @@ json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o
     const Vec3 tp = st.robots.empty() ? Vec3(Vec3::Zero()) : Vec3(st.robots[0].frames.X_ST.translation());
     for (int k = 0; k < 3; ++k) tool.push_back(static_cast<float>(tp[k]));
   }
-  // A body that moves gets a track of the frames from the last one where it still stands as at
-  // the start to the first one from which it stays as at the end: a part that the hand carries
-  // for a few seconds of a long cycle keeps a few seconds of poses.
   json tracks = json::array();
   for (size_t i = 0; i < refs.size(); ++i) {
     const auto& p = poses[i];
@@ -342,11 +331,8 @@ json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o
                       {"count", last - first + 1},
                       {"poses", base64(v.data(), v.size() * sizeof(float))}});
   }
-  addFloor(cell, bodies);
-  doc["bodies"] = bodies;
-
   json timeline;
-  timeline["duration"] = T;
+  timeline["duration"] = motion.path().cycleTime();
   timeline["fps"] = o.fps;
   timeline["frames"] = times.size();
   timeline["times"] = times;
@@ -354,9 +340,12 @@ json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o
       "base64 float32 little-endian, x y z qx qy qz qw per frame from frame `first` on";
   timeline["tracks"] = tracks;
   timeline["tool"] = base64(tool.data(), tool.size() * sizeof(float));
-  doc["timeline"] = timeline;
+  return timeline;
+}
 
-  // The program: its points where the tool is when it arrives, and its segments.
+// The program: its points where the tool is when it arrives, its segments and its holds.
+json programJson(const Cell& cell, const Motion& motion) {
+  const Path& path = motion.path();
   json points = json::array();
   const Program& prog = motion.program();
   for (int k = 0; k < path.pointCount(); ++k) {
@@ -386,61 +375,82 @@ json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o
     holds.push_back({{"object", cell.objects[static_cast<size_t>(h.object)].name},
                      {"t_grasp", h.t_grasp},
                      {"t_release", std::isfinite(h.t_release) ? json(h.t_release) : json(nullptr)}});
-  doc["program"] = {{"points", points}, {"segments", segments}, {"holds", holds}};
+  return {{"points", points}, {"segments", segments}, {"holds", holds}};
+}
 
-  if (o.report) {
-    const Report& r = *o.report;
-    json findings = json::array();
-    for (const Finding& f : r.findings) findings.push_back(findingJson(f));
-    json grasps = json::array();
-    for (const GraspOutcome& g : r.grasps)
-      grasps.push_back({{"point", g.point}, {"object", g.object}, {"ok", g.ok}});
-    json placements = json::array();
-    for (const PlacementOutcome& p : r.placements)
-      placements.push_back({{"point", p.point}, {"object", p.object}, {"ok", p.ok},
-                            {"drift", p.drift}, {"tilt", p.tilt}});
-    doc["report"] = {{"verdict", r.verdict()},       {"clearance", r.clearance},
-                     {"tolerance", r.tolerance},     {"physics", r.physics},
-                     {"findings", findings},         {"grasps", grasps},
-                     {"placements", placements}};
-  } else {
-    doc["report"] = nullptr;
-  }
+// The report's verdict, settings and outcomes; its findings as the JSON report writes them.
+json reportSummaryJson(const Report& r, const json& findings) {
+  json grasps = json::array();
+  for (const GraspOutcome& g : r.grasps)
+    grasps.push_back({{"point", g.point}, {"object", g.object}, {"ok", g.ok}});
+  json placements = json::array();
+  for (const PlacementOutcome& p : r.placements)
+    placements.push_back({{"point", p.point}, {"object", p.object}, {"ok", p.ok},
+                          {"drift", p.drift}, {"tilt", p.tilt}});
+  return {{"verdict", r.verdict()},   {"clearance", r.clearance}, {"tolerance", r.tolerance},
+          {"physics", r.physics},     {"findings", findings},     {"grasps", grasps},
+          {"placements", placements}};
+}
 
-  if (o.curve && !o.curve->empty()) {
-    // Thinned for the scrubber: per stretch of time the smallest distance; a stretch the
-    // curve skips (no pair within reach) stays a gap.
-    const std::vector<vet::CurveSample>& c = *o.curve;
-    const int n = std::max(1, o.curve_samples);
-    std::vector<size_t> keep;
-    long bucket = -1;
-    for (size_t i = 0; i < c.size(); ++i) {
-      const long b = T > 0 ? std::min<long>(n - 1, static_cast<long>(c[i].t / T * n)) : 0;
-      if (b != bucket || keep.empty()) {
-        keep.push_back(i);
-        bucket = b;
-      } else if (c[i].distance < c[keep.back()].distance) {
-        keep.back() = i;
-      }
+// The curve thinned for the scrubber: per stretch of time the smallest distance; a stretch the
+// curve skips (no pair within reach) stays a gap.
+json curveJson(const std::vector<vet::CurveSample>& c, double T, int samples) {
+  const int n = std::max(1, samples);
+  std::vector<size_t> keep;
+  long bucket = -1;
+  for (size_t i = 0; i < c.size(); ++i) {
+    const long b = T > 0 ? std::min<long>(n - 1, static_cast<long>(c[i].t / T * n)) : 0;
+    if (b != bucket || keep.empty()) {
+      keep.push_back(i);
+      bucket = b;
+    } else if (c[i].distance < c[keep.back()].distance) {
+      keep.back() = i;
     }
-    json t = json::array(), d = json::array(), pair = json::array(), pairs = json::array();
-    std::map<std::array<std::string, 2>, int> index;
-    for (size_t i : keep) {
-      t.push_back(std::round(c[i].t * 1e6) / 1e6);
-      d.push_back(std::isfinite(c[i].distance) ? json(std::round(c[i].distance * 1e4) / 1e4)
-                                                : json(nullptr));
-      if (c[i].bodies[0].empty()) {
-        pair.push_back(-1);
-        continue;
-      }
-      auto [it, added] = index.emplace(c[i].bodies, static_cast<int>(index.size()));
-      if (added) pairs.push_back(c[i].bodies);
-      pair.push_back(it->second);
-    }
-    doc["curve"] = {{"t", t}, {"distance", d}, {"pairs", pairs}, {"pair", pair}};
-  } else {
-    doc["curve"] = nullptr;
   }
+  json t = json::array(), d = json::array(), pair = json::array(), pairs = json::array();
+  std::map<std::array<std::string, 2>, int> index;
+  for (size_t i : keep) {
+    t.push_back(std::round(c[i].t * 1e6) / 1e6);
+    d.push_back(std::isfinite(c[i].distance) ? json(std::round(c[i].distance * 1e4) / 1e4)
+                                              : json(nullptr));
+    if (c[i].bodies[0].empty()) {
+      pair.push_back(-1);
+      continue;
+    }
+    auto [it, added] = index.emplace(c[i].bodies, static_cast<int>(index.size()));
+    if (added) pairs.push_back(c[i].bodies);
+    pair.push_back(it->second);
+  }
+  return {{"t", t}, {"distance", d}, {"pairs", pairs}, {"pair", pair}};
+}
+
+}  // namespace
+
+json sceneDocument(const Cell& cell, const Motion& motion, const SceneOptions& o) {
+  const double T = motion.path().cycleTime();
+  json doc = cellHeader(cell, o);
+  std::vector<BodyRef> refs;
+  Looks looks;
+  json bodies = bodiesJson(cell, refs, looks);
+  doc["meshes"] = looks.meshes;
+  doc["looks"] = looks.materials;
+  json findings = json::array();
+  if (o.report)
+    for (const Finding& f : o.report->findings) findings.push_back(findingJson(f));
+
+  // The frames: at the rate asked for, plus the moments that must be seen exactly: each
+  // finding's worst moment as the document writes it, each grasp and release.
+  std::vector<double> extra;
+  for (const json& f : findings) extra.push_back(f["t_worst"].get<double>());
+  for (const Hold& h : motion.holds()) extra.insert(extra.end(), {h.t_grasp, h.t_release});
+  doc["timeline"] = timelineJson(cell, motion, refs, frameTimes(T, o.fps, extra), o, bodies);
+  addFloor(cell, bodies);
+  doc["bodies"] = bodies;
+  doc["program"] = programJson(cell, motion);
+  doc["report"] = o.report ? reportSummaryJson(*o.report, findings) : json(nullptr);
+  const bool curve = o.curve && !o.curve->empty();
+  doc["curve"] = curve ? curveJson(*o.curve, T, o.curve_samples) : json(nullptr);
+  doc["chart"] = chartJson(T, o.report, curve ? *o.curve : std::vector<vet::CurveSample>{});
   return doc;
 }
 

@@ -3,6 +3,7 @@
 // physics settled it, the frames include each finding's worst moment, meshes carry their
 // vertices and triangles, and the cameras sit where GL's polarview puts them.
 
+#include "engine/scene/chart.hpp"
 #include "engine/scene/scene.hpp"
 
 #include <gtest/gtest.h>
@@ -269,7 +270,8 @@ TEST(SceneDocument, FindingsWorstMomentsAreFramesAndTheCurveIsKept) {
   o.curve = &curve;
   const json doc = scene::sceneDocument(fx.cell, motion, o);
   const std::vector<double> times = doc["timeline"]["times"];
-  EXPECT_NE(std::find(times.begin(), times.end(), f.t_worst), times.end());
+  // The worst moment as the document writes it (to 1e-6 s, as the JSON report) is a frame.
+  EXPECT_NE(std::find(times.begin(), times.end(), 1.234568), times.end());
   for (const Hold& h : motion.holds()) {
     EXPECT_NE(std::find(times.begin(), times.end(), h.t_grasp), times.end());
     EXPECT_NE(std::find(times.begin(), times.end(), h.t_release), times.end());
@@ -277,13 +279,92 @@ TEST(SceneDocument, FindingsWorstMomentsAreFramesAndTheCurveIsKept) {
   const json& jf = doc["report"]["findings"][0];
   EXPECT_EQ(jf["kind"], "near_miss");
   EXPECT_EQ(jf["bodies"], json({"rvm1.hand", "wedge"}));
-  EXPECT_EQ(jf["t_worst"], f.t_worst);
+  EXPECT_EQ(jf["t_worst"], 1.234568);
   EXPECT_EQ(jf["points"][1], json({4.0, 5.0, 6.0}));
   EXPECT_EQ(doc["report"]["verdict"], "fail");
   EXPECT_EQ(doc["curve"]["t"], json({0.0, 1.0, 1.2, 1.4}));
   EXPECT_TRUE(doc["curve"]["distance"][1].is_null());
   EXPECT_EQ(doc["curve"]["pair"], json({0, -1, 0, 1}));
   EXPECT_EQ(doc["curve"]["pairs"][1], json({"block", "wedge"}));
+}
+
+// A finding is written by one writer (findingJson) for the JSON report and the scene document:
+// rounded alike, `point` only where it concerns one, its rest pose and program line with it.
+TEST(SceneDocument, FindingsAreWrittenAsTheJsonReportWritesThem) {
+  Fixture fx;
+  Report r;
+  r.clearance = 5;
+  Finding a;
+  a.kind = FindingKind::NearMiss;
+  a.severity = Severity::Warn;
+  a.bodies = {"rvm1.hand", "wedge"};
+  a.t_start = 0.1234564, a.t_worst = 0.2, a.t_end = 0.3;
+  a.distance = 2.123456;
+  a.points = {Vec3(1.00004, 2, 3), Vec3(4, 5, 6.00006)};
+  Finding b;
+  b.kind = FindingKind::Dropped;
+  b.point = 3;
+  b.bodies = {"block"};
+  b.rest_pose = poseFromXyzRzyx(10.00001, 20, 0, {0, 0, 90});
+  b.line = 12, b.command = "GC";
+  b.message = "block dropped";
+  r.findings = {a, b};
+  scene::SceneOptions o;
+  o.report = &r;
+  const json doc = scene::sceneDocument(fx.cell, fx.motion(), o);
+  const json report = json::parse(reportJson(r));
+  EXPECT_EQ(doc["report"]["findings"], report["findings"]);
+  const json& ja = doc["report"]["findings"][0];
+  EXPECT_FALSE(ja.contains("point"));
+  EXPECT_FALSE(ja.contains("rest_pose"));
+  EXPECT_EQ(ja["t_start"], 0.123456);
+  EXPECT_EQ(ja["distance"], 2.1235);
+  EXPECT_EQ(ja["points"], json({{1.0, 2.0, 3.0}, {4.0, 5.0, 6.0001}}));
+  const json& jb = doc["report"]["findings"][1];
+  EXPECT_EQ(jb["point"], 3);
+  EXPECT_EQ(jb["rest_pose"], json({10.0, 20.0, 0.0, 0.0, 0.0, 90.0}));
+  EXPECT_EQ(jb["line"], 12);
+  EXPECT_EQ(jb["command"], "GC");
+}
+
+// The clearance chart's axes are computed once (chart.hpp): the scene document carries them
+// for the scrubber, as the report's SVG draws them. Reference: clearance 5, distances 2.5..40
+// give 0..42 mm (40 * 1.05) with a tick every 10 mm.
+TEST(SceneDocument, TheChartsAxesAreComputedOnceForTheSvgAndTheScrubber) {
+  Fixture fx;
+  const Motion motion = fx.motion();
+  Report r;
+  r.clearance = 5;
+  const std::vector<vet::CurveSample> curve = {{0.0, 40.0, {"rvm1.hand", "wedge"}},
+                                               {1.2, 2.5, {"rvm1.hand", "wedge"}}};
+  scene::SceneOptions o;
+  o.report = &r;
+  o.curve = &curve;
+  const json chart = scene::sceneDocument(fx.cell, motion, o)["chart"];
+  EXPECT_DOUBLE_EQ(chart["ylo"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(chart["yhi"].get<double>(), 42.0);
+  EXPECT_EQ(chart["value_ticks"], json({0.0, 10.0, 20.0, 30.0, 40.0}));
+  const scene::ChartAxes axes = scene::clearanceAxes(motion.path().cycleTime(), &r, curve);
+  EXPECT_EQ(chart["t_end"], axes.t_end);
+  ASSERT_EQ(chart["time_ticks"].size(), axes.time_ticks.size());
+  EXPECT_EQ(chart["time_ticks"][0], 0.0);
+  const double step = scene::tickStep(axes.t_end, 12);
+  EXPECT_NEAR(chart["time_ticks"][1].get<double>(), step, 1e-6);
+  EXPECT_LE(axes.time_ticks.back(), axes.t_end + 1e-9);
+  EXPECT_GT(axes.time_ticks.back() + step, axes.t_end);
+  // A penetration lowers the bottom below it by 8% of the span; a path alone has no
+  // distance axis.
+  r.findings.push_back(Finding{});
+  r.findings.back().distance = -2.0;
+  const scene::ChartAxes deep = scene::clearanceAxes(10, &r, curve);
+  EXPECT_DOUBLE_EQ(deep.ylo, -2.0 - 0.08 * 44.0);
+  EXPECT_EQ(deep.time_ticks, std::vector<double>({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10}));
+  const json path_only = scene::sceneDocument(fx.cell, motion, {})["chart"];
+  EXPECT_FALSE(path_only.contains("ylo"));
+  EXPECT_FALSE(path_only["time_ticks"].empty());
+  EXPECT_DOUBLE_EQ(scene::tickStep(42, 5), 10);
+  EXPECT_DOUBLE_EQ(scene::tickStep(7.3, 12), 1);
+  EXPECT_DOUBLE_EQ(scene::tickStep(0, 12), 1);
 }
 
 // A program run from robot code (docs/movemaster.md): each segment names the line and command

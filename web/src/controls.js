@@ -160,12 +160,11 @@ export class Controls {
       const x0 = this.xOf(f.t_start);
       c.fillRect(x0, top, Math.max(2, this.xOf(f.t_end) - x0), bottom - top);
     }
-    // The clearance curve, the threshold dashed.
+    // The clearance curve, the threshold dashed, on the axes the engine computed for the
+    // report's chart too (the document's `chart`: a path alone has no distance axis).
     const curve = doc.curve;
-    const yhi = Math.max(8 * (clearance || 5), 50);
-    let ylo = 0;
-    if (curve) for (const d of curve.distance) if (d != null && d < ylo) ylo = d;
-    for (const f of fs) if (f.distance != null && f.distance < ylo) ylo = f.distance;
+    const chart = doc.chart || { time_ticks: [] };
+    const ylo = chart.ylo ?? 0, yhi = chart.yhi ?? 1;
     const Y = (d) => top + ((bottom - top) * (yhi - Math.min(Math.max(d, ylo), yhi))) / (yhi - ylo);
     if (clearance != null) {
       c.strokeStyle = '#d17a00';
@@ -199,9 +198,7 @@ export class Controls {
     c.fillStyle = '#555';
     c.font = '10px sans-serif';
     c.textAlign = 'center';
-    const T = this.view.duration();
-    const step = niceStep(T, Math.max(2, Math.floor(w / 70)));
-    for (let t = 0; t <= T + 1e-9; t += step) c.fillText(`${+t.toFixed(3)}`, this.xOf(t), h - 4);
+    for (const t of chart.time_ticks) c.fillText(String(t), this.xOf(t), h - 4);
     // Now.
     const x = Math.round(this.xOf(this.view.time())) + 0.5;
     c.strokeStyle = '#111';
@@ -226,11 +223,4 @@ export class Controls {
     (this.findingItems || []).forEach((it, i) => it.classList.toggle('on', i === v.selected));
     this.drawScrubber();
   }
-}
-
-function niceStep(span, count) {
-  if (!(span > 0)) return 1;
-  const raw = span / count, p = 10 ** Math.floor(Math.log10(raw));
-  for (const m of [1, 2, 5]) if (m * p >= raw) return m * p;
-  return 10 * p;
 }
