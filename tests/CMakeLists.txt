@@ -176,6 +176,13 @@ add_test(NAME docs.layers
                  ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.layers_self_test
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/layers_test.py --self-test)
+# No function of engine/ or tools/ over 100 lines without a comment that says why.
+add_test(NAME docs.long_functions
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/long_functions_test.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.long_functions_self_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/long_functions_test.py
+                 --self-test)
 
 # assets/: its files are what assets/generate.py writes (the RV-M1's visual meshes, the
 # scenes' shared parts, the materials), and the check finds a changed or missing file.
@@ -216,6 +223,12 @@ endif()
 add_executable(olp_engine_poses scene/engine_poses.cpp)
 target_link_libraries(olp_engine_poses PRIVATE olp::robots olp::io olp::path olp::physics olp::movemaster
                       nlohmann_json::nlohmann_json olp_warnings)
+# The view's primitive frames (web/src/frames.js) against the engine's Shape::X_GF, in node.
+if(OLP_NODE)
+  add_test(NAME web.frames
+           COMMAND ${OLP_NODE} ${PROJECT_SOURCE_DIR}/web/test/frames_test.mjs
+                   $<TARGET_FILE:olp_engine_poses>)
+endif()
 find_program(OLP_CHROMIUM NAMES chromium chromium-browser)
 if(NOT OLP_CHROMIUM OR NOT EXISTS ${PROJECT_SOURCE_DIR}/web/node_modules/puppeteer-core/package.json)
   if(DEFINED ENV{CI})

@@ -44,6 +44,8 @@ std::string where(const movemaster::Interpreter& in) {
 
 }  // namespace
 
+// over 100 lines: the subcommand's options, each with its help text, then its run; one list
+// read in the order the help prints it.
 Command addController(CLI::App& parent) {
   struct Opts {
     std::string cell, link;

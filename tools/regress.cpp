@@ -460,6 +460,8 @@ std::string junitXml(const std::vector<Scene>& scenes, const std::vector<Outcome
 
 }  // namespace
 
+// over 100 lines: the subcommand's options, each with its help text, then its run; one list
+// read in the order the help prints it.
 Command addRegress(CLI::App& parent) {
   struct Opts {
     std::vector<std::string> dirs;

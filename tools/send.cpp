@@ -201,6 +201,8 @@ std::vector<Outgoing> outgoing(const movemaster::MovemasterProgram& mm, bool sto
 
 }  // namespace
 
+// over 100 lines: the subcommand's options, each with its help text, then its run; one list
+// read in the order the help prints it.
 Command addSend(CLI::App& parent) {
   struct Opts {
     std::string cell, program, port, log, frame = "7E2";

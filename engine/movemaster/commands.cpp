@@ -33,6 +33,7 @@ constexpr Operand bit(std::string_view n) {
   return {n, F::Bit, 0, kPortBits - 1, false};
 }
 
+// over 100 lines: the command table, one row per command of the language.
 const std::vector<CommandSpec>& table() {
   static const std::vector<CommandSpec> t = {
       // Motion

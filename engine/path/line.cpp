@@ -106,53 +106,29 @@ LineDeviation toolDeviation(const RobotModel& m, const Pose& X_WT,
   return out;
 }
 
-LinePlan planLine(const RobotModel& m, const Pose& X_WT, const JointVector& q_a,
-                  const JointVector& q_b, int steps, double tolerance) {
-  const CartesianKinematics& ck = *m.cartesian;
-  const ToolPosition c_a = ck.position(m, q_a, X_WT), c_b = ck.position(m, q_b, X_WT);
-  auto at = [&](double s) {
+namespace {
+
+// The straight line between two tool positions and the configurations along it: at(s) the
+// position at fraction s, follow(s, near) the inverse kinematics' solution there nearest `near`.
+struct Line {
+  const RobotModel& m;
+  const Pose& X_WT;
+  const CartesianKinematics& ck;
+  ToolPosition c_a, c_b;
+
+  ToolPosition at(double s) const {
     ToolPosition c;
     c.p_0T = c_a.p_0T + s * (c_b.p_0T - c_a.p_0T);
     c.pitch = c_a.pitch + s * (c_b.pitch - c_a.pitch);
     c.roll = c_a.roll + s * (c_b.roll - c_a.roll);
     return c;
-  };
-  LinePlan plan;
-  auto refuse = [&](double fraction, std::string reason, std::string detail) {
-    plan.refusal = LineRefusal{fraction, std::move(reason), std::move(detail)};
-    return plan;
-  };
-
-  // The waist axis: where the tool point's line first comes within kAxisClearance of it. The
-  // walk below stops there, so that what fails first is what is reported.
-  std::optional<LineRefusal> axis;
-  if (m.dof() > 0 && m.joints[0].type == JointType::Revolute) {
-    const Pose X_01 = linkTransform(m.joints[0], 0.0);
-    const Vec3 o = X_01.translation(), z = X_01.linear().col(2);
-    auto across = [&](const Vec3& v) -> Vec3 { return v - z * z.dot(v); };
-    const Vec3 u = across(c_a.p_0T - o), v = across(c_b.p_0T - c_a.p_0T);
-    const double vv = v.squaredNorm();
-    const double s_near = vv > 0 ? std::clamp(-u.dot(v) / vv, 0.0, 1.0) : 0.0;
-    const double d_near = (u + s_near * v).norm();
-    if (d_near <= kAxisClearance) {
-      double s_first = 0;
-      if (u.norm() > kAxisClearance) {
-        const double b = u.dot(v), c = u.squaredNorm() - kAxisClearance * kAxisClearance;
-        s_first = (-b - std::sqrt(std::max(0.0, b * b - vv * c))) / vv;
-      }
-      axis = LineRefusal{s_first, "passes within 1 mm of the waist axis",
-                         fmt::format("{} mm at its closest", formatFixed(d_near, 2))};
-    }
   }
-  const double s_stop = axis ? axis->fraction : 1.0;
 
-  // Follow the line in small steps, each configuration the solution nearest the one before,
-  // and refuse where it leaves the workspace or a range, jumps, or changes branch.
   struct Follow {
     std::optional<JointVector> q;
     std::string branch, unreachable;
   };
-  auto follow = [&](double s, const JointVector& near) {
+  Follow follow(double s, const JointVector& near) const {
     const BranchSolutions r = ck.solve(m, at(s), X_WT, near);
     Follow out;
     out.unreachable = r.unreachable;
@@ -163,21 +139,62 @@ LinePlan planLine(const RobotModel& m, const Pose& X_WT, const JointVector& q_a,
       if (d < best) best = d, out.q = q, out.branch = b.branch;
     }
     return out;
+  }
+};
+
+// The waist axis: where the tool point's line first comes within kAxisClearance of it. The walk
+// stops there, so that what fails first is what is reported.
+std::optional<LineRefusal> waistAxisRefusal(const Line& line) {
+  const RobotModel& m = line.m;
+  if (m.dof() == 0 || m.joints[0].type != JointType::Revolute) return std::nullopt;
+  const Pose X_01 = linkTransform(m.joints[0], 0.0);
+  const Vec3 o = X_01.translation(), z = X_01.linear().col(2);
+  auto across = [&](const Vec3& v) -> Vec3 { return v - z * z.dot(v); };
+  const Vec3 u = across(line.c_a.p_0T - o), v = across(line.c_b.p_0T - line.c_a.p_0T);
+  const double vv = v.squaredNorm();
+  const double s_near = vv > 0 ? std::clamp(-u.dot(v) / vv, 0.0, 1.0) : 0.0;
+  const double d_near = (u + s_near * v).norm();
+  if (d_near > kAxisClearance) return std::nullopt;
+  double s_first = 0;
+  if (u.norm() > kAxisClearance) {
+    const double b = u.dot(v), c = u.squaredNorm() - kAxisClearance * kAxisClearance;
+    s_first = (-b - std::sqrt(std::max(0.0, b * b - vv * c))) / vv;
+  }
+  return LineRefusal{s_first, "passes within 1 mm of the waist axis",
+                     fmt::format("{} mm at its closest", formatFixed(d_near, 2))};
+}
+
+struct WalkSample {
+  double s;
+  JointVector q;
+};
+struct Walk {
+  std::vector<WalkSample> samples;  ///< from s = 0 (q_a) on
+  std::string branch;               ///< the branch it arrives on
+  std::optional<LineRefusal> refusal;
+};
+
+// Follows the line from q_a up to s_stop in small steps, each configuration the solution
+// nearest the one before, and refuses where it leaves the workspace or a range, jumps, or
+// changes branch.
+Walk walkLine(const Line& line, const JointVector& q_a, double s_stop) {
+  const RobotModel& m = line.m;
+  Walk w;
+  auto refuse = [&](double fraction, std::string reason, std::string detail) {
+    w.refusal = LineRefusal{fraction, std::move(reason), std::move(detail)};
+    return w;
   };
-  const Follow start = follow(0.0, q_a);
+  const Line::Follow start = line.follow(0.0, q_a);
   if (!start.q || maxAbs(*start.q - q_a) > kSameJoints)
     return refuse(0.0, "cannot start from the point's joints",
                   start.q ? "the inverse kinematics does not give them back" : start.unreachable);
-  std::string branch = start.branch;
+  w.branch = start.branch;
+  const ToolPosition &c_a = line.c_a, &c_b = line.c_b;
   const double n0 =
       std::max({(c_b.p_0T - c_a.p_0T).norm(), std::abs(c_b.pitch - c_a.pitch),
                 std::abs(c_b.roll - c_a.roll)}) / kWalkStep;
   const double ds0 = 1.0 / std::max(1.0, std::ceil(n0));
-  struct Sample {
-    double s;
-    JointVector q;
-  };
-  std::vector<Sample> walk = {{0.0, q_a}};
+  w.samples = {{0.0, q_a}};
   double s = 0, ds = ds0;
   JointVector q = q_a;
   auto outOfRange = [&](const JointVector& v, int j) {
@@ -186,14 +203,14 @@ LinePlan planLine(const RobotModel& m, const Pose& X_WT, const JointVector& q_a,
   };
   while (s < s_stop) {
     const double sn = std::min(s_stop, s + ds);
-    const Follow f = follow(sn, q);
+    const Line::Follow f = line.follow(sn, q);
     // Bisects [s, sn] for the first fraction at which `bad` holds.
     auto boundary = [&](auto bad) {
       double lo = s, hi = sn;
       JointVector q_lo = q;
       for (int it = 0; it < kBisectionSteps; ++it) {
         const double mid = 0.5 * (lo + hi);
-        const Follow fm = follow(mid, q_lo);
+        const Line::Follow fm = line.follow(mid, q_lo);
         if (bad(fm)) {
           hi = mid;
         } else {
@@ -203,7 +220,7 @@ LinePlan planLine(const RobotModel& m, const Pose& X_WT, const JointVector& q_a,
       return hi;
     };
     if (!f.q)
-      return refuse(boundary([](const Follow& x) { return !x.q; }), "leaves the workspace",
+      return refuse(boundary([](const Line::Follow& x) { return !x.q; }), "leaves the workspace",
                     f.unreachable);
     const double jump = maxAbs(*f.q - q);
     if (jump > kJump) {
@@ -212,59 +229,84 @@ LinePlan planLine(const RobotModel& m, const Pose& X_WT, const JointVector& q_a,
         continue;
       }
       return refuse(sn, "needs the IK branch to change",
-                    fmt::format("the joints jump {} deg from {} to {}", formatFixed(jump, 1), branch,
-                                f.branch));
+                    fmt::format("the joints jump {} deg from {} to {}", formatFixed(jump, 1),
+                                w.branch, f.branch));
     }
     for (int j = 0; j < m.dof(); ++j) {
       if (outOfRange(q, j) || !outOfRange(*f.q, j)) continue;
       const Joint& jt = m.joints[static_cast<size_t>(j)];
       return refuse(
-          boundary([&](const Follow& x) { return !x.q || outOfRange(*x.q, j); }),
+          boundary([&](const Line::Follow& x) { return !x.q || outOfRange(*x.q, j); }),
           fmt::format("leaves the range of joint {} ({})", j + 1, jt.name),
           fmt::format("range {}..{}", formatNumber(jt.min), formatNumber(jt.max)));
     }
-    const std::optional<std::string> next = continueBranch(branch, f.branch);
+    const std::optional<std::string> next = continueBranch(w.branch, f.branch);
     if (!next)
-      return refuse(sn, "needs the IK branch to change", fmt::format("{} to {}", branch, f.branch));
-    branch = *next;
+      return refuse(sn, "needs the IK branch to change", fmt::format("{} to {}", w.branch, f.branch));
+    w.branch = *next;
     q = *f.q;
     s = sn;
-    walk.push_back({s, q});
+    w.samples.push_back({s, q});
     ds = std::min(2 * ds, ds0);
+  }
+  return w;
+}
+
+// The line's k intermediate positions at fractions i / (k + 1), each continued from the walk;
+// nullopt where one is out of reach. The deviation is measured up to `enough`.
+std::optional<LineMove> moveWith(const Line& line, const std::vector<WalkSample>& walk,
+                                 const JointVector& q_a, const JointVector& q_b, int k,
+                                 double enough) {
+  LineMove mv;
+  mv.steps = k;
+  mv.q.push_back(q_a);
+  for (int i = 1; i <= k; ++i) {
+    const double si = static_cast<double>(i) / (k + 1);
+    const auto it = std::upper_bound(walk.begin(), walk.end(), si,
+                                     [](double v, const WalkSample& w) { return v < w.s; });
+    const Line::Follow f = line.follow(si, std::prev(it)->q);
+    if (!f.q) return std::nullopt;
+    mv.q.push_back(*f.q);
+  }
+  mv.q.push_back(q_b);
+  mv.deviation =
+      toolDeviation(line.m, line.X_WT, viaSpline(mv.q), line.c_a.p_0T, line.c_b.p_0T, enough);
+  return mv;
+}
+
+}  // namespace
+
+LinePlan planLine(const RobotModel& m, const Pose& X_WT, const JointVector& q_a,
+                  const JointVector& q_b, int steps, double tolerance) {
+  const CartesianKinematics& ck = *m.cartesian;
+  const Line line{m, X_WT, ck, ck.position(m, q_a, X_WT), ck.position(m, q_b, X_WT)};
+  LinePlan plan;
+  auto refuse = [&](double fraction, std::string reason, std::string detail) {
+    plan.refusal = LineRefusal{fraction, std::move(reason), std::move(detail)};
+    return plan;
+  };
+  const std::optional<LineRefusal> axis = waistAxisRefusal(line);
+  const Walk walk = walkLine(line, q_a, axis ? axis->fraction : 1.0);
+  if (walk.refusal) {
+    plan.refusal = walk.refusal;
+    return plan;
   }
   if (axis) {
     plan.refusal = axis;
     return plan;
   }
-  if (maxAbs(q - q_b) > kSameJoints)
+  if (maxAbs(walk.samples.back().q - q_b) > kSameJoints)
     return refuse(1.0, "needs the IK branch to change",
                   fmt::format("the line arrives {}, the point's joints are another configuration",
-                              branch));
+                              walk.branch));
 
-  // The k intermediate positions at fractions i / (k + 1), each continued from the walk.
-  auto moveWith = [&](int k, double enough) -> std::optional<LineMove> {
-    LineMove mv;
-    mv.steps = k;
-    mv.q.push_back(q_a);
-    for (int i = 1; i <= k; ++i) {
-      const double si = static_cast<double>(i) / (k + 1);
-      const auto it = std::upper_bound(walk.begin(), walk.end(), si,
-                                       [](double v, const Sample& w) { return v < w.s; });
-      const Follow f = follow(si, std::prev(it)->q);
-      if (!f.q) return std::nullopt;
-      mv.q.push_back(*f.q);
-    }
-    mv.q.push_back(q_b);
-    mv.deviation = toolDeviation(m, X_WT, viaSpline(mv.q), c_a.p_0T, c_b.p_0T, enough);
-    return mv;
-  };
   const int k_lo = steps > 0 ? steps : 1;
   const int k_hi = steps > 0 ? steps : ProgramPoint::kMaxLineSteps;
   for (int k = k_lo; k <= k_hi; ++k) {
     // Short of the last k to try, how far beyond the tolerance does not matter.
     const bool last = k == k_hi;
-    std::optional<LineMove> mv =
-        moveWith(k, last ? std::numeric_limits<double>::infinity() : tolerance);
+    std::optional<LineMove> mv = moveWith(line, walk.samples, q_a, q_b, k,
+                                          last ? std::numeric_limits<double>::infinity() : tolerance);
     if (!mv) return refuse(0.0, "leaves the workspace", "between the walk's samples");
     if (steps > 0 || mv->deviation.distance <= tolerance) {
       plan.move = std::move(*mv);
