@@ -325,6 +325,30 @@ TEST(Studio, ObjectNamesAndPosesAreTheReadersOwn) {
     EXPECT_EQ(s.setObjectName(b, bad).message,
               fmt::format("name '{}' may hold only letters, digits, '_' and '-'", bad));
   EXPECT_EQ(s.setObjectName(b, "floor").message, "the name 'floor' is the floor plane's");
+  // The reader and the writer refuse the same names with the same words (objectNameProblem).
+  for (const char* bad : {"a.b", "a*b", "x/y", "floor"}) {
+    const std::string why = s.setObjectName(b, bad).message;
+    std::string read, written;
+    try {
+      parseCell(std::string("OBJECT GEOMETRY\n1 box 1 1 1\nOBJECT NAMES\n1 ") + bad + "\n",
+                "bad.olp", ".", {});
+    } catch (const InputError& e) {
+      read = e.what();
+    }
+    EXPECT_EQ(read, "bad.olp:4: OBJECT NAMES: " + why);
+    Cell named = s.cell();
+    named.objects[static_cast<size_t>(b)].name = bad;
+    try {
+      writeCell(named);
+    } catch (const std::invalid_argument& e) {
+      written = e.what();
+    }
+    EXPECT_EQ(written, "writeCell: " + why);
+  }
+  EXPECT_EQ(parseCell("OBJECT GEOMETRY\n1 box 1 1 1\nOBJECT NAMES\n1 brick-2_b\n", "ok.olp", ".", {})
+                .objects.at(0)
+                .name,
+            "brick-2_b");
   EXPECT_EQ(s.setObjectPose(b, poseFromXyzRzyx(1e300, 0, 20, {0, 0, 0})).message,
             "pose: x, y and z must be within -1e6..1e6 mm, got 1e+300 0 20");
   EXPECT_EQ(s.setObjectPose(b, poseFromXyzRzyx(0, -1000001, 0, {0, 0, 0})).message,
