@@ -132,7 +132,9 @@ Program loadProgramFor(const std::string& path, const Cell& cell, const RunOptio
     }
     for (const std::string& n : mm.notes) fmt::print(stderr, "olp: note: {}\n", n);
     Program p = movemaster::runProgram(mm, cell, s);
-    if (devices && device_run) *device_run = DeviceRun{devices->tally(p), devices->droppedFindings()};
+    if (devices && device_run)
+      *device_run = DeviceRun{devices->tally(p), devices->droppedFindings(),
+                              vettedWorld(cell, devices->clock())};
     return p;
   }
   if (!run.inputs.empty())

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/cell/cell.hpp"
+#include "engine/devices/vetted_world.hpp"
 #include "engine/movemaster/run.hpp"
 #include "engine/path/path.hpp"
 #include "engine/path/program.hpp"
@@ -57,8 +58,10 @@ struct VetOptions {
 void addVetOptions(CLI::App& app, VetOptions& o);
 /// Vets a program read from `program_path` in the cell read from `cell_path` (the names
 /// the report gives them), with the options applied to the cell's CHECKS.
+/// `devices`: what the cell's devices add to the world (DeviceRun::world), or null.
 vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& cell_path,
-                      const std::string& program_path, const VetOptions& o);
+                      const std::string& program_path, const VetOptions& o,
+                      const vet::DeviceMotion* devices = nullptr);
 /// 0 for a pass (or warnings without strict), 1 otherwise.
 int vetExit(const Report& r, bool strict);
 
@@ -72,6 +75,9 @@ const RobotInstance& requireRobot(const Cell& cell);
 struct DeviceRun {
   DeviceTally tally;
   std::vector<Finding> findings;
+  /// The cell as vetted: the feeders' copies and the devices' boxes its objects, the parts'
+  /// tracks (docs/devices.md, "The vetted world").
+  VettedWorld world;
 };
 /// Adds a device run to a program's report: the tally, and the findings, each in the segment
 /// of its moment, all in time order.

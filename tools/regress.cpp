@@ -216,7 +216,9 @@ Outcome runSceneHere(const Scene& s) {
     const Program prog = loadProgramFor(s.program, cell, {}, &devices);
     VetOptions vo;
     vo.jobs = 1;  // the scenes run in parallel, each on one thread
-    Report report = runVet(cell, prog, s.cell, s.program, vo).report;
+    Report report = runVet(devices ? devices->world.cell : cell, prog, s.cell, s.program, vo,
+                           devices ? &devices->world.devices : nullptr)
+                        .report;
     if (devices) addDeviceRun(report, *devices);
     o.loaded = true;
     o.verdict = report.verdict();

@@ -35,9 +35,11 @@ void addVetOptions(CLI::App& app, VetOptions& o) {
 }
 
 vet::VetResult runVet(const Cell& cell, const Program& prog, const std::string& cell_path,
-                      const std::string& program_path, const VetOptions& o) {
+                      const std::string& program_path, const VetOptions& o,
+                      const vet::DeviceMotion* devices) {
   requireRobot(cell);
   vet::VetSettings s;
+  if (devices) s.devices = *devices;
   s.checks = cell.checks;
   if (o.clearance) vet::overrideClearance(s, *o.clearance, "--clearance");
   if (o.no_physics) s.checks.physics = false;
@@ -160,12 +162,15 @@ Command addVet(CLI::App& parent) {
             const Cell cell = loadCellFile(o->cell);
             std::optional<DeviceRun> devices;
             const Program prog = loadProgramFor(o->program, cell, o->vet.run, &devices);
-            vet::VetResult v = runVet(cell, prog, o->cell, o->program, o->vet);
+            // A cell with devices is vetted as the world they make (docs/devices.md).
+            const Cell& vetted = devices ? devices->world.cell : cell;
+            vet::VetResult v = runVet(vetted, prog, o->cell, o->program, o->vet,
+                                      devices ? &devices->world.devices : nullptr);
             if (devices) addDeviceRun(v.report, *devices);
             const Report& r = v.report;
             // All the outputs or none of them.
             writeOutputs({{o->json, o->json.empty() ? std::string() : reportJson(r)},
-                          {o->html, o->html.empty() ? std::string() : pageHtml(cell, v, o->cell, o->program)}});
+                          {o->html, o->html.empty() ? std::string() : pageHtml(vetted, v, o->cell, o->program)}});
             if (o->json != "-" && o->html != "-") std::cout << reportText(r);
             return vetExit(r, o->vet.strict);
           }};

@@ -64,6 +64,10 @@ class DeviceClock {
   bool take(double t, const std::string& name);
 
   const std::vector<DevicePart>& parts() const { return parts_; }
+  /// The bounds of free object `object` (1-based) in its own frame (empty for a fixed one).
+  const Eigen::AlignedBox3d& objectBounds(int object) const {
+    return bounds_[static_cast<size_t>(object - 1)];
+  }
   /// The pose of a part at time t (t_in <= t; after it was taken or dropped, where it was
   /// then).
   Pose poseAt(const DevicePart& part, double t) const;

@@ -2,11 +2,30 @@
 // What a vet run is asked to check and how finely (docs/vetting.md).
 
 #include <functional>
+#include <vector>
 
 #include "engine/cell/cell.hpp"
+#include "engine/path/motion.hpp"
 #include "engine/physics/physics.hpp"
 
 namespace olp::vet {
+
+/// A part a cell's devices move (docs/devices.md, "The vetted world"): object `object` follows
+/// `track` (time order, at least two samples) from the track's first sample on; before it, the
+/// object lies where the cell puts it.
+struct CarriedPart {
+  int object = 0;  ///< 0-based
+  std::vector<TrackSample> track;
+};
+
+/// What a cell's devices add to the vetted world: the parts they carry, and the objects that
+/// stand for the devices themselves (a belt's box, a stop, a turntable). A carried part that
+/// nobody holds may touch these and the other carried parts (it rides on a belt, queues
+/// against a stop or the part ahead): only a penetration beyond the tolerance is a finding.
+struct DeviceMotion {
+  std::vector<CarriedPart> carried;
+  std::vector<int> device_objects;  ///< 0-based
+};
 
 struct VetSettings {
   CheckSettings checks;  ///< the cell's CHECKS, with any command-line overrides applied
@@ -19,6 +38,9 @@ struct VetSettings {
   /// Threads that sweep runs of the path's windows at once (1: the calling thread alone).
   /// The report does not depend on it.
   int jobs = 1;
+
+  /// The devices' part of the world (empty for a cell without devices).
+  DeviceMotion devices;
 
   /// Settling after release (checks.physics turns it on or off).
   physics::PhysicsSettings physics;

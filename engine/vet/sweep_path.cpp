@@ -72,10 +72,26 @@ std::vector<bool> segmentsNotSwept(const VetContext& ctx) {
   return out;
 }
 
+// A part the devices carry appears where its track starts (a feeder's copy) and may stand
+// still, then ride, then stop: the start of its track is a breakpoint of the sweep (its jump
+// there lies between two windows), and so is every change of its speed, so that a window's
+// travel bound is not spread over a stretch where the part stands. A cell without devices has
+// none.
+void addCarriedBreakpoints(const VetContext& ctx, std::vector<double>& bps) {
+  if (ctx.settings.devices.carried.empty() || bps.empty()) return;
+  const double t0 = bps.front(), t1 = bps.back();
+  for (const CarriedPart& c : ctx.settings.devices.carried)
+    for (const TrackSample& s : c.track)
+      if (s.t > t0 && s.t < t1) bps.push_back(s.t);
+  std::sort(bps.begin(), bps.end());
+  bps.erase(std::unique(bps.begin(), bps.end()), bps.end());
+}
+
 // The windows between the path's breakpoints that are swept, in time order.
 std::vector<Window> windowsToSweep(const VetContext& ctx) {
   const Path& path = ctx.path;
-  const std::vector<double> bps = path.breakpoints();
+  std::vector<double> bps = path.breakpoints();
+  addCarriedBreakpoints(ctx, bps);
   const std::vector<bool> skip = segmentsNotSwept(ctx);
   std::vector<Window> out;
   for (size_t w = 1; w < bps.size(); ++w) {
@@ -111,7 +127,13 @@ void appendRun(SweepStage& to, SweepStage&& run) {
 class PathSweep {
  public:
   PathSweep(const VetContext& ctx, const std::function<void(double)>& progress)
-      : ctx_(ctx), progress_(progress) {}
+      : ctx_(ctx), progress_(progress) {
+    carried_.assign(ctx.cell.objects.size(), nullptr);
+    device_object_.assign(ctx.cell.objects.size(), false);
+    for (const CarriedPart& c : ctx.settings.devices.carried)
+      carried_[static_cast<size_t>(c.object)] = &c;
+    for (int o : ctx.settings.devices.device_objects) device_object_[static_cast<size_t>(o)] = true;
+  }
 
   SweepStage run(const std::vector<Window>& windows) {
     const Path& path = ctx_.path;
@@ -130,14 +152,15 @@ class PathSweep {
       std::vector<int> moving;
       for (int i = 0; i < n; ++i) {
         att[static_cast<size_t>(i)] = attachmentOf(i);
-        if (att[static_cast<size_t>(i)].frame > 0) moving.push_back(i);
+        if (att[static_cast<size_t>(i)].frame > 0 || freeCarried(i)) moving.push_back(i);
       }
       // The travel bound of every body over [a, b] (0 for what does not move with the robot).
       auto travel = [&](double a, double b, std::vector<double>& moved) {
         moved.assign(static_cast<size_t>(n), 0.0);
         double most = 0;
         for (int i : moving) {
-          moved[static_cast<size_t>(i)] = ctx_.bounds.pairBound(path, att[static_cast<size_t>(i)], still, a, b);
+          moved[static_cast<size_t>(i)] =
+              ctx_.bounds.pairBound(path, att[static_cast<size_t>(i)], still, a, b) + carriedTravel(i, a, b);
           most = std::max(most, moved[static_cast<size_t>(i)]);
         }
         return most;
@@ -181,8 +204,9 @@ class PathSweep {
     const double reach = ctx_.checks.clearance + ctx_.settings.horizon;
     std::vector<Swept> swept;
     for (const BodyPair& p : pairsNear(moved, moving, reach)) {
-      const Contact cls = ctx_.expected.at(p, tm);
+      Contact cls = ctx_.expected.at(p, tm);
       if (cls == Contact::Skip) continue;
+      if (cls == Contact::Normal && carriedMayTouch(p)) cls = Contact::Expected;
       Swept sw{p, cls, {}, {}, att[static_cast<size_t>(p.a)], att[static_cast<size_t>(p.b)]};
       sw.req.t0 = wa;
       sw.req.t1 = wb;
@@ -295,8 +319,49 @@ class PathSweep {
     if (b.kind == BodyKind::Object) {
       const int h = held_in_window_[static_cast<size_t>(b.object)];
       if (h >= 0) return framesAt(t).X_ST * ctx_.motion.holds()[static_cast<size_t>(h)].X_TO;
+      if (carried_[static_cast<size_t>(b.object)]) return ctx_.motion.objectPose(b.object, t);
     }
     return window_X_[static_cast<size_t>(i)];
+  }
+
+  // Whether body i is a part the devices carry that nobody holds in the current window.
+  bool freeCarried(int i) const {
+    const Body& b = ctx_.bodies.body(i);
+    return b.kind == BodyKind::Object && carried_[static_cast<size_t>(b.object)] &&
+           held_in_window_[static_cast<size_t>(b.object)] < 0;
+  }
+
+  // A carried part that nobody holds rides on its belt, queues against a stop or the part
+  // ahead: it may touch the devices and the other free carried parts (settings.hpp).
+  bool carriedMayTouch(const BodyPair& p) const {
+    auto device = [&](int i) {
+      const Body& b = ctx_.bodies.body(i);
+      return b.kind == BodyKind::Object && device_object_[static_cast<size_t>(b.object)];
+    };
+    return (freeCarried(p.a) && (freeCarried(p.b) || device(p.b))) ||
+           (freeCarried(p.b) && device(p.a));
+  }
+
+  // mm: a bound on how far body i moves on its devices' track over [t0, t1] within the current
+  // window (0 for what the devices do not carry, or the hand holds): the length of the track's
+  // polyline there (its positions are linear between samples), plus its turn (the slerp's
+  // angle) times the largest distance of the body's points from its origin.
+  double carriedTravel(int i, double t0, double t1) const {
+    if (!freeCarried(i) || t1 <= t0) return 0;
+    const Body& b = ctx_.bodies.body(i);
+    const std::vector<TrackSample>& tr = carried_[static_cast<size_t>(b.object)]->track;
+    const double radius = MotionBounds::heldRadius(b.geometry.localBounds(), Pose::Identity());
+    double d = 0;
+    for (size_t k = 1; k < tr.size(); ++k) {
+      const TrackSample& s0 = tr[k - 1];
+      const TrackSample& s1 = tr[k];
+      const double lo = std::max(t0, s0.t), hi = std::min(t1, s1.t);
+      if (hi <= lo || s1.t <= s0.t) continue;
+      const double share = (hi - lo) / (s1.t - s0.t);
+      const double turn = Eigen::AngleAxisd(s0.X_SO.linear().transpose() * s1.X_SO.linear()).angle();
+      d += share * ((s1.X_SO.translation() - s0.X_SO.translation()).norm() + turn * radius);
+    }
+    return d;
   }
 
   Attachment attachmentOf(int i) const {
@@ -327,7 +392,8 @@ class PathSweep {
 
   BoundOver boundOf(const Swept& sw) const {
     return [this, s = &sw](double t0, double t1) {
-      return ctx_.bounds.pairBound(ctx_.path, s->att_a, s->att_b, t0, t1);
+      return ctx_.bounds.pairBound(ctx_.path, s->att_a, s->att_b, t0, t1) +
+             carriedTravel(s->pair.a, t0, t1) + carriedTravel(s->pair.b, t0, t1);
     };
   }
 
@@ -380,6 +446,8 @@ class PathSweep {
   const std::function<void(double)>& progress_;
   SweepStage out_;
   std::vector<int> held_in_window_;  ///< per object: the hold carrying it in the window, or -1
+  std::vector<const CarriedPart*> carried_;  ///< per object: its devices' track, or null
+  std::vector<bool> device_object_;          ///< per object: whether it stands for a device
   collision::BodyPoses window_X_;    ///< every body at the start of the window being swept
   std::vector<Eigen::AlignedBox3d> boxes_;  ///< every body's box there
   struct FkCache {

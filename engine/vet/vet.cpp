@@ -46,6 +46,7 @@ VetResult vetProgramTraced(const Cell& cell, const Program& program, const VetSe
   const auto start = std::chrono::steady_clock::now();
   const RobotInstance& robot = cell.robots.front();
   Motion motion(cell, program, Path::build(robot, program));
+  for (const CarriedPart& c : settings.devices.carried) motion.addTrack(c.object, c.track);
   const collision::CollisionModel bodies(cell);
 
   Report r;

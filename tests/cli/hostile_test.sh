@@ -227,6 +227,27 @@ Run 'olp --help' for usage."
       done
     done
     ;;
+  vet_deterministic_devices)
+    # The palletising cell, vetted in the world its devices make (docs/devices.md, "The
+    # vetted world"): the same report byte for byte, less the timings, on one and two sweep
+    # threads, and the cell's throughput as simulated.
+    d="$root/scenes/devices/palletising"
+    for k in 1 2; do
+      "$olp" vet "$d/palletising.olp" "$d/palletising.mvm" --jobs "$k" --json "$tmp/r$k.json" \
+        --html "$tmp/r$k.html" >"$tmp/r$k.txt" 2>&1
+      sed -i -E 's/"elapsed_ms": [0-9.e+-]+/"elapsed_ms": T/' "$tmp/r$k.json"
+      sed -i -E 's/, [0-9.]+ ms\)$/, T ms)/' "$tmp/r$k.txt"
+      sed -i -E 's/[0-9.]+ ms/T ms/g' "$tmp/r$k.html"
+    done
+    for ext in json txt html; do
+      cmp -s "$tmp/r1.$ext" "$tmp/r2.$ext" \
+        || fail "palletising: run 2's $ext report differs: $(diff "$tmp/r1.$ext" "$tmp/r2.$ext" | head -n 10)"
+    done
+    grep -qx 'parts: 18 in, 18 placed, 0 dropped; 6.645 s a part, 541.7 parts an hour' "$tmp/r1.txt" \
+      || fail "palletising: expected the line 'parts: 18 in, 18 placed, 0 dropped; 6.645 s a part, 541.7 parts an hour' in: $(grep '^parts' "$tmp/r1.txt")"
+    grep -qx 'verdict: pass (277084 distance queries, T ms)' "$tmp/r1.txt" \
+      || fail "palletising: expected a pass, got: $(grep '^verdict' "$tmp/r1.txt")"
+    ;;
   physical_ranges)
     # A mass, a joint speed or a time outside its range is refused at its line, before the
     # physics divides by it (1e-310 kg aborted in the collision library) or a move takes

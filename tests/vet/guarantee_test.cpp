@@ -9,6 +9,8 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "engine/collision/model.hpp"
 #include "engine/path/motion.hpp"
@@ -231,6 +233,75 @@ TEST(VetGuarantee, FindsAThinPlateCrossedBetweenTwoFrames) {
                       std::find(f.bodies.begin(), f.bodies.end(), "plate") != f.bodies.end());
   EXPECT_TRUE(found) << reportText(r);
   EXPECT_EQ(r.verdict(), "fail");
+}
+
+
+TEST(VetGuarantee, APartTheDevicesCarryIsSweptAsItRides) {
+  // A 10 mm plate that a belt carries at 2000 mm/s straight through the hand of an arm that
+  // barely moves (docs/devices.md, "The vetted world"): the arm alone travels too little for
+  // the sweep to look closely; the part's own speed in the bound makes it. Against dense
+  // sampling at 10 us (the part moves 0.02 mm a sample): every collision dense sampling finds
+  // is a finding of the pair at that time, and no pair's minimum is reported above it.
+  Cell cell = clutteredCell();
+  Object part = box(1, "parcel", {10, 60, 10}, {1e5, 1e5, 0});
+  part.physics.fixed = false;
+  cell.objects = {part};
+  Program p;
+  p.path = "still.pts";
+  JointVector a(5), b(5);
+  a << 0, 20, 60, 60, 0;
+  b << 2, 20, 60, 60, 0;
+  p.points = {point(1, 1, 0, a, 1), point(2, 2, 0, b, 1)};
+  p.held.assign(2, std::vector<bool>(1, false));
+  const Path path = Path::build(cell.robots[0].model, p);
+  const double t0 = 0.1, t1 = 0.4;
+  ASSERT_GT(path.cycleTime(), t1);
+  Motion probe(cell, p, path);
+  const Vec3 tool = probe.toolPose(0.25).translation();
+  vet::CarriedPart carried;
+  carried.object = 0;
+  carried.track = {{t0, poseFromXyzRzyx(tool.x() - 300, tool.y(), tool.z() - 5, {0, 0, 0})},
+                   {t1, poseFromXyzRzyx(tool.x() + 300, tool.y(), tool.z() - 5, {0, 0, 0})}};
+  vet::VetSettings s;
+  s.checks = cell.checks;
+  s.checks.physics = false;
+  s.devices.carried = {carried};
+  const Report r = vet::vetProgram(cell, p, s, "belt.olp", "still.pts");
+
+  Motion motion(cell, p, path);
+  motion.addTrack(0, carried.track);
+  const collision::CollisionModel world(cell);
+  const int parcel = world.find("parcel");
+  std::map<std::string, double> dense_min;
+  std::vector<std::pair<double, std::string>> collide;
+  for (double t = t0; t <= t1; t += 1e-5) {
+    const collision::BodyPoses X = world.poses(motion.stateAt(t));
+    for (int i = 0; i < world.size(); ++i) {
+      if (world.body(i).kind != collision::BodyKind::RobotLink) continue;
+      const double d = world.distance({std::min(i, parcel), std::max(i, parcel)}, X).distance;
+      auto [it, fresh] = dense_min.try_emplace(world.body(i).name, d);
+      if (!fresh) it->second = std::min(it->second, d);
+      if (d < -s.checks.tolerance) collide.push_back({t, world.body(i).name});
+    }
+  }
+  ASSERT_GT(collide.size(), 10u);  // the plate does pass through the hand
+  for (const auto& [t, link] : collide) {
+    bool covered = false;
+    for (const Finding& f : r.findings)
+      covered = covered || (f.kind == FindingKind::Collision && t >= f.t_start - 1e-3 &&
+                            t <= f.t_end + 1e-3 &&
+                            std::find(f.bodies.begin(), f.bodies.end(), "parcel") != f.bodies.end() &&
+                            std::find(f.bodies.begin(), f.bodies.end(), link) != f.bodies.end());
+    ASSERT_TRUE(covered) << link << " in the parcel at t = " << t << " not reported\n" << reportText(r);
+  }
+  int pairs = 0;
+  for (const PairMinimum& pm : r.pair_minima) {
+    const std::string link = pm.bodies[0] == "parcel" ? pm.bodies[1] : pm.bodies[0];
+    if (!dense_min.count(link) || dense_min[link] >= s.checks.clearance) continue;
+    ++pairs;
+    EXPECT_LE(pm.distance, dense_min[link] + s.checks.tolerance) << link;
+  }
+  EXPECT_GE(pairs, 1);
 }
 
 }  // namespace
