@@ -137,6 +137,7 @@ set(OLP_HOSTILE_CASES
   cell_without_robot
   byu_index_out_of_range
   vet_deterministic
+  vet_deterministic_devices
   physical_ranges
   fifo_inputs
   nul_in_a_word

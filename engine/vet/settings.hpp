@@ -19,9 +19,10 @@ struct CarriedPart {
 };
 
 /// What a cell's devices add to the vetted world: the parts they carry, and the objects that
-/// stand for the devices themselves (a belt's box, a stop, a turntable). A carried part that
-/// nobody holds may touch these and the other carried parts (it rides on a belt, queues
-/// against a stop or the part ahead): only a penetration beyond the tolerance is a finding.
+/// stand for the devices themselves (a belt's box, a stop, a turntable). While a carried part
+/// is on its track and nobody holds it, the devices' clock keeps it on its belt's top and
+/// against a stop: its pairs with the devices are not checked; with another such part it may
+/// touch (they queue): only a penetration beyond the tolerance is a finding.
 struct DeviceMotion {
   std::vector<CarriedPart> carried;
   std::vector<int> device_objects;  ///< 0-based

@@ -141,6 +141,7 @@ class PathSweep {
     const int n = ctx_.bodies.size();
     for (const Window& win : windows) {
       const double wa = win.a, wb = win.b, tm = win.tm;
+      window_a_ = wa, window_b_ = wb;
       progress_(wa);
       held_in_window_.assign(ctx_.cell.objects.size(), -1);
       for (size_t hi = 0; hi < ctx_.motion.holds().size(); ++hi) {
@@ -205,8 +206,8 @@ class PathSweep {
     std::vector<Swept> swept;
     for (const BodyPair& p : pairsNear(moved, moving, reach)) {
       Contact cls = ctx_.expected.at(p, tm);
+      if (cls == Contact::Normal) cls = carriedContact(p, cls);
       if (cls == Contact::Skip) continue;
-      if (cls == Contact::Normal && carriedMayTouch(p)) cls = Contact::Expected;
       Swept sw{p, cls, {}, {}, att[static_cast<size_t>(p.a)], att[static_cast<size_t>(p.b)]};
       sw.req.t0 = wa;
       sw.req.t1 = wb;
@@ -324,22 +325,30 @@ class PathSweep {
     return window_X_[static_cast<size_t>(i)];
   }
 
-  // Whether body i is a part the devices carry that nobody holds in the current window.
+  // Whether body i is a part on its devices' track in the current window (the window
+  // overlaps the track's span) that nobody holds.
   bool freeCarried(int i) const {
     const Body& b = ctx_.bodies.body(i);
-    return b.kind == BodyKind::Object && carried_[static_cast<size_t>(b.object)] &&
-           held_in_window_[static_cast<size_t>(b.object)] < 0;
+    if (b.kind != BodyKind::Object) return false;
+    const CarriedPart* c = carried_[static_cast<size_t>(b.object)];
+    return c && held_in_window_[static_cast<size_t>(b.object)] < 0 && window_b_ >= c->track.front().t &&
+           window_a_ <= c->track.back().t;
   }
 
-  // A carried part that nobody holds rides on its belt, queues against a stop or the part
-  // ahead: it may touch the devices and the other free carried parts (settings.hpp).
-  bool carriedMayTouch(const BodyPair& p) const {
+  // A carried part on its track that nobody holds rides on its belt's top and stops where it
+  // meets a stop, as the devices' clock moves it: its pairs with the devices are not checked
+  // (the clock keeps it out of them). With another such part it may touch (they queue): only
+  // a penetration beyond the tolerance is a finding, as where a feeder puts a copy onto the
+  // part before it (settings.hpp).
+  Contact carriedContact(const BodyPair& p, Contact cls) const {
     auto device = [&](int i) {
       const Body& b = ctx_.bodies.body(i);
       return b.kind == BodyKind::Object && device_object_[static_cast<size_t>(b.object)];
     };
-    return (freeCarried(p.a) && (freeCarried(p.b) || device(p.b))) ||
-           (freeCarried(p.b) && device(p.a));
+    const bool a = freeCarried(p.a), b = freeCarried(p.b);
+    if ((a && device(p.b)) || (b && device(p.a))) return Contact::Skip;
+    if (a && b) return Contact::Expected;
+    return cls;
   }
 
   // mm: a bound on how far body i moves on its devices' track over [t0, t1] within the current
@@ -448,6 +457,7 @@ class PathSweep {
   std::vector<int> held_in_window_;  ///< per object: the hold carrying it in the window, or -1
   std::vector<const CarriedPart*> carried_;  ///< per object: its devices' track, or null
   std::vector<bool> device_object_;          ///< per object: whether it stands for a device
+  double window_a_ = 0, window_b_ = 0;       ///< the breakpoints' window being swept
   collision::BodyPoses window_X_;    ///< every body at the start of the window being swept
   std::vector<Eigen::AlignedBox3d> boxes_;  ///< every body's box there
   struct FkCache {

@@ -245,7 +245,7 @@ Run 'olp --help' for usage."
     done
     grep -qx 'parts: 18 in, 18 placed, 0 dropped; 6.645 s a part, 541.7 parts an hour' "$tmp/r1.txt" \
       || fail "palletising: expected the line 'parts: 18 in, 18 placed, 0 dropped; 6.645 s a part, 541.7 parts an hour' in: $(grep '^parts' "$tmp/r1.txt")"
-    grep -qx 'verdict: pass (277084 distance queries, T ms)' "$tmp/r1.txt" \
+    grep -qx 'verdict: pass (30145 distance queries, T ms)' "$tmp/r1.txt" \
       || fail "palletising: expected a pass, got: $(grep '^verdict' "$tmp/r1.txt")"
     ;;
   physical_ranges)
