@@ -237,20 +237,20 @@ TEST(VetGuarantee, FindsAThinPlateCrossedBetweenTwoFrames) {
 
 
 TEST(VetGuarantee, APartTheDevicesCarryIsSweptAsItRides) {
-  // A 10 mm plate that a belt carries at 6000 mm/s straight through the hand of an arm that
+  // A 10 mm plate, 80 x 80 mm across, that a belt carries at 6000 mm/s straight through the hand of an arm that
   // barely moves (docs/devices.md, "The vetted world"): the arm alone travels too little for
   // the sweep to look closely; the part's own speed in the bound makes it. Against dense
   // sampling at 10 us (the part moves 0.06 mm a sample): every collision dense sampling finds
   // is a finding of the pair at that time, and no pair's minimum is reported above it.
   Cell cell = clutteredCell();
-  Object part = box(1, "parcel", {10, 60, 10}, {1e5, 1e5, 0});
+  Object part = box(1, "parcel", {10, 80, 80}, {1e5, 1e5, 0});
   part.physics.fixed = false;
   cell.objects = {part};
   Program p;
   p.path = "still.pts";
   JointVector a(5), b(5);
-  a << 0, 20, 60, 60, 0;
-  b << 2, 20, 60, 60, 0;
+  a << 0, 0, 0, 90, 0;
+  b << 2, 0, 0, 90, 0;
   p.points = {point(1, 1, 0, a, 1), point(2, 2, 0, b, 1)};
   p.held.assign(2, std::vector<bool>(1, false));
   const Path path = Path::build(cell.robots[0].model, p);
@@ -260,8 +260,8 @@ TEST(VetGuarantee, APartTheDevicesCarryIsSweptAsItRides) {
   const Vec3 tool = probe.toolPose(0.07).translation();
   vet::CarriedPart carried;
   carried.object = 0;
-  carried.track = {{t0, poseFromXyzRzyx(tool.x() - 300, tool.y(), tool.z() - 5, {0, 0, 0})},
-                   {t1, poseFromXyzRzyx(tool.x() + 300, tool.y(), tool.z() - 5, {0, 0, 0})}};
+  carried.track = {{t0, poseFromXyzRzyx(tool.x() - 300, tool.y(), tool.z() - 40, {0, 0, 0})},
+                   {t1, poseFromXyzRzyx(tool.x() + 300, tool.y(), tool.z() - 40, {0, 0, 0})}};
   vet::VetSettings s;
   s.checks = cell.checks;
   s.checks.physics = false;
