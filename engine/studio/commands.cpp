@@ -589,6 +589,63 @@ Reply CommandWindow::performAside(const Command& c, const Cell& cell, const Prog
   }
 }
 
+// The saves: the program, the cell or both, to the files named or the opened ones.
+Reply CommandWindow::performSave(const Command& c) {
+  Studio& s = *studio_;
+  switch (c.op) {
+    case Op::Save: {
+      const std::string path = c.name.empty() ? s.program().path : c.name;
+      Reply r = fromResult(s.saveProgram(path), "wrote " + path);
+      if (r.ok) r.written = {path};
+      return r;
+    }
+    case Op::SaveCell: {
+      const std::string path = c.name.empty() ? s.cell().path : c.name;
+      Reply r = fromResult(s.saveCell(path), "wrote " + path);
+      if (r.ok) r.written = {path};
+      return r;
+    }
+    case Op::SaveAll: {
+      const std::string program = c.name.empty() ? s.program().path : c.name;
+      const std::string cell = c.name.empty() ? s.cell().path : c.text;
+      Reply r = fromResult(s.save(program, cell), "wrote " + program + " and " + cell);
+      if (r.ok) r.written = {program, cell};
+      return r;
+    }
+    default: return reply(false, "not a save: " + c.line());
+  }
+}
+
+// The commands on one object of the cell (reset: on one or all), named by c.name.
+Reply CommandWindow::performOnObject(const Command& c) {
+  Studio& s = *studio_;
+  switch (c.op) {
+    case Op::ObjectPose: {
+      const int i = s.findObject(c.name);
+      if (i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
+      return fromResult(s.setObjectPose(
+          i, poseFromXyzRzyx(c.values.at(0), c.values.at(1), c.values.at(2),
+                             {c.values.at(3), c.values.at(4), c.values.at(5)})));
+    }
+    case Op::ObjectFixed: {
+      const int i = s.findObject(c.name);
+      if (i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
+      return fromResult(s.setObjectFixed(i, c.flag));
+    }
+    case Op::ObjectName: {
+      const int i = s.findObject(c.name);
+      if (i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
+      return fromResult(s.setObjectName(i, c.text));
+    }
+    case Op::Reset: {
+      const int i = c.name.empty() ? -1 : s.findObject(c.name);
+      if (!c.name.empty() && i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
+      return fromResult(s.resetObjects(i));
+    }
+    default: return reply(false, "not an object command: " + c.line());
+  }
+}
+
 Reply CommandWindow::perform(const Command& c) {
   Studio& s = *studio_;
   const int current = s.state().current;
@@ -652,47 +709,13 @@ Reply CommandWindow::perform(const Command& c) {
     case Op::Compute:
     case Op::Vet:
     case Op::Export: return performAside(c, s.cell(), s.program());
-    case Op::Save: {
-      const std::string path = c.name.empty() ? s.program().path : c.name;
-      Reply r = fromResult(s.saveProgram(path), "wrote " + path);
-      if (r.ok) r.written = {path};
-      return r;
-    }
-    case Op::SaveCell: {
-      const std::string path = c.name.empty() ? s.cell().path : c.name;
-      Reply r = fromResult(s.saveCell(path), "wrote " + path);
-      if (r.ok) r.written = {path};
-      return r;
-    }
-    case Op::SaveAll: {
-      const std::string program = c.name.empty() ? s.program().path : c.name;
-      const std::string cell = c.name.empty() ? s.cell().path : c.text;
-      Reply r = fromResult(s.save(program, cell), "wrote " + program + " and " + cell);
-      if (r.ok) r.written = {program, cell};
-      return r;
-    }
-    case Op::ObjectPose: {
-      const int i = s.findObject(c.name);
-      if (i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
-      return fromResult(s.setObjectPose(
-          i, poseFromXyzRzyx(c.values.at(0), c.values.at(1), c.values.at(2),
-                             {c.values.at(3), c.values.at(4), c.values.at(5)})));
-    }
-    case Op::ObjectFixed: {
-      const int i = s.findObject(c.name);
-      if (i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
-      return fromResult(s.setObjectFixed(i, c.flag));
-    }
-    case Op::ObjectName: {
-      const int i = s.findObject(c.name);
-      if (i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
-      return fromResult(s.setObjectName(i, c.text));
-    }
-    case Op::Reset: {
-      const int i = c.name.empty() ? -1 : s.findObject(c.name);
-      if (!c.name.empty() && i < 0) return reply(false, fmt::format("no object named '{}'", c.name));
-      return fromResult(s.resetObjects(i));
-    }
+    case Op::Save:
+    case Op::SaveCell:
+    case Op::SaveAll: return performSave(c);
+    case Op::ObjectPose:
+    case Op::ObjectFixed:
+    case Op::ObjectName:
+    case Op::Reset: return performOnObject(c);
     case Op::Undo: return fromResult(s.undo());
     case Op::Redo: return fromResult(s.redo());
     case Op::State: return reply(true, stateText(s));

@@ -138,6 +138,8 @@ class CommandWindow {
 
  private:
   Reply perform(const Command& c);
+  Reply performSave(const Command& c);
+  Reply performOnObject(const Command& c);
   void record(std::string line, const Reply& r);
   Studio* studio_;
   std::vector<LogEntry> log_;
