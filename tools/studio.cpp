@@ -90,7 +90,8 @@ Command addStudio(CLI::App& parent) {
                 "points, compute, vet, export and save (a local server; Ctrl-C stops it). Nothing "
                 "is written until you save");
   app->add_option("CELL", o->cell, "the workcell (.olp)")->required();
-  app->add_option("PROGRAM", o->program, "the program (.pts) to start from; none: an empty one");
+  app->add_option("PROGRAM", o->program, "the program to start from (.pts, or a Movemaster program: .mvm, .bas, opened as its "
+                  "run); none: an empty one");
   app->add_option("--port", o->port, "the port to serve on (default 0: any free port)");
   app->add_option("--host", o->host,
                   "the address to serve on (default 127.0.0.1: this machine only)");
@@ -107,15 +108,17 @@ Command addStudio(CLI::App& parent) {
             const std::string token = o->token.empty() ? randomToken() : o->token;
             Cell cell = loadCellFile(o->cell);
             if (cell.robots.empty()) throw InputError(o->cell, 0, "the cell has no robot");
-            // The studio edits points; a Movemaster program is not opened as its trace, which
-            // a save would write over it.
-            if (!o->program.empty() &&
-                movemaster::isMovemasterFile(o->program, readTextFile(o->program)))
+            // A Movemaster program is opened as its run, the points olp vet vets; a save
+            // writes them as a .pts, never over the program (docs/studio.md).
+            const bool robot_code = !o->program.empty() &&
+                                    movemaster::isMovemasterFile(o->program, readTextFile(o->program));
+            if (robot_code && !cell.devices.empty())
               throw InputError(o->program, 0,
-                               "the studio does not open Movemaster programs yet (olp path, vet "
-                               "and export do)");
+                               "the studio does not run a Movemaster program in a cell with "
+                               "devices yet (olp path, vet and export do)");
             Program prog = o->program.empty() ? Program{} : loadProgramFor(o->program, cell);
-            studio::Studio studio(std::move(cell), std::move(prog));
+            studio::Studio studio(std::move(cell), std::move(prog),
+                                  robot_code ? o->program : std::string());
 
             std::unique_ptr<web::WebServer> server;
             StudioApi api(studio, token, [&server](const std::string& m, web::Message kind) {
@@ -135,7 +138,12 @@ Command addStudio(CLI::App& parent) {
             }
             const std::string host = o->host.find(':') != std::string::npos ? "[" + o->host + "]" : o->host;
             const std::string url = fmt::format("http://{}:{}/?token={}", host, port, token);
-            fmt::print("olp studio: {} at {}\nCtrl-C stops it.\n", o->cell, url);
+            fmt::print("olp studio: {} at {}\n", o->cell, url);
+            if (robot_code)
+              fmt::print("olp studio: {} is a Movemaster program, opened as its run ({} points); "
+                         "a save writes them as a .pts, never over it\n",
+                         o->program, studio.program().points.size());
+            fmt::print("Ctrl-C stops it.\n");
             std::fflush(stdout);
             // The browser is given a local file that redirects, never the token itself.
             const std::string redirect = o->no_open ? std::string() : redirectFile(url);

@@ -1,3 +1,3 @@
 olp_library(olp_studio olp::studio
   SOURCES studio.cpp commands.cpp
-  DEPS olp::robots olp::io olp::vet)
+  DEPS olp::robots olp::io olp::vet olp::movemaster)

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <filesystem>
+#include <system_error>
 
 #include "engine/core/error.hpp"
 #include "engine/core/text.hpp"
@@ -492,6 +494,16 @@ std::string CommandWindow::help() {
   return out;
 }
 
+CommandWindow::CommandWindow(Studio& studio) : studio_(&studio) {
+  if (studio.robotCode().empty()) return;
+  const std::size_t n = studio.program().points.size();
+  record("open " + studio.robotCode(),
+         reply(true, fmt::format("a Movemaster program, opened as its run: {} point{}; edits change "
+                                 "the points, and a save writes them as a .pts under another name, "
+                                 "never over the program",
+                                 n, n == 1 ? "" : "s")));
+}
+
 void CommandWindow::record(std::string line, const Reply& r) {
   log_.push_back({std::move(line), r.ok, r.text});
   ++logged_;
@@ -547,7 +559,8 @@ bool CommandWindow::isLong(const Command& c) {
   return c.op == Op::Compute || c.op == Op::Vet || c.op == Op::Export;
 }
 
-Reply CommandWindow::performAside(const Command& c, const Cell& cell, const Program& program) {
+Reply CommandWindow::performAside(const Command& c, const Cell& cell, const Program& program,
+                                  const std::string& robot_code) {
   try {
     switch (c.op) {
       case Op::Compute: {
@@ -571,7 +584,14 @@ Reply CommandWindow::performAside(const Command& c, const Cell& cell, const Prog
         ExportResult e = exportCode(cell, program, c.name, c.flag);
         if (e.ok && !c.text.empty()) {
           // Into a file: the window says where, the answer still carries the code.
-          if (Result w = writeTextFile(c.text, e.code, "device code"); !w) {
+          std::error_code ec1, ec2;
+          if (!robot_code.empty() && std::filesystem::weakly_canonical(c.text, ec1) ==
+                                         std::filesystem::weakly_canonical(robot_code, ec2)) {
+            e.ok = false;
+            e.message = fmt::format("export: {} is the Movemaster program the studio opened, "
+                                    "which it never writes over: name another file",
+                                    c.text);
+          } else if (Result w = writeTextFile(c.text, e.code, "device code"); !w) {
             e.ok = false;
             e.message = w.message;
           }
@@ -708,7 +728,7 @@ Reply CommandWindow::perform(const Command& c) {
     case Op::Move: return fromResult(s.setPointMove(at, c.flag ? 'L' : 'J', static_cast<int>(c.values.at(0))));
     case Op::Compute:
     case Op::Vet:
-    case Op::Export: return performAside(c, s.cell(), s.program());
+    case Op::Export: return performAside(c, s.cell(), s.program(), s.robotCode());
     case Op::Save:
     case Op::SaveCell:
     case Op::SaveAll: return performSave(c);

@@ -115,7 +115,8 @@ struct LogEntry {
 
 class CommandWindow {
  public:
-  explicit CommandWindow(Studio& studio) : studio_(&studio) {}
+  /// Opened on a Movemaster program's run, its log's first line says so, and what a save does.
+  explicit CommandWindow(Studio& studio);
 
   /// Parses and runs a line typed into the window; a line that does not parse is logged with
   /// what was expected and changes nothing.
@@ -131,8 +132,10 @@ class CommandWindow {
   /// Whether `c` is long work (compute, vet, export): performAside runs it anywhere.
   static bool isLong(const Command& c);
   /// Runs compute, vet or export on a cell and a program of its own (a copy of the
-  /// studio's), on any thread; log() it afterwards. What it gives refers to them.
-  static Reply performAside(const Command& c, const Cell& cell, const Program& program);
+  /// studio's), on any thread; log() it afterwards. What it gives refers to them. Export
+  /// never writes into `robot_code` (Studio::robotCode()).
+  static Reply performAside(const Command& c, const Cell& cell, const Program& program,
+                            const std::string& robot_code = {});
   /// Logs a command run elsewhere (performAside) with what it gave, as execute() would.
   void log(const Command& c, const Reply& r) { record(c.line(), r); }
 

@@ -16,6 +16,8 @@
 #include "engine/core/text.hpp"
 #include "engine/io/olp_file.hpp"
 #include "engine/io/pts_file.hpp"
+#include "engine/movemaster/reader.hpp"
+#include "engine/movemaster/run.hpp"
 #include "engine/path/motion.hpp"
 #include "engine/robot/kinematics.hpp"
 #include "engine/vet/vet.hpp"
@@ -68,7 +70,8 @@ double boxGap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
 
 }  // namespace
 
-Studio::Studio(Cell cell, Program program) : cell_(std::move(cell)), program_(std::move(program)) {
+Studio::Studio(Cell cell, Program program, std::string robot_code)
+    : cell_(std::move(cell)), program_(std::move(program)), robot_code_(std::move(robot_code)) {
   if (cell_.robots.empty()) throw InputError(cell_.path, 0, "the cell has no robot");
   checkProgramForCell(program_, cell_);
   const RobotModel& m = robot().model;
@@ -675,8 +678,10 @@ vet::VetResult vetTraced(const Cell& cell, const Program& program, std::optional
   s.checks = cell.checks;
   if (clearance) vet::overrideClearance(s, *clearance, "clearance");
   if (!physics) s.checks.physics = false;
-  return vet::vetProgramTraced(cell, program, s, cell.path.empty() ? "cell" : cell.path,
-                               program.path.empty() ? "program" : program.path);
+  vet::VetResult r = vet::vetProgramTraced(cell, program, s, cell.path.empty() ? "cell" : cell.path,
+                                           program.path.empty() ? "program" : program.path);
+  movemaster::annotateReport(r.report, program);  // a Movemaster run's lines and stop, as olp vet
+  return r;
 }
 
 ExportResult exportCode(const Cell& cell, const Program& program, const std::string& dialect, bool force,
@@ -875,6 +880,13 @@ void Studio::remember(bool program_change) {
   undo_.push_back({cell_, program_, state_, program_change});
   if (undo_.size() > kUndoSteps) undo_.pop_front();
   redo_.clear();
+  // Edited, a Movemaster run's points are the studio's own: they no longer name the program's
+  // lines and commands, nor where its run stopped (undo brings them back).
+  if (program_change && (!program_.commands.empty() || program_.stop)) {
+    program_.commands.clear();
+    program_.stop.reset();
+    program_.lines.assign(program_.points.size(), 0);
+  }
 }
 
 Studio::Snapshot Studio::restore(Snapshot to) {
@@ -934,6 +946,25 @@ Result checkTarget(const std::string& path, const char* what) {
     return Result::refuse(
         fmt::format("nothing written: {} is not a regular file (the studio writes only those)", path));
   return {};
+}
+
+// A program is saved as points (a .pts), never over a Movemaster program: a file named as one
+// (.mvm, .bas), or one that reads as one.
+Result checkNotRobotCode(const std::string& path) {
+  bool robot_code = movemaster::hasMovemasterExtension(path);
+  std::error_code ec;
+  if (!robot_code && std::filesystem::is_regular_file(path, ec)) {
+    try {
+      robot_code = movemaster::isMovemasterFile(path, readTextFile(path));
+    } catch (const std::exception&) {
+      // unreadable: the write itself says why
+    }
+  }
+  if (!robot_code) return {};
+  return Result::refuse(fmt::format(
+      "save: {} is a Movemaster program; the studio saves points as a .pts and never writes over "
+      "robot code: name another file, or export",
+      path));
 }
 
 // The key of each record of a section file: its section's header, its first word and how
@@ -1068,7 +1099,8 @@ Result Studio::save(const std::optional<std::string>& program_path,
                     const std::optional<std::string>& cell_path) {
   if (!program_path && !cell_path) return Result::refuse("save: nothing to save");
   if (program_path)
-    if (Result r = checkTarget(*program_path, "program"); !r) return r;
+    if (Result r = checkTarget(*program_path, "program"); !r || !(r = checkNotRobotCode(*program_path)))
+      return r;
   if (cell_path)
     if (Result r = checkTarget(*cell_path, "cell"); !r) return r;
   if (program_path && cell_path &&
@@ -1078,6 +1110,13 @@ Result Studio::save(const std::optional<std::string>& program_path,
   try {
     // Each file is read back by its reader's rules before anything is written.
     if (program_path) {
+      // A .pts has no dwell (a Movemaster run's TI): a save would not be the program.
+      for (const ProgramPoint& p : program_.points)
+        if (p.dwell > 0)
+          return Result::refuse(fmt::format(
+              "save: point {} waits {} s there (the controller's TI), which a .pts cannot hold: "
+              "nothing written",
+              p.number, formatNumber(p.dwell)));
       std::string text = writeProgram(program_);
       (void)parseProgram(text, *program_path);
       files.push_back({*program_path, std::move(text)});

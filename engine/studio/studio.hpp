@@ -111,8 +111,10 @@ class Studio {
   /// Opens the studio on a cell (robot 1 is taught) and a program (may have no points).
   /// The robot starts at the program's first point, else at zero joints clamped into range
   /// with the gripper open. Throws InputError for a cell without a robot, a program that does
-  /// not fit the cell, or geometry the collision world cannot use.
-  Studio(Cell cell, Program program);
+  /// not fit the cell, or geometry the collision world cannot use. `robot_code`: the
+  /// Movemaster program the points were run from (docs/studio.md, "A Movemaster program"),
+  /// "" for a `.pts` or none; a save never writes over it.
+  Studio(Cell cell, Program program, std::string robot_code = {});
   ~Studio();
   Studio(const Studio&) = delete;
   Studio& operator=(const Studio&) = delete;
@@ -121,6 +123,8 @@ class Studio {
   const Program& program() const { return program_; }
   const RobotInstance& robot() const { return cell_.robots.front(); }
   const StudioState& state() const { return state_; }
+  /// The Movemaster program the points were run from, "" when none.
+  const std::string& robotCode() const { return robot_code_; }
   bool dirty() const { return state_.program_dirty || state_.cell_dirty; }
   /// Counts the changes to the model (the program's points and files, the cell's objects):
   /// equal counts, the same program and cell. Moves of the robot leave it.
@@ -255,7 +259,8 @@ class Studio {
 
   /// Writes the program as a .pts and/or the cell as a .olp, all or none: each text is read
   /// back by its reader's rules first, and only regular files (or new ones) are written, never
-  /// a FIFO or a device. Refused (nothing written) otherwise. Clears the unsaved marks of what
+  /// a FIFO or a device, and the program never over a Movemaster program (a file with its
+  /// extension, or one that reads as one). Refused (nothing written) otherwise. Clears the unsaved marks of what
   /// it wrote.
   Result save(const std::optional<std::string>& program_path,
               const std::optional<std::string>& cell_path);
@@ -314,6 +319,7 @@ class Studio {
 
   Cell cell_;
   Program program_;
+  std::string robot_code_;
   StudioState state_;
   Clearance clearance_;
   std::uint64_t revision_ = 0;

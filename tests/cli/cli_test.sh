@@ -342,9 +342,10 @@ PY
     run vet "$cell" "$tmp/bad.mvm"
     [ "$rc" -eq 2 ] || fail "bad program: exit $rc, expected 2"
     [ "$err" = "olp: $tmp/bad.mvm:2: MO operand a: expected a whole number in 1..629, got '700'" ] || fail "message: $err"
-    run studio "$cell" "$tmp/p.mvm" --no-open
-    [ "$rc" -eq 2 ] || fail "studio on a program: exit $rc, expected 2"
-    [ "$err" = "olp: $tmp/p.mvm: the studio does not open Movemaster programs yet (olp path, vet and export do)" ] || fail "studio: $err"
+    # The studio reads a Movemaster program as vet does: a syntax error before anything serves.
+    run studio "$cell" "$tmp/bad.mvm" --no-open
+    [ "$rc" -eq 2 ] || fail "studio on a bad program: exit $rc, expected 2"
+    [ "$err" = "olp: $tmp/bad.mvm:2: MO operand a: expected a whole number in 1..629, got '700'" ] || fail "studio: $err"
     # MC runs: through an undefined position the controller stops at the MC.
     printf "PD 1, 0.0, 300.0, 150.0, -90.0, 0.0\nMC 1, 2\n" > "$tmp/mc.mvm"
     run vet "$cell" "$tmp/mc.mvm"

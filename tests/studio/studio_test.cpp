@@ -18,7 +18,11 @@
 #include "engine/core/text.hpp"
 #include "engine/io/olp_file.hpp"
 #include "engine/io/pts_file.hpp"
+#include "engine/movemaster/reader.hpp"
+#include "engine/movemaster/run.hpp"
+#include "engine/report/report.hpp"
 #include "engine/robot/kinematics.hpp"
+#include "engine/studio/commands.hpp"
 #include "geometry/temp_dir.hpp"
 #include "support/support.hpp"
 
@@ -737,6 +741,110 @@ TEST(Studio, TheGuardRefusesMovesIntoThingsAndGraspsFromAfar) {
   EXPECT_TRUE(s.setObjectPose(b, poseFromXyzRzyx(-60, 290, -0.05, {0, 0, 0})));
   s.setGuard(false);
   EXPECT_TRUE(s.setObjectPose(b, poseFromXyzRzyx(-60, 290, -5, {0, 0, 0})));
+}
+
+// A Movemaster program opens as its run (docs/studio.md, "A Movemaster program"): the points
+// `olp path` gives, vetted to what `olp vet` says of it (the references below are its output
+// on the scene), and a save never writes over the program.
+TEST(Studio, OpensAMovemasterProgramAsItsRunAndNeverSavesOverIt) {
+  const std::string dir = std::string(OLP_SOURCE_DIR) + "/scenes/movemaster/undefined-position/";
+  const std::string mvm = dir + "undefined-position.mvm";
+  const auto cell = [&dir]() {
+    return loadCell(dir + "undefined-position.olp", [](const std::string& model, const std::string& d) {
+      return robots::loadModel(model, {std::filesystem::path(d)});
+    });
+  };
+  const Program run = movemaster::runProgram(movemaster::parseMovemaster(readTextFile(mvm), mvm), cell());
+  Studio s(cell(), run, mvm);
+  EXPECT_EQ(s.robotCode(), mvm);
+  // `olp path --json`'s points: the line and command of each motion.
+  const std::vector<int> lines = {10, 11, 13, 14, 15, 17};
+  const std::vector<std::string> commands = {"MO 1, O", "MO 2, O", "MO 3, O", "GC", "MO 2, C", "MO 4, C"};
+  EXPECT_EQ(s.program().lines, lines);
+  EXPECT_EQ(s.program().commands, commands);
+  ASSERT_EQ(s.program().points.size(), run.points.size());
+  for (size_t k = 0; k < run.points.size(); ++k) {
+    EXPECT_EQ(s.program().points[k].joints, run.points[k].joints) << k;
+    EXPECT_EQ(s.program().points[k].grip, run.points[k].grip) << k;
+    EXPECT_EQ(s.program().points[k].speed, run.points[k].speed) << k;
+  }
+  // The first point is PD 1 of the file, in the controller's coordinates.
+  const robots::ControllerPosition c = s.controller();
+  EXPECT_NEAR(c.x, 0.0, 0.05);
+  EXPECT_NEAR(c.y, 300.0, 0.05);
+  EXPECT_NEAR(c.z, 150.0, 0.05);
+  EXPECT_NEAR(c.pitch, -90.0, 0.05);
+  // The window says what it opened and what a save does.
+  CommandWindow w(s);
+  ASSERT_EQ(w.log().size(), 1u);
+  EXPECT_EQ(w.log()[0].line, "open " + mvm);
+  EXPECT_EQ(w.log()[0].text,
+            "a Movemaster program, opened as its run: 6 points; edits change the points, and a "
+            "save writes them as a .pts under another name, never over the program");
+  // Vetted as `olp vet` vets it: the controller's stop at its line, the grasp, the verdict.
+  const Report r = s.vet();
+  EXPECT_EQ(r.verdict(), "fail");
+  EXPECT_EQ(r.segments.size(), 5u);
+  const std::string text = reportText(r);
+  EXPECT_NE(text.find("cycle time: 3.499 s, 5 segments\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("grasp at point 4: block_a ok (finger gaps 0.00 / 0.00 mm)\n"), std::string::npos) << text;
+  ASSERT_EQ(r.findings.size(), 1u) << text;
+  EXPECT_NE(text.find("FAIL controller_error: " + mvm +
+                      ":18: MO 5, C: the controller stops: position 5 is not defined\n"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(r.findings[0].line, 18);
+  EXPECT_EQ(r.findings[0].command, "MO 5, C");
+  EXPECT_EQ(r.findings[0].segment, 5);
+  // A save over the program, as opened or named, is refused and writes nothing.
+  const std::string before = readTextFile(mvm);
+  const std::string refusal =
+      "save: " + mvm + " is a Movemaster program; the studio saves points as a .pts and never "
+      "writes over robot code: name another file, or export";
+  EXPECT_EQ(s.saveProgram(s.program().path).message, refusal);
+  EXPECT_EQ(s.save(mvm, std::nullopt).message, refusal);
+  const Reply e = w.run("export movemaster " + mvm + " force");
+  EXPECT_FALSE(e.ok);
+  EXPECT_EQ(e.text, "export: " + mvm +
+                        " is the Movemaster program the studio opened, which it never writes over: "
+                        "name another file");
+  EXPECT_EQ(readTextFile(mvm), before);
+  test::TempDir tmp;
+  const std::string other = (tmp.path() / "new.bas").string();  // named as robot code
+  EXPECT_EQ(s.saveProgram(other).message,
+            "save: " + other + " is a Movemaster program; the studio saves points as a .pts and "
+            "never writes over robot code: name another file, or export");
+  EXPECT_FALSE(std::filesystem::exists(other));
+  const std::string txt = (tmp.path() / "robot.txt").string();  // robot code by its content
+  { std::ofstream(txt) << before; }
+  EXPECT_EQ(s.saveProgram(txt).message,
+            "save: " + txt + " is a Movemaster program; the studio saves points as a .pts and "
+            "never writes over robot code: name another file, or export");
+  EXPECT_EQ(readTextFile(txt), before);
+  // As a .pts the points read back as they are.
+  const std::string pts = (tmp.path() / "run.pts").string();
+  ASSERT_TRUE(s.saveProgram(pts)) << s.saveProgram(pts).message;
+  const Program back = loadProgram(pts);
+  ASSERT_EQ(back.points.size(), run.points.size());
+  for (size_t k = 0; k < run.points.size(); ++k)
+    for (size_t j = 0; j < 6; ++j) EXPECT_NEAR(back.points[k].joints[j], run.points[k].joints[j], 0.01);
+  // A wait (TI) is not a .pts's: its save is refused.
+  const std::string waits = "PD 1, 0.0, 300.0, 150.0, -90.0, 0.0\nPD 2, 0.0, 260.0, 95.0, -90.0, 0.0\n"
+                            "MO 1\nTI 5\nMO 2\n";
+  Studio t(cell(), movemaster::runProgram(movemaster::parseMovemaster(waits, "waits.mvm"), cell()), "waits.mvm");
+  const std::string waits_pts = (tmp.path() / "waits.pts").string();
+  EXPECT_EQ(t.saveProgram(waits_pts).message,
+            "save: point 2 waits 0.5 s there (the controller's TI), which a .pts cannot hold: nothing written");
+  EXPECT_FALSE(std::filesystem::exists(waits_pts));
+  // An edit makes the points the studio's own: no line, no command, no stop; undo gives the run back.
+  ASSERT_TRUE(s.setPointSpeed(1, 5));
+  EXPECT_TRUE(s.program().commands.empty());
+  EXPECT_FALSE(s.program().stop);
+  EXPECT_EQ(s.program().lines, std::vector<int>(6, 0));
+  EXPECT_EQ(s.vet().verdict(), "pass");
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.program().commands, commands);
+  EXPECT_EQ(s.vet().findings.size(), 1u);
 }
 
 }  // namespace

@@ -304,9 +304,9 @@ web::HttpResponse StudioApi::aside(const Cmd& c, std::function<void(Job&)> heavy
   busy_ = c.line();
   auto job = std::make_shared<Job>(Job{studio_->cell(), studio_->program(), c, {}, json::object()});
   web::HttpResponse res;
-  res.work = [job, heavy = std::move(heavy)]() {
+  res.work = [job, heavy = std::move(heavy), robot_code = studio_->robotCode()]() {
     try {
-      job->reply = studio::CommandWindow::performAside(job->command, job->cell, job->program);
+      job->reply = studio::CommandWindow::performAside(job->command, job->cell, job->program, robot_code);
       if (job->reply.ok || job->reply.report) heavy(*job);
     } catch (const std::exception& e) {
       job->reply.ok = false;
