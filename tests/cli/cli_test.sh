@@ -346,6 +346,11 @@ PY
     run studio "$cell" "$tmp/bad.mvm" --no-open
     [ "$rc" -eq 2 ] || fail "studio on a bad program: exit $rc, expected 2"
     [ "$err" = "olp: $tmp/bad.mvm:2: MO operand a: expected a whole number in 1..629, got '700'" ] || fail "studio: $err"
+    # A cell with devices does not take a Movemaster program in the studio yet, and says so.
+    dv=$root/scenes/devices/palletising
+    run studio "$dv/palletising.olp" "$dv/palletising.mvm" --no-open
+    [ "$rc" -eq 2 ] || fail "studio with devices: exit $rc, expected 2"
+    [ "$err" = "olp: $dv/palletising.mvm: the studio does not run a Movemaster program in a cell with devices yet (olp path, vet and export do)" ] || fail "studio with devices: $err"
     # MC runs: through an undefined position the controller stops at the MC.
     printf "PD 1, 0.0, 300.0, 150.0, -90.0, 0.0\nMC 1, 2\n" > "$tmp/mc.mvm"
     run vet "$cell" "$tmp/mc.mvm"
