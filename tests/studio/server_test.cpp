@@ -23,6 +23,7 @@
 #include "engine/io/olp_file.hpp"
 #include "geometry/temp_dir.hpp"
 #include "engine/io/pts_file.hpp"
+#include "engine/movemaster/run.hpp"
 #include "robots/robots.hpp"
 #include "tools/studio/api.hpp"
 #include "tools/studio/web_server.hpp"
@@ -176,7 +177,11 @@ class Server : public ::testing::Test {
     Cell cell = loadCell(dir + "pick-place.olp", [](const std::string& m, const std::string& d) {
       return robots::loadModel(m, {std::filesystem::path(d)});
     });
-    studio_ = std::make_unique<studio::Studio>(std::move(cell), loadProgram(dir + "pick-place.pts"));
+    start(std::make_unique<studio::Studio>(std::move(cell), loadProgram(dir + "pick-place.pts")));
+  }
+  // Serves `s` on a free port of 127.0.0.1, token "secret".
+  void start(std::unique_ptr<studio::Studio> s) {
+    studio_ = std::move(s);
     api_ = std::make_unique<StudioApi>(*studio_, "secret", [this](const std::string& m, web::Message kind) {
       if (server_) server_->broadcast(m, kind);
     });
@@ -411,6 +416,56 @@ TEST_F(Server, SavesAreRegularFilesBothOrNoneAndNamesHaveNoNul) {
   const json w = json::parse(ok.body);
   EXPECT_EQ(w["written"], json::array({pts, olp}));
   EXPECT_EQ(w["done"], "wrote " + pts + " and " + olp);
+}
+
+// The studio on a Movemaster program's run (docs/studio.md, "A Movemaster program"), over the
+// API: the log says what was opened, the vet names the program's line as `olp vet` does, and
+// neither a save nor an export writes over the program.
+class ServerOnRobotCode : public Server {
+ protected:
+  void SetUp() override {
+    Cell cell = loadCell(dir_ + "undefined-position.olp", [](const std::string& m, const std::string& d) {
+      return robots::loadModel(m, {std::filesystem::path(d)});
+    });
+    Program run = movemaster::loadAndRun(mvm_, cell);
+    start(std::make_unique<studio::Studio>(std::move(cell), std::move(run), mvm_));
+  }
+  const std::string dir_ = std::string(OLP_SOURCE_DIR) + "/scenes/movemaster/undefined-position/";
+  const std::string mvm_ = dir_ + "undefined-position.mvm";
+};
+
+TEST_F(ServerOnRobotCode, VetsTheRunAndNeverWritesOverTheProgram) {
+  const std::string before = readTextFile(mvm_);
+  const json log = json::parse(request(port_, "GET", "/api/log").body)["log"];
+  ASSERT_EQ(log.size(), 1u) << log;
+  EXPECT_EQ(log[0]["line"], "open " + mvm_);
+  const json program = json::parse(request(port_, "GET", "/api/program").body);
+  EXPECT_EQ(program["path"], mvm_);
+  EXPECT_EQ(program["points"].size(), 6u);  // `olp path`'s six points
+  const Answer v = request(port_, "POST", "/api/vet", "{}");
+  ASSERT_EQ(v.status, 200) << v.body;
+  const json vet = json::parse(v.body);
+  EXPECT_EQ(vet["verdict"], "fail");
+  // `olp vet --json`'s finding on the scene.
+  ASSERT_EQ(vet["report"]["findings"].size(), 1u) << vet["report"];
+  const json f = vet["report"]["findings"][0];
+  EXPECT_EQ(f["kind"], "controller_error");
+  EXPECT_EQ(f["line"], 18);
+  EXPECT_EQ(f["command"], "MO 5, C");
+  EXPECT_EQ(f["message"], "the controller stops: position 5 is not defined");
+  // An empty body saves the program to its file: refused, as is an export into it.
+  const Answer save = request(port_, "POST", "/api/save", "{}");
+  EXPECT_EQ(save.status, 409) << save.body;
+  EXPECT_EQ(json::parse(save.body)["error"],
+            "save: " + mvm_ + " is a Movemaster program; the studio saves points as a .pts and never "
+            "writes over robot code: name another file, or export");
+  const Answer ex = request(port_, "POST", "/api/export",
+                            json{{"dialect", "movemaster"}, {"file", mvm_}, {"force", true}}.dump());
+  EXPECT_EQ(ex.status, 409) << ex.body;
+  EXPECT_EQ(json::parse(ex.body)["error"],
+            "export: " + mvm_ + " is the Movemaster program the studio opened, which it never "
+            "writes over: name another file");
+  EXPECT_EQ(readTextFile(mvm_), before);
 }
 
 // Undo and redo over the API, with the program in the answer; the command table for the page.
